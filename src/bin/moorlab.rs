@@ -1,0 +1,156 @@
+//! The `moorlab` command line: presets, validation, statics and batch runs.
+//! Every error is a message on stderr and a non-zero exit, never a panic.
+
+use std::io::{Read, Write};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use moorlab::report::static_report;
+use moorlab::scenario::{preset, preset_names, ScenarioError};
+use moorlab::{Scenario, Simulation};
+
+const USAGE: &str = "\
+moorlab — coupled buoy and mooring-line dynamics (NRC TR-2012-04)
+
+usage:
+  moorlab presets                          list the preset names
+  moorlab preset NAME                      print a preset's scenario JSON
+  moorlab check FILE                       validate a scenario (exit 1 with every problem)
+  moorlab static FILE                      static equilibrium as JSON
+  moorlab run FILE [--out CSV] [--summary] simulate; CSV to stdout or CSV,
+                                           --summary: JSON statistics to stdout
+FILE may be - for standard input.";
+
+/// Largest scenario file read (bytes).
+const MAX_INPUT_BYTES: u64 = 1 << 20;
+
+fn read_input(path: &str) -> Result<String, String> {
+    let mut text = String::new();
+    let result = if path == "-" {
+        std::io::stdin().take(MAX_INPUT_BYTES + 1).read_to_string(&mut text)
+    } else {
+        std::fs::File::open(path).and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_string(&mut text))
+    };
+    result.map_err(|e| format!("cannot read {path}: {e}"))?;
+    if text.len() as u64 > MAX_INPUT_BYTES {
+        return Err(format!("{path} is larger than the limit of {MAX_INPUT_BYTES} bytes"));
+    }
+    Ok(text)
+}
+
+fn load(path: &str) -> Result<Scenario, String> {
+    let text = read_input(path)?;
+    Scenario::from_json(&text).map_err(|e| match e {
+        ScenarioError::Parse(m) => format!("{path}: {m}"),
+        ScenarioError::Invalid(p) => format!("{path}: the scenario has problems:\n{p}"),
+    })
+}
+
+fn warnings(s: &Scenario) {
+    let sea = moorlab::physics::system::sea_of(s);
+    if let Some(w) = &sea.wave {
+        for warning in w.validity_warnings() {
+            eprintln!("warning: {warning}");
+        }
+    }
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> String {
+    serde_json::to_string_pretty(value).expect("plain data always serialises")
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    let mut file = None;
+    let mut out = None;
+    let mut summary = false;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--out" => out = Some(it.next().ok_or("--out needs a file name")?.clone()),
+            "--summary" => summary = true,
+            f if file.is_none() && (f == "-" || !f.starts_with('-')) => file = Some(f.to_string()),
+            other => return Err(format!("unexpected argument {other:?}\n\n{USAGE}")),
+        }
+    }
+    let file = file.ok_or_else(|| format!("run needs a scenario FILE\n\n{USAGE}"))?;
+    let scenario = load(&file)?;
+    warnings(&scenario);
+    let start = Instant::now();
+    let mut sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
+    let outcome = sim.run();
+    let wall = start.elapsed().as_secs_f64();
+    let results = sim.results();
+    if let Some(path) = &out {
+        let f = std::fs::File::create(path).map_err(|e| format!("cannot write {path}: {e}"))?;
+        results.write_csv(std::io::BufWriter::new(f)).map_err(|e| format!("cannot write {path}: {e}"))?;
+    } else if !summary {
+        let stdout = std::io::stdout();
+        results.write_csv(stdout.lock()).map_err(|e| format!("cannot write the CSV: {e}"))?;
+    }
+    if summary {
+        let (steps, rhs) = sim.work();
+        let mut map = serde_json::Map::new();
+        for (name, stats) in results.statistics() {
+            map.insert(name, serde_json::to_value(stats).expect("numbers serialise"));
+        }
+        map.insert("wall_seconds".into(), wall.into());
+        map.insert("steps".into(), steps.into());
+        map.insert("rhs_evaluations".into(), rhs.into());
+        map.insert("simulated_seconds".into(), sim.time().into());
+        println!("{}", to_json(&map));
+    }
+    // A diverged run keeps what it recorded (written above) and fails.
+    outcome.map_err(|e| e.to_string())
+}
+
+fn main_inner(args: &[String]) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        Some("presets") => {
+            for name in preset_names() {
+                println!("{name}");
+            }
+            Ok(())
+        }
+        Some("preset") => {
+            let name = args.get(1).ok_or_else(|| format!("preset needs a NAME, one of: {}", preset_names().join(", ")))?;
+            let s = preset(name).ok_or_else(|| format!("no preset named {name:?}; the presets are: {}", preset_names().join(", ")))?;
+            println!("{}", s.to_json());
+            Ok(())
+        }
+        Some("check") => {
+            let file = args.get(1).ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
+            let s = load(file)?;
+            warnings(&s);
+            println!("{file}: valid ({} lines, {} lumped masses)", s.lines.len(), s.total_masses());
+            Ok(())
+        }
+        Some("static") => {
+            let file = args.get(1).ok_or_else(|| format!("static needs a scenario FILE\n\n{USAGE}"))?;
+            let s = load(file)?;
+            let report = static_report(&s).map_err(|e| e.to_string())?;
+            println!("{}", to_json(&report));
+            Ok(())
+        }
+        Some("run") => run(&args[1..]),
+        Some("help" | "--help" | "-h") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command {other:?}\n\n{USAGE}")),
+        None => Err(USAGE.to_string()),
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match main_inner(&args) {
+        Ok(()) => {
+            let _ = std::io::stdout().flush();
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("moorlab: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

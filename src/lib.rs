@@ -1,0 +1,45 @@
+//! # Moorlab
+//!
+//! The two-dimensional coupled dynamics of a floating cylindrical buoy (sway,
+//! heave, roll) and any number of lumped-mass mooring lines, after NRC report
+//! TR-2012-04 (Raman-Nair and Boileau, 2012), as specified in `MODEL.md`.
+//! Priorities, in order: right (every force traced to the model, validated
+//! against closed forms), robust (bad input and divergence give messages,
+//! never garbage), fast (O(masses) per step), and portable (no browser types
+//! here: the same code runs natively and in WebAssembly).
+//!
+//! ```
+//! use moorlab::{scenario::preset, Simulation};
+//! let mut scenario = preset("report-test").unwrap();
+//! scenario.solver.duration = 2.0;
+//! let mut sim = Simulation::new(&scenario).unwrap();
+//! sim.run().unwrap();
+//! let r = sim.results();
+//! println!("G ends at x = {:.3} m, top tension {:.0} N", r.body[0].last().unwrap(), r.lines[0].top_tension.last().unwrap());
+//! ```
+//!
+//! ## Map of the code
+//! Data flows one way: scenario → system → integrator → results.
+//! - [`scenario`]: every input (serde, JSON, SI units), defaults, presets, validation.
+//! - [`physics`]: the model, one module per idea — [`physics::waves`],
+//!   [`physics::fluid`] (waves + current), [`physics::seabed`],
+//!   [`physics::line`], [`physics::body`], and [`physics::system`] (state
+//!   layout, Kane's generalised forces, block-diagonal mass matrix).
+//! - [`solve`]: [`solve::integrator`] (Dormand–Prince 5(4) behind the
+//!   [`solve::Integrator`] trait) and [`solve::statics`] (Newton equilibrium).
+//! - [`catenary`]: closed-form catenaries, Irvine's elastic one and Appendix A's
+//!   inextensible one with touchdown.
+//! - [`simulation`]: a run from start state to recorded results.
+//! - [`results`]: recorded series, statistics, CSV.
+//! - [`report`]: the static-equilibrium summary the command line prints.
+
+pub mod catenary;
+pub mod physics;
+pub mod report;
+pub mod results;
+pub mod scenario;
+pub mod simulation;
+pub mod solve;
+
+pub use scenario::Scenario;
+pub use simulation::{SimError, Simulation, Status};

@@ -1,0 +1,170 @@
+//! The floating cylinder B (MODEL.md, forces 8–11; report §3.1.1, 3.3.1, 3.4.1).
+//!
+//! Gravity, buoyancy at the instantaneous draft, the restoring couple, heave
+//! and roll damping, Morison drag and fluid inertia, all acting at G; the
+//! translational added mass [A] and the added rotational inertia join the
+//! body's mass block. A body may instead follow a prescribed motion.
+
+use nalgebra::{Matrix2, Vector2, Vector3};
+
+use super::fluid::Sea;
+use crate::scenario;
+
+/// A prescribed sinusoidal motion of (x, z, θ).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PrescribedMotion {
+    pub centre: Vector3<f64>,
+    pub amplitude: Vector3<f64>,
+    pub omega: f64,
+    pub phase: f64,
+}
+
+impl PrescribedMotion {
+    /// Position, velocity and acceleration of (x, z, θ) at time `t`.
+    pub fn at(&self, t: f64) -> [Vector3<f64>; 3] {
+        let (s, c) = (self.omega * t + self.phase).sin_cos();
+        let a = self.amplitude;
+        [self.centre + a * s, a * (self.omega * c), a * (-self.omega * self.omega * s)]
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyModel {
+    pub diameter: f64,
+    pub height: f64,
+    pub mass: f64,
+    /// I3 plus the added rotational inertia (kg·m²).
+    pub rotational_inertia: f64,
+    /// GK (m).
+    pub gk: f64,
+    /// Metacentric height, `None`: from the draft.
+    pub gm: Option<f64>,
+    pub drag: [f64; 2],
+    pub added_mass: Matrix2<f64>,
+    pub heave_damping: f64,
+    pub roll_damping: f64,
+    /// Inverse of the translational mass block M0 I + [A].
+    pub inverse_mass: Matrix2<f64>,
+    pub prescribed: Option<PrescribedMotion>,
+}
+
+/// The body's own loads at one instant (lines excluded).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyLoads {
+    /// Generalised force (x N, z N, θ N·m).
+    pub force: Vector3<f64>,
+    /// Draft of the base below the instantaneous surface dK (m), unclamped.
+    pub draft: f64,
+    /// Submerged volume Vs (m³).
+    pub submerged_volume: f64,
+}
+
+impl BodyModel {
+    pub fn new(b: &scenario::Buoy, centre: Vector3<f64>) -> Self {
+        let inertia = b.inertia.unwrap_or(b.mass * (b.diameter * b.diameter / 16.0 + b.height * b.height / 12.0));
+        let a = b.added_mass;
+        let added_mass = Matrix2::new(a[0][0], a[0][1], a[1][0], a[1][1]);
+        let inverse_mass = (Matrix2::identity() * b.mass + added_mass)
+            .try_inverse()
+            .expect("validation ensures the mass block is positive definite");
+        let prescribed = (b.motion.kind == scenario::MotionKind::Prescribed).then(|| PrescribedMotion {
+            centre,
+            amplitude: Vector3::from(b.motion.amplitude),
+            omega: std::f64::consts::TAU / b.motion.period,
+            phase: b.motion.phase,
+        });
+        BodyModel {
+            diameter: b.diameter,
+            height: b.height,
+            mass: b.mass,
+            rotational_inertia: inertia + b.added_inertia,
+            gk: b.gk.unwrap_or(b.height / 2.0),
+            gm: b.metacentric_height,
+            drag: [b.drag_sway, b.drag_heave],
+            added_mass,
+            heave_damping: b.heave_damping,
+            roll_damping: b.roll_damping,
+            inverse_mass,
+            prescribed,
+        }
+    }
+
+    /// Base area π D²/4 (m²).
+    pub fn base_area(&self) -> f64 {
+        std::f64::consts::PI * self.diameter * self.diameter / 4.0
+    }
+
+    /// Height of G above the seabed at which the buoy alone floats in still water.
+    pub fn free_floating_height(&self, sea: &Sea) -> f64 {
+        let draft = (self.mass / (sea.density * self.base_area())).min(self.height);
+        sea.depth + self.gk - draft
+    }
+
+    /// World position of a body-frame point `p` when G is at `q` = (x, z, θ),
+    /// and its derivative with respect to θ (the partial velocity v^P0_3).
+    #[inline]
+    pub fn point(q: &Vector3<f64>, p: &Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+        let (s, c) = q.z.sin_cos();
+        let pos = Vector2::new(q.x + p.x * c - p.y * s, q.y + p.x * s + p.y * c);
+        let dtheta = Vector2::new(-p.x * s - p.y * c, p.x * c - p.y * s);
+        (pos, dtheta)
+    }
+
+    /// Metacentric height GM at draft `dk` (m).
+    pub fn metacentric_height(&self, dk: f64) -> f64 {
+        self.gm.unwrap_or_else(|| dk / 2.0 + self.diameter * self.diameter / (16.0 * dk) - self.gk)
+    }
+
+    /// The body's loads at `q` = (x, z, θ) moving at `u`, time `t`.
+    pub fn loads(&self, sea: &Sea, t: f64, q: &Vector3<f64>, u: &Vector3<f64>) -> BodyLoads {
+        let rho = sea.density;
+        let g = sea.gravity;
+        // Force 8: draft of the base below the instantaneous surface at G.
+        let dk = sea.surface(q.x, t) - q.y + self.gk;
+        let wet_depth = dk.clamp(0.0, self.height);
+        let vs = self.base_area() * wet_depth;
+        let mut f = Vector3::new(0.0, rho * vs * g - self.mass * g - self.heave_damping * u.y, -self.roll_damping * u.z);
+        if vs > 0.0 {
+            f.z -= self.metacentric_height(dk) * rho * vs * g * q.z.sin();
+            // Force 11: fluid kinematics at the centre of the submerged draft.
+            let cb_z = q.y - self.gk + wet_depth / 2.0;
+            if let Some(k) = sea.kinematics(q.x, cb_z, t) {
+                // Force 9: drag per inertial direction, areas at θ = 0.
+                let vr = k.velocity - Vector2::new(u.x, u.y);
+                let areas = [wet_depth * self.diameter, self.base_area()];
+                for i in 0..2 {
+                    f[i] += 0.5 * rho * areas[i] * self.drag[i] * vr[i] * vr[i].abs();
+                }
+                // Force 10: fluid inertia [E] aF, [E] = ρ Vs I + [A].
+                let fi = (Matrix2::identity() * (rho * vs) + self.added_mass) * k.acceleration;
+                f.x += fi.x;
+                f.y += fi.y;
+            }
+        }
+        BodyLoads { force: f, draft: dk, submerged_volume: vs }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Kinematics: the partial velocity v^P0_3 is the θ-derivative of P0's
+    /// position (the report's eq. 10 has a sign slip; MODEL.md).
+    #[test]
+    fn attachment_partial_velocity_matches_finite_difference() {
+        let p = Vector2::new(1.7, -2.3);
+        for &theta in &[0.0, 0.4, -1.1, 2.5] {
+            let q = Vector3::new(3.0, 40.0, theta);
+            let (_, analytic) = BodyModel::point(&q, &p);
+            let h = 1e-6;
+            let (plus, _) = BodyModel::point(&Vector3::new(3.0, 40.0, theta + h), &p);
+            let (minus, _) = BodyModel::point(&Vector3::new(3.0, 40.0, theta - h), &p);
+            let fd = (plus - minus) / (2.0 * h);
+            assert!((analytic - fd).norm() < 1e-8, "θ = {theta}: {analytic:?} vs {fd:?}");
+            // Independent closed form of ∂/∂θ (G + p1 b1 + p2 b2).
+            let expect = Vector2::new(-p.x * theta.sin() - p.y * theta.cos(), p.x * theta.cos() - p.y * theta.sin());
+            assert!((analytic - expect).norm() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,106 @@
+//! The undisturbed fluid field: Stokes waves plus current (MODEL.md, "Waves
+//! and current"; report §3.4, eq. 44).
+//!
+//! [`Sea::kinematics`] gives the fluid velocity and the material acceleration
+//! `aF = ∂U/∂t + (U·∇)U` at a point, current included in `U`, or `None`
+//! above the instantaneous free surface, where there is no fluid.
+
+use nalgebra::Vector2;
+
+use super::waves::StokesWave;
+
+/// A horizontal current that varies linearly between given heights above the
+/// seabed and is constant beyond the first and last.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct CurrentProfile {
+    /// `(z, speed)` pairs, z increasing (m above the seabed, m/s along +x).
+    points: Vec<(f64, f64)>,
+}
+
+impl CurrentProfile {
+    pub fn uniform(speed: f64) -> Self {
+        CurrentProfile { points: vec![(0.0, speed)] }
+    }
+
+    /// Points must be sorted by height; the scenario validation ensures it.
+    pub fn piecewise(points: Vec<(f64, f64)>) -> Self {
+        CurrentProfile { points }
+    }
+
+    /// Speed (m/s) and its vertical gradient (1/s) at height `z`.
+    pub fn speed_and_shear(&self, z: f64) -> (f64, f64) {
+        let p = &self.points;
+        match p.len() {
+            0 => (0.0, 0.0),
+            1 => (p[0].1, 0.0),
+            _ => {
+                if z <= p[0].0 {
+                    return (p[0].1, 0.0);
+                }
+                for w in p.windows(2) {
+                    let ((z0, u0), (z1, u1)) = (w[0], w[1]);
+                    if z <= z1 {
+                        let shear = (u1 - u0) / (z1 - z0);
+                        return (u0 + shear * (z - z0), shear);
+                    }
+                }
+                (p[p.len() - 1].1, 0.0)
+            }
+        }
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.points.iter().all(|&(_, u)| u == 0.0)
+    }
+}
+
+/// Fluid velocity and material acceleration at a wet point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Kinematics {
+    pub velocity: Vector2<f64>,
+    pub acceleration: Vector2<f64>,
+}
+
+/// Waves, current and the water they move in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sea {
+    pub depth: f64,
+    pub density: f64,
+    pub gravity: f64,
+    pub wave: Option<StokesWave>,
+    pub current: CurrentProfile,
+}
+
+impl Sea {
+    /// Height of the free surface above the seabed (m).
+    pub fn surface(&self, x: f64, t: f64) -> f64 {
+        self.depth + self.wave.as_ref().map_or(0.0, |w| w.elevation(x, t))
+    }
+
+    /// True where `(x, z)` lies in the water at time `t`.
+    pub fn is_wet(&self, x: f64, z: f64, t: f64) -> bool {
+        z <= self.surface(x, t)
+    }
+
+    /// Fluid velocity alone (cheaper than [`Sea::kinematics`]), `None` above
+    /// the surface.
+    pub fn velocity(&self, x: f64, z: f64, t: f64) -> Option<Vector2<f64>> {
+        self.kinematics(x, z, t).map(|k| k.velocity)
+    }
+
+    /// Velocity and material acceleration at `(x, z)`, `None` above the
+    /// instantaneous free surface.
+    pub fn kinematics(&self, x: f64, z: f64, t: f64) -> Option<Kinematics> {
+        if !self.is_wet(x, z, t) {
+            return None;
+        }
+        let (uc, duc_dz) = self.current.speed_and_shear(z);
+        let wf = self.wave.as_ref().map(|w| w.field(x, z, t)).unwrap_or_default();
+        let ux = wf.u + uc;
+        let uz = wf.w;
+        // aF = ∂U/∂t + (U·∇)U with U = (u_wave + Uc(z), w_wave).
+        let ax = wf.du_dt + ux * wf.du_dx + uz * (wf.du_dz + duc_dz);
+        let az = wf.dw_dt + ux * wf.dw_dx + uz * wf.dw_dz;
+        Some(Kinematics { velocity: Vector2::new(ux, uz), acceleration: Vector2::new(ax, az) })
+    }
+}

@@ -1,0 +1,215 @@
+//! One lumped-mass mooring line (MODEL.md, forces 1–7; report §3.1.2–3.4.2).
+//!
+//! Points `P0..P(n+1)`: P0 on the body, P1..Pn the lumped masses, P(n+1) the
+//! far end. Segment `Sj` joins `P(j−1)` to `Pj`. [`LineModel::evaluate`] adds
+//! every segment's and node's force into [`LineLoads`]: the forces on the
+//! lumped masses, the force the line exerts on the body at P0 (including the
+//! half of S1 that belongs to P0) and on the far end, and each mass block
+//! `mk I + ½(AS_k + AS_(k+1))`.
+
+use nalgebra::{Matrix2, Vector2};
+
+use super::fluid::{Kinematics, Sea};
+use super::seabed::Seabed;
+use crate::scenario;
+
+/// A line's constant properties, derived once from the scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineModel {
+    /// Number of lumped masses n.
+    pub n: usize,
+    /// Unstretched segment length l = L/(n+1) (m).
+    pub seg_length: f64,
+    /// Segment stiffness EA/l (N/m).
+    pub seg_stiffness: f64,
+    /// Structural damping coefficient cs (N·s/m).
+    pub damping: f64,
+    pub diameter: f64,
+    /// Cross-section A0 (m²).
+    pub area: f64,
+    /// Mass per length μ (kg/m).
+    pub mass_per_length: f64,
+    pub cdn: f64,
+    pub cdt: f64,
+    pub can: f64,
+    pub cat: f64,
+    /// P0 in the body frame (m).
+    pub attachment: Vector2<f64>,
+    /// Far end: centre, amplitude, angular frequency, phase.
+    pub anchor: Vector2<f64>,
+    pub anchor_amplitude: Vector2<f64>,
+    pub anchor_omega: f64,
+    pub anchor_phase: f64,
+}
+
+impl LineModel {
+    pub fn new(line: &scenario::Line) -> Self {
+        let n = line.masses;
+        let seg_length = line.length / (n as f64 + 1.0);
+        LineModel {
+            n,
+            seg_length,
+            seg_stiffness: line.axial_stiffness() / seg_length,
+            damping: line.damping_coefficient(),
+            diameter: line.diameter,
+            area: line.area(),
+            mass_per_length: line.mass_per_length,
+            cdn: line.cdn,
+            cdt: line.cdt,
+            can: line.can,
+            cat: line.cat,
+            attachment: Vector2::new(line.attachment[0], line.attachment[1]),
+            anchor: Vector2::new(line.anchor[0], line.anchor[1]),
+            anchor_amplitude: Vector2::new(line.anchor_motion.amplitude[0], line.anchor_motion.amplitude[1]),
+            anchor_omega: std::f64::consts::TAU / line.anchor_motion.period,
+            anchor_phase: line.anchor_motion.phase,
+        }
+    }
+
+    /// Mass of one lumped mass, ½ μ (l + l) (kg).
+    pub fn node_mass(&self) -> f64 {
+        self.mass_per_length * self.seg_length
+    }
+
+    /// Far-end position, velocity and acceleration at time `t`.
+    pub fn far_end(&self, t: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+        if self.anchor_amplitude == Vector2::zeros() {
+            return (self.anchor, Vector2::zeros(), Vector2::zeros());
+        }
+        let ph = self.anchor_omega * t + self.anchor_phase;
+        let (s, c) = ph.sin_cos();
+        let a = self.anchor_amplitude;
+        (self.anchor + a * s, a * (self.anchor_omega * c), a * (-self.anchor_omega * self.anchor_omega * s))
+    }
+
+    /// Adds every force of the line at time `t` into `loads`, from the
+    /// positions and velocities of its points `P0..P(n+1)` (length n + 2).
+    pub fn evaluate(&self, sea: &Sea, seabed: &Seabed, t: f64, pos: &[Vector2<f64>], vel: &[Vector2<f64>], loads: &mut LineLoads) {
+        let n = self.n;
+        debug_assert_eq!(pos.len(), n + 2);
+        loads.reset(n);
+        let rho = sea.density;
+        let g = sea.gravity;
+        let l = self.seg_length;
+        let half_weight = 0.5 * self.mass_per_length * l * g;
+        let half_buoyancy = 0.5 * rho * self.area * l * g;
+        let seg_volume = self.area * l;
+
+        // Fluid kinematics at each point, used for buoyancy and fluid inertia.
+        for (k, p) in pos.iter().enumerate() {
+            loads.fluid[k] = sea.kinematics(p.x, p.y, t);
+        }
+
+        for j in 1..=n + 1 {
+            let (a, b) = (pos[j - 1], pos[j]);
+            let (va, vb) = (vel[j - 1], vel[j]);
+            let d = b - a;
+            let len = d.norm();
+            // A zero-length segment has no direction; it is slack unless l = 0,
+            // which validation excludes.
+            let tangent = if len > 0.0 { d / len } else { Vector2::new(0.0, -1.0) };
+            let stretch = (len - l).max(0.0);
+            let tension = self.seg_stiffness * stretch;
+            let damping = if stretch > 0.0 { self.damping * (vb - va).dot(&tangent) } else { 0.0 };
+            let axial = tension + damping;
+            if stretch == 0.0 {
+                loads.slack_segments += 1;
+            }
+            if j == 1 {
+                loads.top_tension = axial;
+            }
+            // Force 1–2: tension and structural damping pull the ends together.
+            let mut on_a = tangent * axial;
+            let mut on_b = -tangent * axial;
+
+            // Force 5: Morison drag on the segment, half to each end.
+            let mid = (a + b) * 0.5;
+            if let Some(uf) = sea.velocity(mid.x, mid.y, t) {
+                let vr = uf - (va + vb) * 0.5;
+                let vt = tangent * vr.dot(&tangent);
+                let vn = vr - vt;
+                let drag = vt * (0.5 * rho * std::f64::consts::PI * self.diameter * len * self.cdt * vt.norm())
+                    + vn * (0.5 * rho * self.diameter * len * self.cdn * vn.norm());
+                on_a += drag * 0.5;
+                on_b += drag * 0.5;
+
+                // Force 6: added mass AS = ρA0 Z3 (Can n nᵀ + Cat t tᵀ), and the
+                // fluid inertia ES aF with ES = ρ VS I + AS, half to each end.
+                let normal = Vector2::new(-tangent.y, tangent.x);
+                let ma = rho * self.area * len;
+                let added = normal * normal.transpose() * (ma * self.can) + tangent * tangent.transpose() * (ma * self.cat);
+                let inertia = Matrix2::identity() * (rho * seg_volume) + added;
+                if let Some(k) = loads.fluid[j - 1] {
+                    on_a += inertia * k.acceleration * 0.5;
+                }
+                if let Some(k) = loads.fluid[j] {
+                    on_b += inertia * k.acceleration * 0.5;
+                }
+                if j >= 2 {
+                    loads.mass[j - 2] += added * 0.5;
+                }
+                if j <= n {
+                    loads.mass[j - 1] += added * 0.5;
+                }
+            }
+
+            // Force 3: half the segment's weight and (if wet) buoyancy per end.
+            on_a.y -= half_weight;
+            on_b.y -= half_weight;
+            if loads.fluid[j - 1].is_some() {
+                on_a.y += half_buoyancy;
+            }
+            if loads.fluid[j].is_some() {
+                on_b.y += half_buoyancy;
+            }
+            loads.force[j - 1] += on_a;
+            loads.force[j] += on_b;
+        }
+
+        // Force 4: seabed contact on the lumped masses.
+        let node_mass = self.node_mass();
+        for k in 1..=n {
+            if pos[k].y < 0.0 {
+                loads.force[k] += seabed.force(pos[k].y, vel[k]);
+                loads.seabed_nodes += 1;
+            }
+            loads.mass[k - 1] += Matrix2::identity() * node_mass;
+        }
+    }
+}
+
+/// Everything a line evaluation produces, preallocated once per line.
+#[derive(Clone, Debug, Default)]
+pub struct LineLoads {
+    /// Force on each point P0..P(n+1) (N). `force[0]` is the force the line
+    /// exerts on the body at P0; `force[n+1]` the force it exerts on the far end.
+    pub force: Vec<Vector2<f64>>,
+    /// Mass block of each lumped mass P1..Pn (kg).
+    pub mass: Vec<Matrix2<f64>>,
+    /// Fluid kinematics at each point, `None` where it is above the water.
+    pub fluid: Vec<Option<Kinematics>>,
+    /// Axial force in S1, spring plus structural damping (N).
+    pub top_tension: f64,
+    pub slack_segments: usize,
+    pub seabed_nodes: usize,
+}
+
+impl LineLoads {
+    pub fn new(n: usize) -> Self {
+        let mut l = LineLoads::default();
+        l.reset(n);
+        l
+    }
+
+    fn reset(&mut self, n: usize) {
+        self.force.clear();
+        self.force.resize(n + 2, Vector2::zeros());
+        self.mass.clear();
+        self.mass.resize(n, Matrix2::zeros());
+        self.fluid.clear();
+        self.fluid.resize(n + 2, None);
+        self.top_tension = 0.0;
+        self.slack_segments = 0;
+        self.seabed_nodes = 0;
+    }
+}

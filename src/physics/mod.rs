@@ -1,0 +1,17 @@
+//! The model of `MODEL.md`, one file per physical idea.
+//!
+//! - [`waves`]: Stokes second-order kinematics and the dispersion relation;
+//! - [`fluid`]: waves plus current, the material acceleration, the free surface;
+//! - [`seabed`]: elastic contact, optional damping and friction;
+//! - [`line`]: a lumped-mass line's forces and mass blocks;
+//! - [`body`]: the floating cylinder's forces and mass block;
+//! - [`system`]: the coupled state, Kane's generalised forces, `M u̇ = F`.
+
+pub mod body;
+pub mod fluid;
+pub mod line;
+pub mod seabed;
+pub mod system;
+pub mod waves;
+
+pub use system::System;

@@ -1,0 +1,218 @@
+//! The coupled system: state layout, generalised forces through Kane's
+//! partial velocities, and the block-diagonal mass matrix (MODEL.md,
+//! "Kinematics" and "Equations of motion"; report §2.1, §4).
+//!
+//! State `x = [q, u]` with `q = (x_G, z_G, θ, line 1: x1, z1, …, xn, zn,
+//! line 2: …)` and `u = q̇`. A force `F` at the attachment point P0 enters the
+//! body's generalised forces through the partial velocities `N1`, `N2` and
+//! `∂P0/∂θ`, i.e. as the force plus the moment `(P0 − G) × F`. Each lumped
+//! mass has its own 2×2 mass block, so `M u̇ = F` is solved block by block in
+//! O(total masses).
+
+use nalgebra::{Vector2, Vector3};
+
+use super::body::{BodyLoads, BodyModel};
+use super::fluid::{CurrentProfile, Sea};
+use super::line::{LineLoads, LineModel};
+use super::seabed::Seabed;
+use super::waves::{angular_frequency, StokesWave};
+use crate::scenario::{CurrentKind, Scenario, WaveKind};
+
+/// Builds the sea described by a (validated) scenario.
+pub fn sea_of(s: &Scenario) -> Sea {
+    let env = &s.environment;
+    let wave = (s.waves.kind == WaveKind::Stokes2).then(|| {
+        let w = &s.waves;
+        let omega = match (w.period, w.wavelength) {
+            (Some(period), _) => std::f64::consts::TAU / period,
+            (None, Some(lambda)) => angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity),
+            (None, None) => unreachable!("validation requires a period or a wavelength"),
+        };
+        StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign())
+    });
+    let current = match s.current.kind {
+        CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),
+        CurrentKind::Profile => CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect()),
+    };
+    Sea { depth: env.depth, density: env.water_density, gravity: env.gravity, wave, current }
+}
+
+#[derive(Clone, Debug)]
+pub struct System {
+    pub sea: Sea,
+    pub seabed: Seabed,
+    pub body: BodyModel,
+    pub lines: Vec<LineModel>,
+    /// Index in q of each line's first lumped mass.
+    offsets: Vec<usize>,
+    dof: usize,
+    // Scratch filled by every evaluation, read by the recorder.
+    pos: Vec<Vec<Vector2<f64>>>,
+    vel: Vec<Vec<Vector2<f64>>>,
+    loads: Vec<LineLoads>,
+    body_loads: BodyLoads,
+    /// Number of right-hand-side evaluations so far.
+    pub evaluations: u64,
+}
+
+impl System {
+    /// The system of a scenario, which must have passed validation.
+    pub fn new(s: &Scenario) -> Self {
+        let sea = sea_of(s);
+        let mut probe = BodyModel::new(&s.buoy, Vector3::zeros());
+        let z = s.buoy.position.z.unwrap_or_else(|| probe.free_floating_height(&sea));
+        let centre = Vector3::new(s.buoy.position.x, z, s.buoy.position.theta);
+        if let Some(m) = probe.prescribed.as_mut() {
+            m.centre = centre;
+        }
+        let lines: Vec<LineModel> = s.lines.iter().map(LineModel::new).collect();
+        let mut offsets = Vec::with_capacity(lines.len());
+        let mut dof = 3;
+        for l in &lines {
+            offsets.push(dof);
+            dof += 2 * l.n;
+        }
+        System {
+            sea,
+            seabed: Seabed::from(&s.environment.seabed),
+            body: probe,
+            pos: lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect(),
+            vel: lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect(),
+            loads: lines.iter().map(|l| LineLoads::new(l.n)).collect(),
+            lines,
+            offsets,
+            dof,
+            body_loads: BodyLoads::default(),
+            evaluations: 0,
+        }
+    }
+
+    /// Number of degrees of freedom m = 3 + 2 Σ n.
+    pub fn dof(&self) -> usize {
+        self.dof
+    }
+
+    /// Index in q of line `i`'s first lumped mass.
+    pub fn line_offset(&self, i: usize) -> usize {
+        self.offsets[i]
+    }
+
+    pub fn body_is_prescribed(&self) -> bool {
+        self.body.prescribed.is_some()
+    }
+
+    /// The same system in still water (current kept): what the static solver sees.
+    pub fn still_water(&self) -> System {
+        let mut s = self.clone();
+        s.sea.wave = None;
+        s
+    }
+
+    /// Body pose, velocity and acceleration (if prescribed) at `t` in state `x`.
+    fn body_state(&self, t: f64, x: &[f64]) -> (Vector3<f64>, Vector3<f64>, Option<Vector3<f64>>) {
+        match &self.body.prescribed {
+            Some(m) => {
+                let [q, u, a] = m.at(t);
+                (q, u, Some(a))
+            }
+            None => {
+                let m = self.dof;
+                (Vector3::new(x[0], x[1], x[2]), Vector3::new(x[m], x[m + 1], x[m + 2]), None)
+            }
+        }
+    }
+
+    /// Generalised active forces (everything but the inertia of the masses)
+    /// into `f` (length m). Fills the scratch read by [`System::line_loads`].
+    pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {
+        let m = self.dof;
+        let (qb, ub, _) = self.body_state(t, x);
+        self.body_loads = self.body.loads(&self.sea, t, &qb, &ub);
+        let mut fb = self.body_loads.force;
+        for (i, line) in self.lines.iter().enumerate() {
+            let off = self.offsets[i];
+            let (pos, vel) = (&mut self.pos[i], &mut self.vel[i]);
+            let (p0, dp0) = BodyModel::point(&qb, &line.attachment);
+            pos[0] = p0;
+            vel[0] = Vector2::new(ub.x, ub.y) + dp0 * ub.z;
+            for k in 0..line.n {
+                pos[k + 1] = Vector2::new(x[off + 2 * k], x[off + 2 * k + 1]);
+                vel[k + 1] = Vector2::new(x[m + off + 2 * k], x[m + off + 2 * k + 1]);
+            }
+            let (pe, ve, _) = line.far_end(t);
+            pos[line.n + 1] = pe;
+            vel[line.n + 1] = ve;
+            let loads = &mut self.loads[i];
+            line.evaluate(&self.sea, &self.seabed, t, pos, vel, loads);
+            // Kane: F·v^P0_r for r = 1, 2, 3.
+            let fp = loads.force[0];
+            fb += Vector3::new(fp.x, fp.y, fp.dot(&dp0));
+            for k in 0..line.n {
+                f[off + 2 * k] = loads.force[k + 1].x;
+                f[off + 2 * k + 1] = loads.force[k + 1].y;
+            }
+        }
+        f[0] = fb.x;
+        f[1] = fb.y;
+        f[2] = fb.z;
+    }
+
+    /// `dx/dt` for the state `x = [q, u]`: `q̇ = u`, `M u̇ = F`.
+    pub fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+        self.evaluations += 1;
+        let m = self.dof;
+        let (head, acc) = dx.split_at_mut(m);
+        head.copy_from_slice(&x[m..2 * m]);
+        self.generalized_forces(t, x, acc);
+        // Body block: [M0 I + A, 0; 0, I3 + Ia].
+        let (_, ub, prescribed_acc) = self.body_state(t, x);
+        match prescribed_acc {
+            Some(a) => {
+                head[0] = ub.x;
+                head[1] = ub.y;
+                head[2] = ub.z;
+                acc[0] = a.x;
+                acc[1] = a.y;
+                acc[2] = a.z;
+            }
+            None => {
+                let a = self.body.inverse_mass * Vector2::new(acc[0], acc[1]);
+                acc[0] = a.x;
+                acc[1] = a.y;
+                acc[2] /= self.body.rotational_inertia;
+            }
+        }
+        for (i, line) in self.lines.iter().enumerate() {
+            let off = self.offsets[i];
+            let loads = &self.loads[i];
+            for k in 0..line.n {
+                let fk = Vector2::new(acc[off + 2 * k], acc[off + 2 * k + 1]);
+                let mb = loads.mass[k];
+                // 2×2 solve by Cramer's rule: the block is symmetric positive definite.
+                let det = mb.m11 * mb.m22 - mb.m12 * mb.m21;
+                acc[off + 2 * k] = (mb.m22 * fk.x - mb.m12 * fk.y) / det;
+                acc[off + 2 * k + 1] = (mb.m11 * fk.y - mb.m21 * fk.x) / det;
+            }
+        }
+    }
+
+    /// Loads of line `i` at the last evaluation.
+    pub fn line_loads(&self, i: usize) -> &LineLoads {
+        &self.loads[i]
+    }
+
+    /// Points P0..P(n+1) of line `i` at the last evaluation.
+    pub fn line_points(&self, i: usize) -> &[Vector2<f64>] {
+        &self.pos[i]
+    }
+
+    /// Body loads (lines excluded) at the last evaluation.
+    pub fn body_loads(&self) -> &BodyLoads {
+        &self.body_loads
+    }
+
+    /// Body pose at time `t` for state `x` (the prescribed one, if any).
+    pub fn body_pose(&self, t: f64, x: &[f64]) -> Vector3<f64> {
+        self.body_state(t, x).0
+    }
+}

@@ -1,0 +1,79 @@
+//! The static-equilibrium summary: the buoy's pose and, per line, the
+//! fairlead and anchor forces and the node positions (the command line's
+//! `moorlab static` output).
+
+use serde::Serialize;
+
+use crate::physics::System;
+use crate::scenario::Scenario;
+use crate::solve::{initial_guess, solve_static, StaticOptions};
+use crate::simulation::SimError;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BodyPose {
+    pub x: f64,
+    pub z: f64,
+    pub theta: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LineStatics {
+    /// Force of the line on the buoy (N).
+    pub fairlead_force: [f64; 2],
+    pub fairlead_tension: f64,
+    /// Axial force in the top segment (N).
+    pub top_tension: f64,
+    /// Force of the line on its anchor (N).
+    pub anchor_force: [f64; 2],
+    pub anchor_tension: f64,
+    /// Points P0..P(n+1) (m).
+    pub nodes: Vec<[f64; 2]>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StaticReport {
+    pub body: BodyPose,
+    pub lines: Vec<LineStatics>,
+    pub iterations: usize,
+    /// Largest out-of-balance generalised force (N or N·m).
+    pub residual: f64,
+}
+
+/// Solves the scenario's static equilibrium (body free unless prescribed)
+/// and summarises it.
+pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
+    scenario.validate().map_err(SimError::Invalid)?;
+    let system = System::new(scenario);
+    let m = system.dof();
+    let p = &scenario.buoy.position;
+    let pose = if system.body_is_prescribed() {
+        system.body_pose(0.0, &vec![0.0; 2 * m])
+    } else {
+        nalgebra::Vector3::new(p.x, p.z.unwrap_or_else(|| system.body.free_floating_height(&system.sea)), p.theta)
+    };
+    let sol = solve_static(&system, &initial_guess(&system, pose), false, StaticOptions::default())?;
+    Ok(describe(system.still_water(), &sol.state, sol.iterations, sol.residual))
+}
+
+/// Summary of a static state `x` of `system`.
+pub fn describe(mut system: System, x: &[f64], iterations: usize, residual: f64) -> StaticReport {
+    let mut f = vec![0.0; system.dof()];
+    system.generalized_forces(0.0, x, &mut f);
+    let pose = system.body_pose(0.0, x);
+    let lines = (0..system.lines.len())
+        .map(|i| {
+            let loads = system.line_loads(i);
+            let n = loads.force.len() - 2;
+            let (fa, an) = (loads.force[0], loads.force[n + 1]);
+            LineStatics {
+                fairlead_force: [fa.x, fa.y],
+                fairlead_tension: fa.norm(),
+                top_tension: loads.top_tension,
+                anchor_force: [an.x, an.y],
+                anchor_tension: an.norm(),
+                nodes: system.line_points(i).iter().map(|p| [p.x, p.y]).collect(),
+            }
+        })
+        .collect();
+    StaticReport { body: BodyPose { x: pose.x, z: pose.y, theta: pose.z }, lines, iterations, residual }
+}

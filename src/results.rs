@@ -1,0 +1,177 @@
+//! Recorded time series, their statistics and CSV (the command line's and
+//! the page's output format).
+//!
+//! Per output time: t, the buoy's x, z, θ; per line: the top-segment
+//! tension, the fairlead force (the total force the line exerts on the buoy),
+//! the anchor force (the total force the line exerts on its far end), the
+//! number of lumped masses on the seabed and of slack segments; and every
+//! point's position for animation.
+
+use serde::Serialize;
+
+use crate::physics::System;
+
+/// One line's recorded series.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LineSeries {
+    /// Axial force in the top segment S1, spring plus damping (N).
+    pub top_tension: Vec<f64>,
+    /// Force of the line on the buoy at P0: x, z, magnitude (N).
+    pub fairlead: [Vec<f64>; 3],
+    /// Force of the line on its far end: x, z, magnitude (N).
+    pub anchor: [Vec<f64>; 3],
+    pub seabed_nodes: Vec<f64>,
+    pub slack_segments: Vec<f64>,
+}
+
+/// Everything recorded during a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Results {
+    pub time: Vec<f64>,
+    /// Buoy x (m), z (m), θ (rad).
+    pub body: [Vec<f64>; 3],
+    pub lines: Vec<LineSeries>,
+    /// Points per line (n + 2), for slicing [`Results::frame`].
+    pub points_per_line: Vec<usize>,
+    /// Positions (x, z) of every line's points P0..P(n+1), one frame per output.
+    pub frames: Vec<f32>,
+}
+
+/// One named column of the results.
+pub struct Column<'a> {
+    pub name: String,
+    pub unit: &'static str,
+    pub values: &'a [f64],
+}
+
+impl Column<'_> {
+    /// `name [unit]`, the CSV header.
+    pub fn header(&self) -> String {
+        format!("{} [{}]", self.name, self.unit)
+    }
+}
+
+/// Min, max and mean of one column.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    pub min: f64,
+    pub max: f64,
+    pub mean: f64,
+}
+
+impl Stats {
+    pub fn of(values: &[f64]) -> Option<Stats> {
+        if values.is_empty() {
+            return None;
+        }
+        let (min, max, sum) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |(a, b, s), &v| (a.min(v), b.max(v), s + v));
+        Some(Stats { min, max, mean: sum / values.len() as f64 })
+    }
+}
+
+impl Results {
+    pub fn new(system: &System) -> Self {
+        Results {
+            lines: vec![LineSeries::default(); system.lines.len()],
+            points_per_line: system.lines.iter().map(|l| l.n + 2).collect(),
+            ..Default::default()
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.time.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.time.is_empty()
+    }
+
+    /// Records the state `x` at time `t`, evaluating the system there.
+    pub fn record(&mut self, system: &mut System, t: f64, x: &[f64], scratch: &mut Vec<f64>) {
+        scratch.resize(system.dof(), 0.0);
+        system.generalized_forces(t, x, scratch);
+        let pose = system.body_pose(t, x);
+        self.time.push(t);
+        self.body[0].push(pose.x);
+        self.body[1].push(pose.y);
+        self.body[2].push(pose.z);
+        for (i, series) in self.lines.iter_mut().enumerate() {
+            let loads = system.line_loads(i);
+            let n = loads.force.len() - 2;
+            let fair = loads.force[0];
+            let anchor = loads.force[n + 1];
+            series.top_tension.push(loads.top_tension);
+            for (s, v) in series.fairlead.iter_mut().zip([fair.x, fair.y, fair.norm()]) {
+                s.push(v);
+            }
+            for (s, v) in series.anchor.iter_mut().zip([anchor.x, anchor.y, anchor.norm()]) {
+                s.push(v);
+            }
+            series.seabed_nodes.push(loads.seabed_nodes as f64);
+            series.slack_segments.push(loads.slack_segments as f64);
+            for p in system.line_points(i) {
+                self.frames.push(p.x as f32);
+                self.frames.push(p.y as f32);
+            }
+        }
+    }
+
+    /// Positions (x, z) of line `line`'s points at output `index`.
+    pub fn frame(&self, index: usize, line: usize) -> &[f32] {
+        let stride: usize = self.points_per_line.iter().sum::<usize>() * 2;
+        let start = index * stride + self.points_per_line[..line].iter().sum::<usize>() * 2;
+        &self.frames[start..start + self.points_per_line[line] * 2]
+    }
+
+    /// Every recorded scalar series, named, in CSV order.
+    pub fn columns(&self) -> Vec<Column<'_>> {
+        let mut cols = vec![
+            Column { name: "t".into(), unit: "s", values: &self.time },
+            Column { name: "x".into(), unit: "m", values: &self.body[0] },
+            Column { name: "z".into(), unit: "m", values: &self.body[1] },
+            Column { name: "theta".into(), unit: "rad", values: &self.body[2] },
+        ];
+        for (i, l) in self.lines.iter().enumerate() {
+            let p = format!("line{}_", i + 1);
+            let named = [
+                ("top_tension", "N", &l.top_tension),
+                ("fairlead_fx", "N", &l.fairlead[0]),
+                ("fairlead_fz", "N", &l.fairlead[1]),
+                ("fairlead_force", "N", &l.fairlead[2]),
+                ("anchor_fx", "N", &l.anchor[0]),
+                ("anchor_fz", "N", &l.anchor[1]),
+                ("anchor_force", "N", &l.anchor[2]),
+                ("seabed_nodes", "count", &l.seabed_nodes),
+                ("slack_segments", "count", &l.slack_segments),
+            ];
+            for (name, unit, values) in named {
+                cols.push(Column { name: format!("{p}{name}"), unit, values });
+            }
+        }
+        cols
+    }
+
+    /// The results as CSV, one row per output time, with a header naming
+    /// each column and its unit.
+    pub fn write_csv<W: std::io::Write>(&self, out: W) -> Result<(), csv::Error> {
+        let cols = self.columns();
+        let mut w = csv::Writer::from_writer(out);
+        w.write_record(cols.iter().map(|c| c.header()))?;
+        for row in 0..self.len() {
+            w.write_record(cols.iter().map(|c| format!("{}", c.values[row])))?;
+        }
+        w.flush()?;
+        Ok(())
+    }
+
+    pub fn to_csv(&self) -> String {
+        let mut buf = Vec::new();
+        self.write_csv(&mut buf).expect("writing CSV to memory cannot fail");
+        String::from_utf8(buf).expect("CSV of numbers is UTF-8")
+    }
+
+    /// Min, max and mean of every column but time, keyed by CSV header.
+    pub fn statistics(&self) -> Vec<(String, Stats)> {
+        self.columns().iter().skip(1).filter_map(|c| Stats::of(c.values).map(|s| (c.header(), s))).collect()
+    }
+}

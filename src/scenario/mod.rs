@@ -1,0 +1,445 @@
+//! Every input of a simulation, as serde types (JSON, SI units).
+//!
+//! A [`Scenario`] is what the command line reads, the page edits and a share
+//! link encodes. Every field has a default (so `{}` is a valid scenario: the
+//! report's test problem), unknown fields are rejected, and
+//! [`Scenario::validate`] reports every problem at once with its field path.
+//! The field-by-field reference is in the README.
+
+mod presets;
+mod validate;
+
+pub use presets::{preset, preset_names};
+pub use validate::{Problem, Problems};
+
+use serde::{Deserialize, Serialize};
+
+/// The scenario format version this build reads and writes.
+pub const FORMAT_VERSION: u32 = 1;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Scenario {
+    /// Format version; must be [`FORMAT_VERSION`].
+    pub version: u32,
+    pub name: String,
+    /// Free text: what the scenario shows and which assumptions it makes.
+    pub notes: String,
+    pub environment: Environment,
+    pub waves: Waves,
+    pub current: Current,
+    pub buoy: Buoy,
+    pub lines: Vec<Line>,
+    pub solver: Solver,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        presets::report_test()
+    }
+}
+
+impl Scenario {
+    /// Parses JSON and validates it; every problem is reported.
+    pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+        let scenario: Scenario = serde_json::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        scenario.validate().map_err(ScenarioError::Invalid)?;
+        Ok(scenario)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scenario always serialises")
+    }
+
+    /// Every problem of the scenario, or `Ok` when it can be simulated.
+    pub fn validate(&self) -> Result<(), Problems> {
+        validate::validate(self)
+    }
+
+    /// Total number of lumped masses over all lines.
+    pub fn total_masses(&self) -> usize {
+        self.lines.iter().map(|l| l.masses).sum()
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("not a valid scenario file: {0}")]
+    Parse(String),
+    #[error("{0}")]
+    Invalid(Problems),
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Environment {
+    /// Acceleration of gravity (m/s²).
+    pub gravity: f64,
+    /// Water density (kg/m³).
+    pub water_density: f64,
+    /// Water depth: height of mean sea level above the seabed (m).
+    pub depth: f64,
+    pub seabed: Seabed,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Environment { gravity: 9.81, water_density: 1025.0, depth: 50.0, seabed: Seabed::default() }
+    }
+}
+
+/// The elastic seabed at z = 0 (MODEL.md, force 4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Seabed {
+    /// Normal stiffness kE per lumped mass (N/m).
+    pub stiffness: f64,
+    /// Normal damping while penetrating (N·s/m per mass); beyond the report, 0 = off.
+    pub damping: f64,
+    /// Coulomb friction coefficient (–); beyond the report, 0 = off.
+    pub friction: f64,
+    /// Sliding speed over which the friction is smoothed to its full value (m/s).
+    pub friction_speed: f64,
+}
+
+impl Default for Seabed {
+    fn default() -> Self {
+        Seabed { stiffness: 1.0e5, damping: 0.0, friction: 0.0, friction_speed: 0.01 }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum WaveKind {
+    /// Still water.
+    #[default]
+    None,
+    /// Regular Stokes second-order wave.
+    Stokes2,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Direction {
+    /// Travelling towards +x.
+    #[default]
+    #[serde(rename = "+x")]
+    PlusX,
+    /// Travelling towards −x.
+    #[serde(rename = "-x")]
+    MinusX,
+}
+
+impl Direction {
+    pub fn sign(self) -> f64 {
+        match self {
+            Direction::PlusX => 1.0,
+            Direction::MinusX => -1.0,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Waves {
+    pub kind: WaveKind,
+    /// Crest-to-trough height H (m).
+    pub height: f64,
+    /// Period T (s); give this or `wavelength`.
+    pub period: Option<f64>,
+    /// Wavelength λ (m); give this or `period`.
+    pub wavelength: Option<f64>,
+    /// Phase φ of ψ = kx − ωt + φ (rad).
+    pub phase: f64,
+    pub direction: Direction,
+}
+
+impl Default for Waves {
+    fn default() -> Self {
+        Waves { kind: WaveKind::None, height: 0.0, period: None, wavelength: None, phase: 0.0, direction: Direction::PlusX }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum CurrentKind {
+    #[default]
+    Uniform,
+    Profile,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Current {
+    pub kind: CurrentKind,
+    /// Uniform current speed along +x (m/s), for kind "uniform".
+    pub speed: f64,
+    /// For kind "profile": points `{z, speed}` with z in m above the seabed,
+    /// increasing; linear between points, constant beyond the ends.
+    pub profile: Vec<CurrentPoint>,
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Current { kind: CurrentKind::Uniform, speed: 0.0, profile: Vec::new() }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct CurrentPoint {
+    /// Height above the seabed (m).
+    pub z: f64,
+    /// Current speed along +x (m/s).
+    pub speed: f64,
+}
+
+/// Position and roll of the buoy's centre of mass G.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct Pose {
+    /// Horizontal position of G (m).
+    pub x: f64,
+    /// Height of G above the seabed (m); `null`: where the buoy floats freely.
+    pub z: Option<f64>,
+    /// Roll θ, counter-clockwise from +x (rad).
+    pub theta: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum MotionKind {
+    /// Three degrees of freedom, moved by the forces.
+    #[default]
+    Free,
+    /// G and θ follow `position + amplitude · sin(2π t / period + phase)`.
+    Prescribed,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Motion {
+    pub kind: MotionKind,
+    /// Amplitudes of surge (m), heave (m) and roll (rad).
+    pub amplitude: [f64; 3],
+    /// Period of the prescribed motion (s).
+    pub period: f64,
+    /// Phase of the prescribed motion (rad).
+    pub phase: f64,
+}
+
+impl Default for Motion {
+    fn default() -> Self {
+        Motion { kind: MotionKind::Free, amplitude: [0.0; 3], period: 10.0, phase: 0.0 }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Buoy {
+    /// Diameter D (m).
+    pub diameter: f64,
+    /// Height h (m).
+    pub height: f64,
+    /// Mass M0 (kg).
+    pub mass: f64,
+    /// Moment of inertia I3 about G, normal to the plane (kg·m²);
+    /// `null`: a solid cylinder, M0 (D²/16 + h²/12).
+    pub inertia: Option<f64>,
+    /// Height GK of G above the base K (m); `null`: h/2.
+    pub gk: Option<f64>,
+    /// Metacentric height GM (m); `null`: computed from the draft, KB + BM − KG.
+    pub metacentric_height: Option<f64>,
+    /// Drag coefficients in sway (x) and heave (z) (–).
+    pub drag_sway: f64,
+    pub drag_heave: f64,
+    /// Added mass matrix [A] in the inertial frame (kg), rows `[[Axx, Axz], [Azx, Azz]]`.
+    pub added_mass: [[f64; 2]; 2],
+    /// Added rotational inertia (kg·m²).
+    pub added_inertia: f64,
+    /// Linear heave damping ch (N·s/m).
+    pub heave_damping: f64,
+    /// Linear roll damping cr (N·m·s/rad).
+    pub roll_damping: f64,
+    /// Nominal pose: the static solver's first guess, the start with
+    /// `solver.start = "position"`, and the centre of a prescribed motion.
+    pub position: Pose,
+    pub motion: Motion,
+}
+
+impl Default for Buoy {
+    fn default() -> Self {
+        Buoy {
+            diameter: 12.0,
+            height: 6.0,
+            mass: 3.0e5,
+            inertia: None,
+            gk: None,
+            metacentric_height: None,
+            drag_sway: 1.5,
+            drag_heave: 1.0,
+            added_mass: [[0.0; 2]; 2],
+            added_inertia: 0.0,
+            heave_damping: 0.0,
+            roll_damping: 0.0,
+            position: Pose::default(),
+            motion: Motion::default(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum DampingKind {
+    /// `value` is the coefficient cs of every segment (N·s/m).
+    #[default]
+    Coefficient,
+    /// `value` is a ratio ζ of the segment's critical damping: cs = ζ √(EA μ)
+    /// (the convention of MoorDyn's negative BA).
+    Ratio,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct StructuralDamping {
+    pub kind: DampingKind,
+    pub value: f64,
+}
+
+/// A sinusoidal motion of a line's far end: `amplitude · sin(2π t / period + phase)`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EndMotion {
+    /// Horizontal and vertical amplitude (m); zero: a fixed anchor.
+    pub amplitude: [f64; 2],
+    pub period: f64,
+    pub phase: f64,
+}
+
+impl Default for EndMotion {
+    fn default() -> Self {
+        EndMotion { amplitude: [0.0; 2], period: 10.0, phase: 0.0 }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Line {
+    pub name: String,
+    /// Attachment point P0 in the body frame, (p1, p2) from G (m).
+    pub attachment: [f64; 2],
+    /// Far end (anchor) position (x, z) (m).
+    pub anchor: [f64; 2],
+    pub anchor_motion: EndMotion,
+    /// Unstretched length (m).
+    pub length: f64,
+    /// Diameter d (m).
+    pub diameter: f64,
+    /// Mass per unit length μ (kg/m).
+    pub mass_per_length: f64,
+    /// Young's modulus E (Pa).
+    pub modulus: f64,
+    /// Number of lumped masses n (the line has n + 1 segments).
+    pub masses: usize,
+    pub damping: StructuralDamping,
+    /// Normal and tangential drag coefficients (–).
+    pub cdn: f64,
+    pub cdt: f64,
+    /// Normal and tangential added-mass coefficients (–).
+    pub can: f64,
+    pub cat: f64,
+}
+
+impl Default for Line {
+    fn default() -> Self {
+        Line {
+            name: String::new(),
+            attachment: [0.0, 0.0],
+            anchor: [0.0, 0.0],
+            anchor_motion: EndMotion::default(),
+            length: 60.0,
+            diameter: 0.1,
+            mass_per_length: 150.0,
+            modulus: 1.0e10,
+            masses: 10,
+            damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
+            cdn: 1.2,
+            cdt: 0.008,
+            can: 1.0,
+            cat: 0.0,
+        }
+    }
+}
+
+impl Line {
+    /// Cross-section area A0 = π d²/4 (m²).
+    pub fn area(&self) -> f64 {
+        std::f64::consts::PI * self.diameter * self.diameter / 4.0
+    }
+
+    /// Axial stiffness EA (N).
+    pub fn axial_stiffness(&self) -> f64 {
+        self.area() * self.modulus
+    }
+
+    /// Structural damping coefficient cs of one segment (N·s/m).
+    pub fn damping_coefficient(&self) -> f64 {
+        match self.damping.kind {
+            DampingKind::Coefficient => self.damping.value,
+            DampingKind::Ratio => self.damping.value * (self.axial_stiffness() * self.mass_per_length).sqrt(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum IntegratorKind {
+    /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.
+    #[default]
+    Dopri5,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum StartKind {
+    /// From the static equilibrium of buoy and lines.
+    #[default]
+    Equilibrium,
+    /// From the equilibrium with the buoy displaced by `offset` (lines in
+    /// equilibrium with the displaced buoy), then released.
+    Offset,
+    /// From `buoy.position`, lines in equilibrium with the buoy held there.
+    Position,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Solver {
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Interval between recorded outputs (s).
+    pub output_interval: f64,
+    pub integrator: IntegratorKind,
+    /// Relative and absolute error tolerances of the adaptive step.
+    pub rtol: f64,
+    pub atol: f64,
+    /// Largest step (s).
+    pub max_step: f64,
+    pub start: StartKind,
+    /// Offset (dx m, dz m, dθ rad) for `start = "offset"`.
+    pub offset: [f64; 3],
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Solver {
+            duration: 300.0,
+            output_interval: 0.1,
+            integrator: IntegratorKind::Dopri5,
+            rtol: 1e-6,
+            atol: 1e-6,
+            max_step: 0.5,
+            start: StartKind::Equilibrium,
+            offset: [0.0; 3],
+        }
+    }
+}

@@ -1,0 +1,114 @@
+//! Named scenarios: the report's test problem (§5), its Appendix B sea state,
+//! and a slack chain that lifts off and lands on the seabed in steep waves.
+
+use super::{Buoy, Current, DampingKind, Environment, Line, Pose, Scenario, Solver, StructuralDamping, WaveKind, Waves, FORMAT_VERSION};
+
+/// Names of the presets, in the order a picker shows them.
+pub fn preset_names() -> &'static [&'static str] {
+    &["report-test", "report-appendix-b", "slack-chain"]
+}
+
+/// The preset called `name`, if there is one.
+pub fn preset(name: &str) -> Option<Scenario> {
+    match name {
+        "report-test" => Some(report_test()),
+        "report-appendix-b" => Some(report_appendix_b()),
+        "slack-chain" => Some(slack_chain()),
+        _ => None,
+    }
+}
+
+/// The report's mooring line (§5): 60 m, 0.1 m, 150 kg/m, E = 10 GPa, 10 masses, anchored at O.
+fn report_line(anchor_x: f64) -> Line {
+    Line {
+        name: String::new(),
+        anchor: [anchor_x, 0.0],
+        length: 60.0,
+        diameter: 0.1,
+        mass_per_length: 150.0,
+        modulus: 1.0e10,
+        masses: 10,
+        damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
+        cdn: 1.2,
+        cdt: 0.008,
+        can: 1.0,
+        cat: 0.0,
+        ..Line::default()
+    }
+}
+
+pub(super) fn report_test() -> Scenario {
+    Scenario {
+        version: FORMAT_VERSION,
+        name: "report-test".into(),
+        notes: "Test problem of NRC TR-2012-04 §5: a 12 m × 6 m cylindrical buoy in 50 m of water under a 1 m/s current, \
+                moored at its centre of mass by one 60 m line (10 lumped masses). The report prints M0 = 3.5e5 kg, but its \
+                own vertical support (ρV0 − M0)g = 9.2018e4 N with V0 = 301.8342 m³ requires M0 = 3.0e5 kg, used here. \
+                The report states no line drag coefficients; this preset assumes Cdn = 1.2, Cdt = 0.008 (those of \
+                MoorDyn's comparison), Can = 1, Cat = 0, and structural damping of 0.8 × critical. The report finds G at \
+                (28.8873, 50.3312) m."
+            .into(),
+        environment: Environment::default(),
+        waves: Waves::default(),
+        current: Current { speed: 1.0, ..Current::default() },
+        buoy: Buoy { position: Pose { x: 28.0, z: None, theta: 0.0 }, ..Buoy::default() },
+        lines: vec![Line { name: "line 1".into(), ..report_line(0.0) }],
+        solver: Solver::default(),
+    }
+}
+
+fn report_appendix_b() -> Scenario {
+    let base = report_test();
+    Scenario {
+        name: "report-appendix-b".into(),
+        notes: "Appendix B of NRC TR-2012-04: the test problem's buoy on two of its lines, in a regular Stokes wave \
+                T = 7 s, H = 3 m (λ = 76 m in 50 m of water) with the 1 m/s current. The report gives the second anchor as \
+                (0, 20); read here as 20 m along the seabed, (20, 0). M0 = 3.0e5 kg as in the test problem."
+            .into(),
+        waves: Waves { kind: WaveKind::Stokes2, height: 3.0, period: Some(7.0), ..Waves::default() },
+        lines: vec![Line { name: "line 1".into(), ..report_line(0.0) }, Line { name: "line 2".into(), ..report_line(20.0) }],
+        ..base
+    }
+}
+
+fn slack_chain() -> Scenario {
+    let chain = |name: &str, anchor_x: f64, attach_x: f64| Line {
+        name: name.into(),
+        attachment: [attach_x, -1.5],
+        anchor: [anchor_x, 0.0],
+        length: 70.0,
+        diameter: 0.14,
+        mass_per_length: 115.0,
+        modulus: 3.0e10,
+        masses: 24,
+        damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
+        cdn: 2.4,
+        cdt: 1.15,
+        can: 1.0,
+        cat: 0.5,
+        ..Line::default()
+    };
+    Scenario {
+        version: FORMAT_VERSION,
+        name: "slack-chain".into(),
+        notes: "A small buoy held between two slack chains in 25 m of water, in a steep 4 m, 8 s wave. Watch the chains \
+                lift off the seabed as the buoy is pushed away and land again as it comes back, and the tension snap up \
+                when a chain straightens. Chain: 115 kg/m (76 mm studless), hydrodynamic diameter 0.14 m."
+            .into(),
+        environment: Environment { depth: 25.0, ..Environment::default() },
+        waves: Waves { kind: WaveKind::Stokes2, height: 4.0, period: Some(8.0), ..Waves::default() },
+        current: Current::default(),
+        buoy: Buoy {
+            diameter: 6.0,
+            height: 4.0,
+            mass: 4.0e4,
+            drag_sway: 1.0,
+            drag_heave: 1.5,
+            added_mass: [[2.0e4, 0.0], [0.0, 3.0e4]],
+            position: Pose { x: 0.0, z: None, theta: 0.0 },
+            ..Buoy::default()
+        },
+        lines: vec![chain("west chain", -60.0, -3.0), chain("east chain", 60.0, 3.0)],
+        solver: Solver { duration: 120.0, ..Solver::default() },
+    }
+}

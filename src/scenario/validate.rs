@@ -1,0 +1,296 @@
+//! Scenario validation: every problem at once, each with its field path,
+//! value and limit, e.g. `lines[1].length = -5: must be > 0 m`.
+
+use std::fmt;
+
+use super::{CurrentKind, MotionKind, Scenario, WaveKind, FORMAT_VERSION};
+
+/// Largest number of mooring lines.
+pub const MAX_LINES: usize = 16;
+/// Largest number of lumped masses on one line.
+pub const MAX_MASSES_PER_LINE: usize = 1000;
+/// Largest number of lumped masses over all lines.
+pub const MAX_TOTAL_MASSES: usize = 4000;
+/// Largest simulated duration (s).
+pub const MAX_DURATION: f64 = 86_400.0;
+/// Largest number of recorded output times.
+pub const MAX_OUTPUTS: f64 = 1.0e6;
+
+/// One thing wrong with a scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Field path, e.g. `lines[1].length`.
+    pub path: String,
+    /// The offending value as written.
+    pub value: String,
+    /// What it must be, with its unit.
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}: {}", self.path, self.value, self.message)
+    }
+}
+
+/// Every problem found in a scenario.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Problems(pub Vec<Problem>);
+
+impl fmt::Display for Problems {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, p) in self.0.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Problems {}
+
+struct Checker {
+    problems: Vec<Problem>,
+}
+
+fn show(v: f64) -> String {
+    if v.is_nan() {
+        "NaN".into()
+    } else {
+        format!("{v}")
+    }
+}
+
+impl Checker {
+    fn push(&mut self, path: impl Into<String>, value: impl Into<String>, message: impl Into<String>) {
+        self.problems.push(Problem { path: path.into(), value: value.into(), message: message.into() });
+    }
+
+    fn finite(&mut self, path: &str, v: f64, unit: &str) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.push(path, show(v), format!("must be a finite number{}", unit_suffix(unit)));
+            false
+        }
+    }
+
+    /// `lo < v <= hi` (`lo_open`) or `lo <= v <= hi`.
+    fn range(&mut self, path: &str, v: f64, lo: f64, lo_open: bool, hi: f64, unit: &str) {
+        if !self.finite(path, v, unit) {
+            return;
+        }
+        let u = unit_suffix(unit);
+        let below = if lo_open { v <= lo } else { v < lo };
+        if below {
+            let op = if lo_open { ">" } else { ">=" };
+            self.push(path, show(v), format!("must be {op} {}{u}", show(lo)));
+        } else if v > hi {
+            self.push(path, show(v), format!("must be <= {}{u}", show(hi)));
+        }
+    }
+
+    fn positive(&mut self, path: &str, v: f64, hi: f64, unit: &str) {
+        self.range(path, v, 0.0, true, hi, unit);
+    }
+
+    fn non_negative(&mut self, path: &str, v: f64, hi: f64, unit: &str) {
+        self.range(path, v, 0.0, false, hi, unit);
+    }
+}
+
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
+    let mut c = Checker { problems: Vec::new() };
+    if s.version != FORMAT_VERSION {
+        c.push("version", s.version.to_string(), format!("this build reads format version {FORMAT_VERSION}"));
+    }
+
+    let env = &s.environment;
+    c.range("environment.gravity", env.gravity, 0.1, false, 100.0, "m/s²");
+    c.range("environment.water_density", env.water_density, 1.0, false, 2000.0, "kg/m³");
+    c.range("environment.depth", env.depth, 0.5, false, 10_000.0, "m");
+    c.positive("environment.seabed.stiffness", env.seabed.stiffness, 1e12, "N/m");
+    c.non_negative("environment.seabed.damping", env.seabed.damping, 1e9, "N·s/m");
+    c.non_negative("environment.seabed.friction", env.seabed.friction, 10.0, "");
+    c.range("environment.seabed.friction_speed", env.seabed.friction_speed, 1e-6, false, 10.0, "m/s");
+
+    let w = &s.waves;
+    if w.kind == WaveKind::Stokes2 {
+        c.positive("waves.height", w.height, 100.0, "m");
+        match (w.period, w.wavelength) {
+            (Some(t), None) => c.range("waves.period", t, 0.5, false, 100.0, "s"),
+            (None, Some(l)) => c.range("waves.wavelength", l, 0.5, false, 10_000.0, "m"),
+            (Some(_), Some(_)) => c.push("waves.wavelength", "given with waves.period", "give the period or the wavelength, not both"),
+            (None, None) => c.push("waves.period", "null", "a regular wave needs a period (s) or a wavelength (m)"),
+        }
+        c.finite("waves.phase", w.phase, "rad");
+    }
+
+    let cur = &s.current;
+    match cur.kind {
+        CurrentKind::Uniform => c.range("current.speed", cur.speed, -10.0, false, 10.0, "m/s"),
+        CurrentKind::Profile => {
+            if cur.profile.is_empty() {
+                c.push("current.profile", "[]", "a current profile needs at least one point");
+            }
+            let mut last = f64::NEG_INFINITY;
+            for (i, p) in cur.profile.iter().enumerate() {
+                let path = format!("current.profile[{i}]");
+                c.range(&format!("{path}.speed"), p.speed, -10.0, false, 10.0, "m/s");
+                if c.finite(&format!("{path}.z"), p.z, "m") && p.z <= last {
+                    c.push(format!("{path}.z"), show(p.z), format!("heights must increase: must be > {} m", show(last)));
+                }
+                last = last.max(p.z);
+            }
+        }
+    }
+
+    let b = &s.buoy;
+    c.range("buoy.diameter", b.diameter, 0.01, false, 1000.0, "m");
+    c.range("buoy.height", b.height, 0.01, false, 1000.0, "m");
+    c.positive("buoy.mass", b.mass, 1e10, "kg");
+    if let Some(i) = b.inertia {
+        c.positive("buoy.inertia", i, 1e15, "kg·m²");
+    }
+    if let Some(gk) = b.gk {
+        if b.height.is_finite() {
+            c.range("buoy.gk", gk, 0.0, false, b.height, "m (the buoy's height)");
+        }
+    }
+    if let Some(gm) = b.metacentric_height {
+        c.range("buoy.metacentric_height", gm, -1000.0, false, 1000.0, "m");
+    }
+    c.non_negative("buoy.drag_sway", b.drag_sway, 100.0, "");
+    c.non_negative("buoy.drag_heave", b.drag_heave, 100.0, "");
+    for (i, row) in b.added_mass.iter().enumerate() {
+        for (j, &a) in row.iter().enumerate() {
+            c.range(&format!("buoy.added_mass[{i}][{j}]"), a, -1e10, false, 1e10, "kg");
+        }
+    }
+    let a = b.added_mass;
+    if a.iter().flatten().all(|v| v.is_finite()) {
+        let (m00, m11) = (b.mass + a[0][0], b.mass + a[1][1]);
+        if m00 <= 0.0 || m11 <= 0.0 || m00 * m11 - a[0][1] * a[1][0] <= 0.0 {
+            c.push("buoy.added_mass", format!("{a:?}"), "mass plus added mass must be positive definite");
+        }
+    }
+    c.non_negative("buoy.added_inertia", b.added_inertia, 1e15, "kg·m²");
+    c.non_negative("buoy.heave_damping", b.heave_damping, 1e10, "N·s/m");
+    c.non_negative("buoy.roll_damping", b.roll_damping, 1e12, "N·m·s/rad");
+    c.range("buoy.position.x", b.position.x, -1e5, false, 1e5, "m");
+    if let Some(z) = b.position.z {
+        c.range("buoy.position.z", z, -1e5, false, 1e5, "m");
+    }
+    c.range("buoy.position.theta", b.position.theta, -std::f64::consts::PI, false, std::f64::consts::PI, "rad");
+    if b.motion.kind == MotionKind::Prescribed {
+        c.range("buoy.motion.amplitude[0]", b.motion.amplitude[0], -1000.0, false, 1000.0, "m");
+        c.range("buoy.motion.amplitude[1]", b.motion.amplitude[1], -1000.0, false, 1000.0, "m");
+        c.range("buoy.motion.amplitude[2]", b.motion.amplitude[2], -1.5, false, 1.5, "rad");
+        c.range("buoy.motion.period", b.motion.period, 0.1, false, 1e5, "s");
+        c.finite("buoy.motion.phase", b.motion.phase, "rad");
+    }
+
+    if s.lines.is_empty() {
+        c.push("lines", "[]", "at least one mooring line is needed");
+    }
+    if s.lines.len() > MAX_LINES {
+        c.push("lines", format!("{} lines", s.lines.len()), format!("at most {MAX_LINES} lines"));
+    }
+    let total: usize = s.lines.iter().map(|l| l.masses).sum();
+    if total > MAX_TOTAL_MASSES {
+        c.push("lines", format!("{total} lumped masses in all"), format!("at most {MAX_TOTAL_MASSES} lumped masses over all lines"));
+    }
+    for (i, l) in s.lines.iter().enumerate() {
+        let p = |f: &str| format!("lines[{i}].{f}");
+        c.range(&p("attachment[0]"), l.attachment[0], -1000.0, false, 1000.0, "m");
+        c.range(&p("attachment[1]"), l.attachment[1], -1000.0, false, 1000.0, "m");
+        c.range(&p("anchor[0]"), l.anchor[0], -1e5, false, 1e5, "m");
+        c.range(&p("anchor[1]"), l.anchor[1], -1e5, false, 1e5, "m");
+        c.range(&p("anchor_motion.amplitude[0]"), l.anchor_motion.amplitude[0], -1000.0, false, 1000.0, "m");
+        c.range(&p("anchor_motion.amplitude[1]"), l.anchor_motion.amplitude[1], -1000.0, false, 1000.0, "m");
+        if l.anchor_motion.amplitude != [0.0, 0.0] {
+            c.range(&p("anchor_motion.period"), l.anchor_motion.period, 0.1, false, 1e5, "s");
+            c.finite(&p("anchor_motion.phase"), l.anchor_motion.phase, "rad");
+        }
+        c.range(&p("length"), l.length, 0.0, true, 1e5, "m");
+        c.range(&p("diameter"), l.diameter, 0.0, true, 10.0, "m");
+        c.positive(&p("mass_per_length"), l.mass_per_length, 1e6, "kg/m");
+        c.range(&p("modulus"), l.modulus, 1e3, false, 1e13, "Pa");
+        if l.masses < 1 || l.masses > MAX_MASSES_PER_LINE {
+            c.push(p("masses"), l.masses.to_string(), format!("must be between 1 and {MAX_MASSES_PER_LINE}"));
+        }
+        let unit = match l.damping.kind {
+            super::DampingKind::Coefficient => "N·s/m",
+            super::DampingKind::Ratio => "(ratio of critical)",
+        };
+        c.non_negative(&p("damping.value"), l.damping.value, 1e12, unit);
+        c.non_negative(&p("cdn"), l.cdn, 100.0, "");
+        c.non_negative(&p("cdt"), l.cdt, 100.0, "");
+        c.non_negative(&p("can"), l.can, 100.0, "");
+        c.non_negative(&p("cat"), l.cat, 100.0, "");
+    }
+
+    let sv = &s.solver;
+    c.positive("solver.duration", sv.duration, MAX_DURATION, "s");
+    c.range("solver.output_interval", sv.output_interval, 1e-4, false, 3600.0, "s");
+    if sv.duration.is_finite() && sv.output_interval.is_finite() && sv.output_interval > 0.0 {
+        let n = sv.duration / sv.output_interval;
+        if n > MAX_OUTPUTS {
+            c.push("solver.output_interval", show(sv.output_interval), format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"));
+        }
+    }
+    c.range("solver.rtol", sv.rtol, 1e-13, false, 0.1, "");
+    c.range("solver.atol", sv.atol, 1e-13, false, 1.0, "");
+    c.range("solver.max_step", sv.max_step, 1e-6, false, 100.0, "s");
+    for (i, v) in sv.offset.iter().enumerate() {
+        c.range(&format!("solver.offset[{i}]"), *v, -1e4, false, 1e4, if i == 2 { "rad" } else { "m" });
+    }
+
+    if c.problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Problems(c.problems))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn reports_every_problem_with_path_value_and_limit() {
+        let mut s = Scenario::default();
+        s.lines[0].length = -5.0;
+        s.buoy.mass = f64::NAN;
+        s.lines.push(s.lines[0].clone());
+        s.lines[1].masses = 0;
+        let err = s.validate().unwrap_err();
+        let text = err.to_string();
+        assert!(text.contains("lines[0].length = -5: must be > 0 m"), "{text}");
+        assert!(text.contains("lines[1].length = -5"), "{text}");
+        assert!(text.contains("lines[1].masses = 0: must be between 1 and 1000"), "{text}");
+        assert!(text.contains("buoy.mass = NaN: must be a finite number kg"), "{text}");
+        assert_eq!(err.0.len(), 4);
+    }
+
+    #[test]
+    fn unknown_fields_are_rejected() {
+        let err = Scenario::from_json(r#"{"buoy": {"diamter": 3}}"#).unwrap_err();
+        assert!(err.to_string().contains("unknown field `diamter`"), "{err}");
+    }
+
+    #[test]
+    fn empty_object_is_the_default_scenario() {
+        assert_eq!(Scenario::from_json("{}").unwrap(), Scenario::default());
+    }
+}

@@ -1,0 +1,210 @@
+//! A run: scenario → system → start state (static equilibrium by default) →
+//! integrator steps → results recorded at a fixed interval.
+//!
+//! [`Simulation::advance`] moves simulated time forward by bounded amounts so
+//! that a host (the page, with a per-frame budget) stays in control; a run
+//! that diverges stops at its last good state with a message.
+
+use nalgebra::Vector3;
+
+use crate::physics::System;
+use crate::results::Results;
+use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
+use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, StaticError, StaticOptions};
+
+/// Why a simulation could not start or go on.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    #[error("{0}")]
+    Invalid(Problems),
+    #[error(transparent)]
+    Static(#[from] StaticError),
+    #[error("the simulation diverged at t = {t:.3} s: {reason}. {hint}")]
+    Diverged { t: f64, reason: String, hint: String },
+}
+
+/// Where a run stands.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Status {
+    Running,
+    Finished,
+    Failed(SimError),
+}
+
+pub struct Simulation {
+    pub scenario: Scenario,
+    system: System,
+    integrator: Box<dyn Integrator>,
+    t: f64,
+    x: Vec<f64>,
+    next_output: usize,
+    results: Results,
+    status: Status,
+    scratch: Vec<f64>,
+    /// The state before the step under way, restored if it diverges.
+    last_good: Vec<f64>,
+    /// Static solution the run started from (the state before any offset).
+    equilibrium: Vec<f64>,
+}
+
+/// Largest plausible coordinate (m) and speed (m/s): beyond these a state is
+/// a runaway, not physics.
+const RUNAWAY_POSITION: f64 = 1.0e6;
+const RUNAWAY_SPEED: f64 = 1.0e4;
+
+impl Simulation {
+    /// Validates the scenario, builds the system and its start state.
+    pub fn new(scenario: &Scenario) -> Result<Simulation, SimError> {
+        scenario.validate().map_err(SimError::Invalid)?;
+        let system = System::new(scenario);
+        let m = system.dof();
+        let nominal = system.body_pose(0.0, &vec![0.0; 2 * m]);
+        let nominal = if system.body_is_prescribed() {
+            nominal
+        } else {
+            let p = &scenario.buoy.position;
+            Vector3::new(p.x, p.z.unwrap_or_else(|| system.body.free_floating_height(&system.sea)), p.theta)
+        };
+        let guess = initial_guess(&system, nominal);
+        let opts = StaticOptions::default();
+        let (equilibrium, x) = match scenario.solver.start {
+            StartKind::Equilibrium => {
+                let eq = solve_static(&system, &guess, false, opts)?.state;
+                (eq.clone(), eq)
+            }
+            StartKind::Position => {
+                let held = solve_static(&system, &guess, true, opts)?.state;
+                (held.clone(), held)
+            }
+            StartKind::Offset => {
+                let eq = solve_static(&system, &guess, false, opts)?.state;
+                let o = scenario.solver.offset;
+                let pose = Vector3::new(eq[0] + o[0], eq[1] + o[1], eq[2] + o[2]);
+                // Lines re-solved around the displaced buoy, from the equilibrium shape.
+                let mut start = eq.clone();
+                start[..3].copy_from_slice(pose.as_slice());
+                let held = solve_static(&system, &start, true, opts)?.state;
+                (eq, held)
+            }
+        };
+        let sv = &scenario.solver;
+        let integrator: Box<dyn Integrator> = match sv.integrator {
+            IntegratorKind::Dopri5 => Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
+        };
+        let mut sim = Simulation {
+            scenario: scenario.clone(),
+            results: Results::new(&system),
+            system,
+            integrator,
+            t: 0.0,
+            x,
+            next_output: 1,
+            status: Status::Running,
+            scratch: Vec::new(),
+            last_good: vec![0.0; 2 * m],
+            equilibrium,
+        };
+        sim.results.record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
+        Ok(sim)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    pub fn state(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// The static equilibrium the run is built on (state `[q, 0]`).
+    pub fn equilibrium(&self) -> &[f64] {
+        &self.equilibrium
+    }
+
+    pub fn results(&self) -> &Results {
+        &self.results
+    }
+
+    pub fn status(&self) -> &Status {
+        &self.status
+    }
+
+    pub fn system(&self) -> &System {
+        &self.system
+    }
+
+    /// Accepted steps and right-hand-side evaluations so far.
+    pub fn work(&self) -> (u64, u64) {
+        (self.integrator.counts().accepted, self.system.evaluations)
+    }
+
+    fn output_time(&self, i: usize) -> f64 {
+        (i as f64 * self.scenario.solver.output_interval).min(self.scenario.solver.duration)
+    }
+
+    fn check_state(&self) -> Result<(), (String, String)> {
+        let m = self.system.dof();
+        let (q, u) = self.x.split_at(m);
+        if let Some(i) = q.iter().position(|v| v.abs() > RUNAWAY_POSITION) {
+            let what = if i < 3 { "the buoy" } else { "a lumped mass" };
+            return Err((
+                format!("{what} moved beyond {RUNAWAY_POSITION:.0e} m"),
+                "Check that the buoy floats (mass below the displaced water's) and that the lines are attached.".into(),
+            ));
+        }
+        if u.iter().any(|v| v.abs() > RUNAWAY_SPEED) {
+            return Err((
+                format!("a speed exceeded {RUNAWAY_SPEED:.0e} m/s"),
+                "A line is probably too stiff for its segment mass: use fewer masses, a lower modulus, or tighter tolerances.".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Advances until simulated time `t_target` (capped at the duration),
+    /// recording every output time passed. Returns the status.
+    pub fn advance(&mut self, t_target: f64) -> &Status {
+        let end = self.scenario.solver.duration;
+        let target = t_target.min(end);
+        while self.status == Status::Running && self.t < target {
+            let t_stop = self.output_time(self.next_output);
+            self.last_good.copy_from_slice(&self.x);
+            let t_before = self.t;
+            let stepped = self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop);
+            let failure = match stepped {
+                Err(e) => Some((
+                    e.to_string(),
+                    match e {
+                        IntegratorError::NonFinite { .. } => "A force became infinite: check for extreme values (stiffness, drag, wave height).".to_string(),
+                        IntegratorError::StepUnderflow { .. } => {
+                            "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses.".to_string()
+                        }
+                    },
+                )),
+                Ok(()) => self.check_state().err(),
+            };
+            if let Some((reason, hint)) = failure {
+                self.x.copy_from_slice(&self.last_good);
+                self.t = t_before;
+                self.status = Status::Failed(SimError::Diverged { t: t_before, reason, hint });
+                break;
+            }
+            if self.t >= t_stop {
+                self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
+                self.next_output += 1;
+            }
+            if self.t >= end {
+                self.status = Status::Finished;
+            }
+        }
+        &self.status
+    }
+
+    /// Runs to the end of the scenario's duration.
+    pub fn run(&mut self) -> Result<(), SimError> {
+        match self.advance(f64::INFINITY).clone() {
+            Status::Failed(e) => Err(e),
+            _ => Ok(()),
+        }
+    }
+}

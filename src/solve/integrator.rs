@@ -1,0 +1,237 @@
+//! Time integration of `ẋ = f(t, x)` (MODEL.md, "Equations of motion").
+//!
+//! [`Integrator`] is the small interface every scheme implements: take one
+//! accepted step, never past a given time. [`DormandPrince`] is the adaptive
+//! explicit Runge–Kutta 5(4) pair the report used through MATLAB's ode45,
+//! with the error per component scaled by `atol + rtol·|x|` and a PI step
+//! controller (Hairer, Nørsett & Wanner, "Solving ODEs I", §II.4).
+
+/// A system of first-order ODEs.
+pub trait OdeSystem {
+    /// `dx = f(t, x)`.
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
+}
+
+impl OdeSystem for crate::physics::System {
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+        crate::physics::System::derivatives(self, t, x, dx)
+    }
+}
+
+/// Why a step could not be taken.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum IntegratorError {
+    #[error("the state became non-finite (NaN or infinite) at t = {t:.4} s")]
+    NonFinite { t: f64 },
+    #[error("the step size fell to {h:.3e} s at t = {t:.4} s: the tolerance can no longer be met")]
+    StepUnderflow { t: f64, h: f64 },
+}
+
+/// Counters of an integrator's work.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepCounts {
+    pub accepted: u64,
+    pub rejected: u64,
+}
+
+/// One accepted step at a time.
+pub trait Integrator {
+    /// Advances `x` from `*t` by one accepted step, never beyond `t_stop`.
+    fn step(&mut self, sys: &mut dyn OdeSystem, t: &mut f64, x: &mut [f64], t_stop: f64) -> Result<(), IntegratorError>;
+    /// Forget any derivative cached from the last step (after the state was
+    /// changed from outside).
+    fn reset(&mut self);
+    fn counts(&self) -> StepCounts;
+    /// The step size it would try next (s).
+    fn step_size(&self) -> f64;
+}
+
+// Dormand–Prince 5(4) tableau.
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// Fifth-order minus embedded fourth-order weights.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Adaptive Dormand–Prince 5(4) with first-same-as-last.
+#[derive(Clone, Debug)]
+pub struct DormandPrince {
+    pub rtol: f64,
+    pub atol: f64,
+    pub max_step: f64,
+    h: f64,
+    err_old: f64,
+    k: [Vec<f64>; 7],
+    stage: Vec<f64>,
+    fsal_valid: bool,
+    counts: StepCounts,
+}
+
+impl DormandPrince {
+    pub fn new(dim: usize, rtol: f64, atol: f64, max_step: f64) -> Self {
+        DormandPrince {
+            rtol,
+            atol,
+            max_step,
+            h: (1e-3f64).min(max_step),
+            err_old: 1e-4,
+            k: std::array::from_fn(|_| vec![0.0; dim]),
+            stage: vec![0.0; dim],
+            fsal_valid: false,
+            counts: StepCounts::default(),
+        }
+    }
+}
+
+impl Integrator for DormandPrince {
+    fn step(&mut self, sys: &mut dyn OdeSystem, t: &mut f64, x: &mut [f64], t_stop: f64) -> Result<(), IntegratorError> {
+        let n = x.len();
+        if !self.fsal_valid {
+            let (k0, _) = self.k.split_at_mut(1);
+            sys.derivatives(*t, x, &mut k0[0]);
+            self.fsal_valid = true;
+            if !k0[0].iter().all(|v| v.is_finite()) {
+                return Err(IntegratorError::NonFinite { t: *t });
+            }
+        }
+        const SAFETY: f64 = 0.9;
+        const BETA: f64 = 0.04;
+        const EXPO: f64 = 0.2 - BETA * 0.75;
+        loop {
+            let remaining = t_stop - *t;
+            let h_try = self.h.min(self.max_step);
+            let last = h_try >= remaining;
+            let h = if last { remaining } else { h_try };
+            let h_min = 1e-12 * t.abs().max(1.0);
+            if h < h_min {
+                if remaining <= h_min {
+                    // Already at the stop time, to rounding.
+                    *t = t_stop;
+                    return Ok(());
+                }
+                return Err(IntegratorError::StepUnderflow { t: *t, h });
+            }
+            for s in 1..7 {
+                for i in 0..n {
+                    let mut acc = 0.0;
+                    for (j, a) in A[s][..s].iter().enumerate() {
+                        acc += a * self.k[j][i];
+                    }
+                    self.stage[i] = x[i] + h * acc;
+                }
+                let (_, rest) = self.k.split_at_mut(s);
+                sys.derivatives(*t + C[s] * h, &self.stage, &mut rest[0]);
+            }
+            // stage now holds the fifth-order solution; estimate its error.
+            let mut sum = 0.0;
+            for i in 0..n {
+                let mut e = 0.0;
+                for (j, ej) in E.iter().enumerate() {
+                    e += ej * self.k[j][i];
+                }
+                let sc = self.atol + self.rtol * x[i].abs().max(self.stage[i].abs());
+                let r = h * e / sc;
+                sum += r * r;
+            }
+            let err = (sum / n as f64).sqrt();
+            if !err.is_finite() {
+                self.counts.rejected += 1;
+                self.h = h * 0.1;
+                if self.h < h_min {
+                    return Err(IntegratorError::NonFinite { t: *t });
+                }
+                continue;
+            }
+            let fac11 = err.powf(EXPO);
+            if err <= 1.0 {
+                let fac = (fac11 / self.err_old.powf(BETA) / SAFETY).clamp(0.2, 10.0);
+                let h_new = (h / fac).min(self.max_step);
+                self.err_old = err.max(1e-4);
+                x.copy_from_slice(&self.stage);
+                self.k.swap(0, 6);
+                *t = if last { t_stop } else { *t + h };
+                self.counts.accepted += 1;
+                // A step cut short to land on t_stop does not shrink the next one.
+                self.h = if last { h_new.max(self.h) } else { h_new };
+                return Ok(());
+            }
+            self.counts.rejected += 1;
+            self.h = h / (fac11 / SAFETY).min(5.0);
+        }
+    }
+
+    fn reset(&mut self) {
+        self.fsal_valid = false;
+    }
+
+    fn counts(&self) -> StepCounts {
+        self.counts
+    }
+
+    fn step_size(&self) -> f64 {
+        self.h
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Oscillator {
+        omega: f64,
+    }
+
+    impl OdeSystem for Oscillator {
+        fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+            dx[0] = x[1];
+            dx[1] = -self.omega * self.omega * x[0];
+        }
+    }
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form() {
+        let mut sys = Oscillator { omega: 2.0 };
+        let mut ig = DormandPrince::new(2, 1e-10, 1e-12, 1.0);
+        let (mut t, mut x) = (0.0, vec![1.0, 0.0]);
+        while t < 10.0 {
+            ig.step(&mut sys, &mut t, &mut x, 10.0).unwrap();
+        }
+        assert_eq!(t, 10.0);
+        assert!((x[0] - (20.0f64).cos()).abs() < 1e-8, "{}", x[0]);
+        assert!((x[1] + 2.0 * (20.0f64).sin()).abs() < 1e-8);
+        assert!(ig.counts().accepted > 10);
+    }
+
+    #[test]
+    fn blow_up_is_reported_not_returned() {
+        struct Blow;
+        impl OdeSystem for Blow {
+            fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+                dx[0] = x[0] * x[0];
+            }
+        }
+        let mut ig = DormandPrince::new(1, 1e-8, 1e-8, 1.0);
+        let (mut t, mut x) = (0.0, vec![1.0]);
+        let mut result = Ok(());
+        while t < 2.0 && result.is_ok() {
+            result = ig.step(&mut Blow, &mut t, &mut x, 2.0);
+        }
+        assert!(result.is_err(), "x = 1/(1 − t) blows up at t = 1");
+        assert!(x[0].is_finite(), "the last good state is kept");
+    }
+}

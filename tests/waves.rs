@@ -1,0 +1,121 @@
+//! Stokes second-order kinematics against the textbook formulas (MODEL.md,
+//! "Waves and current"), the dispersion relation, the material derivative
+//! against finite differences along a particle path, and no fluid above the
+//! instantaneous surface.
+
+use moorlab::physics::fluid::{CurrentProfile, Sea};
+use moorlab::physics::waves::{wavenumber, StokesWave};
+
+const G: f64 = 9.81;
+
+/// The MODEL.md formulas, written out directly with cosh/sinh.
+fn stokes_reference(h: f64, k: f64, omega: f64, d: f64, x: f64, z: f64, t: f64) -> (f64, f64, f64) {
+    let psi = k * x - omega * t;
+    let s = z;
+    let kd = k * d;
+    let eta = h / 2.0 * psi.cos() + k * h * h / 16.0 * kd.cosh() * (2.0 + (2.0 * kd).cosh()) / kd.sinh().powi(3) * (2.0 * psi).cos();
+    let u = h / 2.0 * omega * (k * s).cosh() / kd.sinh() * psi.cos()
+        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).cosh() / kd.sinh().powi(4) * (2.0 * psi).cos();
+    let w = h / 2.0 * omega * (k * s).sinh() / kd.sinh() * psi.sin()
+        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).sinh() / kd.sinh().powi(4) * (2.0 * psi).sin();
+    (eta, u, w)
+}
+
+fn appendix_b_sea() -> Sea {
+    Sea {
+        depth: 50.0,
+        density: 1025.0,
+        gravity: G,
+        wave: Some(StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0)),
+        current: CurrentProfile::default(),
+    }
+}
+
+#[test]
+fn dispersion_relation_holds_from_shallow_to_deep_water() {
+    for &(period, depth) in &[(7.0, 50.0), (12.0, 10.0), (4.0, 2000.0), (20.0, 5.0)] {
+        let omega = std::f64::consts::TAU / period;
+        let k = wavenumber(omega, depth, G);
+        let lhs = omega * omega;
+        let rhs = G * k * (k * depth).tanh();
+        assert!((lhs - rhs).abs() < 1e-12 * lhs, "T = {period} s, d = {depth} m");
+    }
+    // Appendix B: T = 7 s in 50 m of water is the report's 76 m wave.
+    let lambda = std::f64::consts::TAU / wavenumber(std::f64::consts::TAU / 7.0, 50.0, G);
+    assert!((lambda - 76.0).abs() < 0.6, "λ = {lambda}");
+}
+
+#[test]
+fn elevation_and_velocity_match_the_stokes_formulas() {
+    let sea = appendix_b_sea();
+    let w = sea.wave.as_ref().unwrap();
+    for &(x, z, t) in &[(0.0, 45.0, 0.0), (13.0, 30.0, 1.7), (-40.0, 5.0, 3.3), (61.0, 49.0, 6.1)] {
+        let (eta, u, wz) = stokes_reference(3.0, w.k, w.omega, 50.0, x, z, t);
+        assert!((w.elevation(x, t) - eta).abs() < 1e-12, "η at ({x}, {t})");
+        let f = w.field(x, z, t);
+        assert!((f.u - u).abs() < 1e-12 && (f.w - wz).abs() < 1e-12, "velocity at ({x}, {z}, {t})");
+    }
+}
+
+#[test]
+fn a_wave_towards_minus_x_is_the_mirror_image() {
+    let plus = StokesWave::new(2.0, 0.9, 30.0, G, 0.3, 1.0);
+    let minus = StokesWave::new(2.0, 0.9, 30.0, G, 0.3, -1.0);
+    for &(x, z, t) in &[(5.0, 20.0, 1.0), (-12.0, 28.0, 4.0)] {
+        let (a, b) = (plus.field(x, z, t), minus.field(-x, z, t));
+        assert!((a.u + b.u).abs() < 1e-12 && (a.w - b.w).abs() < 1e-12);
+        assert!((plus.elevation(x, t) - minus.elevation(-x, t)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn material_acceleration_matches_finite_difference_along_a_particle_path() {
+    let mut sea = appendix_b_sea();
+    sea.current = CurrentProfile::piecewise(vec![(0.0, 0.2), (50.0, 1.0)]);
+    let h = 1e-5;
+    for &(x, z, t) in &[(3.0, 40.0, 0.5), (20.0, 25.0, 2.0), (-7.0, 46.0, 5.0)] {
+        let k = sea.kinematics(x, z, t).unwrap();
+        let v = k.velocity;
+        // DU/Dt ≈ [U(x + U h, z + W h, t + h) − U(x − U h, z − W h, t − h)] / 2h
+        let fwd = sea.kinematics(x + v.x * h, z + v.y * h, t + h).unwrap().velocity;
+        let bwd = sea.kinematics(x - v.x * h, z - v.y * h, t - h).unwrap().velocity;
+        let fd = (fwd - bwd) / (2.0 * h);
+        assert!((k.acceleration - fd).norm() < 1e-6 * (1.0 + fd.norm()), "at ({x}, {z}, {t}): {:?} vs {fd:?}", k.acceleration);
+    }
+}
+
+#[test]
+fn there_is_no_fluid_above_the_instantaneous_surface() {
+    let sea = appendix_b_sea();
+    let w = sea.wave.as_ref().unwrap();
+    for i in 0..50 {
+        let x = i as f64 * 1.7;
+        let t = i as f64 * 0.31;
+        let surface = 50.0 + w.elevation(x, t);
+        assert!(sea.kinematics(x, surface + 1e-6, t).is_none());
+        assert!(sea.kinematics(x, surface - 1e-6, t).is_some());
+    }
+    // Trough: MSL itself is dry under a trough.
+    let trough_t = 3.5; // half a period after the crest at x = 0
+    assert!(50.0 + w.elevation(0.0, trough_t) < 50.0);
+    assert!(sea.kinematics(0.0, 49.9, trough_t).is_none());
+}
+
+#[test]
+fn current_profile_interpolates_and_holds_beyond_its_ends() {
+    let c = CurrentProfile::piecewise(vec![(10.0, 0.5), (40.0, 1.1)]);
+    assert_eq!(c.speed_and_shear(0.0), (0.5, 0.0));
+    let (u, s) = c.speed_and_shear(25.0);
+    assert!((u - 0.8).abs() < 1e-12 && (s - 0.02).abs() < 1e-12);
+    assert_eq!(c.speed_and_shear(60.0), (1.1, 0.0));
+}
+
+#[test]
+fn validity_warnings_flag_steep_and_long_waves() {
+    let ok = StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0);
+    assert!(ok.validity_warnings().is_empty());
+    let steep = StokesWave::new(12.0, std::f64::consts::TAU / 6.0, 50.0, G, 0.0, 1.0);
+    assert!(steep.validity_warnings().iter().any(|w| w.contains("steepness")));
+    let long = StokesWave::new(1.0, std::f64::consts::TAU / 20.0, 8.0, G, 0.0, 1.0);
+    assert!(long.validity_warnings().iter().any(|w| w.contains("Ursell")));
+}
