@@ -41,7 +41,7 @@ fn read_input(path: &str) -> Result<String, String> {
 fn load(path: &str) -> Result<Scenario, String> {
     let text = read_input(path)?;
     Scenario::from_json(&text).map_err(|e| match e {
-        ScenarioError::Parse(m) => format!("{path}: {m}"),
+        ScenarioError::Parse(_) => format!("{path}: {e}"),
         ScenarioError::Invalid(p) => format!("{path}: the scenario has problems:\n{p}"),
     })
 }

@@ -53,6 +53,8 @@ pub struct System {
     body_loads: BodyLoads,
     /// Number of right-hand-side evaluations so far.
     pub evaluations: u64,
+    /// Statics: prescribed motions hold their pose at t = 0, at rest.
+    frozen: bool,
 }
 
 impl System {
@@ -84,6 +86,7 @@ impl System {
             dof,
             body_loads: BodyLoads::default(),
             evaluations: 0,
+            frozen: false,
         }
     }
 
@@ -101,16 +104,19 @@ impl System {
         self.body.prescribed.is_some()
     }
 
-    /// The same system in still water (current kept): what the static solver sees.
+    /// What the static solver sees: the same system in still water (current
+    /// kept), with every prescribed motion held at rest in its pose at t = 0.
     pub fn still_water(&self) -> System {
         let mut s = self.clone();
         s.sea.wave = None;
+        s.frozen = true;
         s
     }
 
     /// Body pose, velocity and acceleration (if prescribed) at `t` in state `x`.
     fn body_state(&self, t: f64, x: &[f64]) -> (Vector3<f64>, Vector3<f64>, Option<Vector3<f64>>) {
         match &self.body.prescribed {
+            Some(m) if self.frozen => (m.at(0.0)[0], Vector3::zeros(), Some(Vector3::zeros())),
             Some(m) => {
                 let [q, u, a] = m.at(t);
                 (q, u, Some(a))
@@ -139,9 +145,9 @@ impl System {
                 pos[k + 1] = Vector2::new(x[off + 2 * k], x[off + 2 * k + 1]);
                 vel[k + 1] = Vector2::new(x[m + off + 2 * k], x[m + off + 2 * k + 1]);
             }
-            let (pe, ve, _) = line.far_end(t);
+            let (pe, ve, _) = line.far_end(if self.frozen { 0.0 } else { t });
             pos[line.n + 1] = pe;
-            vel[line.n + 1] = ve;
+            vel[line.n + 1] = if self.frozen { Vector2::zeros() } else { ve };
             let loads = &mut self.loads[i];
             line.evaluate(&self.sea, &self.seabed, t, pos, vel, loads);
             // Kane: F·v^P0_r for r = 1, 2, 3.

@@ -1,0 +1,106 @@
+//! The `moorlab` command line: every command, its output formats, and its
+//! errors (a message on stderr and a non-zero exit, never a panic).
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn moorlab(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_moorlab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(text) = stdin {
+        child.stdin.take().unwrap().write_all(text.as_bytes()).unwrap();
+    }
+    drop(child.stdin.take());
+    child.wait_with_output().unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn presets_are_listed_and_printed_as_valid_json() {
+    let out = moorlab(&["presets"], None);
+    assert!(out.status.success());
+    let names: Vec<String> = text(&out.stdout).lines().map(String::from).collect();
+    assert_eq!(names, ["report-test", "report-appendix-b", "slack-chain"]);
+    for name in &names {
+        let out = moorlab(&["preset", name], None);
+        assert!(out.status.success());
+        let check = moorlab(&["check", "-"], Some(&text(&out.stdout)));
+        assert!(check.status.success(), "{name}: {}", text(&check.stderr));
+    }
+    let bad = moorlab(&["preset", "nope"], None);
+    assert!(!bad.status.success() && text(&bad.stderr).contains("report-test"));
+}
+
+#[test]
+fn check_lists_every_problem_and_fails() {
+    let out = moorlab(&["check", "-"], Some(r#"{"lines": [{"length": -5, "masses": 0}], "buoy": {"mass": 0}}"#));
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(err.contains("lines[0].length = -5: must be > 0 m"), "{err}");
+    assert!(err.contains("lines[0].masses = 0"), "{err}");
+    assert!(err.contains("buoy.mass = 0: must be > 0 kg"), "{err}");
+    let garbage = moorlab(&["check", "-"], Some("{not json"));
+    assert_eq!(garbage.status.code(), Some(1));
+    assert!(text(&garbage.stderr).contains("not a valid scenario file"));
+    let missing = moorlab(&["check", "/nonexistent/file.json"], None);
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(text(&missing.stderr).contains("cannot read"));
+}
+
+#[test]
+fn static_prints_the_equilibrium_as_json() {
+    let out = moorlab(&["static", "-"], Some("{}"));
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let x = v["body"]["x"].as_f64().unwrap();
+    assert!((x - 28.8873).abs() < 0.6);
+    let line = &v["lines"][0];
+    for key in ["fairlead_force", "fairlead_tension", "top_tension", "anchor_force", "anchor_tension", "nodes"] {
+        assert!(!line[key].is_null(), "{key}");
+    }
+    assert_eq!(line["nodes"].as_array().unwrap().len(), 12, "P0, 10 masses, anchor");
+}
+
+#[test]
+fn run_writes_csv_with_units_and_a_summary() {
+    let scenario = r#"{"solver": {"duration": 3.0, "output_interval": 0.5}}"#;
+    let out = moorlab(&["run", "-"], Some(scenario));
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let csv = text(&out.stdout);
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("t [s],x [m],z [m],theta [rad],line1_top_tension [N],line1_fairlead_fx [N]"), "{header}");
+    assert_eq!(lines.count(), 7, "t = 0, 0.5, …, 3");
+
+    let dir = std::env::temp_dir().join(format!("moorlab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv_path = dir.join("out.csv");
+    let out = moorlab(&["run", "-", "--out", csv_path.to_str().unwrap(), "--summary"], Some(scenario));
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["wall_seconds", "steps", "rhs_evaluations"] {
+        assert!(summary[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    let t = &summary["line1_top_tension [N]"];
+    assert!(t["min"].as_f64().unwrap() <= t["mean"].as_f64().unwrap() && t["mean"].as_f64().unwrap() <= t["max"].as_f64().unwrap());
+    assert!(std::fs::read_to_string(&csv_path).unwrap().starts_with("t [s],"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_usage_is_a_message_not_a_panic() {
+    for args in [&[][..], &["frobnicate"], &["run"], &["run", "-", "--out"], &["static"]] {
+        let out = moorlab(args, Some("{}"));
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let err = text(&out.stderr);
+        assert!(!err.contains("panicked") && !err.is_empty(), "{args:?}: {err}");
+    }
+}

@@ -1,0 +1,159 @@
+//! Dynamics against conservation laws and limits: mechanical energy is
+//! conserved without dissipation and never rises with structural damping; a
+//! run released from an offset settles onto the static equilibrium; the
+//! prescribed motions are followed exactly.
+
+use moorlab::scenario::{preset, DampingKind, MotionKind, Scenario, StartKind};
+use moorlab::Simulation;
+
+/// The report's buoy on its line, with every dissipative and
+/// velocity-dependent force removed and the added mass of the line off (its
+/// direction-dependent mass matrix is not derived from an energy).
+fn conservative() -> Scenario {
+    let mut s = preset("report-test").unwrap();
+    s.current.speed = 0.0;
+    s.buoy.drag_sway = 0.0;
+    s.buoy.drag_heave = 0.0;
+    for l in &mut s.lines {
+        l.cdn = 0.0;
+        l.cdt = 0.0;
+        l.can = 0.0;
+        l.cat = 0.0;
+        l.damping.value = 0.0;
+        l.masses = 6;
+    }
+    s.solver.start = StartKind::Offset;
+    s.solver.offset = [4.0, 0.6, 0.0];
+    s.solver.duration = 20.0;
+    s.solver.output_interval = 0.05;
+    s.solver.rtol = 1e-11;
+    s.solver.atol = 1e-11;
+    s
+}
+
+/// Kinetic plus potential energy (gravity, buoyancy, seabed, springs),
+/// written out from the model's definitions for a line attached at G.
+fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
+    let x = sim.state();
+    let m = sim.system().dof();
+    let (g, rho, dw) = (s.environment.gravity, s.environment.water_density, s.environment.depth);
+    let b = &s.buoy;
+    let area = std::f64::consts::PI * b.diameter * b.diameter / 4.0;
+    let hk = b.height / 2.0;
+    let inertia = b.mass * (b.diameter * b.diameter / 16.0 + b.height * b.height / 12.0);
+    let mut kinetic = 0.5 * b.mass * (x[m] * x[m] + x[m + 1] * x[m + 1]) + 0.5 * inertia * x[m + 2] * x[m + 2];
+    // Buoyancy potential: ρ g A ∫ clamp(dK) d(dK).
+    let dk = dw - x[1] + hk;
+    let f = if dk < 0.0 { 0.0 } else if dk <= b.height { dk * dk / 2.0 } else { b.height * b.height / 2.0 + b.height * (dk - b.height) };
+    let mut potential = b.mass * g * x[1] + rho * g * area * f;
+    let mut off = 3;
+    for l in &s.lines {
+        let n = l.masses;
+        let seg = l.length / (n as f64 + 1.0);
+        let a0 = l.area();
+        let k = l.axial_stiffness() / seg;
+        let node_mass = l.mass_per_length * seg;
+        let gravity_pot = |z: f64, mass: f64, volume: f64| mass * g * z - rho * volume * g * z.min(dw);
+        // The half segment at P0 = G rides with the body.
+        potential += gravity_pot(x[1], 0.5 * node_mass, 0.5 * a0 * seg);
+        let mut prev = (x[0], x[1]);
+        for j in 0..n {
+            let (px, pz) = (x[off + 2 * j], x[off + 2 * j + 1]);
+            let (vx, vz) = (x[m + off + 2 * j], x[m + off + 2 * j + 1]);
+            kinetic += 0.5 * node_mass * (vx * vx + vz * vz);
+            potential += gravity_pot(pz, node_mass, a0 * seg);
+            if pz < 0.0 {
+                potential += 0.5 * s.environment.seabed.stiffness * pz * pz;
+            }
+            let len = ((px - prev.0).powi(2) + (pz - prev.1).powi(2)).sqrt();
+            potential += 0.5 * k * (len - seg).max(0.0).powi(2);
+            prev = (px, pz);
+        }
+        let len = ((l.anchor[0] - prev.0).powi(2) + (l.anchor[1] - prev.1).powi(2)).sqrt();
+        potential += 0.5 * k * (len - seg).max(0.0).powi(2);
+        off += 2 * n;
+    }
+    (kinetic, kinetic + potential)
+}
+
+#[test]
+fn energy_is_conserved_without_dissipation() {
+    let s = conservative();
+    let mut sim = Simulation::new(&s).unwrap();
+    let (_, e0) = energy(&s, &sim);
+    let mut max_kinetic: f64 = 0.0;
+    let mut max_drift: f64 = 0.0;
+    let mut t = 0.0;
+    while t < s.solver.duration {
+        t += 0.5;
+        sim.advance(t);
+        let (k, e) = energy(&s, &sim);
+        max_kinetic = max_kinetic.max(k);
+        max_drift = max_drift.max((e - e0).abs());
+    }
+    println!("max kinetic energy {max_kinetic:.1} J, largest energy drift {max_drift:.3e} J");
+    assert!(max_kinetic > 1e4, "the buoy really moves");
+    assert!(max_drift < 1e-6 * max_kinetic, "drift {max_drift} J against {max_kinetic} J");
+}
+
+#[test]
+fn structural_damping_never_adds_energy() {
+    let mut s = conservative();
+    for l in &mut s.lines {
+        l.damping.kind = DampingKind::Ratio;
+        l.damping.value = 0.5;
+    }
+    s.solver.rtol = 1e-9;
+    s.solver.atol = 1e-9;
+    let mut sim = Simulation::new(&s).unwrap();
+    let (_, mut last) = energy(&s, &sim);
+    let first = last;
+    let mut t = 0.0;
+    while t < s.solver.duration {
+        t += 0.25;
+        sim.advance(t);
+        let (_, e) = energy(&s, &sim);
+        assert!(e <= last + 1e-3, "energy rose from {last} to {e} J at t = {t}");
+        last = e;
+    }
+    assert!(last < first - 1.0, "and it does dissipate: {first} → {last} J");
+}
+
+#[test]
+fn a_run_released_from_an_offset_settles_onto_the_static_equilibrium() {
+    let mut s = preset("report-test").unwrap();
+    s.solver.start = StartKind::Offset;
+    s.solver.offset = [5.0, 0.0, 0.0];
+    s.solver.duration = 300.0;
+    s.solver.output_interval = 1.0;
+    let mut sim = Simulation::new(&s).unwrap();
+    let eq = sim.equilibrium().to_vec();
+    assert!((sim.state()[0] - eq[0] - 5.0).abs() < 1e-9, "starts 5 m downstream");
+    sim.run().unwrap();
+    let x = sim.state();
+    let m = sim.system().dof();
+    println!("after 300 s: G = ({:.4}, {:.4}); static ({:.4}, {:.4})", x[0], x[1], eq[0], eq[1]);
+    assert!((x[0] - eq[0]).abs() < 0.01 && (x[1] - eq[1]).abs() < 0.01, "settled onto the equilibrium");
+    assert!(x[m].abs() < 1e-3 && x[m + 1].abs() < 1e-3, "at rest");
+}
+
+#[test]
+fn a_prescribed_buoy_follows_its_motion_exactly() {
+    let mut s = preset("report-test").unwrap();
+    s.buoy.motion.kind = MotionKind::Prescribed;
+    s.buoy.motion.amplitude = [0.0, 1.5, 0.0];
+    s.buoy.motion.period = 7.0;
+    s.buoy.position.x = 28.8873;
+    s.buoy.position.z = Some(50.3312);
+    s.solver.duration = 14.0;
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.run().unwrap();
+    let r = sim.results();
+    for (i, &t) in r.time.iter().enumerate() {
+        let z = 50.3312 + 1.5 * (std::f64::consts::TAU * t / 7.0).sin();
+        assert!((r.body[1][i] - z).abs() < 1e-9 && (r.body[0][i] - 28.8873).abs() < 1e-12);
+    }
+    let top = &r.lines[0].top_tension;
+    let (lo, hi) = top.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+    assert!(hi > 1.2 * lo, "heaving the fairlead varies the tension: {lo} .. {hi} N");
+}
