@@ -7,7 +7,7 @@
 
 use nalgebra::Vector2;
 
-use super::waves::StokesWave;
+use super::waves::{StokesWave, WaveField};
 
 /// A horizontal current that varies linearly between given heights above the
 /// seabed and is constant beyond the first and last.
@@ -82,20 +82,37 @@ impl Sea {
         z <= self.surface(x, t)
     }
 
-    /// Fluid velocity alone (cheaper than [`Sea::kinematics`]), `None` above
-    /// the surface.
+    /// Fluid velocity alone, `None` above the surface.
     pub fn velocity(&self, x: f64, z: f64, t: f64) -> Option<Vector2<f64>> {
-        self.kinematics(x, z, t).map(|k| k.velocity)
+        let (uc, _) = self.current.speed_and_shear(z);
+        match &self.wave {
+            None => (z <= self.depth).then(|| Vector2::new(uc, 0.0)),
+            Some(w) => {
+                let p = w.phase_at(x, t);
+                if z > self.depth + w.elevation_at(&p) {
+                    return None;
+                }
+                let f = w.field_at(&p, z);
+                Some(Vector2::new(f.u + uc, f.w))
+            }
+        }
     }
 
     /// Velocity and material acceleration at `(x, z)`, `None` above the
     /// instantaneous free surface.
     pub fn kinematics(&self, x: f64, z: f64, t: f64) -> Option<Kinematics> {
-        if !self.is_wet(x, z, t) {
-            return None;
-        }
+        let wf = match &self.wave {
+            None if z > self.depth => return None,
+            None => WaveField::default(),
+            Some(w) => {
+                let p = w.phase_at(x, t);
+                if z > self.depth + w.elevation_at(&p) {
+                    return None;
+                }
+                w.field_at(&p, z)
+            }
+        };
         let (uc, duc_dz) = self.current.speed_and_shear(z);
-        let wf = self.wave.as_ref().map(|w| w.field(x, z, t)).unwrap_or_default();
         let ux = wf.u + uc;
         let uz = wf.w;
         // aF = ∂U/∂t + (U·∇)U with U = (u_wave + Uc(z), w_wave).

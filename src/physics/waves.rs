@@ -32,19 +32,13 @@ pub fn angular_frequency(k: f64, depth: f64, gravity: f64) -> f64 {
     (gravity * k * (k * depth).tanh()).sqrt()
 }
 
-/// `cosh(a) / sinh(b)^p` (a ≥ 0, b > 0), without overflow for large arguments.
-fn cosh_over_sinh_pow(a: f64, b: f64, p: i32) -> f64 {
-    let a = a.abs();
-    (a - f64::from(p) * b).exp() * 0.5 * (1.0 + (-2.0 * a).exp()) * 2f64.powi(p)
-        / (-(-2.0 * b).exp_m1()).powi(p)
-}
-
-/// `sinh(a) / sinh(b)^p` (b > 0), without overflow for large arguments.
-fn sinh_over_sinh_pow(a: f64, b: f64, p: i32) -> f64 {
-    let sign = a.signum();
-    let a = a.abs();
-    sign * (a - f64::from(p) * b).exp() * 0.5 * (-(-2.0 * a).exp_m1()) * 2f64.powi(p)
-        / (-(-2.0 * b).exp_m1()).powi(p)
+/// sin and cos of the phase ψ and of 2ψ at one (x, t).
+#[derive(Clone, Copy, Debug)]
+pub struct Phase {
+    s1: f64,
+    c1: f64,
+    s2: f64,
+    c2: f64,
 }
 
 /// Velocity of the wave and its partial derivatives at one point.
@@ -75,6 +69,10 @@ pub struct StokesWave {
     pub direction: f64,
     /// Second-order elevation amplitude `k H²/16 · cosh kd (2 + cosh 2kd)/sinh³ kd`.
     eta2: f64,
+    /// `e^(−2kd)` and `1/(1 − e^(−2kd))`: with them every hyperbolic ratio
+    /// is a sum of exponentials of non-positive arguments, finite in any depth.
+    exp_m2kd: f64,
+    inv_den: f64,
 }
 
 impl StokesWave {
@@ -82,11 +80,14 @@ impl StokesWave {
     pub fn new(height: f64, omega: f64, depth: f64, gravity: f64, phase: f64, direction: f64) -> Self {
         let k = wavenumber(omega, depth, gravity);
         let kd = k * depth;
-        // cosh(kd)(2 + cosh 2kd)/sinh³(kd) = coth(kd)·(2/sinh²kd + cosh 2kd/sinh²kd)
-        let coth = cosh_over_sinh_pow(kd, kd, 1);
-        let ratio = coth * (2.0 * cosh_over_sinh_pow(0.0, kd, 2) + cosh_over_sinh_pow(2.0 * kd, kd, 2));
+        let exp_m2kd = (-2.0 * kd).exp();
+        let inv_den = 1.0 / (-(-2.0 * kd).exp_m1());
+        // cosh(kd)(2 + cosh 2kd)/sinh³(kd) = coth(kd)·(2 + cosh 2kd)/sinh²(kd)
+        // = (1 + e)/(1 − e) · (8 e + 2 (1 + e²)) / (1 − e)², e = e^(−2kd)
+        let e = exp_m2kd;
+        let ratio = (1.0 + e) * inv_den * (8.0 * e + 2.0 * (1.0 + e * e)) * inv_den * inv_den;
         let eta2 = k * height * height / 16.0 * ratio;
-        StokesWave { height, omega, k, depth, phase, direction, eta2 }
+        StokesWave { height, omega, k, depth, phase, direction, eta2, exp_m2kd, inv_den }
     }
 
     /// Wavelength (m).
@@ -99,30 +100,46 @@ impl StokesWave {
         std::f64::consts::TAU / self.omega
     }
 
-    fn psi(&self, x: f64, t: f64) -> f64 {
-        self.direction * self.k * x - self.omega * t + self.phase
+    /// The phase ψ = σ k x − ω t + φ, as the sines and cosines of ψ and 2ψ.
+    #[inline]
+    pub fn phase_at(&self, x: f64, t: f64) -> Phase {
+        let (s1, c1) = (self.direction * self.k * x - self.omega * t + self.phase).sin_cos();
+        Phase { s1, c1, s2: 2.0 * s1 * c1, c2: c1 * c1 - s1 * s1 }
     }
 
     /// Free-surface elevation above mean sea level (m).
     pub fn elevation(&self, x: f64, t: f64) -> f64 {
-        let psi = self.psi(x, t);
-        0.5 * self.height * psi.cos() + self.eta2 * (2.0 * psi).cos()
+        self.elevation_at(&self.phase_at(x, t))
+    }
+
+    #[inline]
+    pub fn elevation_at(&self, p: &Phase) -> f64 {
+        0.5 * self.height * p.c1 + self.eta2 * p.c2
     }
 
     /// Velocity and its derivatives at height `z` above the seabed. The
     /// caller decides whether the point is in the water.
     pub fn field(&self, x: f64, z: f64, t: f64) -> WaveField {
+        self.field_at(&self.phase_at(x, t), z)
+    }
+
+    /// [`StokesWave::field`] at a phase already evaluated.
+    #[inline]
+    pub fn field_at(&self, p: &Phase, z: f64) -> WaveField {
         let (k, d, h, om) = (self.k, self.depth, self.height, self.omega);
         let s = z.max(0.0);
-        let psi = self.psi(x, t);
-        let (s1, c1) = psi.sin_cos();
-        let (s2, c2) = (2.0 * psi).sin_cos();
+        let Phase { s1, c1, s2, c2 } = *p;
         let a1 = 0.5 * h * om;
         let a2 = 3.0 / 16.0 * om * k * h * h;
-        let ch1 = cosh_over_sinh_pow(k * s, k * d, 1);
-        let sh1 = sinh_over_sinh_pow(k * s, k * d, 1);
-        let ch2 = cosh_over_sinh_pow(2.0 * k * s, k * d, 4);
-        let sh2 = sinh_over_sinh_pow(2.0 * k * s, k * d, 4);
+        // cosh(ks)/sinh(kd) = (e⁺ + e⁻)/(1 − e^(−2kd)), e⁺ = e^(k(s−d)), e⁻ = e^(−k(s+d));
+        // cosh(2ks)/sinh⁴(kd) = 8 e^(−2kd) (e⁺² + e⁻²)/(1 − e^(−2kd))⁴.
+        let ep = (k * (s - d)).exp();
+        let em = (-k * (s + d)).exp();
+        let ch1 = (ep + em) * self.inv_den;
+        let sh1 = (ep - em) * self.inv_den;
+        let den4 = self.inv_den.powi(4) * 8.0 * self.exp_m2kd;
+        let ch2 = (ep * ep + em * em) * den4;
+        let sh2 = (ep * ep - em * em) * den4;
         // U(ψ, s) and W(ψ, s) of a wave travelling towards +x.
         let big_u = a1 * ch1 * c1 + a2 * ch2 * c2;
         let big_w = a1 * sh1 * s1 + a2 * sh2 * s2;
@@ -172,15 +189,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn hyperbolic_ratios_match_direct_evaluation() {
-        for &(a, b) in &[(0.3f64, 0.5f64), (1.2, 2.0), (4.0, 4.0), (0.0, 1.0)] {
-            let d1 = a.cosh() / f64::sinh(b);
-            let d4 = a.sinh() / f64::sinh(b).powi(4);
-            assert!((cosh_over_sinh_pow(a, b, 1) - d1).abs() < 1e-12 * d1.abs().max(1.0));
-            assert!((sinh_over_sinh_pow(a, b, 4) - d4).abs() < 1e-12 * d4.abs().max(1.0));
-        }
-        // Deep water: no overflow, tends to exp(a - b).
-        let r = cosh_over_sinh_pow(900.0, 1000.0, 1);
-        assert!((r - (-100f64).exp()).abs() < 1e-50);
+    fn deep_water_is_finite_and_tends_to_the_deep_water_limit() {
+        // kd ≈ 4000: sinh(kd) overflows, the ratios must not.
+        let w = StokesWave::new(1.0, std::f64::consts::TAU / 4.0, 10_000.0, 9.81, 0.0, 1.0);
+        let f = w.field(0.0, 10_000.0 - 2.0, 0.0);
+        let expect = 0.5 * w.height * w.omega * (-w.k * 2.0).exp();
+        assert!(f.u.is_finite() && (f.u - expect).abs() < 1e-9, "{} vs {expect}", f.u);
+        // Deep water: the second-order elevation amplitude tends to k H²/8.
+        assert!((w.eta2 - w.k / 8.0).abs() < 1e-12);
     }
 }
