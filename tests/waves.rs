@@ -73,7 +73,10 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
     let mut sea = appendix_b_sea();
     sea.current = CurrentProfile::piecewise(vec![(0.0, 0.2), (50.0, 1.0)]);
     let h = 1e-5;
-    for &(x, z, t) in &[(3.0, 40.0, 0.5), (20.0, 25.0, 2.0), (-7.0, 46.0, 5.0)] {
+    // The last point lies inside a ramp-up of the wave, where ∂U/∂t gains ṙ U.
+    let mut ramped = sea.clone();
+    ramped.wave.as_mut().unwrap().ramp_time = 14.0;
+    for (sea, &(x, z, t)) in [(&sea, &(3.0, 40.0, 0.5)), (&sea, &(20.0, 25.0, 2.0)), (&sea, &(-7.0, 46.0, 5.0)), (&ramped, &(4.0, 44.0, 6.0))] {
         let k = sea.kinematics(x, z, t).unwrap();
         let v = k.velocity;
         // DU/Dt ≈ [U(x + U h, z + W h, t + h) − U(x − U h, z − W h, t − h)] / 2h

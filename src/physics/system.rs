@@ -28,7 +28,9 @@ pub fn sea_of(s: &Scenario) -> Sea {
             (None, Some(lambda)) => angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity),
             (None, None) => unreachable!("validation requires a period or a wavelength"),
         };
-        StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign())
+        let mut wave = StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign());
+        wave.ramp_time = w.ramp_time;
+        wave
     });
     let current = match s.current.kind {
         CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),

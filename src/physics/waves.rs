@@ -39,6 +39,9 @@ pub struct Phase {
     c1: f64,
     s2: f64,
     c2: f64,
+    /// Ramp factor r(t) and its rate dr/dt (1/s).
+    ramp: f64,
+    ramp_rate: f64,
 }
 
 /// Velocity of the wave and its partial derivatives at one point.
@@ -73,6 +76,8 @@ pub struct StokesWave {
     /// is a sum of exponentials of non-positive arguments, finite in any depth.
     exp_m2kd: f64,
     inv_den: f64,
+    /// Duration (s) over which the wave grows from calm, r = ½(1 − cos(π t/T_r)); 0: none.
+    pub ramp_time: f64,
 }
 
 impl StokesWave {
@@ -87,7 +92,7 @@ impl StokesWave {
         let e = exp_m2kd;
         let ratio = (1.0 + e) * inv_den * (8.0 * e + 2.0 * (1.0 + e * e)) * inv_den * inv_den;
         let eta2 = k * height * height / 16.0 * ratio;
-        StokesWave { height, omega, k, depth, phase, direction, eta2, exp_m2kd, inv_den }
+        StokesWave { height, omega, k, depth, phase, direction, eta2, exp_m2kd, inv_den, ramp_time: 0.0 }
     }
 
     /// Wavelength (m).
@@ -104,7 +109,16 @@ impl StokesWave {
     #[inline]
     pub fn phase_at(&self, x: f64, t: f64) -> Phase {
         let (s1, c1) = (self.direction * self.k * x - self.omega * t + self.phase).sin_cos();
-        Phase { s1, c1, s2: 2.0 * s1 * c1, c2: c1 * c1 - s1 * s1 }
+        let (ramp, ramp_rate) = if t >= self.ramp_time {
+            (1.0, 0.0)
+        } else if t <= 0.0 {
+            (0.0, 0.0)
+        } else {
+            let a = std::f64::consts::PI / self.ramp_time;
+            let (sn, cs) = (a * t).sin_cos();
+            (0.5 * (1.0 - cs), 0.5 * a * sn)
+        };
+        Phase { s1, c1, s2: 2.0 * s1 * c1, c2: c1 * c1 - s1 * s1, ramp, ramp_rate }
     }
 
     /// Free-surface elevation above mean sea level (m).
@@ -114,7 +128,7 @@ impl StokesWave {
 
     #[inline]
     pub fn elevation_at(&self, p: &Phase) -> f64 {
-        0.5 * self.height * p.c1 + self.eta2 * p.c2
+        p.ramp * (0.5 * self.height * p.c1 + self.eta2 * p.c2)
     }
 
     /// Velocity and its derivatives at height `z` above the seabed. The
@@ -128,7 +142,7 @@ impl StokesWave {
     pub fn field_at(&self, p: &Phase, z: f64) -> WaveField {
         let (k, d, h, om) = (self.k, self.depth, self.height, self.omega);
         let s = z.max(0.0);
-        let Phase { s1, c1, s2, c2 } = *p;
+        let Phase { s1, c1, s2, c2, ramp, ramp_rate } = *p;
         let a1 = 0.5 * h * om;
         let a2 = 3.0 / 16.0 * om * k * h * h;
         // cosh(ks)/sinh(kd) = (e⁺ + e⁻)/(1 − e^(−2kd)), e⁺ = e^(k(s−d)), e⁻ = e^(−k(s+d));
@@ -148,16 +162,17 @@ impl StokesWave {
         let dw_dpsi = a1 * sh1 * c1 + 2.0 * a2 * sh2 * c2;
         let dw_ds = k * (a1 * ch1 * s1 + 2.0 * a2 * ch2 * s2);
         let sig = self.direction;
-        // Mirror for σ = −1: u → σU, ∂ψ/∂x = σk.
+        // Mirror for σ = −1: u → σU, ∂ψ/∂x = σk; the ramp scales everything,
+        // and ∂(r U)/∂t = r ∂U/∂t + ṙ U.
         WaveField {
-            u: sig * big_u,
-            w: big_w,
-            du_dt: -sig * om * du_dpsi,
-            du_dx: k * du_dpsi,
-            du_dz: sig * du_ds,
-            dw_dt: -om * dw_dpsi,
-            dw_dx: sig * k * dw_dpsi,
-            dw_dz: dw_ds,
+            u: ramp * sig * big_u,
+            w: ramp * big_w,
+            du_dt: ramp * (-sig * om * du_dpsi) + ramp_rate * sig * big_u,
+            du_dx: ramp * k * du_dpsi,
+            du_dz: ramp * sig * du_ds,
+            dw_dt: ramp * (-om * dw_dpsi) + ramp_rate * big_w,
+            dw_dx: ramp * sig * k * dw_dpsi,
+            dw_dz: ramp * dw_ds,
         }
     }
 

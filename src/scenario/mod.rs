@@ -151,11 +151,14 @@ pub struct Waves {
     /// Phase φ of ψ = kx − ωt + φ (rad).
     pub phase: f64,
     pub direction: Direction,
+    /// Time over which the wave grows smoothly from calm (s); 0: at full
+    /// height from the start, as in the report.
+    pub ramp_time: f64,
 }
 
 impl Default for Waves {
     fn default() -> Self {
-        Waves { kind: WaveKind::None, height: 0.0, period: None, wavelength: None, phase: 0.0, direction: Direction::PlusX }
+        Waves { kind: WaveKind::None, height: 0.0, period: None, wavelength: None, phase: 0.0, direction: Direction::PlusX, ramp_time: 0.0 }
     }
 }
 

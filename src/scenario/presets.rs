@@ -80,7 +80,7 @@ fn slack_chain() -> Scenario {
         diameter: 0.14,
         mass_per_length: 115.0,
         modulus: 3.0e10,
-        masses: 24,
+        masses: 16,
         damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
         cdn: 2.4,
         cdt: 1.15,
@@ -93,10 +93,11 @@ fn slack_chain() -> Scenario {
         name: "slack-chain".into(),
         notes: "A small buoy held between two slack chains in 25 m of water, in a steep 4 m, 8 s wave. Watch the chains \
                 lift off the seabed as the buoy is pushed away and land again as it comes back, and the tension snap up \
-                when a chain straightens. Chain: 115 kg/m (76 mm studless), hydrodynamic diameter 0.14 m."
+                when a chain straightens. Chain: 115 kg/m (76 mm studless), hydrodynamic diameter 0.14 m. The wave grows \
+                over its first two periods."
             .into(),
         environment: Environment { depth: 25.0, ..Environment::default() },
-        waves: Waves { kind: WaveKind::Stokes2, height: 4.0, period: Some(8.0), ..Waves::default() },
+        waves: Waves { kind: WaveKind::Stokes2, height: 4.0, period: Some(8.0), ramp_time: 16.0, ..Waves::default() },
         current: Current::default(),
         buoy: Buoy {
             diameter: 6.0,

@@ -134,6 +134,7 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             (None, None) => c.push("waves.period", "null", "a regular wave needs a period (s) or a wavelength (m)"),
         }
         c.finite("waves.phase", w.phase, "rad");
+        c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
     }
 
     let cur = &s.current;
