@@ -44,14 +44,7 @@ pub struct StaticReport {
 pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
     scenario.validate().map_err(SimError::Invalid)?;
     let system = System::new(scenario);
-    let m = system.dof();
-    let p = &scenario.buoy.position;
-    let pose = if system.body_is_prescribed() {
-        system.body_pose(0.0, &vec![0.0; 2 * m])
-    } else {
-        nalgebra::Vector3::new(p.x, p.z.unwrap_or_else(|| system.body.free_floating_height(&system.sea)), p.theta)
-    };
-    let sol = solve_static(&system, &initial_guess(&system, pose), false, StaticOptions::default())?;
+    let sol = solve_static(&system, &initial_guess(&system, system.nominal_pose()), false, StaticOptions::default())?;
     Ok(describe(system.still_water(), &sol.state, sol.iterations, sol.residual))
 }
 

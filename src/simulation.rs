@@ -58,14 +58,7 @@ impl Simulation {
         scenario.validate().map_err(SimError::Invalid)?;
         let system = System::new(scenario);
         let m = system.dof();
-        let nominal = system.body_pose(0.0, &vec![0.0; 2 * m]);
-        let nominal = if system.body_is_prescribed() {
-            nominal
-        } else {
-            let p = &scenario.buoy.position;
-            Vector3::new(p.x, p.z.unwrap_or_else(|| system.body.free_floating_height(&system.sea)), p.theta)
-        };
-        let guess = initial_guess(&system, nominal);
+        let guess = initial_guess(&system, system.nominal_pose());
         let opts = StaticOptions::default();
         let (equilibrium, x) = match scenario.solver.start {
             StartKind::Equilibrium => {

@@ -57,6 +57,7 @@ pub struct System {
     pub evaluations: u64,
     /// Statics: prescribed motions hold their pose at t = 0, at rest.
     frozen: bool,
+    nominal: Vector3<f64>,
 }
 
 impl System {
@@ -65,9 +66,9 @@ impl System {
         let sea = sea_of(s);
         let mut probe = BodyModel::new(&s.buoy, Vector3::zeros());
         let z = s.buoy.position.z.unwrap_or_else(|| probe.free_floating_height(&sea));
-        let centre = Vector3::new(s.buoy.position.x, z, s.buoy.position.theta);
+        let nominal = Vector3::new(s.buoy.position.x, z, s.buoy.position.theta);
         if let Some(m) = probe.prescribed.as_mut() {
-            m.centre = centre;
+            m.centre = nominal;
         }
         let lines: Vec<LineModel> = s.lines.iter().map(LineModel::new).collect();
         let mut offsets = Vec::with_capacity(lines.len());
@@ -89,6 +90,7 @@ impl System {
             body_loads: BodyLoads::default(),
             evaluations: 0,
             frozen: false,
+            nominal,
         }
     }
 
@@ -217,6 +219,15 @@ impl System {
     /// Body loads (lines excluded) at the last evaluation.
     pub fn body_loads(&self) -> &BodyLoads {
         &self.body_loads
+    }
+
+    /// The buoy's nominal pose: `buoy.position` (z where it floats freely
+    /// if not given), the centre of a prescribed motion at t = 0.
+    pub fn nominal_pose(&self) -> Vector3<f64> {
+        match &self.body.prescribed {
+            Some(m) => m.at(0.0)[0],
+            None => self.nominal,
+        }
     }
 
     /// Body pose at time `t` for state `x` (the prescribed one, if any).

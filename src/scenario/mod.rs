@@ -352,6 +352,7 @@ pub struct Line {
     pub cat: f64,
 }
 
+/// The report's line (§5), with the drag and damping the presets assume.
 impl Default for Line {
     fn default() -> Self {
         Line {

@@ -18,23 +18,10 @@ pub fn preset(name: &str) -> Option<Scenario> {
     }
 }
 
-/// The report's mooring line (§5): 60 m, 0.1 m, 150 kg/m, E = 10 GPa, 10 masses, anchored at O.
+/// The report's mooring line (§5): 60 m, 0.1 m, 150 kg/m, E = 10 GPa, 10
+/// masses (the line defaults), anchored on the seabed at `anchor_x`.
 fn report_line(anchor_x: f64) -> Line {
-    Line {
-        name: String::new(),
-        anchor: [anchor_x, 0.0],
-        length: 60.0,
-        diameter: 0.1,
-        mass_per_length: 150.0,
-        modulus: 1.0e10,
-        masses: 10,
-        damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
-        cdn: 1.2,
-        cdt: 0.008,
-        can: 1.0,
-        cat: 0.0,
-        ..Line::default()
-    }
+    Line { anchor: [anchor_x, 0.0], ..Line::default() }
 }
 
 pub(super) fn report_test() -> Scenario {
