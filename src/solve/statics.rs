@@ -51,7 +51,7 @@ pub struct StaticOptions {
 
 impl Default for StaticOptions {
     fn default() -> Self {
-        StaticOptions { max_iterations: 200, tolerance: 1e-9 }
+        StaticOptions { max_iterations: 50, tolerance: 1e-9 }
     }
 }
 
