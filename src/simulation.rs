@@ -31,6 +31,24 @@ pub enum Status {
     Failed(SimError),
 }
 
+/// One line's drawable state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineFrame {
+    /// Points P0..P(n+1) (m).
+    pub points: Vec<[f64; 2]>,
+    /// Axial force of each segment (N).
+    pub tension: Vec<f64>,
+}
+
+/// Everything the scene draws at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub t: f64,
+    /// Buoy x (m), z (m), θ (rad).
+    pub body: [f64; 3],
+    pub lines: Vec<LineFrame>,
+}
+
 pub struct Simulation {
     pub scenario: Scenario,
     system: System,
@@ -154,43 +172,67 @@ impl Simulation {
         Ok(())
     }
 
+    /// Takes one integrator step (never past the next output time),
+    /// recording the output when it lands on one. Returns the status.
+    pub fn step(&mut self) -> &Status {
+        if self.status != Status::Running {
+            return &self.status;
+        }
+        let end = self.scenario.solver.duration;
+        let t_stop = self.output_time(self.next_output);
+        self.last_good.copy_from_slice(&self.x);
+        let t_before = self.t;
+        let failure = match self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop) {
+            Err(e) => Some((
+                e.to_string(),
+                match e {
+                    IntegratorError::NonFinite { .. } => "A force became infinite: check for extreme values (stiffness, drag, wave height).".to_string(),
+                    IntegratorError::StepUnderflow { .. } => {
+                        "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses.".to_string()
+                    }
+                },
+            )),
+            Ok(()) => self.check_state().err(),
+        };
+        if let Some((reason, hint)) = failure {
+            self.x.copy_from_slice(&self.last_good);
+            self.t = t_before;
+            self.status = Status::Failed(SimError::Diverged { t: t_before, reason, hint });
+            return &self.status;
+        }
+        if self.t >= t_stop {
+            self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
+            self.next_output += 1;
+        }
+        if self.t >= end {
+            self.status = Status::Finished;
+        }
+        &self.status
+    }
+
     /// Advances until simulated time `t_target` (capped at the duration),
     /// recording every output time passed. Returns the status.
     pub fn advance(&mut self, t_target: f64) -> &Status {
-        let end = self.scenario.solver.duration;
-        let target = t_target.min(end);
+        let target = t_target.min(self.scenario.solver.duration);
         while self.status == Status::Running && self.t < target {
-            let t_stop = self.output_time(self.next_output);
-            self.last_good.copy_from_slice(&self.x);
-            let t_before = self.t;
-            let stepped = self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop);
-            let failure = match stepped {
-                Err(e) => Some((
-                    e.to_string(),
-                    match e {
-                        IntegratorError::NonFinite { .. } => "A force became infinite: check for extreme values (stiffness, drag, wave height).".to_string(),
-                        IntegratorError::StepUnderflow { .. } => {
-                            "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses.".to_string()
-                        }
-                    },
-                )),
-                Ok(()) => self.check_state().err(),
-            };
-            if let Some((reason, hint)) = failure {
-                self.x.copy_from_slice(&self.last_good);
-                self.t = t_before;
-                self.status = Status::Failed(SimError::Diverged { t: t_before, reason, hint });
-                break;
-            }
-            if self.t >= t_stop {
-                self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
-                self.next_output += 1;
-            }
-            if self.t >= end {
-                self.status = Status::Finished;
-            }
+            self.step();
         }
         &self.status
+    }
+
+    /// The buoy's pose and every line's points and segment tensions at the
+    /// current state, for drawing.
+    pub fn live_frame(&mut self) -> Frame {
+        self.scratch.resize(self.system.dof(), 0.0);
+        self.system.generalized_forces(self.t, &self.x, &mut self.scratch);
+        let pose = self.system.body_pose(self.t, &self.x);
+        let lines = (0..self.system.lines.len())
+            .map(|i| LineFrame {
+                points: self.system.line_points(i).iter().map(|p| [p.x, p.y]).collect(),
+                tension: self.system.line_loads(i).tension.clone(),
+            })
+            .collect();
+        Frame { t: self.t, body: [pose.x, pose.y, pose.z], lines }
     }
 
     /// Runs to the end of the scenario's duration.

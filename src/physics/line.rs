@@ -115,6 +115,7 @@ impl LineModel {
             if stretch == 0.0 {
                 loads.slack_segments += 1;
             }
+            loads.tension[j - 1] = axial;
             if j == 1 {
                 loads.top_tension = axial;
             }
@@ -188,7 +189,9 @@ pub struct LineLoads {
     pub mass: Vec<Matrix2<f64>>,
     /// Fluid kinematics at each point, `None` where it is above the water.
     pub fluid: Vec<Option<Kinematics>>,
-    /// Axial force in S1, spring plus structural damping (N).
+    /// Axial force in each segment S1..S(n+1), spring plus structural damping (N).
+    pub tension: Vec<f64>,
+    /// Axial force in S1 (N).
     pub top_tension: f64,
     pub slack_segments: usize,
     pub seabed_nodes: usize,
@@ -208,6 +211,8 @@ impl LineLoads {
         self.mass.resize(n, Matrix2::zeros());
         self.fluid.clear();
         self.fluid.resize(n + 2, None);
+        self.tension.clear();
+        self.tension.resize(n + 1, 0.0);
         self.top_tension = 0.0;
         self.slack_segments = 0;
         self.seabed_nodes = 0;
