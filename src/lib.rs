@@ -32,14 +32,19 @@
 //! - [`simulation`]: a run from start state to recorded results.
 //! - [`results`]: recorded series, statistics, CSV.
 //! - [`report`]: the static-equilibrium summary the command line prints.
+//! - [`scene`]: the picture as coloured triangles (no GPU types), and the view.
+//! - `web` (wasm32 only): the page's bindings, the wgpu renderer and the plots.
 
 pub mod catenary;
 pub mod physics;
 pub mod report;
 pub mod results;
 pub mod scenario;
+pub mod scene;
 pub mod simulation;
 pub mod solve;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use scenario::Scenario;
 pub use simulation::{SimError, Simulation, Status};

@@ -35,6 +35,8 @@ pub struct Results {
     pub points_per_line: Vec<usize>,
     /// Positions (x, z) of every line's points P0..P(n+1), one frame per output.
     pub frames: Vec<f32>,
+    /// Axial force of every line's segments (N), one frame per output.
+    pub tensions: Vec<f32>,
 }
 
 /// One named column of the results.
@@ -113,6 +115,7 @@ impl Results {
                 self.frames.push(p.x as f32);
                 self.frames.push(p.y as f32);
             }
+            self.tensions.extend(loads.tension.iter().map(|&v| v as f32));
         }
     }
 
@@ -121,6 +124,14 @@ impl Results {
         let stride: usize = self.points_per_line.iter().sum::<usize>() * 2;
         let start = index * stride + self.points_per_line[..line].iter().sum::<usize>() * 2;
         &self.frames[start..start + self.points_per_line[line] * 2]
+    }
+
+    /// Axial forces of line `line`'s segments at output `index`.
+    pub fn segment_tensions(&self, index: usize, line: usize) -> &[f32] {
+        let segments = |n: usize| n - 1;
+        let stride: usize = self.points_per_line.iter().map(|&n| segments(n)).sum();
+        let start = index * stride + self.points_per_line[..line].iter().map(|&n| segments(n)).sum::<usize>();
+        &self.tensions[start..start + segments(self.points_per_line[line])]
     }
 
     /// Every recorded scalar series, named, in CSV order.

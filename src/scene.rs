@@ -1,0 +1,294 @@
+//! The picture, as coloured triangles: sky, the water column under the
+//! instantaneous Stokes surface, the seabed, the buoy at its position and
+//! roll with its waterline, each line as a thick polyline coloured by tension
+//! on a perceptual colour map, its lumped masses, anchors and current arrows.
+//!
+//! No GPU types here: the renderer (wasm only) uploads [`Vertex`] lists as
+//! they are. Coordinates go straight to clip space through a [`View`].
+
+use crate::physics::fluid::Sea;
+use crate::simulation::Frame;
+
+/// One vertex: clip-space position and straight (non-premultiplied) RGBA colour.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Vertex {
+    pub position: [f32; 2],
+    pub color: [f32; 4],
+}
+
+/// World (m) to clip space: the view centre, pixels per metre and the
+/// drawing surface in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    pub centre: [f64; 2],
+    pub pixels_per_metre: f64,
+    pub width: f64,
+    pub height: f64,
+}
+
+impl View {
+    /// The view that shows `min..max` (m) whole, centred, with a margin.
+    pub fn fit(min: [f64; 2], max: [f64; 2], width: f64, height: f64) -> View {
+        let span = [(max[0] - min[0]).max(1.0), (max[1] - min[1]).max(1.0)];
+        let pixels_per_metre = (width / span[0]).min(height / span[1]) * 0.92;
+        View { centre: [(min[0] + max[0]) / 2.0, (min[1] + max[1]) / 2.0], pixels_per_metre, width, height }
+    }
+
+    /// Clip-space position of a world point.
+    pub fn clip(&self, x: f64, z: f64) -> [f32; 2] {
+        [
+            ((x - self.centre[0]) * self.pixels_per_metre * 2.0 / self.width) as f32,
+            ((z - self.centre[1]) * self.pixels_per_metre * 2.0 / self.height) as f32,
+        ]
+    }
+
+    /// Screen pixel (from the top left) of a world point.
+    pub fn pixel(&self, x: f64, z: f64) -> [f64; 2] {
+        let c = self.clip(x, z);
+        [(f64::from(c[0]) + 1.0) * self.width / 2.0, (1.0 - f64::from(c[1])) * self.height / 2.0]
+    }
+
+    /// World point under a screen pixel.
+    pub fn world(&self, px: f64, py: f64) -> [f64; 2] {
+        [
+            self.centre[0] + (px - self.width / 2.0) / self.pixels_per_metre,
+            self.centre[1] - (py - self.height / 2.0) / self.pixels_per_metre,
+        ]
+    }
+
+    /// Visible world rectangle: (min, max).
+    pub fn bounds(&self) -> ([f64; 2], [f64; 2]) {
+        let (hw, hh) = (self.width / 2.0 / self.pixels_per_metre, self.height / 2.0 / self.pixels_per_metre);
+        ([self.centre[0] - hw, self.centre[1] - hh], [self.centre[0] + hw, self.centre[1] + hh])
+    }
+
+    /// Zooms by `factor` keeping the world point under pixel (px, py) fixed.
+    pub fn zoom_at(&mut self, factor: f64, px: f64, py: f64) {
+        let before = self.world(px, py);
+        self.pixels_per_metre = (self.pixels_per_metre * factor).clamp(1e-3, 1e5);
+        let after = self.world(px, py);
+        self.centre[0] += before[0] - after[0];
+        self.centre[1] += before[1] - after[1];
+    }
+
+    /// Moves the picture by (dx, dy) pixels.
+    pub fn pan(&mut self, dx: f64, dy: f64) {
+        self.centre[0] -= dx / self.pixels_per_metre;
+        self.centre[1] += dy / self.pixels_per_metre;
+    }
+}
+
+/// Viridis (matplotlib's perceptually uniform map), sampled at 9 points.
+const VIRIDIS: [[f32; 3]; 9] = [
+    [0.267, 0.005, 0.329],
+    [0.278, 0.175, 0.483],
+    [0.230, 0.322, 0.546],
+    [0.173, 0.449, 0.558],
+    [0.128, 0.567, 0.551],
+    [0.153, 0.683, 0.502],
+    [0.360, 0.785, 0.388],
+    [0.678, 0.864, 0.190],
+    [0.993, 0.906, 0.144],
+];
+
+/// The colour of `v` in 0..1 (clamped) on the tension map.
+pub fn tension_colour(v: f64) -> [f32; 4] {
+    let v = if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 };
+    let f = v * (VIRIDIS.len() - 1) as f64;
+    let i = (f.floor() as usize).min(VIRIDIS.len() - 2);
+    let a = (f - i as f64) as f32;
+    let (c0, c1) = (VIRIDIS[i], VIRIDIS[i + 1]);
+    [c0[0] + a * (c1[0] - c0[0]), c0[1] + a * (c1[1] - c0[1]), c0[2] + a * (c1[2] - c0[2]), 1.0]
+}
+
+const SKY_TOP: [f32; 4] = [0.62, 0.80, 0.95, 1.0];
+const SKY_HORIZON: [f32; 4] = [0.90, 0.95, 0.99, 1.0];
+const WATER_TOP: [f32; 4] = [0.13, 0.47, 0.72, 1.0];
+const WATER_DEEP: [f32; 4] = [0.03, 0.20, 0.38, 1.0];
+const SEABED: [f32; 4] = [0.76, 0.64, 0.42, 1.0];
+const SEABED_DEEP: [f32; 4] = [0.52, 0.42, 0.26, 1.0];
+const BUOY: [f32; 4] = [0.98, 0.76, 0.16, 1.0];
+const BUOY_EDGE: [f32; 4] = [0.35, 0.25, 0.05, 1.0];
+const WATERLINE: [f32; 4] = [0.05, 0.10, 0.20, 0.85];
+const NODE: [f32; 4] = [0.08, 0.08, 0.10, 1.0];
+const ANCHOR: [f32; 4] = [0.15, 0.12, 0.10, 1.0];
+const ARROW: [f32; 4] = [1.0, 1.0, 1.0, 0.55];
+
+/// What to draw besides the frame itself.
+pub struct SceneInput<'a> {
+    pub frame: &'a Frame,
+    pub sea: &'a Sea,
+    pub buoy_diameter: f64,
+    pub buoy_height: f64,
+    pub buoy_gk: f64,
+    /// Tension at the top of the colour map (N).
+    pub tension_scale: f64,
+    /// Device pixels per CSS pixel, so strokes keep their width on high-DPI screens.
+    pub pixel_ratio: f64,
+}
+
+/// Triangle-list builder in world coordinates.
+struct Mesh<'v> {
+    view: &'v View,
+    out: &'v mut Vec<Vertex>,
+}
+
+impl Mesh<'_> {
+    fn tri(&mut self, p: [[f64; 2]; 3], c: [[f32; 4]; 3]) {
+        for k in 0..3 {
+            self.out.push(Vertex { position: self.view.clip(p[k][0], p[k][1]), color: c[k] });
+        }
+    }
+
+    /// Quad a-b-c-d (in order around it) with a colour per corner.
+    fn quad(&mut self, p: [[f64; 2]; 4], c: [[f32; 4]; 4]) {
+        self.tri([p[0], p[1], p[2]], [c[0], c[1], c[2]]);
+        self.tri([p[0], p[2], p[3]], [c[0], c[2], c[3]]);
+    }
+
+    /// A straight stroke of width `w` (m) from a to b.
+    fn segment(&mut self, a: [f64; 2], b: [f64; 2], w: f64, c: [f32; 4]) {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len <= 0.0 || !len.is_finite() {
+            return;
+        }
+        let (nx, ny) = (-dy / len * w / 2.0, dx / len * w / 2.0);
+        self.quad([[a[0] + nx, a[1] + ny], [b[0] + nx, b[1] + ny], [b[0] - nx, b[1] - ny], [a[0] - nx, a[1] - ny]], [c; 4]);
+    }
+
+    /// A filled regular octagon of radius r (m).
+    fn disc(&mut self, centre: [f64; 2], r: f64, c: [f32; 4]) {
+        let pts: Vec<[f64; 2]> = (0..8)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 8.0;
+                [centre[0] + r * a.cos(), centre[1] + r * a.sin()]
+            })
+            .collect();
+        for i in 0..8 {
+            self.tri([centre, pts[i], pts[(i + 1) % 8]], [c; 3]);
+        }
+    }
+}
+
+/// The whole picture for one frame, as a triangle list in clip space.
+pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
+    out.clear();
+    let mut mesh = Mesh { view, out };
+    let (lo, hi) = view.bounds();
+    let px = input.pixel_ratio / view.pixels_per_metre; // one CSS pixel in metres
+    let sea = input.sea;
+    let t = input.frame.t;
+    let top = hi[1].max(sea.depth + 1.0);
+
+    // Sky, down to below the deepest trough.
+    mesh.quad([[lo[0], sea.depth - 20.0], [hi[0], sea.depth - 20.0], [hi[0], top], [lo[0], top]], [SKY_HORIZON, SKY_HORIZON, SKY_TOP, SKY_TOP]);
+
+    // Water column under the instantaneous surface, in vertical strips.
+    let strips = 240;
+    let bottom = lo[1].min(0.0);
+    let shade = |z: f64| {
+        let a = (z / sea.depth).clamp(0.0, 1.0) as f32;
+        [0, 1, 2, 3].map(|i| WATER_DEEP[i] + a * (WATER_TOP[i] - WATER_DEEP[i]))
+    };
+    let mut prev = (lo[0], sea.surface(lo[0], t));
+    for i in 1..=strips {
+        let x = lo[0] + (hi[0] - lo[0]) * i as f64 / strips as f64;
+        let z = sea.surface(x, t);
+        mesh.quad([[prev.0, 0.0], [x, 0.0], [x, z], [prev.0, prev.1]], [shade(0.0), shade(0.0), shade(z), shade(prev.1)]);
+        prev = (x, z);
+    }
+    // The seabed.
+    mesh.quad([[lo[0], bottom - 1.0], [hi[0], bottom - 1.0], [hi[0], 0.0], [lo[0], 0.0]], [SEABED_DEEP, SEABED_DEEP, SEABED, SEABED]);
+
+    // Current arrows at three heights, where there is a current.
+    if !sea.current.is_zero() {
+        let spacing = (hi[0] - lo[0]) / 6.0;
+        for level in [0.25, 0.55, 0.85] {
+            let z = sea.depth * level;
+            let (u, _) = sea.current.speed_and_shear(z);
+            let length = u.signum() * (u.abs() * 6.0).min(spacing * 0.6).max(8.0 * px * 3.0);
+            for j in 0..6 {
+                let x = lo[0] + spacing * (j as f64 + 0.5);
+                let tip = [x + length, z];
+                mesh.segment([x, z], tip, 2.0 * px, ARROW);
+                let back = -length.signum() * 8.0 * px;
+                mesh.tri([tip, [tip[0] + back, z + 4.0 * px], [tip[0] + back, z - 4.0 * px]], [ARROW; 3]);
+            }
+        }
+    }
+
+    // Lines: thick strokes coloured by segment tension, then masses, then anchors.
+    let scale = if input.tension_scale > 0.0 { input.tension_scale } else { 1.0 };
+    for line in &input.frame.lines {
+        for (j, w) in line.points.windows(2).enumerate() {
+            let c = tension_colour(line.tension.get(j).copied().unwrap_or(0.0) / scale);
+            mesh.segment(w[0], w[1], 3.5 * px, c);
+        }
+        let n = line.points.len();
+        for p in &line.points[1..n.saturating_sub(1)] {
+            mesh.disc(*p, 2.6 * px, NODE);
+        }
+        if let Some(a) = line.points.last() {
+            let s = 7.0 * px;
+            mesh.tri([[a[0] - s, a[1] - s * 0.6], [a[0] + s, a[1] - s * 0.6], [a[0], a[1] + s]], [ANCHOR; 3]);
+        }
+    }
+
+    // The buoy, rotated about G, with its edge and waterline.
+    let [gx, gz, theta] = input.frame.body;
+    let (s, c) = theta.sin_cos();
+    let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
+    let (r, base, lid) = (input.buoy_diameter / 2.0, -input.buoy_gk, input.buoy_height - input.buoy_gk);
+    let e = 1.5 * px;
+    mesh.quad([corner(-r - e, base - e), corner(r + e, base - e), corner(r + e, lid + e), corner(-r - e, lid + e)], [BUOY_EDGE; 4]);
+    mesh.quad([corner(-r, base), corner(r, base), corner(r, lid), corner(-r, lid)], [BUOY; 4]);
+    // The waterline: where the horizontal surface at G, world height z_s,
+    // crosses each side bx = ±r of the hull: gz + bx sin θ + bz cos θ = z_s.
+    let zw = sea.surface(gx, t) - gz;
+    if c > 0.2 {
+        let (left, right) = ((zw + r * s) / c, (zw - r * s) / c);
+        if left > base && left < lid && right > base && right < lid {
+            mesh.segment(corner(-r, left), corner(r, right), 2.0 * px, WATERLINE);
+        }
+    }
+    mesh.disc([gx, gz], 2.0 * px, BUOY_EDGE);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn view_maps_world_to_pixels_and_back() {
+        let v = View::fit([-10.0, -5.0], [90.0, 60.0], 800.0, 500.0);
+        for &(x, z) in &[(0.0, 0.0), (28.9, 50.3), (-7.0, 12.0)] {
+            let p = v.pixel(x, z);
+            let w = v.world(p[0], p[1]);
+            assert!((w[0] - x).abs() < 1e-4 && (w[1] - z).abs() < 1e-4);
+        }
+        let (lo, hi) = v.bounds();
+        assert!(lo[0] <= -10.0 && lo[1] <= -5.0 && hi[0] >= 90.0 && hi[1] >= 60.0, "the fitted box is visible");
+    }
+
+    #[test]
+    fn zoom_keeps_the_point_under_the_cursor() {
+        let mut v = View::fit([0.0, 0.0], [100.0, 50.0], 800.0, 400.0);
+        let before = v.world(200.0, 100.0);
+        v.zoom_at(2.5, 200.0, 100.0);
+        let after = v.world(200.0, 100.0);
+        assert!((before[0] - after[0]).abs() < 1e-9 && (before[1] - after[1]).abs() < 1e-9);
+    }
+
+    #[test]
+    fn tension_colours_run_from_dark_purple_to_yellow_and_never_nan() {
+        assert_eq!(tension_colour(0.0)[..3], VIRIDIS[0]);
+        assert_eq!(tension_colour(1.0)[..3], VIRIDIS[8]);
+        assert_eq!(tension_colour(f64::NAN), tension_colour(0.0));
+        assert_eq!(tension_colour(7.0), tension_colour(1.0));
+        // Lightness rises along the map.
+        let lum = |c: [f32; 4]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+        assert!((1..=20).all(|i| lum(tension_colour(i as f64 / 20.0)) > lum(tension_colour((i - 1) as f64 / 20.0))));
+    }
+}

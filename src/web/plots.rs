@@ -1,0 +1,120 @@
+//! Time-series plots on HTML canvases, drawn with plotters' canvas backend.
+
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+/// One curve: its legend label, values and colour.
+pub struct Curve<'a> {
+    pub label: String,
+    pub values: &'a [f64],
+    pub colour: RGBColor,
+}
+
+/// Where the plotting area lies, so the page can map the pointer to a time.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Geometry {
+    pub left: f64,
+    pub right: f64,
+    pub t0: f64,
+    pub t1: f64,
+}
+
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+];
+
+/// Indices of at most ~2·`buckets` samples that keep each bucket's minimum
+/// and maximum, so peaks survive the thinning.
+fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
+    if values.len() <= 2 * buckets {
+        return (0..values.len()).collect();
+    }
+    let size = values.len().div_ceil(buckets);
+    let mut out = Vec::with_capacity(2 * buckets + 1);
+    for start in (0..values.len()).step_by(size) {
+        let end = (start + size).min(values.len());
+        let (mut lo, mut hi) = (start, start);
+        for i in start..end {
+            if values[i] < values[lo] {
+                lo = i;
+            }
+            if values[i] > values[hi] {
+                hi = i;
+            }
+        }
+        out.push(lo.min(hi));
+        if lo != hi {
+            out.push(lo.max(hi));
+        }
+    }
+    out
+}
+
+/// Draws `curves` against `time` (s) on `canvas`, y in `unit`, the time
+/// axis spanning the whole run.
+pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], curves: &[Curve], duration: f64) -> Result<Geometry, String> {
+    let backend = CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for c in curves {
+        for &v in c.values.iter().filter(|v| v.is_finite()) {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if !lo.is_finite() {
+        lo = 0.0;
+        hi = 1.0;
+    }
+    let pad = ((hi - lo) * 0.08).max(1e-6 * hi.abs().max(1.0));
+    let (lo, hi) = (lo - pad, hi + pad);
+    let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
+    let mut chart = ChartBuilder::on(&root)
+        .margin(6)
+        .caption(title, ("sans-serif", 14))
+        .x_label_area_size(26)
+        .y_label_area_size(62)
+        .build_cartesian_2d(0.0..t1, lo..hi)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(unit)
+        .x_labels(6)
+        .y_labels(5)
+        .label_style(("sans-serif", 11))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for c in curves {
+        let idx = thin(c.values, 700);
+        let colour = c.colour;
+        chart
+            .draw_series(LineSeries::new(idx.iter().map(|&i| (time[i], c.values[i])).filter(|p| p.1.is_finite()), colour.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label(c.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+    }
+    if curves.len() > 1 {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(200, 200, 200))
+            .label_font(("sans-serif", 11))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())?;
+    let (xr, _) = chart.plotting_area().get_pixel_range();
+    Ok(Geometry { left: f64::from(xr.start), right: f64::from(xr.end), t0: 0.0, t1 })
+}
