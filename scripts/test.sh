@@ -1,7 +1,17 @@
 #!/usr/bin/env bash
-# Runs every test: the native validation suite (cargo test, release-optimised
-# so the physics runs at full speed).
+# Runs every test: the native validation suite, then the browser tests of
+# the page in headless Chromium (both the WebGL2 and the WebGPU path).
+# Installs what a fresh machine lacks first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "==> cargo test (native validation tests)"
 cargo test --release
+
+. scripts/web-tools.sh
+ensure_web_tools
+ensure_chromium
+say "building the page (trunk build)"
+rm -rf dist
+trunk build --release
+say "browser tests (node --test, playwright-core, headless Chromium)"
+(cd web && node --test --test-concurrency=1 tests/)

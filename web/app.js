@@ -618,7 +618,7 @@ class App {
     }
     this.stats.frames++;
     const drawMs = performance.now() - t0 - solveMs;
-    this.frameTimes.push({ dt: dt * 1000, solveMs, drawMs });
+    this.frameTimes.push({ dt: dt * 1000, solveMs, drawMs, plotMs: this.plotMs ?? 0 });
     if (this.frameTimes.length > 120) this.frameTimes.shift();
     const t = this.viewIndex == null ? this.lab.time() : this.viewIndex * this.lab.output_interval();
     $("clock").textContent = `t = ${fmt(t, 1)} s`;
@@ -627,7 +627,9 @@ class App {
     this.updateScaleBar();
     if (now - this.lastPlots > 250) {
       this.lastPlots = now;
+      const p0 = performance.now();
       this.drawPlots();
+      this.plotMs = performance.now() - p0;
     }
     const fps = this.frameTimes.length > 1 ? 1000 / (this.frameTimes.reduce((a, f) => a + f.dt, 0) / this.frameTimes.length) : 0;
     const state = this.lab.failed() ? "stopped: diverged" : this.lab.status();

@@ -50,9 +50,11 @@ fn report_appendix_b() -> Scenario {
         name: "report-appendix-b".into(),
         notes: "Appendix B of NRC TR-2012-04: the test problem's buoy on two of its lines, in a regular Stokes wave \
                 T = 7 s, H = 3 m (λ = 76 m in 50 m of water) with the 1 m/s current. The report gives the second anchor as \
-                (0, 20); read here as 20 m along the seabed, (20, 0). M0 = 3.0e5 kg as in the test problem."
+                (0, 20); read here as 20 m along the seabed, (20, 0). M0 = 3.0e5 kg as in the test problem. The wave grows \
+                over its first two periods (waves.ramp_time = 14 s; set it to 0 for an abrupt start, which snaps line 1 \
+                to about 1.6 MN in the first seconds)."
             .into(),
-        waves: Waves { kind: WaveKind::Stokes2, height: 3.0, period: Some(7.0), ..Waves::default() },
+        waves: Waves { kind: WaveKind::Stokes2, height: 3.0, period: Some(7.0), ramp_time: 14.0, ..Waves::default() },
         lines: vec![Line { name: "line 1".into(), ..report_line(0.0) }, Line { name: "line 2".into(), ..report_line(20.0) }],
         ..base
     }

@@ -71,6 +71,9 @@ pub struct Lab {
     /// Largest tension seen, the top of the colour map (N).
     tension_scale: f64,
     wall_ms: f64,
+    /// The simulated time the page's clock has asked for (s). Steps overshoot
+    /// it a little; it is kept apart so that the overshoot never accumulates.
+    clock: f64,
 }
 
 #[wasm_bindgen]
@@ -84,27 +87,34 @@ impl Lab {
         }
         let scenario = Scenario::from_json(json).map_err(|e| e.to_string())?;
         let sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
-        let mut lab = Lab { sim, tension_scale: 0.0, wall_ms: 0.0 };
+        let mut lab = Lab { sim, tension_scale: 0.0, wall_ms: 0.0, clock: 0.0 };
         lab.update_scale();
         Ok(lab)
     }
 
+    /// The colour map spans the largest top tension of the last 30 s,
+    /// rounded up to 1, 2 or 5 × 10^k N so the legend reads cleanly (a
+    /// start-up snap does not wash out the colours for the rest of the run).
     fn update_scale(&mut self) {
         let r = self.sim.results();
-        let peak = r.lines.iter().flat_map(|l| l.top_tension.iter()).fold(0.0f64, |a, &v| a.max(v));
-        if peak > self.tension_scale {
-            // Round up to 1, 2 or 5 × 10^k so the legend reads cleanly.
+        let window = (30.0 / self.sim.scenario.solver.output_interval).ceil() as usize;
+        let from = r.len().saturating_sub(window.max(1));
+        let peak = r.lines.iter().flat_map(|l| l.top_tension[from..].iter()).fold(0.0f64, |a, &v| a.max(v));
+        if peak > 0.0 && peak.is_finite() {
             let e = 10f64.powf(peak.log10().floor());
             let m = [1.0, 2.0, 5.0, 10.0].into_iter().find(|m| m * e >= peak).unwrap_or(10.0);
             self.tension_scale = m * e;
         }
     }
 
-    /// Advances simulated time by `dt` (s), spending at most `budget_ms` of
-    /// wall time; returns the simulated time reached.
+    /// Moves the clock on by `dt` (s of simulated time) and steps towards
+    /// it, spending at most `budget_ms` of wall time; returns the simulated
+    /// time reached. A solver that cannot keep up lags at most 0.25 s behind
+    /// the clock, so the picture slows down instead of freezing.
     pub fn advance(&mut self, dt: f64, budget_ms: f64) -> f64 {
         let start = now_ms();
-        let target = self.sim.time() + dt.max(0.0);
+        self.clock += dt.max(0.0);
+        let target = self.clock;
         let mut steps = 0u32;
         while *self.sim.status() == Status::Running && self.sim.time() < target {
             self.sim.step();
@@ -115,6 +125,9 @@ impl Lab {
         }
         self.wall_ms += now_ms() - start;
         self.update_scale();
+        if self.sim.time() < self.clock - 0.25 {
+            self.clock = self.sim.time() + 0.25;
+        }
         self.sim.time()
     }
 
@@ -252,6 +265,16 @@ impl Lab {
             })
             .collect();
         Frame { t: r.time[index], body: [r.body[0][index], r.body[1][index], r.body[2][index]], lines }
+    }
+
+    /// The live points of line `line`, flattened `[x0, z0, x1, z1, …]` (m).
+    pub fn points(&mut self, line: usize) -> Vec<f64> {
+        self.sim.live_frame().lines.get(line).map(|l| l.points.iter().flatten().copied().collect()).unwrap_or_default()
+    }
+
+    /// The buoy's live pose `[x m, z m, θ rad]`.
+    pub fn pose(&mut self) -> Vec<f64> {
+        self.sim.live_frame().body.to_vec()
     }
 
     /// The world box the scene should show (m): `[xmin, zmin, xmax, zmax]`.

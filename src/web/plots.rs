@@ -80,6 +80,7 @@ pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], cu
     let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
     let mut chart = ChartBuilder::on(&root)
         .margin(6)
+        .margin_right(20)
         .caption(title, ("sans-serif", 14))
         .x_label_area_size(26)
         .y_label_area_size(62)

@@ -1,0 +1,199 @@
+// Browser tests of the page in headless Chromium, on both graphics paths:
+// WebGL2 (GPU disabled: ANGLE on SwiftShader) and WebGPU (SwiftShader Vulkan).
+// Serves ../dist (built by `trunk build`) on a loopback port.
+import { test, describe, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { createServer } from "node:http";
+import { readFile, mkdir, writeFile } from "node:fs/promises";
+import { extname, join, normalize } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { PNG } from "pngjs";
+
+const here = fileURLToPath(new URL(".", import.meta.url));
+const dist = join(here, "..", "..", "dist");
+const artifacts = join(here, "..", "test-results");
+const TYPES = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
+
+const COMMON = ["--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"];
+const MODES = {
+  webgl: { args: [...COMMON, "--disable-gpu"], backend: "WebGL2" },
+  webgpu: { args: [...COMMON, "--enable-unsafe-webgpu", "--use-angle=swiftshader", "--enable-features=Vulkan", "--use-vulkan=swiftshader"], backend: "WebGPU" },
+};
+
+let server;
+let base;
+const requests = [];
+before(async () => {
+  server = createServer(async (req, res) => {
+    requests.push(req.url);
+    const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname)).replace(/^(\.\.[/\\])+/, "");
+    const file = join(dist, path.endsWith("/") ? path + "index.html" : path);
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end();
+    }
+  });
+  await new Promise((r) => server.listen(0, "127.0.0.1", r));
+  base = `http://127.0.0.1:${server.address().port}/`;
+  await mkdir(artifacts, { recursive: true });
+});
+after(() => server?.close());
+
+function pixel(png, x, y) {
+  const i = (Math.round(y) * png.width + Math.round(x)) * 4;
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+const isBlueWater = ([r, g, b]) => b > 80 && b > r + 40 && b > g;
+const isSand = ([r, g, b]) => r > 150 && r > b + 40 && g > 110;
+const isSky = ([r, g, b]) => b > 200 && g > 180 && r > 140;
+const isBuoy = ([r, g, b]) => r > 200 && g > 150 && b < 100;
+
+for (const [mode, cfg] of Object.entries(MODES)) {
+  describe(`page on ${cfg.backend}`, () => {
+    let browser;
+    let page;
+    const errors = [];
+    before(async () => {
+      browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
+      page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true });
+      page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+    });
+    after(async () => browser?.close());
+
+    const pause = () => page.evaluate(() => { moorlab.playing = false; moorlab.updatePlay(); });
+    const play = () => page.evaluate(() => { moorlab.playing = true; moorlab.viewIndex = null; moorlab.updatePlay(); });
+    const shot = async () => PNG.sync.read(await page.locator("#scene").screenshot());
+
+    test("loads without console errors, on the expected backend", async () => {
+      assert.equal(await page.textContent("#backend"), cfg.backend);
+      const first = await page.evaluate(() => moorlab.stats.firstFrameMs);
+      console.log(`${cfg.backend}: first frame drawn ${first.toFixed(0)} ms after navigation`);
+      assert.deepEqual(errors, []);
+      assert.ok(requests.every((u) => !/^https?:/.test(u)), "only the page's own files are requested");
+    });
+
+    test("the canvas shows sky, sea, seabed, buoy and lines where they are", async () => {
+      await pause();
+      await page.waitForTimeout(200);
+      const png = await shot();
+      const at = (x, z) => page.evaluate(([x, z]) => moorlab.scene.pixel(x, z), [x, z]);
+      const [gx, gz] = await page.evaluate(() => moorlab.lab.pose());
+      const depth = await page.evaluate(() => moorlab.scenario.environment.depth);
+      const [bx, by] = await at(gx, gz - 1.5); // inside the hull, below G
+      assert.ok(isBuoy(pixel(png, bx, by)), `buoy at (${bx}, ${by}): ${pixel(png, bx, by)}`);
+      const [wx, wy] = await at(gx - 30, depth * 0.5);
+      assert.ok(isBlueWater(pixel(png, wx, wy)), `water: ${pixel(png, wx, wy)}`);
+      const [sx, sy] = await at(gx - 30, -1.0);
+      assert.ok(isSand(pixel(png, sx, sy)), `seabed: ${pixel(png, sx, sy)}`);
+      const [kx, ky] = await at(gx - 30, depth + 6);
+      assert.ok(isSky(pixel(png, kx, ky)), `sky: ${pixel(png, kx, ky)}`);
+      // A lumped mass in the middle of line 1 is drawn dark, not water.
+      const pts = await page.evaluate(() => moorlab.lab.points(0));
+      const k = 2 * Math.floor(pts.length / 4);
+      const [nx, ny] = await at(pts[k], pts[k + 1]);
+      const c = pixel(png, nx, ny);
+      assert.ok(!isBlueWater(c) && c[0] + c[1] + c[2] < 200, `line 1 mass at (${nx}, ${ny}): ${c}`);
+      await writeFile(join(artifacts, `scene-${mode}.png`), PNG.sync.write(png));
+      await page.screenshot({ path: join(artifacts, `page-${mode}.png`), fullPage: true });
+    });
+
+    test("the picture moves while playing and stops on pause", async () => {
+      await play();
+      const a = await shot();
+      await page.waitForTimeout(600);
+      const b = await shot();
+      assert.ok(!a.data.equals(b.data), "playing: the frames differ");
+      await pause();
+      await page.waitForTimeout(150);
+      const c = await shot();
+      await page.waitForTimeout(400);
+      const d = await shot();
+      assert.ok(c.data.equals(d.data), "paused: the picture holds still");
+    });
+
+    test("a bad value shows its error beside the field and the run goes on", async () => {
+      await play();
+      const t0 = await page.evaluate(() => moorlab.lab.time());
+      await page.fill("#f-environment-depth", "abc");
+      assert.match(await page.textContent("#f-environment-depth-err"), /not a finite number/);
+      assert.equal(await page.getAttribute("#f-environment-depth", "aria-invalid"), "true");
+      assert.ok(await page.isDisabled("#apply"));
+      await page.fill("#f-buoy-mass", "-5");
+      assert.match(await page.textContent("#f-buoy-mass-err"), /must be > 0 kg/);
+      await page.waitForTimeout(500);
+      assert.ok((await page.evaluate(() => moorlab.lab.time())) > t0, "the last good scenario keeps running");
+      await page.fill("#f-environment-depth", "50");
+      await page.fill("#f-buoy-mass", "300000");
+      assert.equal(await page.textContent("#f-environment-depth-err"), "");
+      assert.ok(!(await page.isDisabled("#apply")));
+    });
+
+    test("editing a field and applying changes the results", async () => {
+      const before = await page.evaluate(() => JSON.parse(moorlab.lab.readout(0))["x [m]"]);
+      await page.fill("#f-lines-0-length", "64");
+      await page.click("#apply");
+      const after = await page.evaluate(() => JSON.parse(moorlab.lab.readout(0))["x [m]"]);
+      assert.equal(await page.evaluate(() => moorlab.scenario.lines[0].length), 64);
+      assert.ok(Math.abs(after - before) > 0.1, `a longer line moves the equilibrium: ${before} → ${after} m`);
+    });
+
+    test("reset starts again from t = 0", async () => {
+      await play();
+      await page.waitForFunction(() => moorlab.lab.time() > 0.5);
+      await page.click("#reset");
+      assert.equal(await page.evaluate(() => moorlab.lab.time()), 0);
+    });
+
+    test("the CSV download has the command line's header and rows", async () => {
+      await play();
+      await page.waitForFunction(() => moorlab.lab.outputs() > 5);
+      const [download] = await Promise.all([page.waitForEvent("download"), page.click("#dlcsv")]);
+      const text = await readFile(await download.path(), "utf8");
+      const rows = text.trim().split("\n");
+      assert.match(rows[0], /^t \[s\],x \[m\],z \[m\],theta \[rad\],line1_top_tension \[N\]/);
+      assert.ok(rows.length > 5);
+      assert.ok(rows.slice(1).every((r) => r.split(",").every((v) => Number.isFinite(Number(v)))), "every value is a finite number");
+    });
+
+    test("a share link restores the scenario", async () => {
+      await page.click("#share");
+      const url = page.url();
+      assert.match(url, /#s=[A-Za-z0-9_-]+$/);
+      const other = await browser.newPage();
+      await other.goto(url);
+      await other.waitForFunction(() => window.moorlab?.lab);
+      const length = await other.evaluate(() => moorlab.scenario.lines[0].length);
+      assert.equal(length, 64);
+      assert.equal(await other.inputValue("#f-lines-0-length"), "64");
+      // A broken link: a message, and the default scenario.
+      await other.goto(base + "#s=@@not-a-link");
+      await other.reload();
+      await other.waitForFunction(() => window.moorlab?.lab);
+      assert.match(await other.textContent("#message"), /share link could not be used/);
+      await other.close();
+    });
+
+    test("frame time while playing each preset (measured, not asserted)", async () => {
+      for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value))) {
+        await page.selectOption("#preset", name);
+        await play();
+        await page.waitForTimeout(3000);
+        const s = await page.evaluate(() => {
+          const f = moorlab.frameTimes.slice(-60);
+          const mean = (k) => f.reduce((a, x) => a + x[k], 0) / f.length;
+          return { frame: mean("dt"), solve: mean("solveMs"), draw: mean("drawMs"), plots: moorlab.plotMs ?? 0, speed: moorlab.speedFactor };
+        });
+        console.log(`${cfg.backend} ${name}: frame ${s.frame.toFixed(1)} ms (${(1000 / s.frame).toFixed(0)} fps); per frame: solver ${s.solve.toFixed(1)} ms, scene build+submit ${s.draw.toFixed(1)} ms; plots ${s.plots.toFixed(1)} ms every 250 ms; ${s.speed.toFixed(2)}× real time`);
+      }
+      assert.deepEqual(errors, []);
+    });
+  });
+}
