@@ -569,7 +569,7 @@ class App {
   }
 
   updatePlay() {
-    $("play").textContent = this.playing ? "⏸ Pause" : "▶ Play";
+    $("play").textContent = this.playing ? "‖ Pause" : "▶ Play";
     $("play").setAttribute("aria-label", this.playing ? "Pause" : "Play");
     $("play").setAttribute("aria-pressed", String(this.playing));
   }
@@ -632,8 +632,8 @@ class App {
       this.plotMs = performance.now() - p0;
     }
     const fps = this.frameTimes.length > 1 ? 1000 / (this.frameTimes.reduce((a, f) => a + f.dt, 0) / this.frameTimes.length) : 0;
-    const state = this.lab.failed() ? "stopped: diverged" : this.lab.status();
-    $("status").textContent = `t = ${fmt(this.lab.time(), 1)} / ${fmt(this.lab.duration(), 0)} s · ${this.playing ? `${fmt(this.speedFactor, 1)}× real time` : "paused"} · ${state} · ${fmt(fps, 0)} fps`;
+    const state = this.lab.failed() ? "stopped: diverged" : this.lab.status() === "finished" ? "finished" : "ready";
+    $("status").textContent = `t = ${fmt(this.lab.time(), 1)} / ${fmt(this.lab.duration(), 0)} s · ${this.playing ? `${fmt(this.speedFactor, 1)}× real time` : "paused"} · solver ${state} · ${fmt(fps, 0)} fps`;
   }
 
   updateScaleBar() {
