@@ -141,6 +141,7 @@ class App {
     this.frameTimes = [];
     this.speedFactor = 0;
     this.stats = { firstFrameMs: null, frames: 0 };
+    this.dirty = true; // redraw the scene on the next frame even if paused
     window.moorlab = this; // for tests and the curious
   }
 
@@ -222,6 +223,9 @@ class App {
       input.id = id;
       input.dataset.path = path;
       input.setAttribute("aria-describedby", id + "-err");
+      if (opts.min != null || opts.max != null) {
+        input.title = `${opts.min ?? "−∞"} to ${opts.max ?? "∞"}${unit && unit !== "–" ? " " + unit : ""}${opts.optional ? "; blank: automatic" : ""}`;
+      }
       const err = document.createElement("span");
       err.className = "error";
       err.id = id + "-err";
@@ -415,6 +419,8 @@ class App {
       this.resize();
     }
     this.lastPlots = 0;
+    this.dirty = true;
+    this.plotsStale = true;
     return true;
   }
 
@@ -435,6 +441,7 @@ class App {
     c.width = w;
     c.height = h;
     this.scene.resize(w, h, dpr);
+    this.dirty = true;
     if (this.lab && !this.fitted) {
       this.scene.fit(this.lab.extent());
       this.fitted = true;
@@ -451,6 +458,8 @@ class App {
       this.playing = false;
       this.viewIndex = null;
       this.lab?.advance(this.lab.output_interval(), 500);
+      this.dirty = true;
+      this.plotsStale = true;
       this.updatePlay();
     });
     $("reset").addEventListener("click", () => {
@@ -467,6 +476,7 @@ class App {
       this.playing = false;
       const i = Number($("scrub").value);
       this.viewIndex = i >= this.lab.outputs() - 1 ? null : i;
+      this.dirty = true;
       this.updatePlay();
     });
     $("form").addEventListener("submit", (e) => {
@@ -506,6 +516,7 @@ class App {
       e.preventDefault();
       const dpr = window.devicePixelRatio || 1;
       this.scene?.zoom(Math.exp(-e.deltaY * 0.0015), e.offsetX * dpr, e.offsetY * dpr);
+      this.dirty = true;
     }, { passive: false });
     c.addEventListener("pointerdown", (e) => {
       c.setPointerCapture(e.pointerId);
@@ -516,6 +527,7 @@ class App {
       const dpr = window.devicePixelRatio || 1;
       const [px, py] = pointers.get(e.pointerId);
       pointers.set(e.pointerId, [e.offsetX, e.offsetY]);
+      this.dirty = true;
       if (pointers.size === 1) {
         this.scene.pan((e.offsetX - px) * dpr, (e.offsetY - py) * dpr);
       } else if (pointers.size === 2) {
@@ -531,7 +543,10 @@ class App {
     };
     c.addEventListener("pointerup", up);
     c.addEventListener("pointercancel", up);
-    c.addEventListener("dblclick", () => this.scene && this.lab && this.scene.fit(this.lab.extent()));
+    c.addEventListener("dblclick", () => {
+      if (this.scene && this.lab) this.scene.fit(this.lab.extent());
+      this.dirty = true;
+    });
     // Hover readout on the plots.
     const names = [["x [m]"], ["z [m]"], ["theta [rad]"], null];
     ["plot-x", "plot-z", "plot-theta", "plot-tension"].forEach((id, k) => {
@@ -569,6 +584,7 @@ class App {
   }
 
   updatePlay() {
+    this.plotsStale = true; // one more plot after any change of state
     $("play").textContent = this.playing ? "‖ Pause" : "▶ Play";
     $("play").setAttribute("aria-label", this.playing ? "Pause" : "Play");
     $("play").setAttribute("aria-pressed", String(this.playing));
@@ -608,7 +624,9 @@ class App {
     const scrub = $("scrub");
     scrub.max = String(Math.max(0, outputs - 1));
     if (this.viewIndex == null) scrub.value = scrub.max;
-    if (this.scene) {
+    // A paused, untouched scene is not redrawn: it holds still and costs nothing.
+    if (this.scene && (this.playing || this.dirty)) {
+      this.dirty = false;
       try {
         this.scene.draw(this.lab, this.viewIndex ?? 1e9);
       } catch (e) {
@@ -625,7 +643,8 @@ class App {
     const scale = this.lab.tension_scale();
     $("legendmax").textContent = `${fmt(scale / 1000, 0)} kN`;
     this.updateScaleBar();
-    if (now - this.lastPlots > 250) {
+    if (now - this.lastPlots > 250 && (this.playing || this.plotsStale !== false)) {
+      this.plotsStale = false;
       this.lastPlots = now;
       const p0 = performance.now();
       this.drawPlots();

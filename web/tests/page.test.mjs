@@ -48,6 +48,14 @@ function pixel(png, x, y) {
   const i = (Math.round(y) * png.width + Math.round(x)) * 4;
   return [png.data[i], png.data[i + 1], png.data[i + 2]];
 }
+/** Fraction of pixels whose colour differs between two screenshots. */
+function changed(a, b) {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) n++;
+  }
+  return n / (a.width * a.height);
+}
 const isBlueWater = ([r, g, b]) => b > 80 && b > r + 40 && b > g;
 const isSand = ([r, g, b]) => r > 150 && r > b + 40 && g > 110;
 const isSky = ([r, g, b]) => b > 200 && g > 180 && r > 140;
@@ -58,11 +66,13 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     let browser;
     let page;
     const errors = [];
+    const foreign = [];
     before(async () => {
       browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
       page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true });
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
+      page.on("request", (r) => !r.url().startsWith(base) && !/^(data|blob):/.test(r.url()) && foreign.push(r.url()));
       await page.goto(base);
       await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
     });
@@ -77,7 +87,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const first = await page.evaluate(() => moorlab.stats.firstFrameMs);
       console.log(`${cfg.backend}: first frame drawn ${first.toFixed(0)} ms after navigation`);
       assert.deepEqual(errors, []);
-      assert.ok(requests.every((u) => !/^https?:/.test(u)), "only the page's own files are requested");
+      assert.deepEqual(foreign, [], "only the page's own files are requested");
+      assert.ok(requests.length > 0);
     });
 
     test("the canvas shows sky, sea, seabed, buoy and lines where they are", async () => {
@@ -110,13 +121,22 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const a = await shot();
       await page.waitForTimeout(600);
       const b = await shot();
-      assert.ok(!a.data.equals(b.data), "playing: the frames differ");
+      const moving = changed(a, b);
+      assert.ok(moving > 0.005, `playing: the frames differ (${(moving * 100).toFixed(2)}% of pixels)`);
       await pause();
-      await page.waitForTimeout(150);
+      // Let the last playing frame reach the screen, even on a loaded machine.
+      await page.waitForTimeout(500);
       const c = await shot();
       await page.waitForTimeout(400);
       const d = await shot();
-      assert.ok(c.data.equals(d.data), "paused: the picture holds still");
+      // The overlays' anti-aliased corners over the canvas may flicker by a
+      // pixel or two in software compositing; the scene itself must not move.
+      const still = changed(c, d);
+      if (still > 0) {
+        await writeFile(join(artifacts, `paused-a-${mode}.png`), PNG.sync.write(c));
+        await writeFile(join(artifacts, `paused-b-${mode}.png`), PNG.sync.write(d));
+      }
+      assert.ok(still < 0.0001, `paused: the picture holds still (${(still * 100).toFixed(3)}% of pixels changed; both frames saved in test-results)`);
     });
 
     test("a bad value shows its error beside the field and the run goes on", async () => {
