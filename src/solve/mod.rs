@@ -1,5 +1,7 @@
-//! Solvers: time integration ([`integrator`]) and static equilibrium ([`statics`]).
+//! Solvers: time integration ([`integrator`]), static equilibrium
+//! ([`statics`]), and the structured Jacobians both use ([`blocks`]).
 
+pub mod blocks;
 pub mod integrator;
 pub mod statics;
 

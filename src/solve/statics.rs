@@ -13,7 +13,9 @@
 //! with slack segments and nodes resting on the seabed. A solve that does
 //! not converge is an error, never an answer.
 
-use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3};
+use nalgebra::{Vector2, Vector3};
+
+use super::blocks::BlockMatrix;
 
 use crate::catenary::{ElasticCatenary, TouchdownCatenary};
 use crate::physics::body::BodyModel;
@@ -55,15 +57,6 @@ impl Default for StaticOptions {
     }
 }
 
-struct LineJacobian {
-    diag: Vec<Matrix2<f64>>,
-    /// lower[k] = ∂r_k/∂q_(k−1) (k ≥ 1), upper[k] = ∂r_k/∂q_(k+1).
-    lower: Vec<Matrix2<f64>>,
-    upper: Vec<Matrix2<f64>>,
-    /// ∂r_(first mass)/∂q_body and ∂r_body/∂q_(first mass).
-    from_body: SMatrix<f64, 2, 3>,
-    to_body: SMatrix<f64, 3, 2>,
-}
 
 struct Solver<'a> {
     sys: &'a mut System,
@@ -96,156 +89,21 @@ impl Solver<'_> {
             .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
     }
 
-    fn jacobian(&mut self, q: &[f64], r0: &[f64]) -> (Matrix3<f64>, Vec<LineJacobian>) {
-        let nl = self.sys.lines.len();
-        let ns: Vec<usize> = self.sys.lines.iter().map(|l| l.n).collect();
-        let offs: Vec<usize> = (0..nl).map(|i| self.sys.line_offset(i)).collect();
-        let mut jl: Vec<LineJacobian> = ns
-            .iter()
-            .map(|&n| LineJacobian {
-                diag: vec![Matrix2::zeros(); n],
-                lower: vec![Matrix2::zeros(); n],
-                upper: vec![Matrix2::zeros(); n],
-                from_body: SMatrix::zeros(),
-                to_body: SMatrix::zeros(),
-            })
-            .collect();
-        let mut jbb = Matrix3::zeros();
-        let mut qp = q.to_vec();
-        let mut r1 = Vec::new();
-        let node_row = |r: &[f64], off: usize, k: usize| Vector2::new(r[off + 2 * k], r[off + 2 * k + 1]);
-        let step = |v: f64| 1e-9 * v.abs().max(1.0);
-
-        if !self.hold_body {
-            for j in 0..3 {
-                let h = if j == 2 { 1e-9 } else { step(q[j]) };
-                qp[j] = q[j] + h;
-                self.residual(&qp, &mut r1);
-                qp[j] = q[j];
-                let d: Vec<f64> = r1.iter().zip(r0).map(|(a, b)| (a - b) / h).collect();
-                for i in 0..3 {
-                    jbb[(i, j)] = d[i];
-                }
-                for a in 0..nl {
-                    let col = node_row(&d, offs[a], 0);
-                    jl[a].from_body.set_column(j, &col);
-                }
-            }
-        }
-        // Each line's first mass alone: it also moves the body's rows.
-        for a in 0..nl {
-            for c in 0..2 {
-                let idx = offs[a] + c;
-                let h = step(q[idx]);
-                qp[idx] = q[idx] + h;
-                self.residual(&qp, &mut r1);
-                qp[idx] = q[idx];
-                let d: Vec<f64> = r1.iter().zip(r0).map(|(a, b)| (a - b) / h).collect();
-                jl[a].diag[0].set_column(c, &node_row(&d, offs[a], 0));
-                if ns[a] > 1 {
-                    jl[a].lower[1].set_column(c, &node_row(&d, offs[a], 1));
-                }
-                jl[a].to_body.set_column(c, &Vector3::new(d[0], d[1], d[2]));
-            }
-        }
-        // The other masses in three colours: a mass moves only its neighbours' rows.
-        for colour in 0..3 {
-            for c in 0..2 {
-                let mut any = false;
-                let mut hs = vec![0.0; q.len()];
-                for a in 0..nl {
-                    for k in (1..ns[a]).filter(|k| k % 3 == colour) {
-                        let idx = offs[a] + 2 * k + c;
-                        hs[idx] = step(q[idx]);
-                        qp[idx] = q[idx] + hs[idx];
-                        any = true;
-                    }
-                }
-                if !any {
-                    continue;
-                }
-                self.residual(&qp, &mut r1);
-                for a in 0..nl {
-                    for k in (1..ns[a]).filter(|k| k % 3 == colour) {
-                        let idx = offs[a] + 2 * k + c;
-                        qp[idx] = q[idx];
-                        let h = hs[idx];
-                        let d = |kk: usize| (node_row(&r1, offs[a], kk) - node_row(r0, offs[a], kk)) / h;
-                        jl[a].diag[k].set_column(c, &d(k));
-                        jl[a].upper[k - 1].set_column(c, &d(k - 1));
-                        if k + 1 < ns[a] {
-                            jl[a].lower[k + 1].set_column(c, &d(k + 1));
-                        }
-                    }
-                }
-            }
-        }
-        (jbb, jl)
+    /// The Jacobian of the residual at `q`, into `jac`.
+    fn jacobian(&mut self, q: &[f64], r0: &[f64], jac: &mut BlockMatrix) {
+        let hold = self.hold_body;
+        jac.fill_finite_difference(q, r0, 1e-9, hold, |v, out| self.residual(v, out));
     }
 
     /// Solves (−J + μ D) δ = r, D = diag(max(|J_ii|, scale_i / 1 m)).
-    fn solve(&self, jbb: &Matrix3<f64>, jl: &[LineJacobian], r: &[f64], mu: f64) -> Option<Vec<f64>> {
-        let m = r.len();
-        let mut delta = vec![0.0; m];
-        let reg = |jii: f64, s: f64| mu * jii.abs().max(s);
-        // Per line: solve T [Y | Z] = [g | C] with T = −J_line + μD (block
-        // tridiagonal), C = −∂r/∂q_body on the first block row.
-        let mut schur = -jbb;
-        for i in 0..3 {
-            schur[(i, i)] += reg(jbb[(i, i)], self.scale[i]);
-        }
-        let mut rhs_b = Vector3::new(r[0], r[1], r[2]);
-        let mut sols: Vec<Vec<SMatrix<f64, 2, 4>>> = Vec::with_capacity(jl.len());
-        for (a, lj) in jl.iter().enumerate() {
-            let off = self.sys.line_offset(a);
-            let n = lj.diag.len();
-            let mut cprime: Vec<Matrix2<f64>> = Vec::with_capacity(n);
-            let mut dprime: Vec<SMatrix<f64, 2, 4>> = Vec::with_capacity(n);
-            for k in 0..n {
-                let mut dk = -lj.diag[k];
-                for c in 0..2 {
-                    let i = off + 2 * k + c;
-                    dk[(c, c)] += reg(lj.diag[k][(c, c)], self.scale[i]);
-                }
-                let mut b = SMatrix::<f64, 2, 4>::zeros();
-                b[(0, 0)] = r[off + 2 * k];
-                b[(1, 0)] = r[off + 2 * k + 1];
-                if k == 0 {
-                    b.fixed_view_mut::<2, 3>(0, 1).copy_from(&(-lj.from_body));
-                }
-                let lower = -lj.lower[k];
-                if k > 0 {
-                    dk -= lower * cprime[k - 1];
-                    b -= lower * dprime[k - 1];
-                }
-                let inv = dk.try_inverse()?;
-                cprime.push(inv * (-lj.upper[k]));
-                dprime.push(inv * b);
-            }
-            for k in (0..n.saturating_sub(1)).rev() {
-                let next = dprime[k + 1];
-                dprime[k] -= cprime[k] * next;
-            }
-            // Body rows: (−Jbb + μD) δb + (−B) δ_first = r_b.
-            let first = dprime[0];
-            let b = -lj.to_body;
-            schur -= b * first.fixed_view::<2, 3>(0, 1);
-            rhs_b -= b * first.column(0);
-            sols.push(dprime);
-        }
-        let db = if self.hold_body { Vector3::zeros() } else { schur.try_inverse()? * rhs_b };
-        delta[0] = db.x;
-        delta[1] = db.y;
-        delta[2] = db.z;
-        for (a, dp) in sols.iter().enumerate() {
-            let off = self.sys.line_offset(a);
-            for (k, s) in dp.iter().enumerate() {
-                let v = s.column(0) - s.fixed_view::<2, 3>(0, 1) * db;
-                delta[off + 2 * k] = v.x;
-                delta[off + 2 * k + 1] = v.y;
-            }
-        }
-        delta.iter().all(|v| v.is_finite()).then_some(delta)
+    fn solve(&self, jac: &BlockMatrix, r: &[f64], mu: f64) -> Option<Vec<f64>> {
+        let mut a = jac.clone();
+        a.combine(-1.0, jac, 0.0);
+        let d: Vec<f64> = jac.diagonal().iter().zip(&self.scale).map(|(j, s)| mu * j.abs().max(*s)).collect();
+        a.add_diagonal(&d);
+        let mut delta = vec![0.0; r.len()];
+        a.solve(r, self.hold_body, &mut delta)?;
+        Some(delta)
     }
 }
 
@@ -330,14 +188,15 @@ impl Solver<'_> {
         let mut merit = self.merit(&r);
         let mut mu = 0.0f64;
         let mut trial_r = Vec::new();
+        let mut jac = BlockMatrix::zeros(self.sys);
         for iter in 0..max_iter {
             if r.iter().zip(tol).all(|(v, t)| v.abs() <= *t) && q.iter().all(|v| v.is_finite()) {
                 return Ok(iter);
             }
-            let (jbb, jl) = self.jacobian(q, &r);
+            self.jacobian(q, &r, &mut jac);
             let mut accepted = false;
             while !accepted && mu <= 1e12 {
-                let Some(delta) = self.solve(&jbb, &jl, &r, mu) else {
+                let Some(delta) = self.solve(&jac, &r, mu) else {
                     mu = (mu * 10.0).max(1e-6);
                     continue;
                 };
@@ -553,8 +412,9 @@ mod tests {
         let q = guess[..m].to_vec();
         let mut r = Vec::new();
         solver.residual(&q, &mut r);
-        let (jbb, jl) = solver.jacobian(&q, &r);
-        let delta = solver.solve(&jbb, &jl, &r, 0.0).unwrap();
+        let mut jac = BlockMatrix::zeros(solver.sys);
+        solver.jacobian(&q, &r, &mut jac);
+        let delta = solver.solve(&jac, &r, 0.0).unwrap();
         // Dense J by one column at a time.
         let mut jd = vec![vec![0.0; m]; m];
         let mut r1 = Vec::new();
