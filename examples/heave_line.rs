@@ -5,13 +5,16 @@
 //! Prints JSON: median wall time over the runs, steps, RHS evaluations, and
 //! the steady (second half of the run) max and min top-segment tension.
 //!
-//! `cargo run --release --example heave_line -- [RUNS] [MASSES] [LINES] [DURATION]`
+//! `cargo run --release --example heave_line -- [RUNS] [MASSES] [LINES] [DURATION] [dopri5|rosenbrock] [TOL]`
 
-use moorlab::scenario::{preset, MotionKind, Pose};
+use moorlab::scenario::{preset, IntegratorKind, MotionKind, Pose};
 use moorlab::Simulation;
 
 fn main() {
-    let args: Vec<f64> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
+    let words: Vec<String> = std::env::args().skip(1).collect();
+    let integrator = if words.iter().any(|w| w == "rosenbrock") { IntegratorKind::Rosenbrock } else { IntegratorKind::Dopri5 };
+    let args: Vec<f64> = words.iter().filter_map(|a| a.parse().ok()).collect();
+    let tol = args.get(4).copied().unwrap_or(1e-6);
     let runs = args.first().map_or(5, |&v| v as usize).max(1);
     let masses = args.get(1).map_or(10, |&v| v as usize);
     let lines = args.get(2).map_or(1, |&v| v as usize);
@@ -27,6 +30,9 @@ fn main() {
     let first = s.lines[0].clone();
     s.lines = (0..lines).map(|_| first.clone()).collect();
     s.solver.duration = duration;
+    s.solver.integrator = integrator;
+    s.solver.rtol = tol;
+    s.solver.atol = tol;
     s.solver.output_interval = 0.05;
     let mut walls = Vec::new();
     let mut last = None;

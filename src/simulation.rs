@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 use crate::physics::System;
 use crate::results::Results;
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
-use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, StaticError, StaticOptions};
+use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW, StaticError, StaticOptions};
 
 /// Why a simulation could not start or go on.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -101,6 +101,7 @@ impl Simulation {
         let sv = &scenario.solver;
         let integrator: Box<dyn Integrator> = match sv.integrator {
             IntegratorKind::Dopri5 => Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
+            IntegratorKind::Rosenbrock => Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
         };
         let mut sim = Simulation {
             scenario: scenario.clone(),

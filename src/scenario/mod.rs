@@ -400,6 +400,9 @@ pub enum IntegratorKind {
     /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.
     #[default]
     Dopri5,
+    /// Linearly implicit Rosenbrock–W ROS2 (order 2(1)) on the structured
+    /// Jacobian: the step follows accuracy, not the stiff axial modes.
+    Rosenbrock,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]

@@ -10,11 +10,19 @@
 pub trait OdeSystem {
     /// `dx = f(t, x)`.
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
+    /// The coupled system behind `f`, for integrators that use its structure.
+    fn as_system(&mut self) -> Option<&mut crate::physics::System> {
+        None
+    }
 }
 
 impl OdeSystem for crate::physics::System {
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         crate::physics::System::derivatives(self, t, x, dx)
+    }
+
+    fn as_system(&mut self) -> Option<&mut crate::physics::System> {
+        Some(self)
     }
 }
 

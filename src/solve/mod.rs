@@ -1,9 +1,12 @@
-//! Solvers: time integration ([`integrator`]), static equilibrium
+//! Solvers: time integration ([`integrator`]: the interface and
+//! Dormand–Prince; [`rosenbrock`]: linearly implicit ROS2), static equilibrium
 //! ([`statics`]), and the structured Jacobians both use ([`blocks`]).
 
 pub mod blocks;
 pub mod integrator;
+pub mod rosenbrock;
 pub mod statics;
 
 pub use integrator::{DormandPrince, Integrator, IntegratorError, OdeSystem, StepCounts};
+pub use rosenbrock::RosenbrockW;
 pub use statics::{initial_guess, solve_static, StaticError, StaticOptions, StaticSolution};
