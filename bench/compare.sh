@@ -17,7 +17,7 @@ ML=target/release/examples/heave_line
 echo "==> running both, 5 times each"
 md=$("$VENV/bin/python" bench/moordyn_line.py 5)
 ml=$("$ML" 5)
-mr=$("$ML" 5 10 1 300 rosenbrock 0.001)
+mr=$("$ML" 5 10 1 300 rosenbrock 0.0001)
 scaling=()
 for n in 10 20 50 100 200 400; do scaling+=("$("$ML" 1 "$n" 1 20)"); done
 for nl in 1 2 4 8; do scaling+=("$("$ML" 1 100 "$nl" 20)"); done
@@ -28,7 +28,7 @@ print()
 print("Report test line, fairlead heave 1.5 m at 7 s, 300 s simulated (median of 5 runs)")
 print(f"{'':28}{'wall (s)':>10}{'max T (kN)':>12}{'min T (kN)':>12}")
 print(f"{'MoorDyn 2.7.2, RK2 5 ms':28}{md['wall_seconds']:10.3f}{md['max_tension']/1e3:12.2f}{md['min_tension']/1e3:12.2f}")
-for name, r in [("Moorlab, Dormand-Prince 1e-6", ml), ("Moorlab, Rosenbrock-W 1e-3", mr)]:
+for name, r in [("Moorlab, Dormand-Prince 1e-6", ml), ("Moorlab, Rosenbrock-W 1e-4", mr)]:
     print(f"{name:28}{r['wall_seconds']:10.3f}{r['max_tension']/1e3:12.2f}{r['min_tension']/1e3:12.2f}")
 for name, r in [("Dormand-Prince", ml), ("Rosenbrock-W", mr)]:
     print(f"{name}: {md['wall_seconds']/r['wall_seconds']:.2f}x MoorDyn's speed; tension vs MoorDyn: max {100*(r['max_tension']/md['max_tension']-1):+.2f}%, min {100*(r['min_tension']/md['min_tension']-1):+.2f}% (steady, t > 150 s); {r['steps']} steps, {r['rhs_evaluations']} RHS evaluations")

@@ -61,6 +61,11 @@ pub struct Simulation {
     scratch: Vec<f64>,
     /// The state before the step under way, restored if it diverges.
     last_good: Vec<f64>,
+    /// Slopes at both ends of a step and an interpolated state, for outputs
+    /// that fall inside a step.
+    slope_before: Vec<f64>,
+    slope_after: Vec<f64>,
+    between: Vec<f64>,
     /// Static solution the run started from (the state before any offset).
     equilibrium: Vec<f64>,
 }
@@ -101,7 +106,7 @@ impl Simulation {
         let sv = &scenario.solver;
         let integrator: Box<dyn Integrator> = match sv.integrator {
             IntegratorKind::Dopri5 => Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
-            IntegratorKind::Rosenbrock => Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
+            IntegratorKind::Rosenbrock => Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step)),
         };
         let mut sim = Simulation {
             scenario: scenario.clone(),
@@ -114,6 +119,9 @@ impl Simulation {
             status: Status::Running,
             scratch: Vec::new(),
             last_good: vec![0.0; 2 * m],
+            slope_before: vec![0.0; 2 * m],
+            slope_after: vec![0.0; 2 * m],
+            between: vec![0.0; 2 * m],
             equilibrium,
         };
         sim.results.record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
@@ -180,7 +188,8 @@ impl Simulation {
             return &self.status;
         }
         let end = self.scenario.solver.duration;
-        let t_stop = self.output_time(self.next_output);
+        let strides = self.integrator.strides_outputs();
+        let t_stop = if strides { end } else { self.output_time(self.next_output) };
         self.last_good.copy_from_slice(&self.x);
         let t_before = self.t;
         let failure = match self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop) {
@@ -201,7 +210,9 @@ impl Simulation {
             self.status = Status::Failed(SimError::Diverged { t: t_before, reason, hint });
             return &self.status;
         }
-        if self.t >= t_stop {
+        if strides {
+            self.record_within(t_before);
+        } else if self.t >= t_stop {
             self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
             self.next_output += 1;
         }
@@ -209,6 +220,39 @@ impl Simulation {
             self.status = Status::Finished;
         }
         &self.status
+    }
+
+    /// Records every output time in the step just taken from `t0`, by cubic
+    /// Hermite interpolation between its ends (fourth-order accurate in the
+    /// step, like the solution it interpolates).
+    fn record_within(&mut self, t0: f64) {
+        let t1 = self.t;
+        let h = t1 - t0;
+        let mut slopes = false;
+        while self.next_output_due(t1) {
+            let tk = self.output_time(self.next_output);
+            if tk >= t1 || h <= 0.0 {
+                self.results.record(&mut self.system, t1, &self.x, &mut self.scratch);
+            } else {
+                if !slopes {
+                    self.system.derivatives(t0, &self.last_good, &mut self.slope_before);
+                    self.system.derivatives(t1, &self.x, &mut self.slope_after);
+                    slopes = true;
+                }
+                let s = (tk - t0) / h;
+                let (h00, h10, h01, h11) = (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
+                for i in 0..self.x.len() {
+                    self.between[i] = h00 * self.last_good[i] + h10 * h * self.slope_before[i] + h01 * self.x[i] + h11 * h * self.slope_after[i];
+                }
+                self.results.record(&mut self.system, tk, &self.between, &mut self.scratch);
+            }
+            self.next_output += 1;
+        }
+    }
+
+    fn next_output_due(&self, t: f64) -> bool {
+        let last = (self.scenario.solver.duration / self.scenario.solver.output_interval).ceil() as usize;
+        self.next_output <= last && self.output_time(self.next_output) <= t + 1e-9 * t.abs().max(1.0)
     }
 
     /// Advances until simulated time `t_target` (capped at the duration),

@@ -23,6 +23,13 @@ pub struct LineBlocks {
     pub to_body: SMatrix<f64, 3, 2>,
 }
 
+/// Scratch space of [`BlockMatrix::solve_with`].
+#[derive(Clone, Debug, Default)]
+pub struct SolveWork {
+    cprime: Vec<Matrix2<f64>>,
+    sols: Vec<Vec<SMatrix<f64, 2, 4>>>,
+}
+
 /// A square matrix over the system's generalised coordinates with the
 /// coupling structure of the model.
 #[derive(Clone, Debug, PartialEq)]
@@ -215,16 +222,23 @@ impl BlockMatrix {
     /// Solves `self · x = rhs`. With `hold_body` the body's unknowns are
     /// fixed at zero and its rows ignored. `None` if a block is singular.
     pub fn solve(&self, rhs: &[f64], hold_body: bool, x: &mut [f64]) -> Option<()> {
+        self.solve_with(rhs, hold_body, x, &mut SolveWork::default())
+    }
+
+    /// [`BlockMatrix::solve`] with reusable workspace (no allocation once warm).
+    pub fn solve_with(&self, rhs: &[f64], hold_body: bool, x: &mut [f64], work: &mut SolveWork) -> Option<()> {
         // Per line: T [Y | Z] = [g | C], T the band, C the body coupling on
         // the first block row; then the body from its Schur complement.
         let mut schur = self.body;
         let mut rhs_b = Vector3::new(rhs[0], rhs[1], rhs[2]);
-        let mut sols: Vec<Vec<SMatrix<f64, 2, 4>>> = Vec::with_capacity(self.lines.len());
+        work.sols.resize_with(self.lines.len(), Vec::new);
         for (a, lb) in self.lines.iter().enumerate() {
             let off = self.offsets[a];
             let n = lb.diag.len();
-            let mut cprime: Vec<Matrix2<f64>> = Vec::with_capacity(n);
-            let mut dprime: Vec<SMatrix<f64, 2, 4>> = Vec::with_capacity(n);
+            let cprime = &mut work.cprime;
+            cprime.clear();
+            let dprime = &mut work.sols[a];
+            dprime.clear();
             for k in 0..n {
                 let mut dk = lb.diag[k];
                 let mut b = SMatrix::<f64, 2, 4>::zeros();
@@ -248,13 +262,12 @@ impl BlockMatrix {
             let first = dprime[0];
             schur -= lb.to_body * first.fixed_view::<2, 3>(0, 1);
             rhs_b -= lb.to_body * first.column(0);
-            sols.push(dprime);
         }
         let xb = if hold_body { Vector3::zeros() } else { schur.try_inverse()? * rhs_b };
         x[0] = xb.x;
         x[1] = xb.y;
         x[2] = xb.z;
-        for (a, dp) in sols.iter().enumerate() {
+        for (a, dp) in work.sols.iter().enumerate() {
             let off = self.offsets[a];
             for (k, s) in dp.iter().enumerate() {
                 let v = s.column(0) - s.fixed_view::<2, 3>(0, 1) * xb;

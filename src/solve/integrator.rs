@@ -52,6 +52,12 @@ pub trait Integrator {
     fn counts(&self) -> StepCounts;
     /// The step size it would try next (s).
     fn step_size(&self) -> f64;
+    /// Whether its steps may stride over output times, the outputs being
+    /// interpolated (true for schemes whose steps are much longer than the
+    /// output interval); otherwise every output time is a step's end.
+    fn strides_outputs(&self) -> bool {
+        false
+    }
 }
 
 // Dormand–Prince 5(4) tableau.

@@ -1,15 +1,15 @@
 //! A linearly implicit integrator whose step is limited by accuracy, not by
 //! the stiff axial modes of short segments (MODEL.md, "Equations of motion").
 //!
-//! ROS2, the two-stage Rosenbrock–W method of Verwer, Spee, Blom and
-//! Hundsdorfer (SIAM J. Sci. Comput. 20, 1999), γ = 1 + 1/√2: second order
-//! with any approximation of the Jacobian, L-stable, with an embedded
-//! first-order solution for error control:
+//! ROS34PW2, the four-stage Rosenbrock–W method of Rang and Angermann (BIT
+//! Numer. Math. 45, 2005): third order with any approximation J of the
+//! Jacobian, L-stable, stiffly accurate, with an embedded second-order
+//! solution for error control. In the form of Hairer and Wanner (Solving
+//! ODEs II, IV.7):
 //!
 //! ```text
-//! (I − γhJ) k1 = f(t, y) + γh ∂f/∂t
-//! (I − γhJ) k2 = f(t + h, y + h k1) − 2 k1 − γh ∂f/∂t
-//! y' = y + h (3/2 k1 + 1/2 k2),   error ≈ h/2 (k1 + k2)
+//! (I − γhJ) k_i = h f(t + c_i h, y + Σ_j α_ij k_j) + hJ Σ_j γ_ij k_j + γ_i h² ∂f/∂t
+//! y' = y + Σ b_i k_i,   error = Σ (b_i − b̂_i) k_i
 //! ```
 //!
 //! For `q̇ = u, M u̇ = F(q, u)` with `J = [[0, I], [M⁻¹K, M⁻¹C]]`,
@@ -20,16 +20,30 @@
 //! they are rebuilt every few steps, after rejected steps, and whenever a
 //! segment goes slack or taut or a mass touches or leaves the seabed. The
 //! explicit time dependence (prescribed motions, waves) enters through
-//! ∂f/∂t, by a forward difference: without it the stiff line components
-//! lose an order under a moving fairlead.
+//! ∂f/∂t, by a forward difference.
 
 use nalgebra::Matrix3;
 
-use super::blocks::BlockMatrix;
+use super::blocks::{BlockMatrix, SolveWork};
 use super::integrator::{Integrator, IntegratorError, OdeSystem, StepCounts};
 use crate::physics::System;
 
-const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+// The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2).
+const GAMMA: f64 = 4.358_665_215_084_590e-1;
+const ALPHA: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [8.717_330_430_169_180e-1, 0.0, 0.0],
+    [8.445_706_001_536_942e-1, -1.129_906_423_648_419e-1, 0.0],
+    [0.0, 0.0, 1.0],
+];
+const GAMMA_OFF: [[f64; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [-8.717_330_430_169_180e-1, 0.0, 0.0],
+    [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
+    [2.421_238_070_609_535e-1, -1.223_250_583_904_515, 5.452_602_553_351_021e-1],
+];
+const B: [f64; 4] = [2.421_238_070_609_535e-1, -1.223_250_583_904_515, 1.545_260_255_335_102, 4.358_665_215_084_590e-1];
+const B_HAT: [f64; 4] = [3.781_090_314_581_937e-1, -9.604_229_221_242_318e-2, 0.5, 2.179_332_607_542_295e-1];
 /// Accepted steps between Jacobian rebuilds.
 const REFRESH: usize = 12;
 
@@ -43,22 +57,28 @@ pub struct RosenbrockW {
     stiffness: Option<BlockMatrix>,
     damping: Option<BlockMatrix>,
     mass: Option<BlockMatrix>,
+    /// M⁻¹, block by block (M is block diagonal).
+    mass_inverse: Option<BlockMatrix>,
     stage: Option<BlockMatrix>,
     since_jacobian: usize,
     topology: usize,
     rejected_in_a_row: usize,
     /// Jacobian rebuilds so far.
     pub jacobians: u64,
-    f0: Vec<f64>,
-    f1: Vec<f64>,
+    /// Stage increments k_i, stage state and slope, Σ γ_ij k_j and J·that, ∂f/∂t.
+    k: [Vec<f64>; 4],
+    ystage: Vec<f64>,
+    fstage: Vec<f64>,
+    g: Vec<f64>,
+    jg: Vec<f64>,
     ft: Vec<f64>,
-    k1: Vec<f64>,
-    k2: Vec<f64>,
-    y1: Vec<f64>,
+    f0: Vec<f64>,
+    ynew: Vec<f64>,
     rhs: Vec<f64>,
     tmp: Vec<f64>,
     sol: Vec<f64>,
     scratch: Vec<f64>,
+    work: SolveWork,
 }
 
 impl RosenbrockW {
@@ -73,21 +93,25 @@ impl RosenbrockW {
             stiffness: None,
             damping: None,
             mass: None,
+            mass_inverse: None,
             stage: None,
             since_jacobian: usize::MAX,
             topology: usize::MAX,
             rejected_in_a_row: 0,
             jacobians: 0,
-            f0: v(),
-            f1: v(),
+            k: std::array::from_fn(|_| v()),
+            ystage: v(),
+            fstage: v(),
+            g: v(),
+            jg: v(),
             ft: v(),
-            k1: v(),
-            k2: v(),
-            y1: v(),
+            f0: v(),
+            ynew: v(),
             rhs: v(),
             tmp: v(),
             sol: v(),
             scratch: v(),
+            work: SolveWork::default(),
         }
     }
 
@@ -146,6 +170,14 @@ impl RosenbrockW {
             c.decouple_body(Matrix3::zeros());
             mass.decouple_body(Matrix3::identity());
         }
+        let mut inverse = mass.clone();
+        inverse.body = inverse.body.try_inverse().unwrap_or_else(Matrix3::identity);
+        for lb in &mut inverse.lines {
+            for b in &mut lb.diag {
+                *b = b.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
+            }
+        }
+        self.mass_inverse = Some(inverse);
         self.stage.get_or_insert_with(|| mass.clone());
         self.stiffness = Some(k);
         self.damping = Some(c);
@@ -168,7 +200,7 @@ impl RosenbrockW {
         if prescribed {
             self.rhs[..3].copy_from_slice(&r2[..3]);
         }
-        a.solve(&self.rhs[..m], false, &mut self.sol[..m])?;
+        a.solve_with(&self.rhs[..m], false, &mut self.sol[..m], &mut self.work)?;
         let (oa, ob) = out.split_at_mut(m);
         ob.copy_from_slice(&self.sol[..m]);
         for i in 0..m {
@@ -177,6 +209,27 @@ impl RosenbrockW {
         if prescribed {
             // A given motion: the body's rows of J are zero.
             oa[..3].copy_from_slice(&r1[..3]);
+        }
+        Some(())
+    }
+}
+
+impl RosenbrockW {
+    /// `self.jg = J · self.g`: `[g_u; M⁻¹(K g_q + C g_u)]`.
+    fn jacobian_times_g(&mut self, prescribed: bool) -> Option<()> {
+        let m = self.g.len() / 2;
+        let (k, c, inverse) = (self.stiffness.as_ref()?, self.damping.as_ref()?, self.mass_inverse.as_ref()?);
+        k.mul(&self.g[..m], &mut self.rhs[..m]);
+        c.mul(&self.g[m..], &mut self.tmp[..m]);
+        for i in 0..m {
+            self.rhs[i] += self.tmp[i];
+        }
+        inverse.mul(&self.rhs[..m], &mut self.sol[..m]);
+        let (jq, ju) = self.jg.split_at_mut(m);
+        jq.copy_from_slice(&self.g[m..]);
+        ju.copy_from_slice(&self.sol[..m]);
+        if prescribed {
+            jq[..3].iter_mut().chain(ju[..3].iter_mut()).for_each(|v| *v = 0.0);
         }
         Some(())
     }
@@ -222,60 +275,79 @@ impl Integrator for RosenbrockW {
                 a.combine(1.0, c, -GAMMA * h);
                 a.combine(1.0, k, -GAMMA * GAMMA * h * h);
             }
-            for i in 0..n {
-                self.f0[i] += GAMMA * h * self.ft[i];
-            }
-            let f0 = std::mem::take(&mut self.f0);
-            let mut k1 = std::mem::take(&mut self.k1);
-            let ok1 = self.stage_solve(h, &f0, &mut k1, prescribed);
-            self.f0 = f0;
-            if ok1.is_none() {
-                self.k1 = k1;
-                self.counts.rejected += 1;
-                self.rejected_in_a_row += 1;
-                self.h = h * 0.25;
-                continue;
-            }
-            for i in 0..n {
-                self.y1[i] = x[i] + h * k1[i];
-            }
-            sys.derivatives(*t + h, &self.y1, &mut self.f1);
-            for i in 0..n {
-                self.f1[i] -= 2.0 * k1[i] + GAMMA * h * self.ft[i];
-            }
-            let f1 = std::mem::take(&mut self.f1);
-            let mut k2 = std::mem::take(&mut self.k2);
-            let ok2 = self.stage_solve(h, &f1, &mut k2, prescribed);
-            self.f1 = f1;
-            let mut sum = 0.0;
-            if ok2.is_some() {
-                for i in 0..n {
-                    let ynew = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
-                    let e = 0.5 * h * (k1[i] + k2[i]);
-                    let sc = self.atol + self.rtol * x[i].abs().max(ynew.abs());
-                    sum += (e / sc).powi(2);
-                    self.y1[i] = ynew;
+            let mut ok = true;
+            for i in 0..4 {
+                // Stage state and slope.
+                if i == 0 {
+                    self.fstage.copy_from_slice(&self.f0);
+                } else {
+                    let c: f64 = ALPHA[i].iter().sum();
+                    self.ystage.copy_from_slice(x);
+                    for j in 0..i {
+                        if ALPHA[i][j] != 0.0 {
+                            for (y, kj) in self.ystage.iter_mut().zip(&self.k[j]) {
+                                *y += ALPHA[i][j] * kj;
+                            }
+                        }
+                    }
+                    sys.derivatives(*t + c * h, &self.ystage, &mut self.fstage);
+                }
+                // rhs = h f_i + hJ Σ γ_ij k_j + γ_i h² f_t, γ_i = γ + Σ_j γ_ij.
+                let gamma_i = GAMMA + GAMMA_OFF[i].iter().sum::<f64>();
+                self.g.iter_mut().for_each(|v| *v = 0.0);
+                for j in 0..i {
+                    for (g, kj) in self.g.iter_mut().zip(&self.k[j]) {
+                        *g += GAMMA_OFF[i][j] * kj;
+                    }
+                }
+                if i > 0 && self.jacobian_times_g(prescribed).is_none() {
+                    ok = false;
+                    break;
+                }
+                for v in 0..n {
+                    self.fstage[v] = h * self.fstage[v] + gamma_i * h * h * self.ft[v] + if i > 0 { h * self.jg[v] } else { 0.0 };
+                }
+                let rhs = std::mem::take(&mut self.fstage);
+                let mut ki = std::mem::take(&mut self.k[i]);
+                let solved = self.stage_solve(h, &rhs, &mut ki, prescribed);
+                self.fstage = rhs;
+                self.k[i] = ki;
+                if solved.is_none() {
+                    ok = false;
+                    break;
                 }
             }
-            let err = if ok2.is_some() { (sum / n as f64).sqrt() } else { f64::INFINITY };
-            if err <= 1.0 && self.y1.iter().all(|v| v.is_finite()) {
-                x.copy_from_slice(&self.y1);
+            let mut err = f64::INFINITY;
+            if ok {
+                let mut sum = 0.0;
+                for v in 0..n {
+                    let mut dy = 0.0;
+                    let mut e = 0.0;
+                    for i in 0..4 {
+                        dy += B[i] * self.k[i][v];
+                        e += (B[i] - B_HAT[i]) * self.k[i][v];
+                    }
+                    let ynew = x[v] + dy;
+                    let sc = self.atol + self.rtol * x[v].abs().max(ynew.abs());
+                    sum += (e / sc).powi(2);
+                    self.ynew[v] = ynew;
+                }
+                err = (sum / n as f64).sqrt();
+            }
+            if err <= 1.0 && self.ynew.iter().all(|v| v.is_finite()) {
+                x.copy_from_slice(&self.ynew);
                 *t = if last { t_stop } else { *t + h };
                 self.counts.accepted += 1;
                 self.since_jacobian += 1;
                 self.rejected_in_a_row = 0;
-                let fac = (0.9 / err.max(1e-10).sqrt()).clamp(0.2, 4.0);
+                let fac = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0);
                 let h_new = (h * fac).min(self.max_step);
                 self.h = if last { h_new.max(self.h) } else { h_new };
-                self.k1 = k1;
-                self.k2 = k2;
                 return Ok(());
             }
-            self.k1 = k1;
-            self.k2 = k2;
             self.counts.rejected += 1;
             self.rejected_in_a_row += 1;
-            let fac = if err.is_finite() { (0.9 / err.sqrt()).clamp(0.1, 0.9) } else { 0.1 };
+            let fac = if err.is_finite() { (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9) } else { 0.1 };
             self.h = h * fac;
         }
     }
@@ -290,5 +362,9 @@ impl Integrator for RosenbrockW {
 
     fn step_size(&self) -> f64 {
         self.h
+    }
+
+    fn strides_outputs(&self) -> bool {
+        true
     }
 }
