@@ -7,6 +7,8 @@ import { createServer } from "node:http";
 import { readFile, mkdir, writeFile } from "node:fs/promises";
 import { extname, join, normalize } from "node:path";
 import { fileURLToPath } from "node:url";
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 
@@ -199,6 +201,44 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await other.waitForFunction(() => window.moorlab?.lab);
       assert.match(await other.textContent("#message"), /share link could not be used/);
       await other.close();
+    });
+
+    test("wasm against native speed on the MoorDyn comparison line (measured, not asserted)", async () => {
+      const native = join(here, "..", "..", "target", "release", "examples", "heave_line");
+      const runs = await page.evaluate(() => {
+        const s = JSON.parse(window.wasmBindings.preset("report-test"));
+        s.current.speed = 0;
+        s.buoy.motion = { kind: "prescribed", amplitude: [0, 1.5, 0], period: 7, phase: 0 };
+        s.buoy.position = { x: 28.8873, z: 50.3312, theta: 0 };
+        s.solver.output_interval = 0.05;
+        const out = [];
+        for (const integrator of ["dopri5", "rosenbrock"]) {
+          s.solver.integrator = integrator;
+          s.solver.rtol = s.solver.atol = integrator === "dopri5" ? 1e-6 : 1e-4;
+          const walls = [];
+          for (let i = 0; i < 3; i++) {
+            const t0 = performance.now();
+            const lab = new window.wasmBindings.Lab(JSON.stringify(s));
+            lab.advance(300, 1e9);
+            walls.push((performance.now() - t0) / 1000);
+            if (lab.time() < 300) throw new Error(`stopped at ${lab.time()}: ${lab.status()}`);
+            lab.free();
+          }
+          walls.sort((a, b) => a - b);
+          out.push({ integrator, wall: walls[1] });
+        }
+        return out;
+      });
+      for (const r of runs) {
+        let line = `${cfg.backend} page, ${r.integrator}: 300 s of the heave line in ${r.wall.toFixed(3)} s of wasm`;
+        if (existsSync(native)) {
+          const args = r.integrator === "dopri5" ? ["3"] : ["3", "10", "1", "300", "rosenbrock", "0.0001"];
+          const n = JSON.parse(execFileSync(native, args, { encoding: "utf8" }));
+          line += `; native ${n.wall_seconds.toFixed(3)} s; wasm/native ${(r.wall / n.wall_seconds).toFixed(2)}`;
+        }
+        console.log(line);
+        assert.ok(r.wall > 0);
+      }
     });
 
     test("frame time while playing each preset (measured, not asserted)", async () => {
