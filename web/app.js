@@ -114,6 +114,26 @@ function b64urlDecode(text) {
   return new TextDecoder("utf-8", { fatal: true }).decode(bytes);
 }
 
+/** A select for fields with options, otherwise a text input (numbers are parsed by the page). */
+function makeInput(opts) {
+  if (opts.options) {
+    const select = document.createElement("select");
+    for (const [v, t] of opts.options) {
+      const o = document.createElement("option");
+      o.value = v;
+      o.textContent = t;
+      select.append(o);
+    }
+    return select;
+  }
+  const input = document.createElement("input");
+  input.type = "text";
+  input.inputMode = opts.text || opts.profile ? "text" : "decimal";
+  input.autocomplete = "off";
+  input.spellcheck = false;
+  return input;
+}
+
 function download(name, type, text) {
   const url = URL.createObjectURL(new Blob([text], { type }));
   const a = document.createElement("a");
@@ -204,22 +224,7 @@ class App {
       const lab = document.createElement("label");
       lab.htmlFor = id;
       lab.textContent = unit && unit !== "–" ? `${label} [${unit}]` : label;
-      let input;
-      if (opts.options) {
-        input = document.createElement("select");
-        for (const [v, t] of opts.options) {
-          const o = document.createElement("option");
-          o.value = v;
-          o.textContent = t;
-          input.append(o);
-        }
-      } else {
-        input = document.createElement("input");
-        input.type = "text";
-        input.inputMode = opts.profile ? "text" : "decimal";
-        input.autocomplete = "off";
-        input.spellcheck = false;
-      }
+      const input = makeInput(opts);
       input.id = id;
       input.dataset.path = path;
       input.setAttribute("aria-describedby", id + "-err");
@@ -266,21 +271,7 @@ class App {
       for (const [key, label, unit, opts] of LINE_COLUMNS) {
         const td = document.createElement("td");
         const path = `lines[${i}].${key}`;
-        let input;
-        if (opts.options) {
-          input = document.createElement("select");
-          for (const [v, t] of opts.options) {
-            const o = document.createElement("option");
-            o.value = v;
-            o.textContent = t;
-            input.append(o);
-          }
-        } else {
-          input = document.createElement("input");
-          input.type = "text";
-          input.inputMode = opts.text ? "text" : "decimal";
-          input.autocomplete = "off";
-        }
+        const input = makeInput(opts);
         input.id = idOf(path);
         input.dataset.path = path;
         input.setAttribute("aria-label", `Line ${i + 1} ${label}${unit && unit !== "–" ? ` [${unit}]` : ""}`);

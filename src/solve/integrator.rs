@@ -60,6 +60,25 @@ pub trait Integrator {
     }
 }
 
+/// The step to try from `*t`: `h` capped by `max_step` and cut to land on
+/// `t_stop` (`last`). `None` when already at `t_stop` to rounding (then `*t`
+/// is set to it); an error when the step has collapsed.
+pub(crate) fn next_step(h: f64, max_step: f64, t: &mut f64, t_stop: f64) -> Result<Option<(f64, bool)>, IntegratorError> {
+    let remaining = t_stop - *t;
+    let h_try = h.min(max_step);
+    let last = h_try >= remaining;
+    let h = if last { remaining } else { h_try };
+    let h_min = 1e-12 * t.abs().max(1.0);
+    if h < h_min {
+        if remaining <= h_min {
+            *t = t_stop;
+            return Ok(None);
+        }
+        return Err(IntegratorError::StepUnderflow { t: *t, h });
+    }
+    Ok(Some((h, last)))
+}
+
 // Dormand–Prince 5(4) tableau.
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -127,19 +146,9 @@ impl Integrator for DormandPrince {
         const BETA: f64 = 0.04;
         const EXPO: f64 = 0.2 - BETA * 0.75;
         loop {
-            let remaining = t_stop - *t;
-            let h_try = self.h.min(self.max_step);
-            let last = h_try >= remaining;
-            let h = if last { remaining } else { h_try };
-            let h_min = 1e-12 * t.abs().max(1.0);
-            if h < h_min {
-                if remaining <= h_min {
-                    // Already at the stop time, to rounding.
-                    *t = t_stop;
-                    return Ok(());
-                }
-                return Err(IntegratorError::StepUnderflow { t: *t, h });
-            }
+            let Some((h, last)) = next_step(self.h, self.max_step, t, t_stop)? else {
+                return Ok(());
+            };
             for s in 1..7 {
                 for i in 0..n {
                     let mut acc = 0.0;
@@ -166,7 +175,7 @@ impl Integrator for DormandPrince {
             if !err.is_finite() {
                 self.counts.rejected += 1;
                 self.h = h * 0.1;
-                if self.h < h_min {
+                if self.h < 1e-12 * t.abs().max(1.0) {
                     return Err(IntegratorError::NonFinite { t: *t });
                 }
                 continue;

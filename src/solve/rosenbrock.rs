@@ -25,7 +25,7 @@
 use nalgebra::Matrix3;
 
 use super::blocks::{BlockMatrix, SolveWork};
-use super::integrator::{Integrator, IntegratorError, OdeSystem, StepCounts};
+use super::integrator::{next_step, Integrator, IntegratorError, OdeSystem, StepCounts};
 use crate::physics::System;
 
 // The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2).
@@ -241,18 +241,9 @@ impl Integrator for RosenbrockW {
         let n = x.len();
         let prescribed = sys.body_is_prescribed();
         loop {
-            let remaining = t_stop - *t;
-            let h_try = self.h.min(self.max_step);
-            let last = h_try >= remaining;
-            let h = if last { remaining } else { h_try };
-            let h_min = 1e-12 * t.abs().max(1.0);
-            if h < h_min {
-                if remaining <= h_min {
-                    *t = t_stop;
-                    return Ok(());
-                }
-                return Err(IntegratorError::StepUnderflow { t: *t, h });
-            }
+            let Some((h, last)) = next_step(self.h, self.max_step, t, t_stop)? else {
+                return Ok(());
+            };
             sys.derivatives(*t, x, &mut self.f0);
             if !self.f0.iter().all(|v| v.is_finite()) {
                 return Err(IntegratorError::NonFinite { t: *t });
