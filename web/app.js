@@ -78,6 +78,8 @@ const LINE_COLUMNS = [
 ];
 
 const MAX_SHARE = 48 * 1024;
+const SESSION_KEY = "moorlab.session";
+const MAX_SESSION = 512 * 1024;
 const MAX_FILE = 256 * 1024;
 
 const $ = (id) => document.getElementById(id);
@@ -181,8 +183,16 @@ class App {
     } catch (e) {
       this.showMessage(`Cannot draw the scene: ${e}. The simulation and plots still work.`);
     }
-    const initial = this.scenarioFromLink() ?? this.wasm.preset("report-appendix-b");
-    this.load(initial, true);
+    // A share link wins; otherwise the last session (running scenario and
+    // unapplied edits) comes back; otherwise the default preset.
+    const linked = this.scenarioFromLink();
+    const saved = linked ? null : this.restoreSession();
+    const initial = linked ?? saved?.scenario ?? this.wasm.preset("report-appendix-b");
+    if (!this.load(initial, !linked && !saved) && saved) this.load(this.wasm.preset("report-appendix-b"), true);
+    if (saved?.draft) {
+      this.draft = saved.draft;
+      this.fillForm();
+    }
     new ResizeObserver(() => this.resize()).observe($("scene"));
     this.resize();
     this.playing = true;
@@ -202,6 +212,28 @@ class App {
     } catch (e) {
       this.showMessage(`The share link could not be used (${e.message ?? e}); the default scenario is loaded instead.`);
       return null;
+    }
+  }
+
+  /** The last session from local storage, validated; null if none or unusable. */
+  restoreSession() {
+    try {
+      const text = localStorage.getItem(SESSION_KEY);
+      if (!text || text.length > MAX_SESSION) return null;
+      const saved = JSON.parse(text);
+      if (typeof saved?.scenario !== "string" || !JSON.parse(this.wasm.check(saved.scenario)).ok) return null;
+      const draft = typeof saved.draft === "string" ? JSON.parse(saved.draft) : null;
+      return { scenario: saved.scenario, draft: draft && typeof draft === "object" && Array.isArray(draft.lines) ? draft : null };
+    } catch {
+      return null;
+    }
+  }
+
+  saveSession() {
+    try {
+      localStorage.setItem(SESSION_KEY, JSON.stringify({ scenario: JSON.stringify(this.scenario), draft: JSON.stringify(this.draft) }));
+    } catch {
+      // Storage full or disabled: the page works on without it.
     }
   }
 
@@ -348,8 +380,8 @@ class App {
       const v = t === "" ? NaN : Number(t);
       if (!Number.isFinite(v)) {
         this.localErrors.set(path, t === "" ? "enter a number" : `"${t}" is not a finite number`);
-      } else if (opts.step === 1 && !Number.isInteger(v)) {
-        this.localErrors.set(path, "must be a whole number");
+      } else if (opts.step === 1 && (!Number.isInteger(v) || v < (opts.min ?? 0) || v > (opts.max ?? 1e9))) {
+        this.localErrors.set(path, `must be a whole number from ${opts.min ?? 0} to ${opts.max ?? 1e9}`);
       } else {
         setPath(this.draft, path, v);
       }
@@ -384,6 +416,7 @@ class App {
         : json === JSON.stringify(this.scenario) ? "The form shows the running scenario." : "Valid: apply to restart with these changes.";
     $("apply").disabled = count > 0;
     this.draftOk = count === 0;
+    if (this.scenario) this.saveSession();
     return this.draftOk;
   }
 

@@ -241,6 +241,50 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       }
     });
 
+    test("unapplied edits survive a reload and a bad file load", async () => {
+      await page.fill("#f-environment-depth", "55");
+      await page.setInputFiles("#load", { name: "broken.json", mimeType: "application/json", buffer: Buffer.from('{"buoy": {"mass": -1}}') });
+      await page.waitForFunction(() => !document.querySelector("#message").hidden);
+      assert.match(await page.textContent("#message"), /broken\.json was not loaded: buoy\.mass = -1: must be > 0 kg/);
+      assert.equal(await page.inputValue("#f-environment-depth"), "55", "the bad file changed nothing");
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab);
+      assert.equal(await page.inputValue("#f-environment-depth"), "55", "the edit came back after the reload");
+      assert.equal(await page.evaluate(() => moorlab.scenario.environment.depth), 50, "the running scenario is the last applied one");
+      assert.equal(await page.evaluate(() => moorlab.scenario.lines[0].length), 64);
+      await page.fill("#f-environment-depth", "50");
+    });
+
+    test("every numeric field rejects what it must and the run goes on", async () => {
+      await play();
+      const t0 = await page.evaluate(() => moorlab.lab.time());
+      const bad = ["", "abc", "NaN", "Infinity", "1e999", "-1e308", "-5", "0", "1e12"];
+      const fields = await page.evaluate(() => [...document.querySelectorAll("#fields input[data-path], #lines input[data-path]")].filter((i) => i.inputMode === "decimal").map((i) => i.id));
+      let tried = 0;
+      let rejected = 0;
+      for (const id of fields) {
+        const before = await page.inputValue("#" + id);
+        for (const value of bad) {
+          await page.fill("#" + id, value);
+          tried++;
+          const [shown, ok] = await page.evaluate((id) => {
+            const el = document.getElementById(id);
+            const err = document.getElementById(id + "-err") ?? el.closest("tr").querySelector(".error-cell");
+            return [el.getAttribute("aria-invalid") === "true" && err.textContent.length > 0, moorlab.draftOk];
+          }, id);
+          // A value is either accepted (the whole draft valid) or shown as wrong beside its field.
+          assert.ok(shown || ok, `${id} = "${value}": neither accepted nor explained`);
+          if (shown) rejected++;
+          if (["abc", "NaN", "Infinity", "1e999"].includes(value)) assert.ok(shown, `${id} = "${value}" must be rejected`);
+        }
+        await page.fill("#" + id, before);
+      }
+      console.log(`${cfg.backend}: ${tried} bad values tried on ${fields.length} numeric fields, ${rejected} rejected with a message`);
+      assert.ok(await page.evaluate(() => moorlab.draftOk), "restored fields make the form valid again");
+      assert.ok((await page.evaluate(() => moorlab.lab.time())) > t0, "the last good scenario ran on throughout");
+      assert.deepEqual(errors, []);
+    });
+
     test("frame time while playing each preset (measured, not asserted)", async () => {
       for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value))) {
         await page.selectOption("#preset", name);
