@@ -140,6 +140,18 @@ impl BlockMatrix {
         }
     }
 
+    /// `self ← other` (same structure), without allocating.
+    pub fn copy_from(&mut self, other: &BlockMatrix) {
+        self.body = other.body;
+        for (a, b) in self.lines.iter_mut().zip(&other.lines) {
+            a.diag.copy_from_slice(&b.diag);
+            a.lower.copy_from_slice(&b.lower);
+            a.upper.copy_from_slice(&b.upper);
+            a.from_body = b.from_body;
+            a.to_body = b.to_body;
+        }
+    }
+
     /// `self ← α self + β other` (same structure).
     pub fn combine(&mut self, alpha: f64, other: &BlockMatrix, beta: f64) {
         self.body = self.body * alpha + other.body * beta;

@@ -262,7 +262,7 @@ impl Integrator for RosenbrockW {
             {
                 let (mass, c, k) = (self.mass.as_ref().expect("built"), self.damping.as_ref().expect("built"), self.stiffness.as_ref().expect("built"));
                 let a = self.stage.as_mut().expect("built");
-                a.clone_from(mass);
+                a.copy_from(mass);
                 a.combine(1.0, c, -GAMMA * h);
                 a.combine(1.0, k, -GAMMA * GAMMA * h * h);
             }
