@@ -28,11 +28,16 @@ pub struct View {
 }
 
 impl View {
-    /// The view that shows `min..max` (m) whole, centred, with a margin.
+    /// The view that shows `min..max` (m) whole, with a margin, centred
+    /// across; of the spare height 30% goes below the box and 70% above it,
+    /// to the sky rather than the seabed.
     pub fn fit(min: [f64; 2], max: [f64; 2], width: f64, height: f64) -> View {
         let span = [(max[0] - min[0]).max(1.0), (max[1] - min[1]).max(1.0)];
         let pixels_per_metre = (width / span[0]).min(height / span[1]) * 0.92;
-        View { centre: [(min[0] + max[0]) / 2.0, (min[1] + max[1]) / 2.0], pixels_per_metre, width, height }
+        let visible = height / pixels_per_metre;
+        let spare = visible - span[1];
+        let centre_z = min[1] - 0.3 * spare + visible / 2.0;
+        View { centre: [(min[0] + max[0]) / 2.0, centre_z], pixels_per_metre, width, height }
     }
 
     /// Clip-space position of a world point.
@@ -270,6 +275,11 @@ mod tests {
         }
         let (lo, hi) = v.bounds();
         assert!(lo[0] <= -10.0 && lo[1] <= -5.0 && hi[0] >= 90.0 && hi[1] >= 60.0, "the fitted box is visible");
+        // A wide box on a tall canvas: the spare height is above it.
+        let tall = View::fit([0.0, 0.0], [100.0, 20.0], 400.0, 800.0);
+        let (lo, hi) = tall.bounds();
+        let (below, above) = (0.0 - lo[1], hi[1] - 20.0);
+        assert!(below > 0.0 && (above / below - 7.0 / 3.0).abs() < 1e-9, "more room above than below: {lo:?} {hi:?}");
     }
 
     #[test]
