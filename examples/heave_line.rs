@@ -51,6 +51,8 @@ fn main() {
     println!(
         "{}",
         serde_json::json!({
+            "integrator": if integrator == IntegratorKind::Rosenbrock { "rosenbrock" } else { "dopri5" },
+            "tolerance": tol,
             "wall_seconds": walls[walls.len() / 2],
             "walls": walls,
             "steps": steps,

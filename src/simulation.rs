@@ -106,7 +106,12 @@ impl Simulation {
         let sv = &scenario.solver;
         let integrator: Box<dyn Integrator> = match sv.integrator {
             IntegratorKind::Dopri5 => Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
-            IntegratorKind::Rosenbrock => Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step)),
+            IntegratorKind::Rosenbrock => {
+                // Steps of more than a few radians of the slowest axial mode
+                // fool the error estimate (see RosenbrockW::AXIAL_STEP).
+                let omega = system.lines.iter().map(|l| l.lowest_axial_frequency(system.sea.density)).fold(0.0, f64::max);
+                Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)))
+            }
         };
         let mut sim = Simulation {
             scenario: scenario.clone(),

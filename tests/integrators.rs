@@ -65,3 +65,43 @@ fn rosenbrock_release_from_an_offset_follows_dormand_prince() {
     assert!(worst < 0.01, "buoy path within 1 cm: {worst} m");
     assert!(worst_t < 0.01 * tmax, "tension within 1% of its peak: {worst_t} N");
 }
+
+/// The report's presets, as shipped: the steady (second half) max and min
+/// tension of every line under Rosenbrock–W at rtol 1e-4 within 1 % (of the
+/// max) of Dormand–Prince at 1e-8, and the steps each took. Not
+/// `slack-chain`: there snap loads as segments go slack and taut again are
+/// 8.6 % low under Rosenbrock–W at 1e-4 (measured), which is why
+/// Dormand–Prince stays the default.
+#[test]
+fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
+    for name in ["report-test", "report-appendix-b"] {
+        let mut s = preset(name).unwrap();
+        s.solver.duration = s.solver.duration.min(120.0);
+        let half = s.solver.duration / 2.0;
+        let run = |kind, tol| {
+            let mut s = s.clone();
+            s.solver.integrator = kind;
+            s.solver.rtol = tol;
+            s.solver.atol = tol;
+            let mut sim = Simulation::new(&s).unwrap();
+            sim.run().unwrap();
+            let r = sim.results();
+            let extremes: Vec<(f64, f64)> = r
+                .lines
+                .iter()
+                .map(|l| {
+                    let steady = r.time.iter().zip(&l.top_tension).filter(|(t, _)| **t > half).map(|(_, v)| *v);
+                    steady.fold((f64::NEG_INFINITY, f64::INFINITY), |(hi, lo), v| (hi.max(v), lo.min(v)))
+                })
+                .collect();
+            (extremes, sim.work().0)
+        };
+        let (reference, ref_steps) = run(IntegratorKind::Dopri5, 1e-8);
+        let (ros, steps) = run(IntegratorKind::Rosenbrock, 1e-4);
+        for (i, ((rmax, rmin), (max, min))) in reference.iter().zip(&ros).enumerate() {
+            let (emax, emin) = ((max - rmax) / rmax, (min - rmin) / rmax);
+            println!("{name} line {i}: max {max:.0} N ({:+.3}%), min {min:.0} N ({:+.3}% of max); {steps} steps against {ref_steps}", 100.0 * emax, 100.0 * emin);
+            assert!(emax.abs() < 0.01 && emin.abs() < 0.01, "{name} line {i}: max {max} vs {rmax}, min {min} vs {rmin}");
+        }
+    }
+}

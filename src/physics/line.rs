@@ -71,6 +71,14 @@ impl LineModel {
         self.mass_per_length * self.seg_length
     }
 
+    /// Angular frequency of the line's slowest axial mode, held at both
+    /// ends: `ω1 = (π/L) √(EA/(μ + ρ A0 Cat))` (rad/s), `ρ` the water density.
+    pub fn lowest_axial_frequency(&self, water_density: f64) -> f64 {
+        let length = self.seg_length * (self.n + 1) as f64;
+        let mass = self.mass_per_length + water_density * self.area * self.cat;
+        std::f64::consts::PI / length * (self.seg_stiffness * self.seg_length / mass).sqrt()
+    }
+
     /// Far-end position, velocity and acceleration at time `t`.
     pub fn far_end(&self, t: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
         if self.anchor_amplitude == Vector2::zeros() {
@@ -80,6 +88,27 @@ impl LineModel {
         let (s, c) = ph.sin_cos();
         let a = self.anchor_amplitude;
         (self.anchor + a * s, a * (self.anchor_omega * c), a * (-self.anchor_omega * self.anchor_omega * s))
+    }
+
+    /// The axial spring and structural damper of a segment from `a` to `b`
+    /// (forces 1–2), linearised: `(S, D)` with `S = ∂F_a/∂b` and
+    /// `D = ∂F_a/∂v_b`, where `F_a = N e` is the force on `a`, `e` the unit
+    /// vector from `a` to `b` and `N = k (|b − a| − l) + c (v_b − v_a)·e`.
+    /// By symmetry `∂F_a/∂a = −S` and `F_b = −F_a`. Zero when slack.
+    pub fn segment_jacobian(&self, a: Vector2<f64>, b: Vector2<f64>, va: Vector2<f64>, vb: Vector2<f64>) -> (Matrix2<f64>, Matrix2<f64>, Vector2<f64>) {
+        let d = b - a;
+        let len = d.norm();
+        if len <= self.seg_length {
+            return (Matrix2::zeros(), Matrix2::zeros(), Vector2::zeros());
+        }
+        let e = d / len;
+        let dv = vb - va;
+        let axial = self.seg_stiffness * (len - self.seg_length) + self.damping * dv.dot(&e);
+        // ∂e/∂b = (I − e eᵀ)/|b − a|.
+        let transverse = (Matrix2::identity() - e * e.transpose()) / len;
+        let along = e * e.transpose();
+        let stiffness = along * self.seg_stiffness + e * (transverse * dv).transpose() * self.damping + transverse * axial;
+        (stiffness, along * self.damping, e * axial)
     }
 
     /// Adds every force of the line at time `t` into `loads`, from the

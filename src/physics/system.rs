@@ -216,6 +216,11 @@ impl System {
         &self.pos[i]
     }
 
+    /// Velocities of the points P0..P(n+1) of line `i` at the last evaluation.
+    pub fn line_velocities(&self, i: usize) -> &[Vector2<f64>] {
+        &self.vel[i]
+    }
+
     /// Body loads (lines excluded) at the last evaluation.
     pub fn body_loads(&self) -> &BodyLoads {
         &self.body_loads
@@ -228,6 +233,11 @@ impl System {
             Some(m) => m.at(0.0)[0],
             None => self.nominal,
         }
+    }
+
+    /// Body velocity at time `t` for state `x` (the prescribed one, if any).
+    pub fn body_velocity(&self, t: f64, x: &[f64]) -> Vector3<f64> {
+        self.body_state(t, x).1
     }
 
     /// Body pose at time `t` for state `x` (the prescribed one, if any).

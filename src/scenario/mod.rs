@@ -400,8 +400,9 @@ pub enum IntegratorKind {
     /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.
     #[default]
     Dopri5,
-    /// Linearly implicit Rosenbrock–W ROS2 (order 2(1)) on the structured
-    /// Jacobian: the step follows accuracy, not the stiff axial modes.
+    /// Linearly implicit Rosenbrock–W ROS34PW2 (order 3(2)) on the
+    /// structured Jacobian: the step follows accuracy, not the stiff axial
+    /// modes. Experimental: snap loads of slack–taut lines come out low.
     Rosenbrock,
 }
 

@@ -9,6 +9,7 @@
 
 use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3};
 
+use crate::physics::body::BodyModel;
 use crate::physics::System;
 
 /// One line's blocks.
@@ -135,6 +136,65 @@ impl BlockMatrix {
                             lb.lower[k + 1].set_column(c, &d(k + 1));
                         }
                     }
+                }
+            }
+        }
+    }
+
+    /// Fills `self` with `∂F/∂q` and `damping` with `∂F/∂u` of the lines'
+    /// axial springs and structural dampers alone (forces 1–2), analytically,
+    /// at the points of the system's last evaluation, which must be at state
+    /// `x`, time `t`. Cheaper than one force evaluation; the implicit
+    /// integrator refreshes its finite-difference Jacobian with it every step.
+    pub fn fill_spring_jacobian(&mut self, damping: &mut BlockMatrix, sys: &System, t: f64, x: &[f64]) {
+        let pose = sys.body_pose(t, x);
+        for m in [&mut *self, &mut *damping] {
+            m.body = Matrix3::zeros();
+        }
+        for (i, line) in sys.lines.iter().enumerate() {
+            let (pos, vel) = (sys.line_points(i), sys.line_velocities(i));
+            let n = line.n;
+            let (kb, cb) = (&mut self.lines[i], &mut damping.lines[i]);
+            for lb in [&mut *kb, &mut *cb] {
+                lb.diag.iter_mut().chain(lb.lower.iter_mut()).chain(lb.upper.iter_mut()).for_each(|b| *b = Matrix2::zeros());
+                lb.from_body = SMatrix::zeros();
+                lb.to_body = SMatrix::zeros();
+            }
+            // Segment j joins P(j−1) to Pj; mass k (0-based) is P(k+1).
+            for j in 1..=n + 1 {
+                let (s, d, axial_force) = line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j]);
+                for (lb, s) in [(&mut *kb, s), (&mut *cb, d)] {
+                    if j >= 2 {
+                        lb.diag[j - 2] -= s;
+                    }
+                    if j <= n {
+                        lb.diag[j - 1] -= s;
+                    }
+                    if j >= 2 && j <= n {
+                        lb.upper[j - 2] += s;
+                        lb.lower[j - 1] += s;
+                    }
+                }
+                if j == 1 {
+                    // P0 moves with the body: ∂P0/∂(x, z, θ) = [I | ∂P0/∂θ].
+                    let (p0, dp0) = BodyModel::point(&pose, &line.attachment);
+                    let jp = SMatrix::<f64, 2, 3>::new(1.0, 0.0, dp0.x, 0.0, 1.0, dp0.y);
+                    for (m, lb, s) in [(&mut self.body, &mut *kb, s), (&mut damping.body, &mut *cb, d)] {
+                        if n >= 1 {
+                            lb.from_body += s * jp;
+                            lb.to_body += jp.transpose() * s;
+                        }
+                        *m -= jp.transpose() * s * jp;
+                    }
+                    // Q_θ = F·∂P0/∂θ with ∂²P0/∂θ² = −(P0 − G); and P0's
+                    // velocity turns with the body: ∂v_P0/∂θ = −(P0 − G) θ̇.
+                    let arm = p0 - Vector2::new(pose.x, pose.y);
+                    let turn = d * (-arm * sys.body_velocity(t, x).z);
+                    self.body[(2, 2)] -= axial_force.dot(&arm);
+                    if n >= 1 {
+                        kb.from_body.set_column(2, &(kb.from_body.column(2) + turn));
+                    }
+                    self.body.set_column(2, &(self.body.column(2) - jp.transpose() * turn));
                 }
             }
         }
@@ -288,5 +348,91 @@ impl BlockMatrix {
             }
         }
         x.iter().all(|v| v.is_finite()).then_some(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{preset, Scenario};
+
+    /// The report's test line, attached off the buoy's axis, stretched 0.5 % along the straight line from
+    /// the anchor to the fairlead, every point moving; no drag and no
+    /// current and no net weight, so that the only forces that depend on the state are the
+    /// springs, the dampers and the body's own loads.
+    fn stretched() -> (Scenario, Vec<f64>) {
+        let mut s = preset("report-test").expect("preset exists");
+        s.current.speed = 0.0;
+        let line = &mut s.lines[0];
+        (line.cdn, line.cdt) = (0.0, 0.0);
+        line.masses = 4;
+        // Off the axis, so that roll matters; neutrally buoyant, so that the
+        // weight at P0 adds no moment that turns with the body.
+        line.attachment = [0.4, -1.5];
+        line.mass_per_length = s.environment.water_density * line.area();
+        let sys = System::new(&s);
+        let m = sys.dof();
+        let mut x = vec![0.0; 2 * m];
+        let theta = 0.05;
+        let (attachment, anchor) = (sys.lines[0].attachment, sys.lines[0].anchor);
+        let (p0, _) = BodyModel::point(&Vector3::new(30.0, 40.0, theta), &attachment);
+        // Move G along the anchor–fairlead direction until the span is 1.005 L.
+        let shift = (p0 - anchor).normalize() * (1.005 * s.lines[0].length - (p0 - anchor).norm());
+        let (p0, g) = (p0 + shift, Vector2::new(30.0, 40.0) + shift);
+        (x[0], x[1], x[2]) = (g.x, g.y, theta);
+        for k in 0..4 {
+            let p = p0 + (anchor - p0) * ((k + 1) as f64 / 5.0);
+            (x[3 + 2 * k], x[4 + 2 * k]) = (p.x, p.y);
+        }
+        for (i, v) in x[m..].iter_mut().enumerate() {
+            *v = 0.01 * ((i * 7 % 5) as f64 - 2.0);
+        }
+        (s, x)
+    }
+
+    /// Column `j` of ∂F/∂x by central differences; for the body's rows only
+    /// the lines' share (the body's own loads subtracted).
+    fn column(s: &Scenario, x: &[f64], j: usize, h: f64) -> Vec<f64> {
+        let mut sys = System::new(s);
+        let mut bare = s.clone();
+        bare.lines.clear();
+        let mut body = System::new(&bare);
+        let m = sys.dof();
+        let forces = |x: &[f64], sys: &mut System, body: &mut System| {
+            let mut f = vec![0.0; m];
+            sys.generalized_forces(0.0, x, &mut f);
+            let mut fb = vec![0.0; 3];
+            let xb = [x[0], x[1], x[2], x[m], x[m + 1], x[m + 2]];
+            body.generalized_forces(0.0, &xb, &mut fb);
+            (0..3).for_each(|i| f[i] -= fb[i]);
+            f
+        };
+        let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+        xp[j] += h;
+        xm[j] -= h;
+        let (fp, fm) = (forces(&xp, &mut sys, &mut body), forces(&xm, &mut sys, &mut body));
+        fp.iter().zip(&fm).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+    }
+
+    #[test]
+    fn spring_jacobian_matches_central_differences() {
+        let (s, x) = stretched();
+        let mut sys = System::new(&s);
+        let m = sys.dof();
+        sys.generalized_forces(0.0, &x, &mut vec![0.0; m]);
+        let (mut k, mut c) = (BlockMatrix::zeros(&sys), BlockMatrix::zeros(&sys));
+        k.fill_spring_jacobian(&mut c, &sys, 0.0, &x);
+        for (jac, shift, h, scale) in [(&k, 0, 1e-6, 1e7), (&c, m, 1e-5, 1e5)] {
+            for j in 0..m {
+                let want = column(&s, &x, shift + j, h);
+                let mut unit = vec![0.0; m];
+                unit[j] = 1.0;
+                let mut got = vec![0.0; m];
+                jac.mul(&unit, &mut got);
+                for i in 0..m {
+                    assert!((got[i] - want[i]).abs() <= 1e-5 * scale, "d F{i}/d x{} = {} analytically, {} by differences", shift + j, got[i], want[i]);
+                }
+            }
+        }
     }
 }

@@ -19,6 +19,11 @@
 //! differences and kept for several steps (the W-property makes that safe);
 //! they are rebuilt every few steps, after rejected steps, and whenever a
 //! segment goes slack or taut or a mass touches or leaves the seabed. The
+//! stiff part — the axial springs and dampers, whose direction turns with
+//! the line — is replaced every step by its analytic value
+//! ([`BlockMatrix::fill_spring_jacobian`]), and M is refreshed every step.
+//! Errors are measured on the state and on every segment's axial force,
+//! and the step is capped at a few radians of the slowest axial mode. The
 //! explicit time dependence (prescribed motions, waves) enters through
 //! ∂f/∂t, by a forward difference.
 
@@ -44,8 +49,8 @@ const GAMMA_OFF: [[f64; 3]; 4] = [
 ];
 const B: [f64; 4] = [2.421_238_070_609_535e-1, -1.223_250_583_904_515, 1.545_260_255_335_102, 4.358_665_215_084_590e-1];
 const B_HAT: [f64; 4] = [3.781_090_314_581_937e-1, -9.604_229_221_242_318e-2, 0.5, 2.179_332_607_542_295e-1];
-/// Accepted steps between Jacobian rebuilds.
-const REFRESH: usize = 12;
+/// Accepted steps between finite-difference rebuilds (the springs are analytic every step).
+const REFRESH: usize = 50;
 
 pub struct RosenbrockW {
     pub rtol: f64,
@@ -53,6 +58,12 @@ pub struct RosenbrockW {
     pub max_step: f64,
     h: f64,
     counts: StepCounts,
+    /// What the springs and dampers leave of K and C at the last rebuild
+    /// (drag, added mass, seabed, the body), and their own share now.
+    rest_k: Option<BlockMatrix>,
+    rest_c: Option<BlockMatrix>,
+    spring_k: Option<BlockMatrix>,
+    spring_c: Option<BlockMatrix>,
     /// K, C, the mass matrix M, and the stage matrix A.
     stiffness: Option<BlockMatrix>,
     damping: Option<BlockMatrix>,
@@ -78,10 +89,56 @@ pub struct RosenbrockW {
     tmp: Vec<f64>,
     sol: Vec<f64>,
     scratch: Vec<f64>,
+    error: Vec<f64>,
     work: SolveWork,
 }
 
+/// The error of the axial force in every taut segment, `Σ (δN / sc)²` and
+/// the number of terms, from the error `e` of the state: positions alone
+/// are a poor guide, since a millimetre of stretch is tens of kilonewtons.
+/// `δN = k t·(δb − δa) + c t·(δv_b − δv_a)` at the points and tensions of the
+/// system's last evaluation, scaled by `rtol (|N| + W)` with `W` the line's
+/// submerged weight, the natural scale of its tension.
+fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
+    let m = sys.dof();
+    let (mut sum, mut count) = (0.0, 0);
+    let g = sys.sea.gravity;
+    for (i, line) in sys.lines.iter().enumerate() {
+        let off = sys.line_offset(i);
+        let (pos, tension) = (sys.line_points(i), &sys.line_loads(i).tension);
+        let weight = ((line.mass_per_length - sys.sea.density * line.area) * g * line.seg_length * (line.n + 1) as f64).abs().max(1.0);
+        // Error of point p's position and velocity (P0 with the body's translation; the far end is exact).
+        let at = |p: usize, shift: usize| -> nalgebra::Vector2<f64> {
+            match p {
+                0 => nalgebra::Vector2::new(e[shift], e[shift + 1]),
+                p if p <= line.n => nalgebra::Vector2::new(e[shift + off + 2 * (p - 1)], e[shift + off + 2 * (p - 1) + 1]),
+                _ => nalgebra::Vector2::zeros(),
+            }
+        };
+        for j in 1..=line.n + 1 {
+            let d = pos[j] - pos[j - 1];
+            let len = d.norm();
+            // Slack segments count too: an error there may make them taut.
+            if len == 0.0 {
+                continue;
+            }
+            let t = d / len;
+            let dn = line.seg_stiffness * t.dot(&(at(j, 0) - at(j - 1, 0))) + line.damping * t.dot(&(at(j, m) - at(j - 1, m)));
+            sum += (dn / (rtol * (tension[j - 1].abs() + weight))).powi(2);
+            count += 1;
+        }
+    }
+    (sum, count)
+}
+
 impl RosenbrockW {
+    /// Largest step, in radians of the slowest axial mode (ω1 h). Taut lines
+    /// are forced near their axial modes; above about 5 rad the embedded
+    /// error estimate misses errors of tens of percent in tension (measured
+    /// on the report's line in forced heave: clean at ω1 h = 3.8 for every
+    /// tolerance from 1e-4 to 3e-2, garbage at 7.6 from 3e-3 up).
+    pub const AXIAL_STEP: f64 = 3.0;
+
     pub fn new(dim: usize, rtol: f64, atol: f64, max_step: f64) -> Self {
         let v = || vec![0.0; dim];
         RosenbrockW {
@@ -90,6 +147,10 @@ impl RosenbrockW {
             max_step,
             h: (1e-3f64).min(max_step),
             counts: StepCounts::default(),
+            rest_k: None,
+            rest_c: None,
+            spring_k: None,
+            spring_c: None,
             stiffness: None,
             damping: None,
             mass: None,
@@ -111,6 +172,7 @@ impl RosenbrockW {
             tmp: v(),
             sol: v(),
             scratch: v(),
+            error: v(),
             work: SolveWork::default(),
         }
     }
@@ -164,26 +226,53 @@ impl RosenbrockW {
             scratch[m..].copy_from_slice(u);
             sys.generalized_forces(t, scratch, out);
         });
-        if skip_body {
+        // The springs' share, analytic, at the same state.
+        sys.generalized_forces(t, x, &mut base);
+        let mut sk = self.spring_k.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut sc = self.spring_c.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        sk.fill_spring_jacobian(&mut sc, sys, t, x);
+        k.combine(1.0, &sk, -1.0);
+        c.combine(1.0, &sc, -1.0);
+        self.stiffness.get_or_insert_with(|| k.clone());
+        self.damping.get_or_insert_with(|| c.clone());
+        self.mass_inverse.get_or_insert_with(|| mass.clone());
+        self.stage.get_or_insert_with(|| mass.clone());
+        self.rest_k = Some(k);
+        self.rest_c = Some(c);
+        self.spring_k = Some(sk);
+        self.spring_c = Some(sc);
+        self.mass = Some(mass);
+        self.since_jacobian = 0;
+        self.jacobians += 1;
+    }
+
+    /// K = rest + springs now, C likewise, and M, from the system's last
+    /// evaluation, which must be at (t, x).
+    fn update_linearisation(&mut self, sys: &System, t: f64, x: &[f64]) -> Option<()> {
+        let (sk, sc) = (self.spring_k.as_mut()?, self.spring_c.as_mut()?);
+        sk.fill_spring_jacobian(sc, sys, t, x);
+        let (k, c) = (self.stiffness.as_mut()?, self.damping.as_mut()?);
+        k.copy_from(self.rest_k.as_ref()?);
+        k.combine(1.0, sk, 1.0);
+        c.copy_from(self.rest_c.as_ref()?);
+        c.combine(1.0, sc, 1.0);
+        let (mass, inverse) = (self.mass.as_mut()?, self.mass_inverse.as_mut()?);
+        for (i, (lb, ib)) in mass.lines.iter_mut().zip(inverse.lines.iter_mut()).enumerate() {
+            lb.diag.copy_from_slice(&sys.line_loads(i).mass);
+            for (b, inv) in lb.diag.iter().zip(ib.diag.iter_mut()) {
+                *inv = b.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
+            }
+        }
+        if sys.body_is_prescribed() {
             // The body's motion is given: its rows and columns drop out.
             k.decouple_body(Matrix3::zeros());
             c.decouple_body(Matrix3::zeros());
             mass.decouple_body(Matrix3::identity());
+            inverse.decouple_body(Matrix3::identity());
+        } else {
+            inverse.body = mass.body.try_inverse().unwrap_or_else(Matrix3::identity);
         }
-        let mut inverse = mass.clone();
-        inverse.body = inverse.body.try_inverse().unwrap_or_else(Matrix3::identity);
-        for lb in &mut inverse.lines {
-            for b in &mut lb.diag {
-                *b = b.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
-            }
-        }
-        self.mass_inverse = Some(inverse);
-        self.stage.get_or_insert_with(|| mass.clone());
-        self.stiffness = Some(k);
-        self.damping = Some(c);
-        self.mass = Some(mass);
-        self.since_jacobian = 0;
-        self.jacobians += 1;
+        Some(())
     }
 
     /// Solves (I − γhJ) [a; b] = [r1; r2] for `r = [r1; r2]`, into `out`.
@@ -252,6 +341,7 @@ impl Integrator for RosenbrockW {
                 self.rebuild(sys, *t, x);
                 sys.derivatives(*t, x, &mut self.f0);
             }
+            self.update_linearisation(sys, *t, x).expect("built by rebuild");
             // ∂f/∂t by a forward difference.
             let dt = 1e-7 * t.abs().max(1.0);
             sys.derivatives(*t + dt, x, &mut self.ft);
@@ -322,8 +412,10 @@ impl Integrator for RosenbrockW {
                     let sc = self.atol + self.rtol * x[v].abs().max(ynew.abs());
                     sum += (e / sc).powi(2);
                     self.ynew[v] = ynew;
+                    self.error[v] = e;
                 }
-                err = (sum / n as f64).sqrt();
+                let (axial, count) = axial_error(sys, &self.error, self.rtol);
+                err = ((sum + axial) / (n + count) as f64).sqrt();
             }
             if err <= 1.0 && self.ynew.iter().all(|v| v.is_finite()) {
                 x.copy_from_slice(&self.ynew);
