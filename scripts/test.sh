@@ -14,4 +14,4 @@ say "building the page (trunk build)"
 rm -rf dist
 trunk build --release
 say "browser tests (node --test, playwright-core, headless Chromium)"
-(cd web && node --test --test-concurrency=1 tests/)
+(cd web && MOORLAB_SOAK_SECONDS="${MOORLAB_SOAK_SECONDS:-600}" node --test --test-concurrency=1 tests/)

@@ -20,13 +20,16 @@
 //!
 //! ## Map of the code
 //! Data flows one way: scenario → system → integrator → results.
-//! - [`scenario`]: every input (serde, JSON, SI units), defaults, presets, validation.
+//! - [`scenario`]: every input (serde, JSON, SI units), defaults, presets,
+//!   validation, and [`scenario::share`] links.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
 //!   [`physics::fluid`] (waves + current), [`physics::seabed`],
 //!   [`physics::line`], [`physics::body`], and [`physics::system`] (state
 //!   layout, Kane's generalised forces, block-diagonal mass matrix).
 //! - [`solve`]: [`solve::integrator`] (Dormand–Prince 5(4) behind the
-//!   [`solve::Integrator`] trait) and [`solve::statics`] (Newton equilibrium).
+//!   [`solve::Integrator`] trait), [`solve::rosenbrock`] (linearly implicit
+//!   Rosenbrock–W), [`solve::blocks`] (the structured Jacobian and its
+//!   O(masses) solve) and [`solve::statics`] (Newton equilibrium).
 //! - [`catenary`]: closed-form catenaries, Irvine's elastic one and Appendix A's
 //!   inextensible one with touchdown.
 //! - [`simulation`]: a run from start state to recorded results.

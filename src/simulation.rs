@@ -167,21 +167,57 @@ impl Simulation {
         (i as f64 * self.scenario.solver.output_interval).min(self.scenario.solver.duration)
     }
 
+    /// The line and mass (1-based) of coordinate `i` of q, for messages.
+    fn coordinate_owner(&self, i: usize) -> String {
+        if i < 3 {
+            return "the buoy".into();
+        }
+        let line = (0..self.system.lines.len()).rev().find(|&l| self.system.line_offset(l) <= i).unwrap_or(0);
+        let k = (i - self.system.line_offset(line)) / 2 + 1;
+        format!("mass {k} of line {} (\"{}\")", line + 1, self.scenario.lines[line].name)
+    }
+
+    /// Stops a run whose state has left physics: a runaway position or
+    /// speed, a buoy below the seabed, a mass far into it, or a line
+    /// stretched to twice its length. Each names the likely cause and what
+    /// to change.
     fn check_state(&self) -> Result<(), (String, String)> {
         let m = self.system.dof();
         let (q, u) = self.x.split_at(m);
+        let depth = self.system.sea.depth;
         if let Some(i) = q.iter().position(|v| v.abs() > RUNAWAY_POSITION) {
-            let what = if i < 3 { "the buoy" } else { "a lumped mass" };
             return Err((
-                format!("{what} moved beyond {RUNAWAY_POSITION:.0e} m"),
+                format!("{} moved beyond {RUNAWAY_POSITION:.0e} m", self.coordinate_owner(i)),
                 "Check that the buoy floats (mass below the displaced water's) and that the lines are attached.".into(),
             ));
         }
-        if u.iter().any(|v| v.abs() > RUNAWAY_SPEED) {
+        if let Some(i) = u.iter().position(|v| v.abs() > RUNAWAY_SPEED) {
             return Err((
-                format!("a speed exceeded {RUNAWAY_SPEED:.0e} m/s"),
+                format!("{} exceeded {RUNAWAY_SPEED:.0e} m/s", self.coordinate_owner(i)),
                 "A line is probably too stiff for its segment mass: use fewer masses, a lower modulus, or tighter tolerances.".into(),
             ));
+        }
+        if !self.system.body_is_prescribed() && q[1] < 0.0 {
+            return Err((
+                format!("the buoy sank to the seabed (G at z = {:.2} m)", q[1]),
+                "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.".into(),
+            ));
+        }
+        for (l, line) in self.system.lines.iter().enumerate() {
+            let off = self.system.line_offset(l);
+            let node = |k: usize| nalgebra::Vector2::new(q[off + 2 * k], q[off + 2 * k + 1]);
+            if let Some(k) = (0..line.n).find(|&k| node(k).y < -0.1 * depth) {
+                return Err((
+                    format!("{} sank {:.1} m into the seabed", self.coordinate_owner(off + 2 * k), -node(k).y),
+                    "The seabed is too soft for the line: raise environment.seabed.stiffness.".into(),
+                ));
+            }
+            if let Some(k) = (1..line.n).find(|&k| (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length) {
+                return Err((
+                    format!("line {} (\"{}\") stretched to more than twice its length between masses {k} and {}", l + 1, self.scenario.lines[l].name, k + 1),
+                    "It is too short for the distance it must span, or far too soft: lengthen it, move its anchor closer, or raise its modulus.".into(),
+                ));
+            }
         }
         Ok(())
     }

@@ -77,7 +77,6 @@ const LINE_COLUMNS = [
   ["anchor_motion.period", "Anchor period", "s", { min: 0.1 }],
 ];
 
-const MAX_SHARE = 48 * 1024;
 const SESSION_KEY = "moorlab.session";
 const MAX_SESSION = 512 * 1024;
 const MAX_FILE = 256 * 1024;
@@ -102,19 +101,6 @@ function setPath(obj, path, value) {
 
 const idOf = (path) => "f-" + path.replace(/[^a-z0-9]+/gi, "-");
 const fmt = (v, d = 1) => (Number.isFinite(v) ? v.toFixed(d) : "–");
-
-function b64urlEncode(text) {
-  const bytes = new TextEncoder().encode(text);
-  let bin = "";
-  for (const b of bytes) bin += String.fromCharCode(b);
-  return btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
-}
-function b64urlDecode(text) {
-  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error("the link contains characters a share link never has");
-  const bin = atob(text.replace(/-/g, "+").replace(/_/g, "/"));
-  const bytes = Uint8Array.from(bin, (c) => c.charCodeAt(0));
-  return new TextDecoder("utf-8", { fatal: true }).decode(bytes);
-}
 
 /** A select for fields with options, otherwise a text input (numbers are parsed by the page). */
 function makeInput(opts) {
@@ -201,18 +187,14 @@ class App {
   }
 
   scenarioFromLink() {
-    const m = location.hash.match(/^#s=(.*)$/);
+    const m = location.hash.match(/^#s=(.*)$/s);
     if (!m) return null;
-    try {
-      if (m[1].length > MAX_SHARE) throw new Error(`it is longer than ${MAX_SHARE} characters`);
-      const json = b64urlDecode(m[1]);
-      const r = JSON.parse(this.wasm.check(json));
-      if (!r.ok) throw new Error(r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; "));
-      return json;
-    } catch (e) {
-      this.showMessage(`The share link could not be used (${e.message ?? e}); the default scenario is loaded instead.`);
-      return null;
-    }
+    // Decoded, parsed and validated by the solver (src/scenario/share.rs).
+    const r = JSON.parse(this.wasm.share_decode(m[1]));
+    if (r.ok) return r.json;
+    const why = r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; ");
+    this.showMessage(`The share link could not be used (${why}); the default scenario is loaded instead.`);
+    return null;
   }
 
   /** The last session from local storage, validated; null if none or unusable. */
@@ -523,7 +505,7 @@ class App {
       this.load(text);
     });
     $("share").addEventListener("click", async () => {
-      const link = `${location.origin}${location.pathname}#s=${b64urlEncode(JSON.stringify(this.scenario))}`;
+      const link = `${location.origin}${location.pathname}#s=${this.wasm.share_encode(JSON.stringify(this.scenario))}`;
       history.replaceState(null, "", link);
       try {
         await navigator.clipboard.writeText(link);

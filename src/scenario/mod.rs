@@ -7,6 +7,7 @@
 //! The field-by-field reference is in the README.
 
 mod presets;
+pub mod share;
 mod validate;
 
 pub use presets::{preset, preset_names};

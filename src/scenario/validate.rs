@@ -15,6 +15,11 @@ pub const MAX_TOTAL_MASSES: usize = 4000;
 pub const MAX_DURATION: f64 = 86_400.0;
 /// Largest number of recorded output times.
 pub const MAX_OUTPUTS: f64 = 1.0e6;
+/// Largest number of numbers recorded over a run (outputs × numbers per
+/// output: every point's position and every segment's tension, as f32, plus
+/// a dozen f64 series per line): about 200 MB, so that the page stays well
+/// inside its memory.
+pub const MAX_RECORDED: f64 = 2.5e7;
 
 /// One thing wrong with a scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -246,8 +251,16 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     c.range("solver.output_interval", sv.output_interval, 1e-4, false, 3600.0, "s");
     if sv.duration.is_finite() && sv.output_interval.is_finite() && sv.output_interval > 0.0 {
         let n = sv.duration / sv.output_interval;
+        let per_output: usize = 4 + s.lines.iter().map(|l| 3 * l.masses.min(MAX_MASSES_PER_LINE) + 5 + 24).sum::<usize>();
+        let recorded = (n + 1.0) * per_output as f64;
         if n > MAX_OUTPUTS {
             c.push("solver.output_interval", show(sv.output_interval), format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"));
+        } else if recorded > MAX_RECORDED {
+            c.push(
+                "solver.output_interval",
+                show(sv.output_interval),
+                format!("with these lines it records {recorded:.2e} numbers over the duration: at most {MAX_RECORDED:.1e}; lengthen the interval or shorten the duration"),
+            );
         }
     }
     c.range("solver.rtol", sv.rtol, 1e-13, false, 0.1, "");
@@ -282,6 +295,20 @@ mod tests {
         assert!(text.contains("lines[1].masses = 0: must be between 1 and 1000"), "{text}");
         assert!(text.contains("buoy.mass = NaN: must be a finite number kg"), "{text}");
         assert_eq!(err.0.len(), 4);
+    }
+
+    #[test]
+    fn a_run_that_would_record_too_much_is_refused_with_the_limit() {
+        let mut s = Scenario::default();
+        s.lines = vec![s.lines[0].clone(); 4];
+        s.lines.iter_mut().for_each(|l| l.masses = 1000);
+        s.solver.duration = 86_400.0;
+        s.solver.output_interval = 0.5;
+        // 4 × (3 × 1000 + 29) + 4 = 12 120 numbers per output, 172 801 outputs.
+        let text = s.validate().unwrap_err().to_string();
+        assert!(text.contains("solver.output_interval = 0.5: with these lines it records 2.09e9 numbers over the duration: at most 2.5e7"), "{text}");
+        s.solver.output_interval = 100.0;
+        assert!(s.validate().is_ok());
     }
 
     #[test]

@@ -12,7 +12,7 @@ use web_sys::HtmlCanvasElement;
 
 use crate::physics::system::sea_of;
 use crate::results::Stats;
-use crate::scenario::{self, Scenario, ScenarioError};
+use crate::scenario::{self, share, Scenario, ScenarioError};
 use crate::scene::{self, SceneInput, View};
 use crate::simulation::{Frame, LineFrame, Simulation, Status};
 
@@ -36,8 +36,16 @@ pub fn preset(name: &str) -> String {
     scenario::preset(name).map(|s| s.to_json()).unwrap_or_default()
 }
 
-fn json_string(s: &str) -> String {
-    serde_json::to_string(s).unwrap_or_else(|_| "\"\"".into())
+/// Size of the module's linear memory (bytes); it grows, never shrinks.
+#[wasm_bindgen]
+pub fn memory_bytes() -> f64 {
+    (core::arch::wasm32::memory_size(0) * 65536) as f64
+}
+
+/// The answer of [`check`] and [`share_decode`] for a failed parse or validation.
+fn refusal(error: Option<String>, problems: &[scenario::Problem]) -> String {
+    let problems: Vec<_> = problems.iter().map(|p| serde_json::json!({"path": p.path, "value": p.value, "message": p.message})).collect();
+    serde_json::json!({"ok": false, "error": error, "problems": problems, "warnings": []}).to_string()
 }
 
 /// Checks a scenario: `{"ok": bool, "error": text or null, "problems":
@@ -45,18 +53,32 @@ fn json_string(s: &str) -> String {
 #[wasm_bindgen]
 pub fn check(json: &str) -> String {
     if json.len() > MAX_SCENARIO_BYTES {
-        return format!(r#"{{"ok": false, "error": {}, "problems": [], "warnings": []}}"#, json_string(&format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes")));
+        return refusal(Some(format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes")), &[]);
     }
     match Scenario::from_json(json) {
         Ok(s) => {
             let warnings: Vec<String> = sea_of(&s).wave.map(|w| w.validity_warnings()).unwrap_or_default();
             serde_json::json!({"ok": true, "error": null, "problems": [], "warnings": warnings}).to_string()
         }
-        Err(ScenarioError::Parse(e)) => serde_json::json!({"ok": false, "error": e, "problems": [], "warnings": []}).to_string(),
-        Err(ScenarioError::Invalid(p)) => {
-            let problems: Vec<_> = p.0.iter().map(|p| serde_json::json!({"path": p.path, "value": p.value, "message": p.message})).collect();
-            serde_json::json!({"ok": false, "error": null, "problems": problems, "warnings": []}).to_string()
-        }
+        Err(ScenarioError::Parse(e)) => refusal(Some(e), &[]),
+        Err(ScenarioError::Invalid(p)) => refusal(None, &p.0),
+    }
+}
+
+/// The share-link payload of a (valid) scenario JSON; empty if it is not one.
+#[wasm_bindgen]
+pub fn share_encode(json: &str) -> String {
+    Scenario::from_json(json).map(|s| share::encode(&s)).unwrap_or_default()
+}
+
+/// Decodes a share-link payload: as [`check`], plus `"json"`, the
+/// scenario, when it is usable.
+#[wasm_bindgen]
+pub fn share_decode(payload: &str) -> String {
+    match share::decode(payload) {
+        Ok(s) => serde_json::json!({"ok": true, "json": s.to_json(), "error": null, "problems": [], "warnings": []}).to_string(),
+        Err(share::ShareError::Scenario(ScenarioError::Invalid(p))) => refusal(None, &p.0),
+        Err(e) => refusal(Some(e.to_string()), &[]),
     }
 }
 

@@ -8,6 +8,7 @@ import { readFile, mkdir, writeFile } from "node:fs/promises";
 import { extname, join, normalize } from "node:path";
 import { fileURLToPath } from "node:url";
 import { execFileSync } from "node:child_process";
+import { createHash } from "node:crypto";
 import { existsSync } from "node:fs";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
@@ -91,6 +92,53 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.deepEqual(errors, []);
       assert.deepEqual(foreign, [], "only the page's own files are requested");
       assert.ok(requests.length > 0);
+    });
+
+    test("the Content-Security-Policy allows only the page's own resources, and holds", async () => {
+      const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', "content");
+      const directives = Object.fromEntries(csp.split(";").map((d) => d.trim().split(/\s+/)).map(([k, ...v]) => [k, v]));
+      assert.deepEqual(directives["default-src"], ["'self'"]);
+      assert.deepEqual(directives["style-src"], ["'self'"]);
+      // plotters' text measuring span, its two exact styles (see index.html).
+      const styleHash = (css) => `'sha256-${createHash("sha256").update(css).digest("base64")}'`;
+      const span = (px) => `display: inline-block; font-family:sans-serif; font-style:normal; font-size: ${px}px; position: fixed; top: 100%`;
+      assert.deepEqual(directives["style-src-attr"], ["'unsafe-hashes'", styleHash(span(11)), styleHash(span(14))]);
+      assert.deepEqual(directives["object-src"], ["'none'"]);
+      const script = directives["script-src"];
+      assert.deepEqual(script.slice(0, 2), ["'self'", "'wasm-unsafe-eval'"]);
+      assert.ok(script.slice(2).every((v) => /^'sha256-[A-Za-z0-9+/]+=*'$/.test(v)), `only hashes besides: ${script}`);
+      assert.ok(!csp.includes("unsafe-inline") && !csp.includes("'unsafe-eval'") && !csp.includes("*"), csp);
+      // The policy is in force: an injected inline script, an inline style
+      // element or attribute and a foreign image are all refused, and say so.
+      // (eval cannot be tried from here: the test's own evaluation is exempt.)
+      const refused = await page.evaluate(async () => {
+        const seen = [];
+        const listener = (e) => seen.push(e.violatedDirective);
+        document.addEventListener("securitypolicyviolation", listener);
+        window.__injected = false;
+        const s = document.createElement("script");
+        s.textContent = "window.__injected = true";
+        document.body.append(s);
+        const st = document.createElement("style");
+        st.textContent = "body { background: red }";
+        document.head.append(st);
+        const div = document.createElement("div");
+        document.body.append(div);
+        div.setAttribute("style", "color: red");
+        const img = new Image();
+        img.src = "http://example.invalid/x.png";
+        await new Promise((r) => setTimeout(r, 300));
+        document.removeEventListener("securitypolicyviolation", listener);
+        const attr = getComputedStyle(div).color;
+        [st, s, div].forEach((e) => e.remove());
+        return { injected: window.__injected, background: getComputedStyle(document.body).backgroundColor, attr, seen };
+      });
+      assert.equal(refused.injected, false, "inline script blocked");
+      assert.notEqual(refused.background, "rgb(255, 0, 0)", "style element blocked");
+      assert.notEqual(refused.attr, "rgb(255, 0, 0)", "style attribute blocked");
+      for (const d of ["script-src-elem", "style-src-elem", "style-src-attr", "img-src"]) assert.ok(refused.seen.includes(d), `${d} violation reported: ${refused.seen}`);
+      assert.deepEqual(errors.filter((e) => !/Content Security Policy/.test(e)), []);
+      errors.length = 0;
     });
 
     test("the canvas shows sky, sea, seabed, buoy and lines where they are", async () => {
@@ -195,11 +243,26 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const length = await other.evaluate(() => moorlab.scenario.lines[0].length);
       assert.equal(length, 64);
       assert.equal(await other.inputValue("#f-lines-0-length"), "64");
-      // A broken link: a message, and the default scenario.
-      await other.goto(base + "#s=@@not-a-link");
-      await other.reload();
-      await other.waitForFunction(() => window.moorlab?.lab);
-      assert.match(await other.textContent("#message"), /share link could not be used/);
+      // Broken links: each a message naming what is wrong, and the default scenario.
+      const payload = url.split("#s=")[1];
+      const broken = [
+        ["@@not-a-link", /'@' at position 0/],
+        [payload.slice(0, payload.length - (payload.length % 4) - 3), /cut short or garbled/],
+        [payload.slice(0, (payload.length >> 1) & ~3), /not a valid scenario file/],
+        ["A".repeat(49153), /more than the limit of 49152/],
+        [Buffer.from('{"solver": {"duration": -5}}').toString("base64url"), /solver\.duration/],
+        ["", /the link is empty/],
+      ];
+      const defaultName = await other.evaluate(() => JSON.parse(window.wasmBindings.preset("report-appendix-b")).name);
+      for (const [bad, why] of broken) {
+        await other.goto(base + "#s=" + bad);
+        await other.reload();
+        await other.waitForFunction(() => window.moorlab?.lab);
+        const message = await other.textContent("#message");
+        assert.match(message, /share link could not be used/, bad.slice(0, 40));
+        assert.match(message, why, bad.slice(0, 40));
+        assert.equal(await other.evaluate(() => moorlab.scenario.name), defaultName);
+      }
       await other.close();
     });
 
@@ -301,3 +364,83 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
   });
 }
+
+// Soak: minutes of play at full speed with resets, edits (good and bad),
+// preset changes, pauses and steps, on WebGL2. No console error, no stuck
+// or non-finite state, and memory bounded: after garbage collection the JS
+// heap ends within 16 MiB of, and the wasm memory within 32 MiB of, what
+// they were after the first minute. MOORLAB_SOAK_SECONDS sets the length
+// (scripts/test.sh: 600).
+const SOAK_SECONDS = Number(process.env.MOORLAB_SOAK_SECONDS ?? 60);
+describe("soak", () => {
+  test(`${SOAK_SECONDS} s of hard play keeps the page sound and its memory bounded`, { timeout: (SOAK_SECONDS + 120) * 1000 }, async () => {
+    const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: MODES.webgl.args });
+    try {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      const errors = [];
+      page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab, null, { timeout: 60000 });
+      const cdp = await page.context().newCDPSession(page);
+      const memory = async () => {
+        await cdp.send("HeapProfiler.collectGarbage");
+        const { usedSize } = await cdp.send("Runtime.getHeapUsage");
+        return { js: usedSize, wasm: await page.evaluate(() => window.wasmBindings.memory_bytes()) };
+      };
+      await page.selectOption("#speed", "max");
+      const presets = await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value));
+      const fields = ["#f-environment-depth", "#f-waves-height", "#f-buoy-mass", "#f-solver-duration"];
+      const values = ["50", "abc", "-1", "1e999", "", "45", "2", "NaN"];
+      let seed = 12345;
+      const random = (n) => ((seed = (seed * 1103515245 + 12345) % 2147483648) % n);
+      const start = Date.now();
+      let baseline = null;
+      let actions = 0;
+      let runs = 0;
+      const peak = { js: 0, wasm: 0 };
+      while (Date.now() - start < SOAK_SECONDS * 1000) {
+        const what = random(10);
+        if (what < 2) {
+          await page.selectOption("#preset", presets[random(presets.length)]);
+          runs++;
+        } else if (what < 3) {
+          await page.click("#reset");
+          runs++;
+        } else if (what < 6) {
+          const id = fields[random(fields.length)];
+          if (await page.locator(id).count()) {
+            await page.fill(id, values[random(values.length)]);
+            if (await page.evaluate(() => moorlab.draftOk)) {
+              await page.click("#apply");
+              runs++;
+            }
+          }
+        } else if (what < 7) {
+          await page.click("#step");
+        } else {
+          await page.evaluate(() => { moorlab.playing = true; moorlab.viewIndex = null; moorlab.updatePlay(); });
+        }
+        actions++;
+        await page.waitForTimeout(200 + random(800));
+        const state = await page.evaluate(() => ({ t: moorlab.lab.time(), shown: ["status", "clock", "readout", "summary", "scalelabel", "legendmax"].map((id) => document.getElementById(id)?.textContent ?? "").join(" ") }));
+        assert.ok(Number.isFinite(state.t), `time is ${state.t}`);
+        assert.ok(!/NaN|Infinity/.test(state.shown), `no NaN or Infinity on screen: ${state.shown.slice(0, 200)}`);
+        if (baseline == null && Date.now() - start > Math.min(60, SOAK_SECONDS / 3) * 1000) baseline = await memory();
+        if (actions % 50 === 0) {
+          const m = await memory();
+          peak.js = Math.max(peak.js, m.js);
+          peak.wasm = Math.max(peak.wasm, m.wasm);
+        }
+      }
+      const end = await memory();
+      const mib = (b) => (b / 1048576).toFixed(1);
+      console.log(`soak: ${((Date.now() - start) / 1000).toFixed(0)} s, ${actions} actions, ${runs} new runs; JS heap ${mib(baseline.js)} → ${mib(end.js)} MiB (peak ${mib(Math.max(peak.js, end.js))}), wasm memory ${mib(baseline.wasm)} → ${mib(end.wasm)} MiB`);
+      assert.deepEqual(errors, []);
+      assert.ok(end.js <= baseline.js + 16 * 1048576, `JS heap grew from ${mib(baseline.js)} to ${mib(end.js)} MiB`);
+      assert.ok(end.wasm <= baseline.wasm + 32 * 1048576, `wasm memory grew from ${mib(baseline.wasm)} to ${mib(end.wasm)} MiB`);
+    } finally {
+      await browser.close();
+    }
+  });
+});
