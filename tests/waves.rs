@@ -4,6 +4,8 @@
 //! instantaneous surface.
 
 use moorlab::physics::fluid::{CurrentProfile, Sea};
+use moorlab::physics::fluid::WaveTrain;
+use moorlab::physics::spectrum::{IrregularSea, Spectrum};
 use moorlab::physics::waves::{wavenumber, StokesWave};
 
 const G: f64 = 9.81;
@@ -21,12 +23,19 @@ fn stokes_reference(h: f64, k: f64, omega: f64, d: f64, x: f64, z: f64, t: f64) 
     (eta, u, w)
 }
 
+fn stokes(sea: &Sea) -> &StokesWave {
+    match &sea.wave {
+        Some(WaveTrain::Stokes(w)) => w,
+        _ => panic!("a Stokes sea"),
+    }
+}
+
 fn appendix_b_sea() -> Sea {
     Sea {
         depth: 50.0,
         density: 1025.0,
         gravity: G,
-        wave: Some(StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0)),
+        wave: Some(WaveTrain::Stokes(StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0))),
         current: CurrentProfile::default(),
     }
 }
@@ -48,7 +57,7 @@ fn dispersion_relation_holds_from_shallow_to_deep_water() {
 #[test]
 fn elevation_and_velocity_match_the_stokes_formulas() {
     let sea = appendix_b_sea();
-    let w = sea.wave.as_ref().unwrap();
+    let w = stokes(&sea);
     for &(x, z, t) in &[(0.0, 45.0, 0.0), (13.0, 30.0, 1.7), (-40.0, 5.0, 3.3), (61.0, 49.0, 6.1)] {
         let (eta, u, wz) = stokes_reference(3.0, w.k, w.omega, 50.0, x, z, t);
         assert!((w.elevation(x, t) - eta).abs() < 1e-12, "η at ({x}, {t})");
@@ -75,7 +84,9 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
     let h = 1e-5;
     // The last point lies inside a ramp-up of the wave, where ∂U/∂t gains ṙ U.
     let mut ramped = sea.clone();
-    ramped.wave.as_mut().unwrap().ramp_time = 14.0;
+    if let Some(WaveTrain::Stokes(w)) = ramped.wave.as_mut() {
+        w.ramp_time = 14.0;
+    }
     for (sea, &(x, z, t)) in [(&sea, &(3.0, 40.0, 0.5)), (&sea, &(20.0, 25.0, 2.0)), (&sea, &(-7.0, 46.0, 5.0)), (&ramped, &(4.0, 44.0, 6.0))] {
         let k = sea.kinematics(x, z, t).unwrap();
         let v = k.velocity;
@@ -90,7 +101,7 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
 #[test]
 fn there_is_no_fluid_above_the_instantaneous_surface() {
     let sea = appendix_b_sea();
-    let w = sea.wave.as_ref().unwrap();
+    let w = stokes(&sea);
     for i in 0..50 {
         let x = i as f64 * 1.7;
         let t = i as f64 * 0.31;
@@ -121,4 +132,103 @@ fn validity_warnings_flag_steep_and_long_waves() {
     assert!(steep.validity_warnings().iter().any(|w| w.contains("steepness")));
     let long = StokesWave::new(1.0, std::f64::consts::TAU / 20.0, 8.0, G, 0.0, 1.0);
     assert!(long.validity_warnings().iter().any(|w| w.contains("Ursell")));
+}
+
+// ---- Irregular seas -------------------------------------------------------
+
+fn jonswap_sea(seed: u64) -> Sea {
+    let mut irregular = IrregularSea::new(Spectrum::Jonswap { gamma: 3.3 }, 4.0, 9.0, 50.0, G, 1.0, seed, 128);
+    irregular.ramp_time = 0.0;
+    Sea { depth: 50.0, density: 1025.0, gravity: G, wave: Some(WaveTrain::Irregular(irregular)), current: CurrentProfile::default() }
+}
+
+fn irregular(sea: &Sea) -> &IrregularSea {
+    match &sea.wave {
+        Some(WaveTrain::Irregular(w)) => w,
+        _ => panic!("an irregular sea"),
+    }
+}
+
+/// ∫ S(ω) dω by the trapezoid rule on a fine grid.
+fn spectral_moment(spectrum: Spectrum, hs: f64, wp: f64, lo: f64, hi: f64) -> f64 {
+    let n = 200_000;
+    let dw = (hi - lo) / n as f64;
+    (0..=n).map(|i| {
+        let w = lo + i as f64 * dw;
+        let weight = if i == 0 || i == n { 0.5 } else { 1.0 };
+        weight * spectrum.density(w, hs, wp) * dw
+    })
+    .sum()
+}
+
+#[test]
+fn both_spectra_carry_the_energy_of_their_significant_height() {
+    // m0 = Hs²/16 exactly for Pierson–Moskowitz; the JONSWAP normalisation
+    // 1 − 0.287 ln γ holds it to within about 1% (DNV-RP-C205).
+    let (hs, wp) = (4.0, std::f64::consts::TAU / 9.0);
+    for (spectrum, tol) in [(Spectrum::PiersonMoskowitz, 1e-4), (Spectrum::Jonswap { gamma: 3.3 }, 0.02), (Spectrum::Jonswap { gamma: 1.0 }, 1e-4)] {
+        let m0 = spectral_moment(spectrum, hs, wp, 1e-3, 40.0 * wp);
+        let want = hs * hs / 16.0;
+        assert!((m0 / want - 1.0).abs() < tol, "{spectrum:?}: m0 = {m0}, Hs²/16 = {want}");
+    }
+    // γ = 1 is Pierson–Moskowitz.
+    let (a, b) = (Spectrum::PiersonMoskowitz.density(0.8, hs, wp), Spectrum::Jonswap { gamma: 1.0 }.density(0.8, hs, wp));
+    assert!((a - b).abs() < 1e-12 * a);
+}
+
+#[test]
+fn a_realised_sea_has_the_spectrum_variance_and_its_seed_fixes_it() {
+    let sea = jonswap_sea(7);
+    let w = irregular(&sea);
+    let wp = std::f64::consts::TAU / 9.0;
+    // The components carry the spectrum's energy between 0.5 ωp and 3 ωp.
+    let band = spectral_moment(Spectrum::Jonswap { gamma: 3.3 }, 4.0, wp, 0.5 * wp, 3.0 * wp);
+    assert!((w.variance() / band - 1.0).abs() < 0.03, "Σa²/2 = {} vs ∫S = {band}", w.variance());
+    assert!(band > 0.97 * 4.0 * 4.0 / 16.0, "the band holds nearly all of Hs²/16 = 1 m²: {band}");
+    // Three hours at one point: the sample variance of the elevation.
+    let samples: Vec<f64> = (0..43_200).map(|i| w.elevation(0.0, i as f64 * 0.25)).collect();
+    let mean = samples.iter().sum::<f64>() / samples.len() as f64;
+    let var = samples.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / samples.len() as f64;
+    assert!(mean.abs() < 0.05 && (var / w.variance() - 1.0).abs() < 0.05, "mean {mean}, variance {var} vs {}", w.variance());
+    println!("Hs from 4σ of 3 h of elevation: {:.3} m (asked 4 m)", 4.0 * var.sqrt());
+    // Same seed, same sea; another seed, another sea.
+    assert_eq!(jonswap_sea(7), sea);
+    assert!((irregular(&jonswap_sea(8)).elevation(3.0, 10.0) - w.elevation(3.0, 10.0)).abs() > 1e-6);
+}
+
+#[test]
+fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_path() {
+    let sea = jonswap_sea(3);
+    let w = irregular(&sea);
+    // Deep below the surface the stretching hardly matters: compare with
+    // linear theory summed by hand, at the stretched height.
+    let (x, z, t) = (5.0, 10.0, 40.0);
+    let surface = w.surface(x, t);
+    let s = z * 50.0 / (50.0 + surface.0);
+    let u: f64 = w.components.iter().map(|c| c.amplitude * c.omega * (c.k * s).cosh() / (c.k * 50.0).sinh() * (c.k * x - c.omega * t + c.phase).cos()).sum();
+    let f = sea.kinematics(x, z, t).unwrap();
+    assert!((f.velocity.x - u).abs() < 1e-10, "{} vs {u}", f.velocity.x);
+    // Material derivative against central differences along the particle's
+    // path, near the surface where the stretching acts.
+    let h = 1e-5;
+    for &(x, t) in &[(0.0, 12.0), (17.0, 33.3), (-25.0, 71.0)] {
+        let z = 50.0 + w.elevation(x, t) - 0.8;
+        let k = sea.kinematics(x, z, t).unwrap();
+        let v = k.velocity;
+        let fwd = sea.kinematics(x + v.x * h, z + v.y * h, t + h).unwrap().velocity;
+        let bwd = sea.kinematics(x - v.x * h, z - v.y * h, t - h).unwrap().velocity;
+        let fd = (fwd - bwd) / (2.0 * h);
+        assert!((k.acceleration - fd).norm() < 1e-5 * (1.0 + fd.norm()), "at ({x}, {z}, {t}): {:?} vs {fd:?}", k.acceleration);
+        assert!(sea.kinematics(x, 50.0 + w.elevation(x, t) + 1e-6, t).is_none(), "no fluid above the surface");
+    }
+}
+
+#[test]
+fn steep_or_depth_limited_irregular_seas_are_flagged() {
+    let steep = IrregularSea::new(Spectrum::PiersonMoskowitz, 8.0, 6.0, 50.0, G, 1.0, 1, 32);
+    assert!(steep.validity_warnings(G).iter().any(|w| w.contains("exceeds 1/15")), "{:?}", steep.validity_warnings(G));
+    let shallow = IrregularSea::new(Spectrum::PiersonMoskowitz, 3.0, 15.0, 3.5, G, 1.0, 1, 32);
+    let warnings = shallow.validity_warnings(G);
+    assert!(warnings.iter().any(|w| w.contains("0.78 × depth")) && warnings.iter().any(|w| w.contains("shallow water")), "{warnings:?}");
+    assert!(IrregularSea::new(Spectrum::Jonswap { gamma: 3.3 }, 4.0, 9.0, 50.0, G, 1.0, 1, 32).validity_warnings(G).is_empty());
 }

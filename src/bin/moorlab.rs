@@ -49,7 +49,7 @@ fn load(path: &str) -> Result<Scenario, String> {
 fn warnings(s: &Scenario) {
     let sea = moorlab::physics::system::sea_of(s);
     if let Some(w) = &sea.wave {
-        for warning in w.validity_warnings() {
+        for warning in w.validity_warnings(sea.gravity) {
             eprintln!("warning: {warning}");
         }
     }

@@ -1,5 +1,5 @@
-//! The undisturbed fluid field: Stokes waves plus current (MODEL.md, "Waves
-//! and current"; report §3.4, eq. 44).
+//! The undisturbed fluid field: Stokes waves or an irregular sea, plus
+//! current (MODEL.md, "Waves and current"; report §3.4, eq. 44).
 //!
 //! [`Sea::kinematics`] gives the fluid velocity and the material acceleration
 //! `aF = ∂U/∂t + (U·∇)U` at a point, current included in `U`, or `None`
@@ -7,6 +7,7 @@
 
 use nalgebra::Vector2;
 
+use super::spectrum::IrregularSea;
 use super::waves::{StokesWave, WaveField};
 
 /// A horizontal current that varies linearly between given heights above the
@@ -61,13 +62,54 @@ pub struct Kinematics {
     pub acceleration: Vector2<f64>,
 }
 
+/// The waves on the sea.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WaveTrain {
+    /// A regular Stokes second-order wave.
+    Stokes(StokesWave),
+    /// A sum of linear components drawn from a spectrum.
+    Irregular(IrregularSea),
+}
+
+impl WaveTrain {
+    /// Free-surface elevation above mean sea level (m).
+    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+        match self {
+            WaveTrain::Stokes(w) => w.elevation(x, t),
+            WaveTrain::Irregular(w) => w.elevation(x, t),
+        }
+    }
+
+    /// The wave field at `(x, z)`, `None` above the surface.
+    fn wet_field(&self, x: f64, z: f64, depth: f64, t: f64) -> Option<WaveField> {
+        match self {
+            WaveTrain::Stokes(w) => {
+                let p = w.phase_at(x, t);
+                (z <= depth + w.elevation_at(&p)).then(|| w.field_at(&p, z))
+            }
+            WaveTrain::Irregular(w) => {
+                let surface = w.surface(x, t);
+                (z <= depth + surface.0).then(|| w.field(x, z, t, surface))
+            }
+        }
+    }
+
+    /// Why the waves lie outside their theory, if they do.
+    pub fn validity_warnings(&self, gravity: f64) -> Vec<String> {
+        match self {
+            WaveTrain::Stokes(w) => w.validity_warnings(),
+            WaveTrain::Irregular(w) => w.validity_warnings(gravity),
+        }
+    }
+}
+
 /// Waves, current and the water they move in.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sea {
     pub depth: f64,
     pub density: f64,
     pub gravity: f64,
-    pub wave: Option<StokesWave>,
+    pub wave: Option<WaveTrain>,
     pub current: CurrentProfile,
 }
 
@@ -87,14 +129,7 @@ impl Sea {
         let (uc, _) = self.current.speed_and_shear(z);
         match &self.wave {
             None => (z <= self.depth).then(|| Vector2::new(uc, 0.0)),
-            Some(w) => {
-                let p = w.phase_at(x, t);
-                if z > self.depth + w.elevation_at(&p) {
-                    return None;
-                }
-                let f = w.field_at(&p, z);
-                Some(Vector2::new(f.u + uc, f.w))
-            }
+            Some(w) => w.wet_field(x, z, self.depth, t).map(|f| Vector2::new(f.u + uc, f.w)),
         }
     }
 
@@ -104,13 +139,7 @@ impl Sea {
         let wf = match &self.wave {
             None if z > self.depth => return None,
             None => WaveField::default(),
-            Some(w) => {
-                let p = w.phase_at(x, t);
-                if z > self.depth + w.elevation_at(&p) {
-                    return None;
-                }
-                w.field_at(&p, z)
-            }
+            Some(w) => w.wet_field(x, z, self.depth, t)?,
         };
         let (uc, duc_dz) = self.current.speed_and_shear(z);
         let ux = wf.u + uc;

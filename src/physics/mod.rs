@@ -11,6 +11,7 @@ pub mod body;
 pub mod fluid;
 pub mod line;
 pub mod seabed;
+pub mod spectrum;
 pub mod system;
 pub mod waves;
 

@@ -12,7 +12,8 @@
 use nalgebra::{Vector2, Vector3};
 
 use super::body::{BodyLoads, BodyModel};
-use super::fluid::{CurrentProfile, Sea};
+use super::fluid::{CurrentProfile, Sea, WaveTrain};
+use super::spectrum::{IrregularSea, Spectrum};
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
 use super::waves::{angular_frequency, StokesWave};
@@ -21,17 +22,26 @@ use crate::scenario::{CurrentKind, Scenario, WaveKind};
 /// Builds the sea described by a (validated) scenario.
 pub fn sea_of(s: &Scenario) -> Sea {
     let env = &s.environment;
-    let wave = (s.waves.kind == WaveKind::Stokes2).then(|| {
-        let w = &s.waves;
-        let omega = match (w.period, w.wavelength) {
-            (Some(period), _) => std::f64::consts::TAU / period,
-            (None, Some(lambda)) => angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity),
-            (None, None) => unreachable!("validation requires a period or a wavelength"),
-        };
-        let mut wave = StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign());
-        wave.ramp_time = w.ramp_time;
-        wave
-    });
+    let w = &s.waves;
+    let wave = match w.kind {
+        WaveKind::None => None,
+        WaveKind::Stokes2 => {
+            let omega = match (w.period, w.wavelength) {
+                (Some(period), _) => std::f64::consts::TAU / period,
+                (None, Some(lambda)) => angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity),
+                (None, None) => unreachable!("validation requires a period or a wavelength"),
+            };
+            let mut wave = StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign());
+            wave.ramp_time = w.ramp_time;
+            Some(WaveTrain::Stokes(wave))
+        }
+        WaveKind::Jonswap | WaveKind::PiersonMoskowitz => {
+            let spectrum = if w.kind == WaveKind::Jonswap { Spectrum::Jonswap { gamma: w.gamma } } else { Spectrum::PiersonMoskowitz };
+            let mut sea = IrregularSea::new(spectrum, w.significant_height, w.peak_period, env.depth, env.gravity, w.direction.sign(), w.seed, w.components);
+            sea.ramp_time = w.ramp_time;
+            Some(WaveTrain::Irregular(sea))
+        }
+    };
     let current = match s.current.kind {
         CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),
         CurrentKind::Profile => CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect()),

@@ -32,6 +32,20 @@ pub fn angular_frequency(k: f64, depth: f64, gravity: f64) -> f64 {
     (gravity * k * (k * depth).tanh()).sqrt()
 }
 
+/// The ramp-in factor `r(t) = ½(1 − cos(π t/T_r))` for `0 < t < T_r`
+/// (0 before, 1 after; 1 throughout when `T_r` = 0) and its rate dr/dt (1/s).
+pub fn ramp(t: f64, ramp_time: f64) -> (f64, f64) {
+    if t >= ramp_time {
+        (1.0, 0.0)
+    } else if t <= 0.0 {
+        (0.0, 0.0)
+    } else {
+        let a = std::f64::consts::PI / ramp_time;
+        let (sn, cs) = (a * t).sin_cos();
+        (0.5 * (1.0 - cs), 0.5 * a * sn)
+    }
+}
+
 /// sin and cos of the phase ψ and of 2ψ at one (x, t).
 #[derive(Clone, Copy, Debug)]
 pub struct Phase {
@@ -109,15 +123,7 @@ impl StokesWave {
     #[inline]
     pub fn phase_at(&self, x: f64, t: f64) -> Phase {
         let (s1, c1) = (self.direction * self.k * x - self.omega * t + self.phase).sin_cos();
-        let (ramp, ramp_rate) = if t >= self.ramp_time {
-            (1.0, 0.0)
-        } else if t <= 0.0 {
-            (0.0, 0.0)
-        } else {
-            let a = std::f64::consts::PI / self.ramp_time;
-            let (sn, cs) = (a * t).sin_cos();
-            (0.5 * (1.0 - cs), 0.5 * a * sn)
-        };
+        let (ramp, ramp_rate) = ramp(t, self.ramp_time);
         Phase { s1, c1, s2: 2.0 * s1 * c1, c2: c1 * c1 - s1 * s1, ramp, ramp_rate }
     }
 

@@ -117,6 +117,18 @@ pub enum WaveKind {
     None,
     /// Regular Stokes second-order wave.
     Stokes2,
+    /// Irregular sea from a JONSWAP spectrum (Hs, Tp, γ).
+    Jonswap,
+    /// Irregular sea from a Pierson–Moskowitz spectrum (Hs, Tp).
+    #[serde(rename = "pierson-moskowitz")]
+    PiersonMoskowitz,
+}
+
+impl WaveKind {
+    /// An irregular sea, drawn from a spectrum.
+    pub fn is_irregular(self) -> bool {
+        matches!(self, WaveKind::Jonswap | WaveKind::PiersonMoskowitz)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -155,11 +167,35 @@ pub struct Waves {
     /// Time over which the wave grows smoothly from calm (s); 0: at full
     /// height from the start, as in the report.
     pub ramp_time: f64,
+    /// Irregular seas: significant wave height Hs (m).
+    pub significant_height: f64,
+    /// Irregular seas: spectral peak period Tp (s).
+    pub peak_period: f64,
+    /// JONSWAP peak enhancement factor γ (1 to 10; 3.3 typical).
+    pub gamma: f64,
+    /// Irregular seas: seed of the random phases and frequencies; the same
+    /// seed gives the same sea.
+    pub seed: u64,
+    /// Irregular seas: number of linear components.
+    pub components: usize,
 }
 
 impl Default for Waves {
     fn default() -> Self {
-        Waves { kind: WaveKind::None, height: 0.0, period: None, wavelength: None, phase: 0.0, direction: Direction::PlusX, ramp_time: 0.0 }
+        Waves {
+            kind: WaveKind::None,
+            height: 0.0,
+            period: None,
+            wavelength: None,
+            phase: 0.0,
+            direction: Direction::PlusX,
+            ramp_time: 0.0,
+            significant_height: 0.0,
+            peak_period: 0.0,
+            gamma: 3.3,
+            seed: 1,
+            components: 64,
+        }
     }
 }
 

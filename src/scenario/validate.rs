@@ -13,6 +13,10 @@ pub const MAX_MASSES_PER_LINE: usize = 1000;
 pub const MAX_TOTAL_MASSES: usize = 4000;
 /// Largest simulated duration (s).
 pub const MAX_DURATION: f64 = 86_400.0;
+/// Most components of an irregular sea.
+pub const MAX_WAVE_COMPONENTS: usize = 500;
+/// Largest seed: integers beyond 2^53 are not exact in JavaScript.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Largest number of recorded output times.
 pub const MAX_OUTPUTS: f64 = 1.0e6;
 /// Largest number of numbers recorded over a run (outputs × numbers per
@@ -139,6 +143,20 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             (None, None) => c.push("waves.period", "null", "a regular wave needs a period (s) or a wavelength (m)"),
         }
         c.finite("waves.phase", w.phase, "rad");
+        c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
+    }
+    if w.kind.is_irregular() {
+        c.positive("waves.significant_height", w.significant_height, 50.0, "m");
+        c.range("waves.peak_period", w.peak_period, 1.0, false, 40.0, "s");
+        if w.kind == WaveKind::Jonswap {
+            c.range("waves.gamma", w.gamma, 1.0, false, 10.0, "");
+        }
+        if w.components < 1 || w.components > MAX_WAVE_COMPONENTS {
+            c.push("waves.components", w.components.to_string(), format!("must be between 1 and {MAX_WAVE_COMPONENTS}"));
+        }
+        if w.seed > MAX_SEED {
+            c.push("waves.seed", w.seed.to_string(), format!("must be between 0 and {MAX_SEED} (2^53 − 1, exact in a web page)"));
+        }
         c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
     }
 

@@ -64,8 +64,11 @@ impl BlockMatrix {
     /// Fills `self` with the Jacobian of `f` (a map of the m generalised
     /// coordinates) at `v`, where `f0 = f(v)`, by forward differences of
     /// relative step `rel` (absolute below 1). With `skip_body` the body's
-    /// columns are left zero.
-    pub fn fill_finite_difference(&mut self, v: &[f64], f0: &[f64], rel: f64, skip_body: bool, mut f: impl FnMut(&[f64], &mut Vec<f64>)) {
+    /// columns are left zero. With `to_body` false the body's rows in the
+    /// lines' first-mass columns are left zero too, which lets every line's
+    /// first mass share a colour: 9 evaluations of `f` instead of 9 + 2 per
+    /// line.
+    pub fn fill_finite_difference(&mut self, v: &[f64], f0: &[f64], rel: f64, skip_body: bool, to_body: bool, mut f: impl FnMut(&[f64], &mut Vec<f64>)) {
         let jac = self;
         jac.body = Matrix3::zeros();
         for lb in &mut jac.lines {
@@ -93,7 +96,8 @@ impl BlockMatrix {
             }
         }
         // Each line's first mass alone: it also moves the body's rows.
-        for (a, lb) in jac.lines.iter_mut().enumerate() {
+        let first = if to_body { 1 } else { 0 };
+        for (a, lb) in jac.lines.iter_mut().enumerate().filter(|_| to_body) {
             for c in 0..2 {
                 let idx = offs[a] + c;
                 let h = step(v[idx]);
@@ -113,7 +117,7 @@ impl BlockMatrix {
             for c in 0..2 {
                 let mut any = false;
                 for a in 0..ns.len() {
-                    for k in (1..ns[a]).filter(|k| k % 3 == colour) {
+                    for k in (first..ns[a]).filter(|k| k % 3 == colour) {
                         let idx = offs[a] + 2 * k + c;
                         hs[idx] = step(v[idx]);
                         vp[idx] = v[idx] + hs[idx];
@@ -125,13 +129,15 @@ impl BlockMatrix {
                 }
                 f(&vp, &mut f1);
                 for (a, lb) in jac.lines.iter_mut().enumerate() {
-                    for k in (1..ns[a]).filter(|k| k % 3 == colour) {
+                    for k in (first..ns[a]).filter(|k| k % 3 == colour) {
                         let idx = offs[a] + 2 * k + c;
                         vp[idx] = v[idx];
                         let h = hs[idx];
                         let d = |kk: usize| (row(&f1, offs[a], kk) - row(f0, offs[a], kk)) / h;
                         lb.diag[k].set_column(c, &d(k));
-                        lb.upper[k - 1].set_column(c, &d(k - 1));
+                        if k > 0 {
+                            lb.upper[k - 1].set_column(c, &d(k - 1));
+                        }
                         if k + 1 < ns[a] {
                             lb.lower[k + 1].set_column(c, &d(k + 1));
                         }

@@ -18,7 +18,7 @@
 //! [`BlockMatrix`] solve in O(masses). K and C are built by coloured finite
 //! differences and kept for several steps (the W-property makes that safe);
 //! they are rebuilt every few steps, after rejected steps, and whenever a
-//! segment goes slack or taut or a mass touches or leaves the seabed. The
+//! mass touches or leaves the seabed. The
 //! stiff part — the axial springs and dampers, whose direction turns with
 //! the line — is replaced every step by its analytic value
 //! ([`BlockMatrix::fill_spring_jacobian`]), and M is refreshed every step.
@@ -177,14 +177,12 @@ impl RosenbrockW {
         }
     }
 
-    /// Slack segments plus masses on the seabed at the last evaluation: when
-    /// this changes, the Jacobian's contact pattern is out of date.
+    /// Masses on the seabed at the last evaluation: when this changes, the
+    /// finite-difference part (which holds the seabed's force) is out of
+    /// date. Slack and taut segments need nothing: the springs' part is
+    /// analytic and recomputed every step.
     fn topology(sys: &System) -> usize {
-        (0..sys.lines.len()).map(|i| {
-            let l = sys.line_loads(i);
-            l.slack_segments * 7919 + l.seabed_nodes
-        })
-        .fold(0usize, |a, v| a.wrapping_mul(31).wrapping_add(v))
+        (0..sys.lines.len()).map(|i| sys.line_loads(i).seabed_nodes).fold(0usize, |a, v| a.wrapping_mul(31).wrapping_add(v))
     }
 
     /// Rebuilds K = ∂F/∂q, C = ∂F/∂u and M at (t, x).
@@ -214,14 +212,14 @@ impl RosenbrockW {
         let scratch = &mut self.scratch;
         scratch.copy_from_slice(x);
         let mut k = self.stiffness.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
-        k.fill_finite_difference(&x[..m], &base, 1e-9, skip_body, |q, out| {
+        k.fill_finite_difference(&x[..m], &base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
         let mut c = self.damping.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
-        c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, |u, out| {
+        c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
             sys.generalized_forces(t, scratch, out);

@@ -92,7 +92,7 @@ impl Solver<'_> {
     /// The Jacobian of the residual at `q`, into `jac`.
     fn jacobian(&mut self, q: &[f64], r0: &[f64], jac: &mut BlockMatrix) {
         let hold = self.hold_body;
-        jac.fill_finite_difference(q, r0, 1e-9, hold, |v, out| self.residual(v, out));
+        jac.fill_finite_difference(q, r0, 1e-9, hold, true, |v, out| self.residual(v, out));
     }
 
     /// Solves (−J + μ D) δ = r, D = diag(max(|J_ii|, scale_i / 1 m)).

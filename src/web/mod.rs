@@ -57,7 +57,8 @@ pub fn check(json: &str) -> String {
     }
     match Scenario::from_json(json) {
         Ok(s) => {
-            let warnings: Vec<String> = sea_of(&s).wave.map(|w| w.validity_warnings()).unwrap_or_default();
+            let sea = sea_of(&s);
+            let warnings: Vec<String> = sea.wave.map(|w| w.validity_warnings(sea.gravity)).unwrap_or_default();
             serde_json::json!({"ok": true, "error": null, "problems": [], "warnings": warnings}).to_string()
         }
         Err(ScenarioError::Parse(e)) => refusal(Some(e), &[]),

@@ -304,6 +304,33 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       }
     });
 
+    test("8 lines of 100 masses against real time in the page (measured, not asserted)", async () => {
+      const runs = await page.evaluate(() => {
+        const s = JSON.parse(window.wasmBindings.preset("report-test"));
+        s.current.speed = 0;
+        s.buoy.motion = { kind: "prescribed", amplitude: [0, 1.5, 0], period: 7, phase: 0 };
+        s.buoy.position = { x: 28.8873, z: 50.3312, theta: 0 };
+        s.lines[0].masses = 100;
+        s.lines = Array.from({ length: 8 }, () => structuredClone(s.lines[0]));
+        s.solver.output_interval = 0.05;
+        const out = [];
+        for (const [integrator, tol, seconds] of [["dopri5", 1e-6, 5], ["rosenbrock", 1e-4, 20]]) {
+          Object.assign(s.solver, { integrator, rtol: tol, atol: tol, duration: seconds });
+          const lab = new window.wasmBindings.Lab(JSON.stringify(s));
+          const t0 = performance.now();
+          lab.advance(seconds, 1e9);
+          const wall = (performance.now() - t0) / 1000;
+          out.push({ integrator, tol, seconds: lab.time(), wall });
+          lab.free();
+        }
+        return out;
+      });
+      for (const r of runs) {
+        console.log(`${cfg.backend} page, 8 × 100 masses, ${r.integrator} ${r.tol}: ${r.seconds.toFixed(1)} s simulated in ${r.wall.toFixed(2)} s, ${(r.seconds / r.wall).toFixed(1)}× real time`);
+        assert.ok(r.wall > 0);
+      }
+    });
+
     test("unapplied edits survive a reload and a bad file load", async () => {
       await page.fill("#f-environment-depth", "55");
       await page.setInputFiles("#load", { name: "broken.json", mimeType: "application/json", buffer: Buffer.from('{"buoy": {"mass": -1}}') });
@@ -346,6 +373,34 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.ok(await page.evaluate(() => moorlab.draftOk), "restored fields make the form valid again");
       assert.ok((await page.evaluate(() => moorlab.lab.time())) > t0, "the last good scenario ran on throughout");
       assert.deepEqual(errors, []);
+    });
+
+    test("a scenario that cannot start, or that diverges, loses no edit and shows why", async () => {
+      await page.selectOption("#preset", "report-test");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-test");
+      const massBefore = await page.evaluate(() => moorlab.scenario.buoy.mass);
+      // Twice what the whole hull displaces: no static equilibrium exists.
+      const heavy = String(await page.evaluate(() => 2 * Math.PI / 4 * moorlab.scenario.buoy.diameter ** 2 * moorlab.scenario.buoy.height * moorlab.scenario.environment.water_density));
+      await page.fill("#f-buoy-mass", heavy);
+      await page.click("#apply");
+      await page.waitForFunction(() => !document.querySelector("#message").hidden);
+      assert.match(await page.textContent("#message"), /Could not start this scenario: no static equilibrium/);
+      assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit is still in the form");
+      assert.equal(await page.evaluate(() => moorlab.scenario.buoy.mass), massBefore, "the last good scenario still runs");
+      // Held at a position for the start, then released: it sinks, and the run stops saying so.
+      await page.selectOption("#f-solver-start", "position");
+      await page.fill("#f-buoy-position-z", "50");
+      await page.selectOption("#speed", "max");
+      await play();
+      await page.click("#apply");
+      await page.waitForFunction(() => moorlab.lab.failed(), null, { timeout: 30000 });
+      await page.selectOption("#speed", "1");
+      assert.match(await page.textContent("#message"), /the buoy sank to the seabed.*lower buoy\.mass/);
+      assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit survives the failed run");
+      const shown = await page.evaluate(() => ["status", "clock", "readout", "summary"].map((id) => document.getElementById(id).textContent).join(" "));
+      assert.ok(!/NaN|Infinity/.test(shown), shown);
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b" && !moorlab.lab.failed());
     });
 
     test("frame time while playing each preset (measured, not asserted)", async () => {

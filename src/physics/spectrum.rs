@@ -1,0 +1,201 @@
+//! Irregular seas: a wave spectrum (JONSWAP or Pierson–Moskowitz, given by
+//! its significant height Hs and peak period Tp) realised as a sum of linear
+//! (Airy) components with seeded random phases — the same seed gives the
+//! same sea. Beyond the report, which has regular waves only (MODEL.md,
+//! "Waves and current", for the regular wave this generalises).
+//!
+//! Components: `N` frequencies, one drawn at random within each of `N`
+//! equal bins over `[0.5 ωp, 3 ωp]` (so the record does not repeat), each
+//! with amplitude `a = √(2 S(ω) Δω)` and a uniform random phase. Kinematics
+//! above the mean level use Wheeler stretching: the linear field at height
+//! `s` is evaluated at `s d / (d + η)`, which keeps the velocity finite and
+//! smooth up to the crest. Same conventions as [`super::waves`]: heights
+//! above the seabed, phase `ψ = σ k x − ω t + φ`.
+
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::waves::{ramp, wavenumber, WaveField};
+
+/// The spectrum's shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Spectrum {
+    PiersonMoskowitz,
+    /// JONSWAP with peak enhancement factor γ.
+    Jonswap { gamma: f64 },
+}
+
+impl Spectrum {
+    /// Spectral density S(ω) (m²·s/rad) of a sea of significant height `hs`
+    /// (m) and peak angular frequency `wp` (rad/s), as in DNV-RP-C205 §3.5:
+    /// `S_PM = 5/16 Hs² ωp⁴ ω⁻⁵ exp(−5/4 (ωp/ω)⁴)` and
+    /// `S_J = (1 − 0.287 ln γ) S_PM γ^exp(−(ω − ωp)²/(2 σ² ωp²))`,
+    /// σ = 0.07 below the peak, 0.09 above.
+    pub fn density(&self, omega: f64, hs: f64, wp: f64) -> f64 {
+        if omega <= 0.0 {
+            return 0.0;
+        }
+        let pm = 5.0 / 16.0 * hs * hs * wp.powi(4) * omega.powi(-5) * (-1.25 * (wp / omega).powi(4)).exp();
+        match *self {
+            Spectrum::PiersonMoskowitz => pm,
+            Spectrum::Jonswap { gamma } => {
+                let sigma = if omega <= wp { 0.07 } else { 0.09 };
+                let peak = (-(omega - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp();
+                (1.0 - 0.287 * gamma.ln()) * pm * gamma.powf(peak)
+            }
+        }
+    }
+}
+
+/// One linear component.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Component {
+    /// Amplitude (m), angular frequency (rad/s), wavenumber (rad/m), phase (rad).
+    pub amplitude: f64,
+    pub omega: f64,
+    pub k: f64,
+    pub phase: f64,
+    /// `1/(1 − e^(−2kd))`, as in the Stokes wave: finite in any depth.
+    inv_den: f64,
+}
+
+/// A realised irregular sea.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IrregularSea {
+    pub spectrum: Spectrum,
+    pub significant_height: f64,
+    pub peak_period: f64,
+    pub depth: f64,
+    /// +1 travelling towards +x, −1 towards −x.
+    pub direction: f64,
+    pub ramp_time: f64,
+    pub components: Vec<Component>,
+}
+
+/// Uniform in [0, 1) from 53 random bits.
+fn uniform(rng: &mut ChaCha8Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+impl IrregularSea {
+    /// The sea of `spectrum` with significant height `hs` (m) and peak
+    /// period `tp` (s) as `n` components drawn from `seed`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(spectrum: Spectrum, hs: f64, tp: f64, depth: f64, gravity: f64, direction: f64, seed: u64, n: usize) -> Self {
+        let wp = std::f64::consts::TAU / tp;
+        let (lo, hi) = (0.5 * wp, 3.0 * wp);
+        let dw = (hi - lo) / n as f64;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let components = (0..n)
+            .map(|i| {
+                let omega = lo + (i as f64 + uniform(&mut rng)) * dw;
+                let phase = std::f64::consts::TAU * uniform(&mut rng);
+                let k = wavenumber(omega, depth, gravity);
+                Component {
+                    amplitude: (2.0 * spectrum.density(omega, hs, wp) * dw).sqrt(),
+                    omega,
+                    k,
+                    phase,
+                    inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
+                }
+            })
+            .collect();
+        IrregularSea { spectrum, significant_height: hs, peak_period: tp, depth, direction, ramp_time: 0.0, components }
+    }
+
+    /// Free-surface elevation above mean sea level (m).
+    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+        self.surface(x, t).0
+    }
+
+    /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
+    pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
+        let sig = self.direction;
+        let (mut eta, mut eta_t, mut eta_x) = (0.0, 0.0, 0.0);
+        for c in &self.components {
+            let (sn, cs) = (sig * c.k * x - c.omega * t + c.phase).sin_cos();
+            eta += c.amplitude * cs;
+            eta_t += c.amplitude * c.omega * sn;
+            eta_x -= c.amplitude * sig * c.k * sn;
+        }
+        let (r, rdot) = ramp(t, self.ramp_time);
+        (r * eta, r * eta_t + rdot * eta, r * eta_x)
+    }
+
+    /// Velocity and its derivatives at height `z` above the seabed, where
+    /// the surface is `surface` = [`IrregularSea::surface`] at (x, t). The
+    /// caller decides whether the point is in the water. Wheeler stretching:
+    /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
+    /// through `s` for every derivative.
+    pub fn field(&self, x: f64, z: f64, t: f64, surface: (f64, f64, f64)) -> WaveField {
+        let d = self.depth;
+        let (eta, eta_t, eta_x) = surface;
+        let z = z.max(0.0);
+        let scale = d / (d + eta).max(1e-9 * d);
+        let s = z * scale;
+        // ∂s/∂z, ∂s/∂t, ∂s/∂x.
+        let (s_z, s_t, s_x) = (scale, -s * eta_t / (d + eta), -s * eta_x / (d + eta));
+        let sig = self.direction;
+        let (r, rdot) = ramp(t, self.ramp_time);
+        let (mut u, mut w) = (0.0, 0.0);
+        let (mut u_s, mut w_s) = (0.0, 0.0);
+        let (mut u_t, mut u_x, mut w_t, mut w_x) = (0.0, 0.0, 0.0, 0.0);
+        for c in &self.components {
+            let (k, om) = (c.k, c.omega);
+            let (sn, cs) = (sig * k * x - om * t + c.phase).sin_cos();
+            // cosh(ks)/sinh(kd) and sinh(ks)/sinh(kd) from exponentials ≤ 1.
+            let ep = (k * (s - d)).exp();
+            let em = (-k * (s + d)).exp();
+            let ch = (ep + em) * c.inv_den;
+            let sh = (ep - em) * c.inv_den;
+            let aw = c.amplitude * om;
+            // U = σ aω ch cos ψ, W = aω sh sin ψ; ∂ψ/∂t = −ω, ∂ψ/∂x = σk.
+            u += sig * aw * ch * cs;
+            w += aw * sh * sn;
+            let (u_psi, w_psi) = (-aw * ch * sn, aw * sh * cs);
+            u_t += -sig * om * u_psi;
+            u_x += k * u_psi;
+            w_t += -om * w_psi;
+            w_x += sig * k * w_psi;
+            u_s += sig * aw * k * sh * cs;
+            w_s += aw * k * ch * sn;
+        }
+        // The ramp scales the field: ∂(r U)/∂t = r ∂U/∂t + ṙ U.
+        WaveField {
+            u: r * u,
+            w: r * w,
+            du_dt: r * (u_t + u_s * s_t) + rdot * u,
+            du_dx: r * (u_x + u_s * s_x),
+            du_dz: r * u_s * s_z,
+            dw_dt: r * (w_t + w_s * s_t) + rdot * w,
+            dw_dx: r * (w_x + w_s * s_x),
+            dw_dz: r * w_s * s_z,
+        }
+    }
+
+    /// Variance of the elevation the components carry, Σ a²/2 (m²).
+    pub fn variance(&self) -> f64 {
+        self.components.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum()
+    }
+
+    /// Reasons the sea lies outside linear wave theory, if any: the peak
+    /// steepness `Sp = 2π Hs/(g Tp²)` above 1/15 (DNV-RP-C205: such seas
+    /// break), `Hs` above 0.78 × depth (depth-limited breaking), and a peak
+    /// wave in shallow water (`kp d < π/10`), where linear theory is poor.
+    pub fn validity_warnings(&self, gravity: f64) -> Vec<String> {
+        let mut out = Vec::new();
+        let (hs, tp, d) = (self.significant_height, self.peak_period, self.depth);
+        let steep = std::f64::consts::TAU * hs / (gravity * tp * tp);
+        if steep > 1.0 / 15.0 {
+            out.push(format!("peak steepness 2πHs/(gTp²) = {steep:.4} exceeds 1/15: such a sea breaks, and linear wave theory does not hold"));
+        }
+        if hs > 0.78 * d {
+            out.push(format!("Hs = {hs:.2} m exceeds 0.78 × depth = {:.2} m: the waves break on the depth", 0.78 * d));
+        }
+        let kp = wavenumber(std::f64::consts::TAU / tp, d, gravity);
+        if kp * d < std::f64::consts::PI / 10.0 {
+            out.push(format!("kp·d = {:.3} < π/10: shallow water, where linear (Airy) wave theory is poor", kp * d));
+        }
+        out
+    }
+}
