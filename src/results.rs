@@ -53,12 +53,21 @@ impl Column<'_> {
     }
 }
 
-/// Min, max and mean of one column.
+/// Statistics of one column, suited to random seas as well as regular ones.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Stats {
     pub min: f64,
     pub max: f64,
     pub mean: f64,
+    /// Standard deviation (population).
+    pub std: f64,
+    /// Mean of the highest third of the peaks, one peak per cycle between
+    /// successive up-crossings of the mean (the tension analogue of the
+    /// significant wave height H1/3); the max when there are fewer than
+    /// three cycles.
+    pub peak_third: f64,
+    /// Number of those cycles.
+    pub cycles: usize,
 }
 
 impl Stats {
@@ -66,8 +75,32 @@ impl Stats {
         if values.is_empty() {
             return None;
         }
+        let n = values.len() as f64;
         let (min, max, sum) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |(a, b, s), &v| (a.min(v), b.max(v), s + v));
-        Some(Stats { min, max, mean: sum / values.len() as f64 })
+        let mean = sum / n;
+        let std = (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+        // Peaks between up-crossings of the mean.
+        let mut peaks = Vec::new();
+        let mut current: Option<f64> = None;
+        for w in values.windows(2) {
+            if w[0] < mean && w[1] >= mean {
+                if let Some(p) = current.take() {
+                    peaks.push(p);
+                }
+                current = Some(w[1]);
+            } else if let Some(p) = current.as_mut() {
+                *p = p.max(w[1]);
+            }
+        }
+        let cycles = peaks.len();
+        let peak_third = if cycles < 3 {
+            max
+        } else {
+            peaks.sort_by(|a, b| b.total_cmp(a));
+            let top = &peaks[..cycles / 3];
+            top.iter().sum::<f64>() / top.len() as f64
+        };
+        Some(Stats { min, max, mean, std, peak_third, cycles })
     }
 }
 
@@ -184,5 +217,25 @@ impl Results {
     /// Min, max and mean of every column but time, keyed by CSV header.
     pub fn statistics(&self) -> Vec<(String, Stats)> {
         self.columns().iter().skip(1).filter_map(|c| Stats::of(c.values).map(|s| (c.header(), s))).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Stats;
+
+    #[test]
+    fn statistics_of_a_sine_and_of_mixed_cycles() {
+        // 10 + 3 sin(2π t/5) sampled finely over 100 s: σ = 3/√2, every peak 13.
+        let sine: Vec<f64> = (0..10_000).map(|i| 10.0 + 3.0 * (std::f64::consts::TAU * i as f64 * 0.01 / 5.0).sin()).collect();
+        let s = Stats::of(&sine).unwrap();
+        assert!((s.mean - 10.0).abs() < 1e-3 && (s.std - 3.0 / 2f64.sqrt()).abs() < 1e-3, "{s:?}");
+        assert!((s.peak_third - 13.0).abs() < 1e-3 && s.cycles == 19, "{s:?}");
+        // Cycles peaking at 1, 2, …, 9 around a mean near 0 (the last closed
+        // by a final up-crossing): the highest third is 7, 8, 9.
+        let mixed: Vec<f64> = (1..=9).flat_map(|p| [-p as f64, p as f64]).chain([-1.0, 0.5]).collect();
+        let m = Stats::of(&mixed).unwrap();
+        assert_eq!(m.cycles, 9, "{m:?}");
+        assert!((m.peak_third - 8.0).abs() < 1e-12 && m.max == 9.0, "{m:?}");
     }
 }

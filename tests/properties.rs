@@ -7,14 +7,15 @@ use moorlab::{SimError, Simulation, Status};
 use proptest::prelude::*;
 
 /// A buoy that floats (draft 20–80% of its height), 1–3 lines anchored on
-/// the seabed on either side, of 0.9–1.6 times the straight distance.
+/// the seabed on either side, of 0.9–1.6 times the straight distance; still
+/// water, a regular Stokes wave or an irregular JONSWAP sea; a current.
 fn scenario() -> impl Strategy<Value = Scenario> {
     (
         (10.0f64..150.0, 2.0f64..20.0, 1.0f64..10.0, 0.2f64..0.8),
         prop::collection::vec((0.3f64..3.0, prop::bool::ANY, 0.9f64..1.6, 2usize..12, 1.0e8f64..1.0e11, 0.02f64..0.2, 5.0f64..300.0, 0.0f64..1.5), 1..=3),
-        (prop::bool::ANY, 0.0f64..0.12, 4.0f64..14.0, -1.5f64..1.5),
+        (0usize..3, 0.0f64..0.12, 4.0f64..14.0, -1.5f64..1.5, 1.0f64..7.0, 0u64..1000),
     )
-        .prop_map(|((depth, diameter, height, draft), lines, (waves, steepness, period, current))| {
+        .prop_map(|((depth, diameter, height, draft), lines, (waves, steepness, period, current, gamma, seed))| {
             let mut s = preset("report-test").unwrap();
             s.environment.depth = depth;
             s.buoy.diameter = diameter;
@@ -38,9 +39,15 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                     }
                 })
                 .collect();
-            if waves {
-                let lambda = 9.81 * period * period / std::f64::consts::TAU;
-                s.waves = Waves { kind: WaveKind::Stokes2, height: (steepness * lambda).max(0.01), period: Some(period), ..Waves::default() };
+            let lambda = 9.81 * period * period / std::f64::consts::TAU;
+            match waves {
+                1 => s.waves = Waves { kind: WaveKind::Stokes2, height: (steepness * lambda).max(0.01), period: Some(period), ..Waves::default() },
+                2 => {
+                    // Hs up to 6% of the deep-water peak wavelength, any γ and seed.
+                    let hs = (0.5 * steepness * lambda).max(0.01);
+                    s.waves = Waves { kind: WaveKind::Jonswap, significant_height: hs, peak_period: period, gamma, seed, components: 16, ..Waves::default() };
+                }
+                _ => {}
             }
             s.current = Current { kind: CurrentKind::Uniform, speed: current, profile: vec![] };
             s.solver.duration = 4.0;
@@ -55,9 +62,9 @@ fn all_finite(sim: &Simulation) -> bool {
 }
 
 proptest! {
-    // 40 cases by default; PROPTEST_CASES=N for a longer search.
+    // 100 cases by default; PROPTEST_CASES=N for a longer search.
     #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(40),
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(100),
         failure_persistence: None,
         ..ProptestConfig::default()
     })]

@@ -10,13 +10,18 @@ const FIELDS = [
   ["Environment", "environment.seabed.damping", "Seabed damping", "N·s/m", { min: 0 }],
   ["Environment", "environment.seabed.friction", "Seabed friction coefficient", "–", { min: 0, max: 10 }],
   ["Environment", "environment.seabed.friction_speed", "Friction smoothing speed", "m/s", { min: 1e-6, max: 10 }],
-  ["Waves", "waves.kind", "Waves", "", { options: [["none", "none (still water)"], ["stokes2", "regular Stokes 2nd order"]] }],
+  ["Waves", "waves.kind", "Waves", "", { options: [["none", "none (still water)"], ["stokes2", "regular Stokes 2nd order"], ["jonswap", "irregular: JONSWAP spectrum"], ["pierson-moskowitz", "irregular: Pierson–Moskowitz spectrum"]] }],
   ["Waves", "waves.height", "Wave height H", "m", { min: 0, max: 100 }],
   ["Waves", "waves.period", "Period T (blank if λ given)", "s", { optional: true, min: 0.5, max: 100 }],
   ["Waves", "waves.wavelength", "Wavelength λ (blank if T given)", "m", { optional: true, min: 0.5, max: 10000 }],
   ["Waves", "waves.phase", "Phase φ", "rad", {}],
   ["Waves", "waves.direction", "Direction", "", { options: [["+x", "towards +x"], ["-x", "towards −x"]] }],
   ["Waves", "waves.ramp_time", "Ramp-in time", "s", { min: 0 }],
+  ["Waves", "waves.significant_height", "Irregular: significant height Hs", "m", { min: 0, max: 50 }],
+  ["Waves", "waves.peak_period", "Irregular: peak period Tp", "s", { min: 1, max: 40 }],
+  ["Waves", "waves.gamma", "JONSWAP peak factor γ", "–", { min: 1, max: 10 }],
+  ["Waves", "waves.seed", "Irregular: random seed", "–", { min: 0, max: 9007199254740991, step: 1 }],
+  ["Waves", "waves.components", "Irregular: components", "–", { min: 1, max: 500, step: 1 }],
   ["Current", "current.kind", "Current", "", { options: [["uniform", "uniform"], ["profile", "profile over depth"]] }],
   ["Current", "current.speed", "Uniform speed (+x)", "m/s", { min: -10, max: 10 }],
   ["Current", "current.profile", "Profile: z [m] : speed [m/s]; …", "", { profile: true }],
@@ -684,7 +689,9 @@ class App {
     s.lines.forEach((l, i) => {
       const tr = document.createElement("tr");
       const name = this.scenario.lines[i]?.name || `line ${i + 1}`;
-      for (const v of [name, fmt(l.top_tension?.max / 1000), fmt(l.top_tension?.min / 1000), fmt(l.top_tension?.mean / 1000), String(l.seabed_nodes_max)]) {
+      const kn = (v) => fmt(v / 1000);
+      const t = l.top_tension ?? {};
+      for (const v of [name, kn(t.max), kn(t.min), kn(t.mean), kn(t.std), kn(t.peak_third), String(l.seabed_nodes_max)]) {
         const td = document.createElement("td");
         td.textContent = v;
         tr.append(td);

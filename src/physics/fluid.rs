@@ -87,10 +87,7 @@ impl WaveTrain {
                 let p = w.phase_at(x, t);
                 (z <= depth + w.elevation_at(&p)).then(|| w.field_at(&p, z))
             }
-            WaveTrain::Irregular(w) => {
-                let surface = w.surface(x, t);
-                (z <= depth + surface.0).then(|| w.field(x, z, t, surface))
-            }
+            WaveTrain::Irregular(w) => w.wet_field(x, z, t),
         }
     }
 

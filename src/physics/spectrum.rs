@@ -17,6 +17,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::waves::{ramp, wavenumber, WaveField};
 
+/// Most components a sea may have (the scenario's limit).
+pub const MAX_COMPONENTS: usize = 500;
+
 /// The spectrum's shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Spectrum {
@@ -110,10 +113,13 @@ impl IrregularSea {
 
     /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
     pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
+        self.surface_from(t, self.components.iter().map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()))
+    }
+
+    fn surface_from(&self, t: f64, trig: impl Iterator<Item = (f64, f64)>) -> (f64, f64, f64) {
         let sig = self.direction;
         let (mut eta, mut eta_t, mut eta_x) = (0.0, 0.0, 0.0);
-        for c in &self.components {
-            let (sn, cs) = (sig * c.k * x - c.omega * t + c.phase).sin_cos();
+        for (c, (sn, cs)) in self.components.iter().zip(trig) {
             eta += c.amplitude * cs;
             eta_t += c.amplitude * c.omega * sn;
             eta_x -= c.amplitude * sig * c.k * sn;
@@ -122,12 +128,29 @@ impl IrregularSea {
         (r * eta, r * eta_t + rdot * eta, r * eta_x)
     }
 
+    /// The field at `(x, z)` and time `t`, `None` above the surface: the
+    /// phases are evaluated once for both.
+    pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
+        let mut trig = [(0.0, 0.0); MAX_COMPONENTS];
+        let n = self.components.len().min(MAX_COMPONENTS);
+        for (slot, c) in trig.iter_mut().zip(&self.components) {
+            *slot = (self.direction * c.k * x - c.omega * t + c.phase).sin_cos();
+        }
+        let surface = self.surface_from(t, trig[..n].iter().copied());
+        (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, &trig[..n]))
+    }
+
     /// Velocity and its derivatives at height `z` above the seabed, where
     /// the surface is `surface` = [`IrregularSea::surface`] at (x, t). The
     /// caller decides whether the point is in the water. Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
     pub fn field(&self, x: f64, z: f64, t: f64, surface: (f64, f64, f64)) -> WaveField {
+        let trig: Vec<(f64, f64)> = self.components.iter().map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()).collect();
+        self.field_with(t, z, surface, &trig)
+    }
+
+    fn field_with(&self, t: f64, z: f64, surface: (f64, f64, f64), trig: &[(f64, f64)]) -> WaveField {
         let d = self.depth;
         let (eta, eta_t, eta_x) = surface;
         let z = z.max(0.0);
@@ -140,9 +163,8 @@ impl IrregularSea {
         let (mut u, mut w) = (0.0, 0.0);
         let (mut u_s, mut w_s) = (0.0, 0.0);
         let (mut u_t, mut u_x, mut w_t, mut w_x) = (0.0, 0.0, 0.0, 0.0);
-        for c in &self.components {
+        for (c, &(sn, cs)) in self.components.iter().zip(trig) {
             let (k, om) = (c.k, c.omega);
-            let (sn, cs) = (sig * k * x - om * t + c.phase).sin_cos();
             // cosh(ks)/sinh(kd) and sinh(ks)/sinh(kd) from exponentials ≤ 1.
             let ep = (k * (s - d)).exp();
             let em = (-k * (s + d)).exp();

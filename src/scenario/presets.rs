@@ -1,11 +1,12 @@
 //! Named scenarios: the report's test problem (§5), its Appendix B sea state,
-//! and a slack chain that lifts off and lands on the seabed in steep waves.
+//! a slack chain that lifts off and lands on the seabed in steep waves, and
+//! the Appendix B mooring in an irregular (JONSWAP) sea.
 
 use super::{Buoy, Current, DampingKind, Environment, Line, Pose, Scenario, Solver, StructuralDamping, WaveKind, Waves, FORMAT_VERSION};
 
 /// Names of the presets, in the order a picker shows them.
 pub fn preset_names() -> &'static [&'static str] {
-    &["report-test", "report-appendix-b", "slack-chain"]
+    &["report-test", "report-appendix-b", "slack-chain", "jonswap-sea"]
 }
 
 /// The preset called `name`, if there is one.
@@ -14,6 +15,7 @@ pub fn preset(name: &str) -> Option<Scenario> {
         "report-test" => Some(report_test()),
         "report-appendix-b" => Some(report_appendix_b()),
         "slack-chain" => Some(slack_chain()),
+        "jonswap-sea" => Some(jonswap_sea()),
         _ => None,
     }
 }
@@ -100,5 +102,21 @@ fn slack_chain() -> Scenario {
         },
         lines: vec![chain("west chain", -60.0, -3.0), chain("east chain", 60.0, 3.0)],
         solver: Solver { duration: 120.0, ..Solver::default() },
+    }
+}
+
+/// Appendix B's two-line mooring in a JONSWAP sea of Hs = 3 m, Tp = 9 s.
+fn jonswap_sea() -> Scenario {
+    let b = report_appendix_b();
+    Scenario {
+        name: "jonswap-sea".into(),
+        notes: "The report's buoy and two lines (Appendix B) in an irregular sea: a JONSWAP spectrum with Hs = 3 m, \
+                Tp = 9 s, γ = 3.3, as 64 linear components with random phases (seed 1: change it for another sea with \
+                the same statistics), growing in over 20 s, with the 1 m/s current. The summary gives each line's mean \
+                of the highest third of its tension peaks."
+            .into(),
+        waves: Waves { kind: WaveKind::Jonswap, significant_height: 3.0, peak_period: 9.0, ramp_time: 20.0, ..Waves::default() },
+        solver: Solver { duration: 300.0, ..b.solver.clone() },
+        ..b
     }
 }

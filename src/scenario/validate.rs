@@ -14,7 +14,7 @@ pub const MAX_TOTAL_MASSES: usize = 4000;
 /// Largest simulated duration (s).
 pub const MAX_DURATION: f64 = 86_400.0;
 /// Most components of an irregular sea.
-pub const MAX_WAVE_COMPONENTS: usize = 500;
+pub const MAX_WAVE_COMPONENTS: usize = crate::physics::spectrum::MAX_COMPONENTS;
 /// Largest seed: integers beyond 2^53 are not exact in JavaScript.
 pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Largest number of recorded output times.

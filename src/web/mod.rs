@@ -209,7 +209,7 @@ impl Lab {
     /// heave range, most masses on the seabed — as JSON.
     pub fn summary(&self) -> String {
         let r = self.sim.results();
-        let stats = |v: &[f64]| Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean}));
+        let stats = |v: &[f64]| Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean, "std": s.std, "peak_third": s.peak_third}));
         let x0 = r.body[0].first().copied().unwrap_or(0.0);
         let lines: Vec<_> = r
             .lines
