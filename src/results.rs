@@ -24,9 +24,35 @@ pub struct LineSeries {
     pub slack_segments: Vec<f64>,
 }
 
+/// Why a line broke.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BreakCause {
+    /// At its `break_time`.
+    Time,
+    /// A segment's axial force exceeded its `breaking_load`.
+    Overload,
+}
+
+/// A line breaking during a run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LineBreak {
+    /// Index of the line (0-based).
+    pub line: usize,
+    /// Time of the break (s).
+    pub time: f64,
+    /// The segment that broke (1-based, 1 at the buoy).
+    pub segment: usize,
+    /// Its axial force just before it broke (N).
+    pub tension: f64,
+    pub cause: BreakCause,
+}
+
 /// Everything recorded during a run.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Results {
+    /// Lines that broke, in order.
+    pub breaks: Vec<LineBreak>,
     pub time: Vec<f64>,
     /// Buoy x (m), z (m), θ (rad).
     pub body: [Vec<f64>; 3],
@@ -150,6 +176,37 @@ impl Results {
             }
             self.tensions.extend(loads.tension.iter().map(|&v| v as f32));
         }
+    }
+
+    /// Per line, as JSON: `name`, the largest segment force `max_tension`
+    /// (N), `breaking_load` (N or null), `safety_factor` (breaking load /
+    /// max tension, or null), and `broke` (the [`LineBreak`], or null).
+    pub fn line_summaries(&self, lines: &[crate::scenario::Line]) -> Vec<serde_json::Value> {
+        lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let max = self.max_segment_tension(i);
+                serde_json::json!({
+                    "name": l.name,
+                    "max_tension": max,
+                    "breaking_load": l.breaking_load,
+                    "safety_factor": l.breaking_load.filter(|_| max > 0.0).map(|b| b / max),
+                    "broke": self.breaks.iter().find(|b| b.line == i),
+                })
+            })
+            .collect()
+    }
+
+    /// The segment of line `line` broken by time `t`, if any.
+    pub fn broken_segment(&self, line: usize, t: f64) -> Option<usize> {
+        self.breaks.iter().find(|b| b.line == line && b.time <= t).map(|b| b.segment)
+    }
+
+    /// The largest axial force any segment of line `line` carried at the
+    /// outputs (N).
+    pub fn max_segment_tension(&self, line: usize) -> f64 {
+        (0..self.len()).flat_map(|i| self.segment_tensions(i, line).iter().map(|&v| f64::from(v))).fold(0.0, f64::max)
     }
 
     /// Positions (x, z) of line `line`'s points at output `index`.

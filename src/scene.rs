@@ -118,6 +118,8 @@ const BUOY_EDGE: [f32; 4] = [0.35, 0.25, 0.05, 1.0];
 const WATERLINE: [f32; 4] = [0.05, 0.10, 0.20, 0.85];
 const NODE: [f32; 4] = [0.08, 0.08, 0.10, 1.0];
 const ANCHOR: [f32; 4] = [0.15, 0.12, 0.10, 1.0];
+/// The two ends of a broken segment.
+const BROKEN: [f32; 4] = [0.85, 0.10, 0.10, 1.0];
 const ARROW: [f32; 4] = [1.0, 1.0, 1.0, 0.55];
 
 /// What to draw besides the frame itself.
@@ -228,6 +230,12 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     let scale = if input.tension_scale > 0.0 { input.tension_scale } else { 1.0 };
     for line in &input.frame.lines {
         for (j, w) in line.points.windows(2).enumerate() {
+            if line.broken == Some(j + 1) {
+                // A broken segment: not drawn; its two ends marked.
+                mesh.disc(w[0], 5.0 * px, BROKEN);
+                mesh.disc(w[1], 5.0 * px, BROKEN);
+                continue;
+            }
             let c = tension_colour(line.tension.get(j).copied().unwrap_or(0.0) / scale);
             mesh.segment(w[0], w[1], 3.5 * px, c);
         }

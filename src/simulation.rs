@@ -8,7 +8,7 @@
 use nalgebra::Vector3;
 
 use crate::physics::System;
-use crate::results::Results;
+use crate::results::{BreakCause, LineBreak, Results};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
 use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW, StaticError, StaticOptions};
 
@@ -21,6 +21,8 @@ pub enum SimError {
     Static(#[from] StaticError),
     #[error("the simulation diverged at t = {t:.3} s: {reason}. {hint}")]
     Diverged { t: f64, reason: String, hint: String },
+    #[error("the start state is not physical: {reason}. {hint}")]
+    BadStart { reason: String, hint: String },
 }
 
 /// Where a run stands.
@@ -38,6 +40,8 @@ pub struct LineFrame {
     pub points: Vec<[f64; 2]>,
     /// Axial force of each segment (N).
     pub tension: Vec<f64>,
+    /// The broken segment (1-based), if the line has broken.
+    pub broken: Option<usize>,
 }
 
 /// Everything the scene draws at one instant.
@@ -129,6 +133,11 @@ impl Simulation {
             between: vec![0.0; 2 * m],
             equilibrium,
         };
+        // The static solution may exist and still not be physics: a buoy too
+        // heavy to float hangs from its lines below the seabed.
+        if let Err((reason, hint)) = sim.check_state() {
+            return Err(SimError::BadStart { reason, hint });
+        }
         sim.results.record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
         Ok(sim)
     }
@@ -212,7 +221,8 @@ impl Simulation {
                     "The seabed is too soft for the line: raise environment.seabed.stiffness.".into(),
                 ));
             }
-            if let Some(k) = (1..line.n).find(|&k| (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length) {
+            // Masses k − 1 and k (0-based) bound segment S(k+1); a broken one may part.
+            if let Some(k) = (1..line.n).find(|&k| line.broken != Some(k + 1) && (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length) {
                 return Err((
                     format!("line {} (\"{}\") stretched to more than twice its length between masses {k} and {}", l + 1, self.scenario.lines[l].name, k + 1),
                     "It is too short for the distance it must span, or far too soft: lengthen it, move its anchor closer, or raise its modulus.".into(),
@@ -228,9 +238,13 @@ impl Simulation {
         if self.status != Status::Running {
             return &self.status;
         }
+        // A break due at the start (break_time = 0).
+        self.break_lines();
         let end = self.scenario.solver.duration;
         let strides = self.integrator.strides_outputs();
         let t_stop = if strides { end } else { self.output_time(self.next_output) };
+        // Never past a line's break time.
+        let t_stop = self.next_break_time().filter(|&b| b > self.t).map_or(t_stop, |b| t_stop.min(b));
         self.last_good.copy_from_slice(&self.x);
         let t_before = self.t;
         let failure = match self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop) {
@@ -257,10 +271,55 @@ impl Simulation {
             self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
             self.next_output += 1;
         }
+        self.break_lines();
         if self.t >= end {
             self.status = Status::Finished;
         }
         &self.status
+    }
+
+    /// The earliest break time of a line still whole.
+    fn next_break_time(&self) -> Option<f64> {
+        self.scenario.lines.iter().zip(&self.system.lines).filter(|(_, m)| m.broken.is_none()).filter_map(|(l, _)| l.break_time).reduce(f64::min)
+    }
+
+    /// Breaks every whole line whose break time has come (at its top
+    /// segment) or one of whose segments carries more than its breaking
+    /// load (there), at the state just reached; records each break.
+    fn break_lines(&mut self) {
+        let whole = |sim: &Self, i: usize| sim.system.lines[i].broken.is_none();
+        let by_load = (0..self.scenario.lines.len()).any(|i| whole(self, i) && self.scenario.lines[i].breaking_load.is_some());
+        let by_time = (0..self.scenario.lines.len()).any(|i| whole(self, i) && self.scenario.lines[i].break_time.is_some_and(|b| self.t >= b));
+        if !by_load && !by_time {
+            return;
+        }
+        let m = self.system.dof();
+        self.scratch.resize(m, 0.0);
+        self.system.generalized_forces(self.t, &self.x, &mut self.scratch);
+        let mut any = false;
+        for i in 0..self.scenario.lines.len() {
+            if !whole(self, i) {
+                continue;
+            }
+            let line = &self.scenario.lines[i];
+            let tensions = &self.system.line_loads(i).tension;
+            let event = if line.break_time.is_some_and(|b| self.t >= b) {
+                Some((1, tensions[0], BreakCause::Time))
+            } else if let Some(mbl) = line.breaking_load {
+                tensions.iter().position(|&f| f > mbl).map(|k| (k + 1, tensions[k], BreakCause::Overload))
+            } else {
+                None
+            };
+            if let Some((segment, tension, cause)) = event {
+                self.results.breaks.push(LineBreak { line: i, time: self.t, segment, tension, cause });
+                self.system.break_line(i, segment);
+                any = true;
+            }
+        }
+        if any {
+            // The forces jump: no slope or Jacobian from before is valid.
+            self.integrator.reset();
+        }
     }
 
     /// Records every output time in the step just taken from `t0`, by cubic
@@ -316,6 +375,7 @@ impl Simulation {
             .map(|i| LineFrame {
                 points: self.system.line_points(i).iter().map(|p| [p.x, p.y]).collect(),
                 tension: self.system.line_loads(i).tension.clone(),
+                broken: self.system.lines[i].broken,
             })
             .collect();
         Frame { t: self.t, body: [pose.x, pose.y, pose.z], lines }

@@ -29,7 +29,7 @@ fn presets_are_listed_and_printed_as_valid_json() {
     let out = moorlab(&["presets"], None);
     assert!(out.status.success());
     let names: Vec<String> = text(&out.stdout).lines().map(String::from).collect();
-    assert_eq!(names, ["report-test", "report-appendix-b", "slack-chain"]);
+    assert_eq!(names, ["report-test", "report-appendix-b", "slack-chain", "jonswap-sea"]);
     for name in &names {
         let out = moorlab(&["preset", name], None);
         assert!(out.status.success());

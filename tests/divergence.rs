@@ -39,7 +39,7 @@ fn a_buoy_too_heavy_to_float_sinks_to_the_seabed_and_says_so() {
 fn a_line_dragged_far_beyond_its_length_stops_with_what_to_change() {
     let mut s = preset("report-test").unwrap();
     s.current.speed = 0.0;
-    s.lines[0].modulus = 1e6;
+    s.lines[0].modulus = 1e8;
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [200.0, 0.0, 0.0];
     s.buoy.motion.period = 60.0;

@@ -74,6 +74,7 @@ proptest! {
         prop_assert!(s.validate().is_ok(), "the generator makes valid scenarios: {:?}", s.validate());
         match Simulation::new(&s) {
             Err(SimError::Static(e)) => prop_assert!(e.to_string().contains("no static equilibrium")),
+            Err(SimError::BadStart { reason, hint }) => prop_assert!(!reason.is_empty() && !hint.is_empty()),
             Err(e) => prop_assert!(false, "unexpected error {e}"),
             Ok(mut sim) => {
                 let outcome = sim.run();

@@ -80,6 +80,8 @@ const LINE_COLUMNS = [
   ["anchor_motion.amplitude[0]", "Anchor ax", "m", {}],
   ["anchor_motion.amplitude[1]", "Anchor az", "m", {}],
   ["anchor_motion.period", "Anchor period", "s", { min: 0.1 }],
+  ["breaking_load", "Breaking load (blank: none)", "N", { optional: true, min: 0 }],
+  ["break_time", "Break at (blank: never)", "s", { optional: true, min: 0 }],
 ];
 
 const SESSION_KEY = "moorlab.session";
@@ -691,7 +693,9 @@ class App {
       const name = this.scenario.lines[i]?.name || `line ${i + 1}`;
       const kn = (v) => fmt(v / 1000);
       const t = l.top_tension ?? {};
-      for (const v of [name, kn(t.max), kn(t.min), kn(t.mean), kn(t.std), kn(t.peak_third), String(l.seabed_nodes_max)]) {
+      const safety = l.safety_factor == null ? "–" : fmt(l.safety_factor, 2);
+      const broke = l.broke ? `${fmt(l.broke.time, 2)} s, segment ${l.broke.segment} (${l.broke.cause === "overload" ? "overload" : "cut"})` : "–";
+      for (const v of [name, kn(t.max), kn(t.min), kn(t.mean), kn(t.std), kn(t.peak_third), String(l.seabed_nodes_max), safety, broke]) {
         const td = document.createElement("td");
         td.textContent = v;
         tr.append(td);

@@ -93,6 +93,7 @@ fn run(args: &[String]) -> Result<(), String> {
         for (name, stats) in results.statistics() {
             map.insert(name, serde_json::to_value(stats).expect("numbers serialise"));
         }
+        map.insert("lines".into(), results.line_summaries(&sim.scenario.lines).into());
         map.insert("wall_seconds".into(), wall.into());
         map.insert("steps".into(), steps.into());
         map.insert("rhs_evaluations".into(), rhs.into());

@@ -40,6 +40,9 @@ pub struct LineModel {
     pub anchor_amplitude: Vector2<f64>,
     pub anchor_omega: f64,
     pub anchor_phase: f64,
+    /// The segment Sj (1-based j) that has broken, if any: it carries no
+    /// force, drag or added mass; its weight stays with its two ends.
+    pub broken: Option<usize>,
 }
 
 impl LineModel {
@@ -63,6 +66,7 @@ impl LineModel {
             anchor_amplitude: Vector2::new(line.anchor_motion.amplitude[0], line.anchor_motion.amplitude[1]),
             anchor_omega: std::f64::consts::TAU / line.anchor_motion.period,
             anchor_phase: line.anchor_motion.phase,
+            broken: None,
         }
     }
 
@@ -94,7 +98,8 @@ impl LineModel {
     /// (forces 1–2), linearised: `(S, D)` with `S = ∂F_a/∂b` and
     /// `D = ∂F_a/∂v_b`, where `F_a = N e` is the force on `a`, `e` the unit
     /// vector from `a` to `b` and `N = k (|b − a| − l) + c (v_b − v_a)·e`.
-    /// By symmetry `∂F_a/∂a = −S` and `F_b = −F_a`. Zero when slack.
+    /// By symmetry `∂F_a/∂a = −S` and `F_b = −F_a`. Zero when slack; the
+    /// caller skips a broken segment.
     pub fn segment_jacobian(&self, a: Vector2<f64>, b: Vector2<f64>, va: Vector2<f64>, vb: Vector2<f64>) -> (Matrix2<f64>, Matrix2<f64>, Vector2<f64>) {
         let d = b - a;
         let len = d.norm();
@@ -137,11 +142,12 @@ impl LineModel {
             // A zero-length segment has no direction; it is slack unless l = 0,
             // which validation excludes.
             let tangent = if len > 0.0 { d / len } else { Vector2::new(0.0, -1.0) };
-            let stretch = (len - l).max(0.0);
+            let broken = self.broken == Some(j);
+            let stretch = if broken { 0.0 } else { (len - l).max(0.0) };
             let tension = self.seg_stiffness * stretch;
             let damping = if stretch > 0.0 { self.damping * (vb - va).dot(&tangent) } else { 0.0 };
             let axial = tension + damping;
-            if stretch == 0.0 {
+            if stretch == 0.0 && !broken {
                 loads.slack_segments += 1;
             }
             loads.tension[j - 1] = axial;
@@ -154,7 +160,7 @@ impl LineModel {
 
             // Force 5: Morison drag on the segment, half to each end.
             let mid = (a + b) * 0.5;
-            if let Some(uf) = sea.velocity(mid.x, mid.y, t) {
+            if let Some(uf) = sea.velocity(mid.x, mid.y, t).filter(|_| !broken) {
                 let vr = uf - (va + vb) * 0.5;
                 let vt = tangent * vr.dot(&tangent);
                 let vn = vr - vt;

@@ -216,6 +216,11 @@ impl System {
         }
     }
 
+    /// Breaks segment `segment` (1-based, S1 at the buoy) of line `i`.
+    pub fn break_line(&mut self, i: usize, segment: usize) {
+        self.lines[i].broken = Some(segment);
+    }
+
     /// Loads of line `i` at the last evaluation.
     pub fn line_loads(&self, i: usize) -> &LineLoads {
         &self.loads[i]

@@ -387,6 +387,11 @@ pub struct Line {
     /// Normal and tangential added-mass coefficients (–).
     pub can: f64,
     pub cat: f64,
+    /// Minimum breaking load (N): the line breaks where a segment's axial
+    /// force first exceeds it. None: unbreakable.
+    pub breaking_load: Option<f64>,
+    /// The line breaks at its top segment at this time (s). None: never.
+    pub break_time: Option<f64>,
 }
 
 /// The report's line (§5), with the drag and damping the presets assume.
@@ -407,6 +412,8 @@ impl Default for Line {
             cdt: 0.008,
             can: 1.0,
             cat: 0.0,
+            breaking_load: None,
+            break_time: None,
         }
     }
 }

@@ -262,6 +262,12 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         c.non_negative(&p("cdt"), l.cdt, 100.0, "");
         c.non_negative(&p("can"), l.can, 100.0, "");
         c.non_negative(&p("cat"), l.cat, 100.0, "");
+        if let Some(mbl) = l.breaking_load {
+            c.positive(&p("breaking_load"), mbl, 1e10, "N");
+        }
+        if let Some(t) = l.break_time {
+            c.non_negative(&p("break_time"), t, MAX_DURATION, "s");
+        }
     }
 
     let sv = &s.solver;

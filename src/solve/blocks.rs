@@ -167,7 +167,7 @@ impl BlockMatrix {
                 lb.to_body = SMatrix::zeros();
             }
             // Segment j joins P(j−1) to Pj; mass k (0-based) is P(k+1).
-            for j in 1..=n + 1 {
+            for j in (1..=n + 1).filter(|&j| line.broken != Some(j)) {
                 let (s, d, axial_force) = line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j]);
                 for (lb, s) in [(&mut *kb, s), (&mut *cb, d)] {
                     if j >= 2 {

@@ -115,7 +115,7 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
                 _ => nalgebra::Vector2::zeros(),
             }
         };
-        for j in 1..=line.n + 1 {
+        for j in (1..=line.n + 1).filter(|&j| line.broken != Some(j)) {
             let d = pos[j] - pos[j - 1];
             let len = d.norm();
             // Slack segments count too: an error there may make them taut.

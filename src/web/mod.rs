@@ -211,14 +211,19 @@ impl Lab {
         let r = self.sim.results();
         let stats = |v: &[f64]| Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean, "std": s.std, "peak_third": s.peak_third}));
         let x0 = r.body[0].first().copied().unwrap_or(0.0);
+        let safety = r.line_summaries(&self.sim.scenario.lines);
         let lines: Vec<_> = r
             .lines
             .iter()
-            .map(|l| serde_json::json!({
+            .zip(safety)
+            .map(|(l, safety)| serde_json::json!({
                 "top_tension": stats(&l.top_tension),
                 "fairlead_force": stats(&l.fairlead[2]),
                 "seabed_nodes_max": l.seabed_nodes.iter().fold(0.0f64, |a, &v| a.max(v)),
                 "slack_segments_max": l.slack_segments.iter().fold(0.0f64, |a, &v| a.max(v)),
+                "max_tension": safety["max_tension"],
+                "safety_factor": safety["safety_factor"],
+                "broke": safety["broke"],
             }))
             .collect();
         let offset = r.body[0].iter().fold(0.0f64, |a, &v| a.max((v - x0).abs()));
@@ -285,6 +290,7 @@ impl Lab {
             .map(|l| LineFrame {
                 points: r.frame(index, l).chunks(2).map(|p| [f64::from(p[0]), f64::from(p[1])]).collect(),
                 tension: r.segment_tensions(index, l).iter().map(|&v| f64::from(v)).collect(),
+                broken: r.broken_segment(l, r.time[index]),
             })
             .collect();
         Frame { t: r.time[index], body: [r.body[0][index], r.body[1][index], r.body[2][index]], lines }

@@ -384,7 +384,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.fill("#f-buoy-mass", heavy);
       await page.click("#apply");
       await page.waitForFunction(() => !document.querySelector("#message").hidden);
-      assert.match(await page.textContent("#message"), /Could not start this scenario: no static equilibrium/);
+      // Either no equilibrium exists, or the only one hangs the buoy below the seabed.
+      assert.match(await page.textContent("#message"), /Could not start this scenario: (no static equilibrium|the start state is not physical: the buoy sank to the seabed)/);
       assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit is still in the form");
       assert.equal(await page.evaluate(() => moorlab.scenario.buoy.mass), massBefore, "the last good scenario still runs");
       // Held at a position for the start, then released: it sinks, and the run stops saying so.
@@ -401,6 +402,32 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.ok(!/NaN|Infinity/.test(shown), shown);
       await page.selectOption("#preset", "report-appendix-b");
       await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b" && !moorlab.lab.failed());
+    });
+
+    test("a line given a breaking load breaks, is drawn broken, and the summary says when and its safety factor", async () => {
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await page.fill("#f-lines-0-breaking-load", "200000");
+      await page.selectOption("#speed", "max");
+      await play();
+      await page.click("#apply");
+      await page.waitForFunction(() => moorlab.lab.time() > 15, null, { timeout: 30000 });
+      await page.selectOption("#speed", "1");
+      await pause();
+      await page.waitForTimeout(400);
+      const row = await page.evaluate(() => [...document.querySelector("#summary tbody tr").cells].map((c) => c.textContent));
+      assert.match(row[8], /^\d+\.\d\d s, segment \d+ \(overload\)$/, row.join(" | "));
+      assert.ok(Number(row[7]) <= 1.0, `safety factor ${row[7]}`);
+      const other = await page.evaluate(() => [...document.querySelectorAll("#summary tbody tr")[1].cells].map((c) => c.textContent));
+      assert.equal(other[8], "–", "line 2 holds");
+      // The broken segment's ends are marked red in the scene.
+      const png = await shot();
+      const pts = await page.evaluate(() => moorlab.lab.points(0));
+      const [px, py] = await page.evaluate(([x, z]) => moorlab.scene.pixel(x, z), [pts[2], pts[3]]);
+      const [r, g, b] = pixel(png, px, py);
+      assert.ok(r > 150 && g < 90 && b < 90, `a red mark at the break: ${[r, g, b]}`);
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => !moorlab.lab.failed());
     });
 
     test("frame time while playing each preset (measured, not asserted)", async () => {
