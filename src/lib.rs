@@ -35,6 +35,8 @@
 //! - [`simulation`]: a run from start state to recorded results.
 //! - [`results`]: recorded series, statistics, CSV.
 //! - [`report`]: the static-equilibrium summary the command line prints.
+//! - [`sweep`]: one field varied over a range, each case reduced to its
+//!   tensions, offset and heave range.
 //! - [`scene`]: the picture as coloured triangles (no GPU types), and the view.
 //! - `web` (wasm32 only): the page's bindings, the wgpu renderer and the plots.
 
@@ -46,6 +48,7 @@ pub mod scenario;
 pub mod scene;
 pub mod simulation;
 pub mod solve;
+pub mod sweep;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

@@ -105,3 +105,25 @@ fn bad_usage_is_a_message_not_a_panic() {
         assert!(!err.contains("panicked") && !err.is_empty(), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn sweep_prints_one_row_per_case_the_same_on_any_number_of_threads() {
+    let mut s = moorlab::scenario::preset("report-test").unwrap();
+    s.solver.duration = 10.0;
+    let json = s.to_json();
+    let args = |threads: &'static str| ["sweep", "-", "--param", "current.speed", "--from", "0", "--to", "1", "--steps", "3", "--threads", threads];
+    let one = moorlab(&args("1"), Some(&json));
+    let two = moorlab(&args("2"), Some(&json));
+    assert!(one.status.success(), "{}", text(&one.stderr));
+    assert_eq!(text(&one.stdout), text(&two.stdout), "the table does not depend on the threads");
+    let table = text(&one.stdout);
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows.len(), 4, "{table}");
+    assert!(rows[0].starts_with("current.speed,line 1 max top tension [N],line 1 mean top tension [N],max offset [m]"), "{}", rows[0]);
+    assert!(rows[1].starts_with("0,") && rows[3].starts_with("1,"));
+    // Errors name the option.
+    let bad = moorlab(&["sweep", "-", "--param", "current.sped", "--from", "0", "--to", "1", "--steps", "3"], Some(&json));
+    assert!(!bad.status.success() && text(&bad.stderr).contains("no field \"sped\""), "{}", text(&bad.stderr));
+    let bad = moorlab(&["sweep", "-", "--param", "current.speed", "--from", "x", "--to", "1", "--steps", "3"], Some(&json));
+    assert!(text(&bad.stderr).contains("--from \"x\" is not a finite number"), "{}", text(&bad.stderr));
+}

@@ -19,6 +19,11 @@ usage:
   moorlab static FILE                      static equilibrium as JSON
   moorlab run FILE [--out CSV] [--summary] simulate; CSV to stdout or CSV,
                                            --summary: JSON statistics to stdout
+  moorlab sweep FILE --param PATH --from A --to B --steps N [--after T] [--out CSV] [--threads K]
+                                           run N cases with PATH (e.g. lines[0].length,
+                                           lines[*].length, waves.height) from A to B,
+                                           on all cores; figures over t >= T (default 0);
+                                           a CSV table to stdout or CSV
 FILE may be - for standard input.";
 
 /// Largest scenario file read (bytes).
@@ -104,6 +109,60 @@ fn run(args: &[String]) -> Result<(), String> {
     outcome.map_err(|e| e.to_string())
 }
 
+/// The value after `--name`, if given.
+fn option<'a>(args: &'a [String], name: &str) -> Result<Option<&'a str>, String> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(None),
+        Some(i) => args.get(i + 1).map(|v| Some(v.as_str())).ok_or_else(|| format!("{name} needs a value")),
+    }
+}
+
+fn number(args: &[String], name: &str) -> Result<f64, String> {
+    let text = option(args, name)?.ok_or_else(|| format!("sweep needs {name}"))?;
+    text.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{name} {text:?} is not a finite number"))
+}
+
+fn sweep(args: &[String]) -> Result<(), String> {
+    let file = args.first().ok_or_else(|| format!("sweep needs a scenario FILE\n\n{USAGE}"))?;
+    let base = load(file)?;
+    let path = option(args, "--param")?.ok_or("sweep needs --param PATH, e.g. lines[0].length")?.to_string();
+    let steps_text = option(args, "--steps")?.ok_or("sweep needs --steps N")?;
+    let steps = steps_text.parse().map_err(|_| format!("--steps {steps_text:?} is not a whole number"))?;
+    let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
+    let spec = moorlab::sweep::Sweep { path, from: number(args, "--from")?, to: number(args, "--to")?, steps, after };
+    spec.validate(&base).map_err(|e| e.to_string())?;
+    let threads = match option(args, "--threads")? {
+        Some(t) => t.parse::<usize>().ok().filter(|&n| (1..=256).contains(&n)).ok_or_else(|| format!("--threads {t:?}: a whole number from 1 to 256"))?,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let values = spec.values();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> = values.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let start = Instant::now();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(values.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&v) = values.get(i) else { break };
+                let result = moorlab::sweep::run_case(&spec, &base, v);
+                eprintln!("case {}/{}: {} = {v} {}", i + 1, values.len(), spec.path, if result.error.is_empty() { "done".to_string() } else { result.error.clone() });
+                *cases[i].lock().expect("no case panics") = Some(result);
+            });
+        }
+    });
+    let cases: Vec<_> = cases.into_iter().map(|c| c.into_inner().expect("no case panics").expect("every case ran")).collect();
+    eprintln!("{} cases in {:.2} s on {threads} threads", cases.len(), start.elapsed().as_secs_f64());
+    let names: Vec<String> = base.lines.iter().map(|l| l.name.clone()).collect();
+    let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
+    match option(args, "--out")? {
+        Some(out) => std::fs::write(out, csv).map_err(|e| format!("cannot write {out}: {e}")),
+        None => {
+            print!("{csv}");
+            Ok(())
+        }
+    }
+}
+
 fn main_inner(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("presets") => {
@@ -133,6 +192,7 @@ fn main_inner(args: &[String]) -> Result<(), String> {
             Ok(())
         }
         Some("run") => run(&args[1..]),
+        Some("sweep") => sweep(&args[1..]),
         Some("help" | "--help" | "-h") => {
             println!("{USAGE}");
             Ok(())
