@@ -35,6 +35,8 @@
 //! - [`simulation`]: a run from start state to recorded results.
 //! - [`results`]: recorded series, statistics, CSV.
 //! - [`report`]: the static-equilibrium summary the command line prints.
+//! - [`quasistatic`]: a line's load–excursion curve (Appendix A, with the
+//!   lumped-mass statics) and the mooring's restoring-force curve.
 //! - [`sweep`]: one field varied over a range, each case reduced to its
 //!   tensions, offset and heave range.
 //! - [`scene`]: the picture as coloured triangles (no GPU types), and the view.
@@ -42,6 +44,7 @@
 
 pub mod catenary;
 pub mod physics;
+pub mod quasistatic;
 pub mod report;
 pub mod results;
 pub mod scenario;

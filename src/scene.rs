@@ -231,9 +231,6 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     for line in &input.frame.lines {
         for (j, w) in line.points.windows(2).enumerate() {
             if line.broken == Some(j + 1) {
-                // A broken segment: not drawn; its two ends marked.
-                mesh.disc(w[0], 5.0 * px, BROKEN);
-                mesh.disc(w[1], 5.0 * px, BROKEN);
                 continue;
             }
             let c = tension_colour(line.tension.get(j).copied().unwrap_or(0.0) / scale);
@@ -242,6 +239,11 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
         let n = line.points.len();
         for p in &line.points[1..n.saturating_sub(1)] {
             mesh.disc(*p, 2.6 * px, NODE);
+        }
+        // A broken segment is not drawn; its two ends are marked.
+        if let Some(j) = line.broken.filter(|&j| j < n) {
+            mesh.disc(line.points[j - 1], 5.0 * px, BROKEN);
+            mesh.disc(line.points[j], 5.0 * px, BROKEN);
         }
         if let Some(a) = line.points.last() {
             let s = 7.0 * px;

@@ -170,7 +170,7 @@ impl CaseResult {
     }
 
     /// A case that could not start.
-    fn failed(value: f64, lines: usize, error: String) -> CaseResult {
+    pub fn failed(value: f64, lines: usize, error: String) -> CaseResult {
         CaseResult { value, max_tension: vec![f64::NAN; lines], mean_tension: vec![f64::NAN; lines], max_offset: f64::NAN, heave_range: f64::NAN, broken_lines: 0, error }
     }
 }

@@ -426,6 +426,7 @@ class App {
     if (fromPreset && this.scenario.name) $("preset").value = this.scenario.name;
     this.viewIndex = null;
     this.fillForm();
+    this.fillSweepFields();
     this.hideMessage();
     if (this.scene) {
       this.scene.fit(this.lab.extent());
@@ -497,6 +498,11 @@ class App {
       this.apply();
     });
     $("dlcsv").addEventListener("click", () => this.lab && download(`${this.scenario.name || "moorlab"}-results.csv`, "text/csv", this.lab.csv()));
+    $("sweep-run").addEventListener("click", () => this.startSweep());
+    $("curve-restoring").addEventListener("click", () => this.curve("restoring"));
+    $("curve-excursion").addEventListener("click", () => this.curve("excursion"));
+    $("sweep-cancel").addEventListener("click", () => this.stopSweep("Sweep cancelled."));
+    $("sweep-csv").addEventListener("click", () => this.sweepCsv && download(`${this.scenario.name || "moorlab"}-sweep.csv`, "text/csv", this.sweepCsv));
     $("dljson").addEventListener("click", () => download(`${this.scenario.name || "moorlab"}.json`, "application/json", JSON.stringify(this.scenario, null, 2)));
     $("load").addEventListener("change", async (e) => {
       const file = e.target.files[0];
@@ -633,6 +639,7 @@ class App {
       }
     }
     const solveMs = performance.now() - t0;
+    this.tickSweep();
     const outputs = this.lab.outputs();
     const scrub = $("scrub");
     scrub.max = String(Math.max(0, outputs - 1));
@@ -677,6 +684,103 @@ class App {
     const len = [1, 2, 5, 10].map((m) => m * e).find((v) => v >= target * 0.6) ?? e * 10;
     document.querySelector("#scalebar .bar-line").style.width = `${len * pxPerM}px`;
     $("scalelabel").textContent = `${len >= 1 ? len : len.toPrecision(1)} m`;
+  }
+
+  /** The numeric fields a sweep can vary: the form's, and each line column for every line or one. */
+  fillSweepFields() {
+    const select = $("sweep-param");
+    const keep = select.value;
+    select.replaceChildren();
+    const add = (path, label) => {
+      const o = document.createElement("option");
+      o.value = path;
+      o.textContent = label;
+      select.append(o);
+    };
+    for (const [key, label, unit, opts] of LINE_COLUMNS) {
+      if (opts.options || opts.text) continue;
+      const u = unit && unit !== "–" ? ` [${unit}]` : "";
+      add(`lines[*].${key}`, `every line: ${label}${u}`);
+      this.scenario.lines.forEach((_, i) => add(`lines[${i}].${key}`, `line ${i + 1}: ${label}${u}`));
+    }
+    for (const [group, path, label, unit, opts] of FIELDS) {
+      if (opts.options || opts.profile) continue;
+      add(path, `${group}: ${label}${unit && unit !== "–" ? ` [${unit}]` : ""}`);
+    }
+    if ([...select.options].some((o) => o.value === keep)) select.value = keep;
+    else select.value = "lines[*].length";
+  }
+
+  /** Draws a quasi-static curve of the running scenario; a bad input or a failed solve is a message. */
+  curve(kind) {
+    const num = (id) => ($(id).value.trim() === "" ? NaN : Number($(id).value));
+    const steps = num("curve-steps");
+    const t0 = performance.now();
+    try {
+      if (!Number.isInteger(steps)) throw new Error(`Points: "${$("curve-steps").value}" must be a whole number from 2 to 200`);
+      const json = JSON.stringify(this.scenario);
+      let points;
+      if (kind === "restoring") {
+        points = JSON.parse(this.wasm.draw_restoring($("plot-restoring"), json, num("curve-from"), num("curve-to"), steps));
+      } else {
+        const line = num("curve-line");
+        if (!Number.isInteger(line) || line < 1 || line > this.scenario.lines.length) throw new Error(`Line: "${$("curve-line").value}" must be a whole number from 1 to ${this.scenario.lines.length}`);
+        points = JSON.parse(this.wasm.draw_excursion($("plot-excursion"), json, line - 1, steps));
+      }
+      $("curve-state").textContent = `${points.length} static solves in ${((performance.now() - t0) / 1000).toFixed(2)} s.`;
+    } catch (e) {
+      $("curve-state").textContent = `${e.message ?? e}`;
+    }
+  }
+
+  startSweep() {
+    this.stopSweep();
+    const num = (id) => Number($(id).value.trim() === "" ? NaN : $(id).value);
+    const steps = num("sweep-steps");
+    try {
+      if (!Number.isInteger(steps)) throw new Error(`Cases: "${$("sweep-steps").value}" must be a whole number from 1 to 200`);
+      this.sweep = new this.wasm.SweepRun(JSON.stringify(this.scenario), $("sweep-param").value, num("sweep-from"), num("sweep-to"), steps, num("sweep-after"));
+    } catch (e) {
+      $("sweep-state").textContent = `${e.message ?? e}`;
+      return;
+    }
+    this.sweepCsv = null;
+    $("sweep-csv").disabled = true;
+    $("sweep-cancel").disabled = false;
+    $("sweep-state").textContent = `Running ${this.sweep.cases()} cases…`;
+  }
+
+  stopSweep(message) {
+    if (this.sweep) {
+      this.sweep.free();
+      this.sweep = null;
+    }
+    $("sweep-cancel").disabled = true;
+    if (message) $("sweep-state").textContent = message;
+  }
+
+  /** A slice of the sweep, each frame, within its own time budget. */
+  tickSweep() {
+    if (!this.sweep) return;
+    const p = this.sweep.advance(8);
+    $("sweep-progress").value = p;
+    const done = this.sweep.cases_done();
+    if (done !== this.sweepShown) {
+      this.sweepShown = done;
+      try {
+        this.sweep.draw($("plot-sweep"));
+      } catch (e) {
+        console.warn("sweep plot:", e);
+      }
+    }
+    if (this.sweep.done()) {
+      this.sweepCsv = this.sweep.csv();
+      const failed = JSON.parse(this.sweep.table()).filter((c) => c.error).length;
+      $("sweep-csv").disabled = false;
+      this.stopSweep(`${done} cases done${failed ? `, ${failed} stopped early or could not start (see the CSV)` : ""}.`);
+    } else {
+      $("sweep-state").textContent = `Case ${Math.min(done + 1, this.sweep.cases())} of ${this.sweep.cases()}…`;
+    }
   }
 
   drawPlots() {

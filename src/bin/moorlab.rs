@@ -24,6 +24,13 @@ usage:
                                            lines[*].length, waves.height) from A to B,
                                            on all cores; figures over t >= T (default 0);
                                            a CSV table to stdout or CSV
+  moorlab restoring FILE --from A --to B --steps N
+                                           mooring force on the buoy against its offset
+                                           from equilibrium (static), as CSV
+  moorlab excursion FILE [--line I] [--steps N]
+                                           line I's (1-based) load-excursion curve:
+                                           Appendix A's closed form and the lumped
+                                           line's statics, as CSV
 FILE may be - for standard input.";
 
 /// Largest scenario file read (bytes).
@@ -118,7 +125,7 @@ fn option<'a>(args: &'a [String], name: &str) -> Result<Option<&'a str>, String>
 }
 
 fn number(args: &[String], name: &str) -> Result<f64, String> {
-    let text = option(args, name)?.ok_or_else(|| format!("sweep needs {name}"))?;
+    let text = option(args, name)?.ok_or_else(|| format!("{name} is required (a number)"))?;
     text.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{name} {text:?} is not a finite number"))
 }
 
@@ -163,6 +170,43 @@ fn sweep(args: &[String]) -> Result<(), String> {
     }
 }
 
+fn whole(args: &[String], name: &str, default: usize) -> Result<usize, String> {
+    match option(args, name)? {
+        None => Ok(default),
+        Some(t) => t.parse().map_err(|_| format!("{name} {t:?} is not a whole number")),
+    }
+}
+
+fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<(), String> {
+    let mut w = csv::Writer::from_writer(std::io::stdout().lock());
+    w.write_record(header).map_err(|e| e.to_string())?;
+    for row in rows {
+        w.write_record(row.iter().map(|v| v.to_string())).map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())
+}
+
+fn restoring(args: &[String]) -> Result<(), String> {
+    let file = args.first().ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
+    let s = load(file)?;
+    let curve = moorlab::quasistatic::restoring_curve(&s, number(args, "--from")?, number(args, "--to")?, whole(args, "--steps", 21)?)?;
+    let mut header: Vec<String> = ["offset [m]", "fx [N]", "fz [N]"].map(String::from).to_vec();
+    header.extend((1..=s.lines.len()).map(|i| format!("line{i}_fx [N]")));
+    print_csv(&header, curve.into_iter().map(|p| [p.offset, p.fx, p.fz].into_iter().chain(p.line_fx).collect()))
+}
+
+fn excursion(args: &[String]) -> Result<(), String> {
+    let file = args.first().ok_or_else(|| format!("excursion needs a scenario FILE\n\n{USAGE}"))?;
+    let s = load(file)?;
+    let line = whole(args, "--line", 1)?;
+    if line == 0 {
+        return Err("--line counts from 1".into());
+    }
+    let curve = moorlab::quasistatic::load_excursion(&s, line - 1, whole(args, "--steps", 21)?)?;
+    let header = ["scope [m]", "H closed form [N]", "H lumped [N]"].map(String::from);
+    print_csv(&header, curve.into_iter().map(|p| vec![p.scope, p.closed_form, p.lumped]))
+}
+
 fn main_inner(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("presets") => {
@@ -193,6 +237,8 @@ fn main_inner(args: &[String]) -> Result<(), String> {
         }
         Some("run") => run(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
+        Some("restoring") => restoring(&args[1..]),
+        Some("excursion") => excursion(&args[1..]),
         Some("help" | "--help" | "-h") => {
             println!("{USAGE}");
             Ok(())

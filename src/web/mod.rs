@@ -6,6 +6,7 @@
 
 mod plots;
 mod render;
+mod sweep;
 
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;

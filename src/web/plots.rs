@@ -61,6 +61,14 @@ fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
 /// Draws `curves` against `time` (s) on `canvas`, y in `unit`, the time
 /// axis spanning the whole run.
 pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], curves: &[Curve], duration: f64) -> Result<Geometry, String> {
+    let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
+    draw_xy(canvas, title, "t [s]", unit, time, (0.0, t1), curves)
+}
+
+/// Draws `curves` against `xs` over `x_range` on `canvas`, x labelled
+/// `x_label`, y in `unit`.
+pub fn draw_xy(canvas: HtmlCanvasElement, title: &str, x_label: &str, unit: &str, xs: &[f64], x_range: (f64, f64), curves: &[Curve]) -> Result<Geometry, String> {
+    let time = xs;
     let backend = CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
@@ -77,18 +85,19 @@ pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], cu
     }
     let pad = ((hi - lo) * 0.08).max(1e-6 * hi.abs().max(1.0));
     let (lo, hi) = (lo - pad, hi + pad);
-    let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
+    let (a, b) = (x_range.0.min(x_range.1), x_range.0.max(x_range.1));
+    let (t0, t1) = if b > a { (a, b) } else { (a - 0.5, a + 0.5) };
     let mut chart = ChartBuilder::on(&root)
         .margin(6)
         .margin_right(20)
         .caption(title, ("sans-serif", 14))
         .x_label_area_size(26)
         .y_label_area_size(62)
-        .build_cartesian_2d(0.0..t1, lo..hi)
+        .build_cartesian_2d(t0..t1, lo..hi)
         .map_err(|e| e.to_string())?;
     chart
         .configure_mesh()
-        .x_desc("t [s]")
+        .x_desc(x_label)
         .y_desc(unit)
         .x_labels(6)
         .y_labels(5)
@@ -99,11 +108,16 @@ pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], cu
     for c in curves {
         let idx = thin(c.values, 700);
         let colour = c.colour;
+        let points = || idx.iter().map(|&i| (time[i], c.values[i])).filter(|p| p.1.is_finite());
         chart
-            .draw_series(LineSeries::new(idx.iter().map(|&i| (time[i], c.values[i])).filter(|p| p.1.is_finite()), colour.stroke_width(2)))
+            .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
             .map_err(|e| e.to_string())?
             .label(c.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+        if time.len() <= 200 {
+            // Few points (a sweep): mark each.
+            chart.draw_series(points().map(|p| Circle::new(p, 3, colour.filled()))).map_err(|e| e.to_string())?;
+        }
     }
     if curves.len() > 1 {
         chart
@@ -117,5 +131,5 @@ pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], cu
     }
     root.present().map_err(|e| e.to_string())?;
     let (xr, _) = chart.plotting_area().get_pixel_range();
-    Ok(Geometry { left: f64::from(xr.start), right: f64::from(xr.end), t0: 0.0, t1 })
+    Ok(Geometry { left: f64::from(xr.start), right: f64::from(xr.end), t0, t1 })
 }

@@ -430,6 +430,74 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.waitForFunction(() => !moorlab.lab.failed());
     });
 
+    test("a sweep runs its cases with a progress bar, plots them, downloads them as CSV, and can be cancelled", async () => {
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await page.fill("#f-solver-duration", "30");
+      await page.click("#apply");
+      await page.waitForFunction(() => moorlab.scenario.solver.duration === 30);
+      await page.selectOption("#sweep-param", "lines[*].length");
+      await page.fill("#sweep-from", "55");
+      await page.fill("#sweep-to", "70");
+      await page.fill("#sweep-steps", "4");
+      await page.fill("#sweep-after", "10");
+      const t0 = Date.now();
+      await page.click("#sweep-run");
+      await page.waitForFunction(() => /4 cases done/.test(document.getElementById("sweep-state").textContent), null, { timeout: 60000 });
+      console.log(`${cfg.backend}: a 4-case sweep of 30 s runs took ${((Date.now() - t0) / 1000).toFixed(1)} s in the page`);
+      assert.equal(await page.evaluate(() => document.getElementById("sweep-progress").value), 1);
+      const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sweep-csv")]);
+      const csv = (await readFile(await download.path(), "utf8")).trim().split("\n");
+      assert.equal(csv.length, 5, csv.join("\n"));
+      assert.match(csv[0], /^lines\[\*\]\.length,line 1 max top tension \[N\],line 1 mean top tension \[N\],line 2 max/);
+      assert.deepEqual(csv.slice(1).map((r) => Number(r.split(",")[0])), [55, 60, 65, 70]);
+      // The mean tension of line 1 falls as the lines lengthen (as natively).
+      const means = csv.slice(1).map((r) => Number(r.split(",")[2]));
+      assert.ok(means.every((m, i) => i === 0 || m < means[i - 1]), `means ${means}`);
+      // The plot is drawn (not blank).
+      const png = PNG.sync.read(await page.locator("#plot-sweep").screenshot());
+      let coloured = 0;
+      for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) coloured++;
+      assert.ok(coloured > 200, `coloured pixels in the sweep plot: ${coloured}`);
+      // A bad range is refused with its reason; a running sweep can be cancelled.
+      await page.fill("#sweep-steps", "0");
+      await page.click("#sweep-run");
+      assert.match(await page.textContent("#sweep-state"), /steps = 0: must be between 1 and 200/);
+      await page.fill("#sweep-steps", "50");
+      await page.click("#sweep-run");
+      await page.click("#sweep-cancel");
+      assert.equal(await page.textContent("#sweep-state"), "Sweep cancelled.");
+      assert.deepEqual(errors, []);
+      await page.selectOption("#preset", "report-appendix-b");
+    });
+
+    test("the quasi-static curves are drawn, and bad inputs say why", async () => {
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      const coloured = async (id) => {
+        const png = PNG.sync.read(await page.locator(id).screenshot());
+        let n = 0;
+        for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) n++;
+        return n;
+      };
+      await page.click("#curve-restoring");
+      assert.match(await page.textContent("#curve-state"), /^21 static solves in \d+\.\d\d s\.$/);
+      console.log(`${cfg.backend} restoring curve: ${await page.textContent("#curve-state")}`);
+      assert.ok((await coloured("#plot-restoring")) > 200);
+      await page.fill("#curve-line", "2");
+      await page.click("#curve-excursion");
+      assert.match(await page.textContent("#curve-state"), /^21 static solves/);
+      assert.ok((await coloured("#plot-excursion")) > 200);
+      await page.fill("#curve-steps", "1");
+      await page.click("#curve-restoring");
+      assert.match(await page.textContent("#curve-state"), /steps = 1: must be between 2 and 200/);
+      await page.fill("#curve-steps", "21");
+      await page.fill("#curve-line", "7");
+      await page.click("#curve-excursion");
+      assert.match(await page.textContent("#curve-state"), /Line: "7" must be a whole number from 1 to 2/);
+      assert.deepEqual(errors, []);
+    });
+
     test("frame time while playing each preset (measured, not asserted)", async () => {
       for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value))) {
         await page.selectOption("#preset", name);

@@ -1,0 +1,154 @@
+//! The page's sweep: the cases of a [`Sweep`] run one after another within
+//! a time budget per frame (the page stays responsive and can cancel by
+//! dropping it), their figures plotted and offered as the command line's CSV.
+
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use super::plots::{self, Curve, PALETTE};
+use super::{now_ms, MAX_SCENARIO_BYTES};
+use crate::scenario::Scenario;
+use crate::sweep::{to_csv, CaseResult, Sweep};
+use crate::{Simulation, Status};
+
+#[wasm_bindgen]
+pub struct SweepRun {
+    base: Scenario,
+    spec: Sweep,
+    values: Vec<f64>,
+    cases: Vec<CaseResult>,
+    /// The case under way, if it started.
+    current: Option<Simulation>,
+}
+
+#[wasm_bindgen]
+impl SweepRun {
+    /// A sweep of `path` from `from` to `to` in `steps` cases on the
+    /// scenario `json`, figures over t ≥ `after`; the error is a message.
+    #[wasm_bindgen(constructor)]
+    pub fn new(json: &str, path: &str, from: f64, to: f64, steps: usize, after: f64) -> Result<SweepRun, String> {
+        if json.len() > MAX_SCENARIO_BYTES {
+            return Err(format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes"));
+        }
+        let base = Scenario::from_json(json).map_err(|e| e.to_string())?;
+        let spec = Sweep { path: path.to_string(), from, to, steps, after };
+        spec.validate(&base).map_err(|e| e.to_string())?;
+        Ok(SweepRun { values: spec.values(), base, spec, cases: Vec::new(), current: None })
+    }
+
+    /// Runs for at most `budget_ms` of wall time; returns the fraction done.
+    pub fn advance(&mut self, budget_ms: f64) -> f64 {
+        let start = now_ms();
+        while self.cases.len() < self.values.len() && now_ms() - start < budget_ms {
+            let value = self.values[self.cases.len()];
+            let Some(sim) = self.current.as_mut() else {
+                // Start the next case (its static solve), or record why it cannot.
+                match self.spec.case(&self.base, value).map_err(|e| e.to_string()).and_then(|s| Simulation::new(&s).map_err(|e| e.to_string())) {
+                    Ok(sim) => self.current = Some(sim),
+                    Err(e) => self.cases.push(CaseResult::failed(value, self.base.lines.len(), e)),
+                }
+                continue;
+            };
+            for _ in 0..16 {
+                if *sim.status() != Status::Running {
+                    break;
+                }
+                sim.step();
+            }
+            let error = match sim.status() {
+                Status::Running => continue,
+                Status::Finished => String::new(),
+                Status::Failed(e) => e.to_string(),
+            };
+            self.cases.push(CaseResult::of(value, sim.results(), error, self.spec.after));
+            self.current = None;
+        }
+        self.progress()
+    }
+
+    /// Fraction of the cases done, counting the one under way by its time.
+    pub fn progress(&self) -> f64 {
+        let partial = self.current.as_ref().map_or(0.0, |s| s.time() / self.base.solver.duration);
+        (self.cases.len() as f64 + partial) / self.values.len() as f64
+    }
+
+    pub fn done(&self) -> bool {
+        self.cases.len() == self.values.len()
+    }
+
+    pub fn cases_done(&self) -> usize {
+        self.cases.len()
+    }
+
+    pub fn cases(&self) -> usize {
+        self.values.len()
+    }
+
+    /// The table as the command line's CSV.
+    pub fn csv(&self) -> String {
+        let names: Vec<String> = self.base.lines.iter().map(|l| l.name.clone()).collect();
+        to_csv(&self.spec, &names, &self.cases)
+    }
+
+    /// The cases so far as JSON (non-finite figures as null).
+    pub fn table(&self) -> String {
+        serde_json::to_string(&self.cases).unwrap_or_else(|_| "[]".into())
+    }
+
+    /// Plots max and mean top tension of every line (kN) against the swept value.
+    pub fn draw(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
+        let xs: Vec<f64> = self.cases.iter().map(|c| c.value).collect();
+        let series: Vec<(String, Vec<f64>)> = (0..self.base.lines.len())
+            .flat_map(|i| {
+                let name = match self.base.lines[i].name.as_str() {
+                    "" => format!("line {}", i + 1),
+                    n => n.to_string(),
+                };
+                [
+                    (format!("{name} max"), self.cases.iter().map(|c| c.max_tension[i] / 1e3).collect()),
+                    (format!("{name} mean"), self.cases.iter().map(|c| c.mean_tension[i] / 1e3).collect()),
+                ]
+            })
+            .collect();
+        let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()] }).collect();
+        plots::draw_xy(canvas, "Top tension against the swept value", &self.spec.path, "kN", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
+    }
+}
+
+/// Computes the mooring's restoring-force curve of scenario `json` over
+/// offsets `from`..`to` m in `steps` points and draws it (kN against m) on
+/// `canvas`; returns the points as JSON, or a message.
+#[wasm_bindgen]
+pub fn draw_restoring(canvas: HtmlCanvasElement, json: &str, from: f64, to: f64, steps: usize) -> Result<String, String> {
+    let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
+    let curve = crate::quasistatic::restoring_curve(&s, from, to, steps)?;
+    let xs: Vec<f64> = curve.iter().map(|p| p.offset).collect();
+    let mut series = vec![("all lines".to_string(), curve.iter().map(|p| p.fx / 1e3).collect::<Vec<f64>>())];
+    if s.lines.len() > 1 {
+        for i in 0..s.lines.len() {
+            series.push((format!("line {}", i + 1), curve.iter().map(|p| p.line_fx[i] / 1e3).collect()));
+        }
+    }
+    let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()] }).collect();
+    plots::draw_xy(canvas, "Horizontal force of the mooring on the buoy", "offset from equilibrium [m]", "kN", &xs, (from, to), &curves)?;
+    serde_json::to_string(&curve).map_err(|e| e.to_string())
+}
+
+/// Computes line `line`'s (0-based) load–excursion curve in `steps` points
+/// and draws the closed form and the lumped line's statics (kN against m);
+/// returns the points as JSON, or a message.
+#[wasm_bindgen]
+pub fn draw_excursion(canvas: HtmlCanvasElement, json: &str, line: usize, steps: usize) -> Result<String, String> {
+    let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
+    let curve = crate::quasistatic::load_excursion(&s, line, steps)?;
+    let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
+    let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
+    let lumped: Vec<f64> = curve.iter().map(|p| p.lumped / 1e3).collect();
+    let curves = [
+        Curve { label: "Appendix A (inextensible)".into(), values: &closed, colour: PALETTE[0] },
+        Curve { label: "lumped-mass statics".into(), values: &lumped, colour: PALETTE[1] },
+    ];
+    let range = (xs.first().copied().unwrap_or(0.0), xs.last().copied().unwrap_or(1.0));
+    plots::draw_xy(canvas, &format!("Load–excursion of line {}", line + 1), "scope, anchor to fairlead [m]", "kN", &xs, range, &curves)?;
+    serde_json::to_string(&curve).map_err(|e| e.to_string())
+}
