@@ -6,11 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENV=bench/.venv
-if ! "$VENV/bin/python" -c "import moordyn" 2>/dev/null; then
-  echo "==> creating $VENV with moordyn==2.7.2 (pip)"
-  python3 -m venv "$VENV"
-  "$VENV/bin/pip" install -q moordyn==2.7.2
-fi
+. scripts/moordyn-venv.sh
+ensure_moordyn
 echo "==> building Moorlab's side (cargo build --release --example heave_line)"
 cargo build --release --quiet --example heave_line
 ML=target/release/examples/heave_line

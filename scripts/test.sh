@@ -4,8 +4,10 @@
 # Installs what a fresh machine lacks first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-echo "==> cargo test (native validation tests)"
-cargo test --release
+. scripts/moordyn-venv.sh
+ensure_moordyn
+echo "==> cargo test (native validation tests; MoorDyn from bench/.venv for the interoperability test)"
+MOORLAB_MOORDYN_PYTHON="$PWD/bench/.venv/bin/python" cargo test --release
 
 . scripts/web-tools.sh
 ensure_web_tools

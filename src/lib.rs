@@ -35,6 +35,7 @@
 //! - [`simulation`]: a run from start state to recorded results.
 //! - [`results`]: recorded series, statistics, CSV.
 //! - [`report`]: the static-equilibrium summary the command line prints.
+//! - [`moordyn`]: MoorDyn v2 input files written from, and read onto, a scenario.
 //! - [`quasistatic`]: a line's load–excursion curve (Appendix A, with the
 //!   lumped-mass statics) and the mooring's restoring-force curve.
 //! - [`sweep`]: one field varied over a range, each case reduced to its
@@ -43,6 +44,7 @@
 //! - `web` (wasm32 only): the page's bindings, the wgpu renderer and the plots.
 
 pub mod catenary;
+pub mod moordyn;
 pub mod physics;
 pub mod quasistatic;
 pub mod report;

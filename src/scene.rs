@@ -118,6 +118,8 @@ const BUOY_EDGE: [f32; 4] = [0.35, 0.25, 0.05, 1.0];
 const WATERLINE: [f32; 4] = [0.05, 0.10, 0.20, 0.85];
 const NODE: [f32; 4] = [0.08, 0.08, 0.10, 1.0];
 const ANCHOR: [f32; 4] = [0.15, 0.12, 0.10, 1.0];
+/// The pinned reference run, drawn beneath the live one.
+const GHOST: [f32; 4] = [0.95, 0.95, 1.0, 0.55];
 /// The two ends of a broken segment.
 const BROKEN: [f32; 4] = [0.85, 0.10, 0.10, 1.0];
 const ARROW: [f32; 4] = [1.0, 1.0, 1.0, 0.55];
@@ -133,6 +135,8 @@ pub struct SceneInput<'a> {
     pub tension_scale: f64,
     /// Device pixels per CSS pixel, so strokes keep their width on high-DPI screens.
     pub pixel_ratio: f64,
+    /// A pinned reference run at the same time, drawn as a ghost.
+    pub ghost: Option<&'a Frame>,
 }
 
 /// Triangle-list builder in world coordinates.
@@ -223,6 +227,25 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
                 let back = -length.signum() * 8.0 * px;
                 mesh.tri([tip, [tip[0] + back, z + 4.0 * px], [tip[0] + back, z - 4.0 * px]], [ARROW; 3]);
             }
+        }
+    }
+
+    // The reference run's mooring and buoy outline, faint, beneath.
+    if let Some(g) = input.ghost {
+        for line in &g.lines {
+            for (j, w) in line.points.windows(2).enumerate() {
+                if line.broken != Some(j + 1) {
+                    mesh.segment(w[0], w[1], 2.5 * px, GHOST);
+                }
+            }
+        }
+        let [gx, gz, theta] = g.body;
+        let (s, c) = theta.sin_cos();
+        let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
+        let (r, base, lid) = (input.buoy_diameter / 2.0, -input.buoy_gk, input.buoy_height - input.buoy_gk);
+        let outline = [corner(-r, base), corner(r, base), corner(r, lid), corner(-r, lid)];
+        for k in 0..4 {
+            mesh.segment(outline[k], outline[(k + 1) % 4], 2.0 * px, GHOST);
         }
     }
 

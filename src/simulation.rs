@@ -381,6 +381,18 @@ impl Simulation {
         Frame { t: self.t, body: [pose.x, pose.y, pose.z], lines }
     }
 
+    /// The recorded frame at output `index` of `results`.
+    pub fn recorded_frame(r: &Results, index: usize) -> Frame {
+        let lines = (0..r.lines.len())
+            .map(|l| LineFrame {
+                points: r.frame(index, l).chunks(2).map(|p| [f64::from(p[0]), f64::from(p[1])]).collect(),
+                tension: r.segment_tensions(index, l).iter().map(|&v| f64::from(v)).collect(),
+                broken: r.broken_segment(l, r.time[index]),
+            })
+            .collect();
+        Frame { t: r.time[index], body: [r.body[0][index], r.body[1][index], r.body[2][index]], lines }
+    }
+
     /// Runs to the end of the scenario's duration.
     pub fn run(&mut self) -> Result<(), SimError> {
         match self.advance(f64::INFINITY).clone() {

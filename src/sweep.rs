@@ -217,3 +217,18 @@ pub fn to_csv(sweep: &Sweep, lines: &[String], cases: &[CaseResult]) -> String {
     }
     String::from_utf8(w.into_inner().expect("in memory")).expect("CSV of UTF-8 is UTF-8")
 }
+
+/// Two runs side by side: each one's figures and `b − a`, as JSON.
+pub fn compare(a: &CaseResult, b: &CaseResult) -> serde_json::Value {
+    let diff = |x: &[f64], y: &[f64]| y.iter().zip(x).map(|(y, x)| y - x).collect::<Vec<f64>>();
+    serde_json::json!({
+        "reference": a,
+        "run": b,
+        "difference": {
+            "max_tension": diff(&a.max_tension, &b.max_tension),
+            "mean_tension": diff(&a.mean_tension, &b.mean_tension),
+            "max_offset": b.max_offset - a.max_offset,
+            "heave_range": b.heave_range - a.heave_range,
+        },
+    })
+}

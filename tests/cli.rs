@@ -127,3 +127,30 @@ fn sweep_prints_one_row_per_case_the_same_on_any_number_of_threads() {
     let bad = moorlab(&["sweep", "-", "--param", "current.speed", "--from", "x", "--to", "1", "--steps", "3"], Some(&json));
     assert!(text(&bad.stderr).contains("--from \"x\" is not a finite number"), "{}", text(&bad.stderr));
 }
+
+#[test]
+fn compare_gives_both_runs_figures_and_their_difference() {
+    let dir = std::env::temp_dir().join(format!("moorlab-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut s = moorlab::scenario::preset("report-appendix-b").unwrap();
+    s.solver.duration = 40.0;
+    let (a, b) = (dir.join("a.json"), dir.join("b.json"));
+    std::fs::write(&a, s.to_json()).unwrap();
+    s.lines.iter_mut().for_each(|l| l.length = 64.0);
+    std::fs::write(&b, s.to_json()).unwrap();
+    let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+    let same = moorlab(&["compare", a, a], None);
+    assert!(same.status.success(), "{}", text(&same.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&same.stdout)).unwrap();
+    assert_eq!(v["difference"]["max_offset"], 0.0);
+    assert!(v["difference"]["max_tension"].as_array().unwrap().iter().all(|d| d == 0.0));
+    // Longer lines: less pretension, so line 1's mean tension falls.
+    let out = moorlab(&["compare", a, b, "--after", "20"], None);
+    let v: serde_json::Value = serde_json::from_str(&text(&out.stdout)).unwrap();
+    let d = v["difference"]["mean_tension"][0].as_f64().unwrap();
+    let (ra, rb) = (v["reference"]["mean_tension"][0].as_f64().unwrap(), v["run"]["mean_tension"][0].as_f64().unwrap());
+    assert!(d < 0.0 && (d - (rb - ra)).abs() < 1e-9, "{v}");
+    let bad = moorlab(&["compare", a], None);
+    assert!(!bad.status.success() && text(&bad.stderr).contains("compare needs two scenario FILEs"));
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -421,6 +421,7 @@ class App {
     }
     this.lab?.free();
     this.lab = lab;
+    if (this.refSnap) lab.set_reference(this.refSnap);
     this.scenario = JSON.parse(json);
     this.draft = structuredClone(this.scenario);
     if (fromPreset && this.scenario.name) $("preset").value = this.scenario.name;
@@ -499,6 +500,33 @@ class App {
     });
     $("dlcsv").addEventListener("click", () => this.lab && download(`${this.scenario.name || "moorlab"}-results.csv`, "text/csv", this.lab.csv()));
     $("sweep-run").addEventListener("click", () => this.startSweep());
+    $("dlmoordyn").addEventListener("click", () => this.lab && download(`${this.scenario.name || "moorlab"}.dat`, "text/plain", this.lab.moordyn()));
+    $("loadmoordyn").addEventListener("change", async (e) => {
+      const file = e.target.files[0];
+      e.target.value = "";
+      if (!file) return;
+      if (file.size > MAX_FILE) return this.showMessage(`${file.name} is larger than the limit of ${MAX_FILE / 1024} KiB.`);
+      const r = JSON.parse(this.wasm.moordyn_import(await file.text(), JSON.stringify(this.scenario)));
+      if (!r.ok) return this.showMessage(`${file.name} was not loaded: ${r.error}`);
+      if (this.load(r.json) && r.warnings.length) this.showMessage(`${file.name} loaded onto the current buoy and sea. Note: ${r.warnings.join("; ")}`);
+    });
+    $("pin").addEventListener("click", () => {
+      this.refSnap?.free();
+      this.refSnap = this.lab.snapshot();
+      this.lab.set_reference(this.refSnap);
+      $("unpin").disabled = false;
+      this.dirty = true;
+      this.plotsStale = true;
+    });
+    $("unpin").addEventListener("click", () => {
+      this.refSnap?.free();
+      this.refSnap = null;
+      this.lab.clear_reference();
+      $("unpin").disabled = true;
+      $("comparison").textContent = "";
+      this.dirty = true;
+      this.plotsStale = true;
+    });
     $("curve-restoring").addEventListener("click", () => this.curve("restoring"));
     $("curve-excursion").addEventListener("click", () => this.curve("excursion"));
     $("sweep-cancel").addEventListener("click", () => this.stopSweep("Sweep cancelled."));
@@ -806,6 +834,14 @@ class App {
       }
       body.append(tr);
     });
+    const c = s.comparison;
+    if (c) {
+      const kn = (v) => `${v >= 0 ? "+" : "−"}${fmt(Math.abs(v) / 1000)} kN`;
+      const pct = (d, r) => (Number.isFinite(d / r) ? ` (${d >= 0 ? "+" : "−"}${fmt(Math.abs((100 * d) / r))}%)` : "");
+      const parts = c.difference.max_tension.map((d, i) => `line ${i + 1} max tension ${kn(d)}${pct(d, c.reference.max_tension[i])}, mean ${kn(c.difference.mean_tension[i])}`);
+      parts.push(`largest offset ${c.difference.max_offset >= 0 ? "+" : "−"}${fmt(Math.abs(c.difference.max_offset), 2)} m`, `heave range ${c.difference.heave_range >= 0 ? "+" : "−"}${fmt(Math.abs(c.difference.heave_range), 2)} m`);
+      $("comparison").textContent = `Against the pinned run "${c.name}" (grey in the plots, pale in the scene): ${parts.join("; ")}.`;
+    }
     $("motion").textContent = `Largest offset from the start: ${fmt(s.max_offset, 2)} m · heave range: ${fmt(s.heave_range, 2)} m · roll ${fmt(s.roll?.min, 3)} to ${fmt(s.roll?.max, 3)} rad`;
   }
 }

@@ -24,6 +24,11 @@ usage:
                                            lines[*].length, waves.height) from A to B,
                                            on all cores; figures over t >= T (default 0);
                                            a CSV table to stdout or CSV
+  moorlab compare A B [--after T]          run both; their figures and B − A as JSON
+  moorlab export FILE                      the mooring as a MoorDyn v2 input file, the
+                                           coupled points at the static equilibrium
+  moorlab import MOORDYN [--onto FILE]     a MoorDyn v2 file (lines in the plane y = 0)
+                                           read onto FILE (default report-test) as JSON
   moorlab restoring FILE --from A --to B --steps N
                                            mooring force on the buoy against its offset
                                            from equilibrium (static), as CSV
@@ -186,6 +191,25 @@ fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<
     w.flush().map_err(|e| e.to_string())
 }
 
+fn compare(args: &[String]) -> Result<(), String> {
+    let (Some(a), Some(b)) = (args.first(), args.get(1)) else {
+        return Err(format!("compare needs two scenario FILEs\n\n{USAGE}"));
+    };
+    let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
+    let figures = |path: &str| -> Result<moorlab::sweep::CaseResult, String> {
+        let s = load(path)?;
+        let mut sim = Simulation::new(&s).map_err(|e| format!("{path}: {e}"))?;
+        let error = sim.run().err().map(|e| e.to_string()).unwrap_or_default();
+        Ok(moorlab::sweep::CaseResult::of(0.0, sim.results(), error, after))
+    };
+    let (ra, rb) = (figures(a)?, figures(b)?);
+    if ra.max_tension.len() != rb.max_tension.len() {
+        return Err(format!("{a} has {} lines and {b} {}: compare needs the same lines", ra.max_tension.len(), rb.max_tension.len()));
+    }
+    println!("{}", to_json(&moorlab::sweep::compare(&ra, &rb)));
+    Ok(())
+}
+
 fn restoring(args: &[String]) -> Result<(), String> {
     let file = args.first().ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
     let s = load(file)?;
@@ -238,6 +262,29 @@ fn main_inner(args: &[String]) -> Result<(), String> {
         Some("run") => run(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
         Some("restoring") => restoring(&args[1..]),
+        Some("compare") => compare(&args[1..]),
+        Some("export") => {
+            let file = args.get(1).ok_or_else(|| format!("export needs a scenario FILE\n\n{USAGE}"))?;
+            let s = load(file)?;
+            let r = static_report(&s).map_err(|e| e.to_string())?;
+            print!("{}", moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]));
+            Ok(())
+        }
+        Some("import") => {
+            let file = args.get(1).ok_or_else(|| format!("import needs a MoorDyn input file\n\n{USAGE}"))?;
+            let text = read_input(file)?;
+            let base = match option(&args[1..], "--onto")? {
+                Some(onto) => load(onto)?,
+                None => preset("report-test").expect("preset exists"),
+            };
+            let pose = static_report(&base).map(|r| [r.body.x, r.body.z]).unwrap_or([base.buoy.position.x, base.buoy.position.z.unwrap_or(base.environment.depth)]);
+            let (s, warnings) = moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
+            for w in warnings {
+                eprintln!("warning: {file}: {w}");
+            }
+            println!("{}", s.to_json());
+            Ok(())
+        }
         Some("excursion") => excursion(&args[1..]),
         Some("help" | "--help" | "-h") => {
             println!("{USAGE}");

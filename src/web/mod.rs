@@ -13,9 +13,10 @@ use web_sys::HtmlCanvasElement;
 
 use crate::physics::system::sea_of;
 use crate::results::Stats;
+use crate::sweep::CaseResult;
 use crate::scenario::{self, share, Scenario, ScenarioError};
 use crate::scene::{self, SceneInput, View};
-use crate::simulation::{Frame, LineFrame, Simulation, Status};
+use crate::simulation::{Frame, Simulation, Status};
 
 /// Largest scenario text accepted from the page (bytes).
 pub const MAX_SCENARIO_BYTES: usize = 256 * 1024;
@@ -67,6 +68,21 @@ pub fn check(json: &str) -> String {
     }
 }
 
+/// Reads a MoorDyn v2 input file onto the scenario `base_json` (its buoy,
+/// sea and solver kept; attachments relative to its static equilibrium):
+/// `{"ok", "json", "warnings", "error"}`.
+#[wasm_bindgen]
+pub fn moordyn_import(text: &str, base_json: &str) -> String {
+    let result = Scenario::from_json(base_json).map_err(|e| e.to_string()).and_then(|base| {
+        let pose = crate::report::static_report(&base).map(|r| [r.body.x, r.body.z]).map_err(|e| e.to_string())?;
+        crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
+    });
+    match result {
+        Ok((s, warnings)) => serde_json::json!({"ok": true, "json": s.to_json(), "warnings": warnings, "error": null}).to_string(),
+        Err(e) => serde_json::json!({"ok": false, "json": null, "warnings": [], "error": e}).to_string(),
+    }
+}
+
 /// The share-link payload of a (valid) scenario JSON; empty if it is not one.
 #[wasm_bindgen]
 pub fn share_encode(json: &str) -> String {
@@ -98,6 +114,22 @@ pub struct Lab {
     /// The simulated time the page's clock has asked for (s). Steps overshoot
     /// it a little; it is kept apart so that the overshoot never accumulates.
     clock: f64,
+    /// A pinned run to compare with.
+    reference: Option<Reference>,
+}
+
+/// A pinned run: its name and what it recorded.
+#[wasm_bindgen]
+pub struct Reference {
+    name: String,
+    results: crate::results::Results,
+}
+
+#[wasm_bindgen]
+impl Reference {
+    pub fn name(&self) -> String {
+        self.name.clone()
+    }
 }
 
 #[wasm_bindgen]
@@ -111,7 +143,7 @@ impl Lab {
         }
         let scenario = Scenario::from_json(json).map_err(|e| e.to_string())?;
         let sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
-        let mut lab = Lab { sim, tension_scale: 0.0, wall_ms: 0.0, clock: 0.0 };
+        let mut lab = Lab { sim, tension_scale: 0.0, wall_ms: 0.0, clock: 0.0, reference: None };
         lab.update_scale();
         Ok(lab)
     }
@@ -229,7 +261,14 @@ impl Lab {
             .collect();
         let offset = r.body[0].iter().fold(0.0f64, |a, &v| a.max((v - x0).abs()));
         let z = Stats::of(&r.body[1]);
+        // Against a pinned run: both runs' figures and this one's minus the reference's.
+        let comparison = self.reference.as_ref().map(|f| {
+            let mut c = crate::sweep::compare(&CaseResult::of(0.0, &f.results, String::new(), 0.0), &CaseResult::of(0.0, r, String::new(), 0.0));
+            c["name"] = f.name.clone().into();
+            c
+        });
         serde_json::json!({
+            "comparison": comparison,
             "lines": lines,
             "max_offset": offset,
             "heave_range": z.map(|s| s.max - s.min),
@@ -259,23 +298,36 @@ impl Lab {
     /// as JSON `[{"left", "right", "t0", "t1"}, …]` for the hover readout.
     pub fn draw_plots(&self, x: HtmlCanvasElement, z: HtmlCanvasElement, theta: HtmlCanvasElement, tension: HtmlCanvasElement) -> Result<String, String> {
         let r = self.sim.results();
-        let d = self.duration();
-        fn one<'a>(v: &'a [f64], label: &str, c: usize) -> Vec<plots::Curve<'a>> {
-            vec![plots::Curve { label: label.into(), values: v, colour: plots::PALETTE[c] }]
+        let reference = self.reference.as_ref().map(|f| &f.results);
+        let d = self.duration().max(reference.and_then(|f| f.time.last().copied()).unwrap_or(0.0));
+        const REF: plots::RGBColor = plots::RGBColor(150, 150, 150);
+        // A curve of this run and, under it, the same one of the reference.
+        let body = |k: usize, label: &str, c: usize| {
+            let mut v = vec![];
+            if let Some(f) = reference {
+                v.push((format!("{label} (ref)"), f.body[k].clone(), REF, true));
+            }
+            v.push((label.to_string(), r.body[k].clone(), plots::PALETTE[c], false));
+            v
+        };
+        let mut tensions = vec![];
+        if let Some(f) = reference {
+            for (i, l) in f.lines.iter().enumerate() {
+                tensions.push((format!("line {} (ref)", i + 1), l.fairlead[2].iter().map(|v| v / 1000.0).collect::<Vec<f64>>(), REF, true));
+            }
         }
+        for (i, l) in r.lines.iter().enumerate() {
+            tensions.push((format!("line {}", i + 1), l.fairlead[2].iter().map(|v| v / 1000.0).collect(), plots::PALETTE[i % plots::PALETTE.len()], false));
+        }
+        let draw = |canvas: HtmlCanvasElement, title: &str, unit: &str, series: &[(String, Vec<f64>, plots::RGBColor, bool)]| {
+            let curves: Vec<plots::Curve> = series.iter().map(|(label, v, colour, is_ref)| plots::Curve { label: label.clone(), values: v, colour: *colour, times: is_ref.then(|| &reference.expect("a reference").time[..]) }).collect();
+            plots::draw(canvas, title, unit, &r.time, &curves, d)
+        };
         let g = [
-            plots::draw(x, "Buoy x", "x [m]", &r.time, &one(&r.body[0], "x", 0), d)?,
-            plots::draw(z, "Buoy z", "z [m]", &r.time, &one(&r.body[1], "z", 1), d)?,
-            plots::draw(theta, "Buoy roll θ", "θ [rad]", &r.time, &one(&r.body[2], "θ", 2), d)?,
-            {
-                let kn: Vec<Vec<f64>> = r.lines.iter().map(|l| l.fairlead[2].iter().map(|v| v / 1000.0).collect()).collect();
-                let curves: Vec<_> = kn
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| plots::Curve { label: format!("line {}", i + 1), values: v, colour: plots::PALETTE[i % plots::PALETTE.len()] })
-                    .collect();
-                plots::draw(tension, "Fairlead tension", "T [kN]", &r.time, &curves, d)?
-            },
+            draw(x, "Buoy x", "x [m]", &body(0, "x", 0))?,
+            draw(z, "Buoy z", "z [m]", &body(1, "z", 1))?,
+            draw(theta, "Buoy roll θ", "θ [rad]", &body(2, "θ", 2))?,
+            draw(tension, "Fairlead tension", "T [kN]", &tensions)?,
         ];
         Ok(serde_json::to_string(&g.iter().map(|g| serde_json::json!({"left": g.left, "right": g.right, "t0": g.t0, "t1": g.t1})).collect::<Vec<_>>()).unwrap_or_default())
     }
@@ -287,14 +339,29 @@ impl Lab {
         if index >= r.len() {
             return self.sim.live_frame();
         }
-        let lines = (0..r.lines.len())
-            .map(|l| LineFrame {
-                points: r.frame(index, l).chunks(2).map(|p| [f64::from(p[0]), f64::from(p[1])]).collect(),
-                tension: r.segment_tensions(index, l).iter().map(|&v| f64::from(v)).collect(),
-                broken: r.broken_segment(l, r.time[index]),
-            })
-            .collect();
-        Frame { t: r.time[index], body: [r.body[0][index], r.body[1][index], r.body[2][index]], lines }
+        Simulation::recorded_frame(r, index)
+    }
+
+    /// The mooring as a MoorDyn v2 input file, its coupled points where the
+    /// attachments are at the run's static equilibrium.
+    pub fn moordyn(&self) -> String {
+        let eq = self.sim.equilibrium();
+        crate::moordyn::export(&self.sim.scenario, [eq[0], eq[1], eq[2]])
+    }
+
+    /// This run, as it stands, to pin as the reference of later runs.
+    pub fn snapshot(&self) -> Reference {
+        Reference { name: self.sim.scenario.name.clone(), results: self.sim.results().clone() }
+    }
+
+    /// Compare with `reference` from now on: plots overlay it, the summary
+    /// gives the differences, the scene draws its mooring as a ghost.
+    pub fn set_reference(&mut self, reference: &Reference) {
+        self.reference = Some(Reference { name: reference.name.clone(), results: reference.results.clone() });
+    }
+
+    pub fn clear_reference(&mut self) {
+        self.reference = None;
     }
 
     /// The live points of line `line`, flattened `[x0, z0, x1, z1, …]` (m).
@@ -400,6 +467,10 @@ impl Scene {
             self.fit(&e);
         }
         let frame = lab.frame(index);
+        let ghost = lab.reference.as_ref().filter(|r| !r.results.is_empty()).map(|r| {
+            let i = r.results.time.partition_point(|&v| v < frame.t).min(r.results.len() - 1);
+            Simulation::recorded_frame(&r.results, i)
+        });
         let view = self.view.expect("fitted above");
         let sys = lab.sim.system();
         let input = SceneInput {
@@ -410,6 +481,7 @@ impl Scene {
             buoy_gk: sys.body.gk,
             tension_scale: lab.tension_scale,
             pixel_ratio: self.pixel_ratio,
+            ghost: ghost.as_ref(),
         };
         scene::build(&input, &view, &mut self.vertices);
         self.renderer.draw(&self.vertices)

@@ -1,14 +1,17 @@
 //! Time-series plots on HTML canvases, drawn with plotters' canvas backend.
 
+pub use plotters::prelude::RGBColor;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-/// One curve: its legend label, values and colour.
+/// One curve: its legend label, values and colour, and its own times when
+/// they are not the plot's (a reference run's).
 pub struct Curve<'a> {
     pub label: String,
     pub values: &'a [f64],
     pub colour: RGBColor,
+    pub times: Option<&'a [f64]>,
 }
 
 /// Where the plotting area lies, so the page can map the pointer to a time.
@@ -108,7 +111,8 @@ pub fn draw_xy(canvas: HtmlCanvasElement, title: &str, x_label: &str, unit: &str
     for c in curves {
         let idx = thin(c.values, 700);
         let colour = c.colour;
-        let points = || idx.iter().map(|&i| (time[i], c.values[i])).filter(|p| p.1.is_finite());
+        let xs = c.times.unwrap_or(time);
+        let points = || idx.iter().filter(|&&i| i < xs.len()).map(|&i| (xs[i], c.values[i])).filter(|p| p.1.is_finite());
         chart
             .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
             .map_err(|e| e.to_string())?

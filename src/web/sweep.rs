@@ -110,7 +110,7 @@ impl SweepRun {
                 ]
             })
             .collect();
-        let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()] }).collect();
+        let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()], times: None }).collect();
         plots::draw_xy(canvas, "Top tension against the swept value", &self.spec.path, "kN", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
     }
 }
@@ -129,7 +129,7 @@ pub fn draw_restoring(canvas: HtmlCanvasElement, json: &str, from: f64, to: f64,
             series.push((format!("line {}", i + 1), curve.iter().map(|p| p.line_fx[i] / 1e3).collect()));
         }
     }
-    let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()] }).collect();
+    let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()], times: None }).collect();
     plots::draw_xy(canvas, "Horizontal force of the mooring on the buoy", "offset from equilibrium [m]", "kN", &xs, (from, to), &curves)?;
     serde_json::to_string(&curve).map_err(|e| e.to_string())
 }
@@ -145,8 +145,8 @@ pub fn draw_excursion(canvas: HtmlCanvasElement, json: &str, line: usize, steps:
     let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
     let lumped: Vec<f64> = curve.iter().map(|p| p.lumped / 1e3).collect();
     let curves = [
-        Curve { label: "Appendix A (inextensible)".into(), values: &closed, colour: PALETTE[0] },
-        Curve { label: "lumped-mass statics".into(), values: &lumped, colour: PALETTE[1] },
+        Curve { label: "Appendix A (inextensible)".into(), values: &closed, colour: PALETTE[0], times: None },
+        Curve { label: "lumped-mass statics".into(), values: &lumped, colour: PALETTE[1], times: None },
     ];
     let range = (xs.first().copied().unwrap_or(0.0), xs.last().copied().unwrap_or(1.0));
     plots::draw_xy(canvas, &format!("Load–excursion of line {}", line + 1), "scope, anchor to fairlead [m]", "kN", &xs, range, &curves)?;

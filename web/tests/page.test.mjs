@@ -498,6 +498,61 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.deepEqual(errors, []);
     });
 
+    test("a pinned run is overlaid in the plots, drawn as a ghost, and the summary gives the differences", async () => {
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await page.fill("#f-solver-duration", "20");
+      await page.selectOption("#speed", "max");
+      await play();
+      await page.click("#apply");
+      await page.waitForFunction(() => moorlab.lab.status() === "finished", null, { timeout: 30000 });
+      await page.click("#pin");
+      // Longer lines, the same sea.
+      await page.fill("#f-lines-0-length", "64");
+      await page.fill("#f-lines-1-length", "64");
+      await play();
+      await page.click("#apply");
+      await page.waitForFunction(() => moorlab.lab.status() === "finished", null, { timeout: 30000 });
+      await page.selectOption("#speed", "1");
+      await page.waitForFunction(() => /Against the pinned run/.test(document.getElementById("comparison").textContent), null, { timeout: 10000 });
+      const text = await page.textContent("#comparison");
+      assert.match(text, /^Against the pinned run "report-appendix-b" \(grey in the plots, pale in the scene\): line 1 max tension [+−]\d+\.\d kN \([+−]\d+\.\d%\), mean [+−]\d+\.\d kN; line 2 .*; largest offset [+−]\d+\.\d\d m; heave range [+−]\d+\.\d\d m\.$/, text);
+      assert.match(text, /line 1 max tension [+−][\d.]+ kN \([+−][\d.]+%\), mean −/, "longer lines: lower mean tension on line 1");
+      // Grey reference curves in the tension plot.
+      const png = PNG.sync.read(await page.locator("#plot-tension").screenshot());
+      let grey = 0;
+      for (let i = 0; i < png.data.length; i += 4) if (png.data[i] === 150 && png.data[i + 1] === 150 && png.data[i + 2] === 150) grey++;
+      assert.ok(grey > 50, `grey reference pixels: ${grey}`);
+      await page.click("#unpin");
+      assert.equal(await page.textContent("#comparison"), "");
+      assert.deepEqual(errors, []);
+      await page.selectOption("#preset", "report-appendix-b");
+    });
+
+    test("the mooring goes out as a MoorDyn v2 file and comes back; a file out of scope says which line", async () => {
+      await page.selectOption("#preset", "report-appendix-b");
+      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      const [download] = await Promise.all([page.waitForEvent("download"), page.click("#dlmoordyn")]);
+      const text = await readFile(await download.path(), "utf8");
+      assert.match(text, /^-+ MoorDyn Input File -+\n/);
+      assert.match(text, /\n1 {2}type1 {2}1 {2}2 {2}60 {2}11 {2}-\n2 {2}type2 {2}3 {2}4 {2}60 {2}11 {2}-\n/);
+      // Out of the plane: refused, naming the file's line; nothing changes.
+      const lines = text.split("\n");
+      const row = lines.findIndex((l) => l.startsWith("1  Fixed"));
+      lines[row] = lines[row].replace("  0.0  ", "  5.0  ");
+      const before = await page.evaluate(() => JSON.stringify(moorlab.scenario));
+      await page.setInputFiles("#loadmoordyn", { name: "tilted.dat", mimeType: "text/plain", buffer: Buffer.from(lines.join("\n")) });
+      await page.waitForFunction(() => !document.querySelector("#message").hidden);
+      assert.match(await page.textContent("#message"), new RegExp(`tilted\\.dat was not loaded: line ${row + 1}: point 1 has Y = 5 m: Moorlab is two-dimensional`));
+      assert.equal(await page.evaluate(() => JSON.stringify(moorlab.scenario)), before);
+      // The file as written loads back: the same lines.
+      await page.setInputFiles("#loadmoordyn", { name: "back.dat", mimeType: "text/plain", buffer: Buffer.from(text) });
+      await page.waitForFunction(() => moorlab.scenario.lines[0].name === "line 1");
+      const back = await page.evaluate(() => moorlab.scenario.lines.map((l) => [l.length, l.masses, l.anchor[0], l.anchor[1]]));
+      assert.deepEqual(back, [[60, 10, 0, 0], [60, 10, 20, 0]]);
+      await page.selectOption("#preset", "report-appendix-b");
+    });
+
     test("frame time while playing each preset (measured, not asserted)", async () => {
       for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value))) {
         await page.selectOption("#preset", name);
