@@ -40,21 +40,24 @@ fn rosenbrock_tensions_match_tight_dormand_prince_under_forced_heave() {
     }
 }
 
+/// Runs `s` to its end with the given integrator and tolerance.
+fn run_with(s: &Scenario, kind: IntegratorKind, tol: f64) -> Simulation {
+    let mut s = s.clone();
+    s.solver.integrator = kind;
+    s.solver.rtol = tol;
+    s.solver.atol = tol;
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.run().unwrap();
+    sim
+}
+
 #[test]
 fn rosenbrock_release_from_an_offset_follows_dormand_prince() {
     let mut s = preset("report-test").unwrap();
     s.solver.start = StartKind::Offset;
     s.solver.offset = [5.0, 0.0, 0.0];
     s.solver.duration = 60.0;
-    let run = |kind, tol| {
-        let mut s = s.clone();
-        s.solver.integrator = kind;
-        s.solver.rtol = tol;
-        s.solver.atol = tol;
-        let mut sim = Simulation::new(&s).unwrap();
-        sim.run().unwrap();
-        sim.results().clone()
-    };
+    let run = |kind, tol| run_with(&s, kind, tol).results().clone();
     let reference = run(IntegratorKind::Dopri5, 1e-9);
     let ros = run(IntegratorKind::Rosenbrock, 1e-4);
     assert_eq!(reference.len(), ros.len());
@@ -79,12 +82,7 @@ fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
         s.solver.duration = s.solver.duration.min(120.0);
         let half = s.solver.duration / 2.0;
         let run = |kind, tol| {
-            let mut s = s.clone();
-            s.solver.integrator = kind;
-            s.solver.rtol = tol;
-            s.solver.atol = tol;
-            let mut sim = Simulation::new(&s).unwrap();
-            sim.run().unwrap();
+            let sim = run_with(&s, kind, tol);
             let r = sim.results();
             let extremes: Vec<(f64, f64)> = r
                 .lines

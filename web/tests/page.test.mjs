@@ -59,6 +59,12 @@ function changed(a, b) {
   }
   return n / (a.width * a.height);
 }
+/** Pixels of a screenshot that are neither grey nor white: a plot's curves. */
+function colouredPixels(png) {
+  let n = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) n++;
+  return n;
+}
 const isBlueWater = ([r, g, b]) => b > 80 && b > r + 40 && b > g;
 const isSand = ([r, g, b]) => r > 150 && r > b + 40 && g > 110;
 const isSky = ([r, g, b]) => b > 200 && g > 180 && r > 140;
@@ -84,6 +90,10 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     const pause = () => page.evaluate(() => { moorlab.playing = false; moorlab.updatePlay(); });
     const play = () => page.evaluate(() => { moorlab.playing = true; moorlab.viewIndex = null; moorlab.updatePlay(); });
     const shot = async () => PNG.sync.read(await page.locator("#scene").screenshot());
+    const usePreset = async (name) => {
+      await page.selectOption("#preset", name);
+      await page.waitForFunction((name) => moorlab.scenario.name === name, name);
+    };
 
     test("loads without console errors, on the expected backend", async () => {
       assert.equal(await page.textContent("#backend"), cfg.backend);
@@ -376,8 +386,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("a scenario that cannot start, or that diverges, loses no edit and shows why", async () => {
-      await page.selectOption("#preset", "report-test");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-test");
+      await usePreset("report-test");
       const massBefore = await page.evaluate(() => moorlab.scenario.buoy.mass);
       // Twice what the whole hull displaces: no static equilibrium exists.
       const heavy = String(await page.evaluate(() => 2 * Math.PI / 4 * moorlab.scenario.buoy.diameter ** 2 * moorlab.scenario.buoy.height * moorlab.scenario.environment.water_density));
@@ -405,8 +414,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("a line given a breaking load breaks, is drawn broken, and the summary says when and its safety factor", async () => {
-      await page.selectOption("#preset", "report-appendix-b");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await usePreset("report-appendix-b");
       await page.fill("#f-lines-0-breaking-load", "200000");
       await page.selectOption("#speed", "max");
       await play();
@@ -431,8 +439,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("a sweep runs its cases with a progress bar, plots them, downloads them as CSV, and can be cancelled", async () => {
-      await page.selectOption("#preset", "report-appendix-b");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await usePreset("report-appendix-b");
       await page.fill("#f-solver-duration", "30");
       await page.click("#apply");
       await page.waitForFunction(() => moorlab.scenario.solver.duration === 30);
@@ -455,9 +462,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const means = csv.slice(1).map((r) => Number(r.split(",")[2]));
       assert.ok(means.every((m, i) => i === 0 || m < means[i - 1]), `means ${means}`);
       // The plot is drawn (not blank).
-      const png = PNG.sync.read(await page.locator("#plot-sweep").screenshot());
-      let coloured = 0;
-      for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) coloured++;
+      const coloured = colouredPixels(PNG.sync.read(await page.locator("#plot-sweep").screenshot()));
       assert.ok(coloured > 200, `coloured pixels in the sweep plot: ${coloured}`);
       // A bad range is refused with its reason; a running sweep can be cancelled.
       await page.fill("#sweep-steps", "0");
@@ -472,14 +477,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("the quasi-static curves are drawn, and bad inputs say why", async () => {
-      await page.selectOption("#preset", "report-appendix-b");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
-      const coloured = async (id) => {
-        const png = PNG.sync.read(await page.locator(id).screenshot());
-        let n = 0;
-        for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) n++;
-        return n;
-      };
+      await usePreset("report-appendix-b");
+      const coloured = async (id) => colouredPixels(PNG.sync.read(await page.locator(id).screenshot()));
       await page.click("#curve-restoring");
       assert.match(await page.textContent("#curve-state"), /^21 static solves in \d+\.\d\d s\.$/);
       console.log(`${cfg.backend} restoring curve: ${await page.textContent("#curve-state")}`);
@@ -499,8 +498,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("a pinned run is overlaid in the plots, drawn as a ghost, and the summary gives the differences", async () => {
-      await page.selectOption("#preset", "report-appendix-b");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await usePreset("report-appendix-b");
       await page.fill("#f-solver-duration", "20");
       await page.selectOption("#speed", "max");
       await play();
@@ -530,8 +528,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("the mooring goes out as a MoorDyn v2 file and comes back; a file out of scope says which line", async () => {
-      await page.selectOption("#preset", "report-appendix-b");
-      await page.waitForFunction(() => moorlab.scenario.name === "report-appendix-b");
+      await usePreset("report-appendix-b");
       const [download] = await Promise.all([page.waitForEvent("download"), page.click("#dlmoordyn")]);
       const text = await readFile(await download.path(), "utf8");
       assert.match(text, /^-+ MoorDyn Input File -+\n/);
@@ -551,6 +548,28 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const back = await page.evaluate(() => moorlab.scenario.lines.map((l) => [l.length, l.masses, l.anchor[0], l.anchor[1]]));
       assert.deepEqual(back, [[60, 10, 0, 0], [60, 10, 20, 0]]);
       await page.selectOption("#preset", "report-appendix-b");
+    });
+
+    test("an irregular sea moves the surface, is flagged when too steep, and its summary has the random-sea figures", async () => {
+      await usePreset("jonswap-sea");
+      assert.equal(await page.inputValue("#f-waves-kind"), "jonswap");
+      // The buoy heaves in it: its z ranges over more than a metre in a minute.
+      await page.selectOption("#speed", "max");
+      await play();
+      await page.waitForFunction(() => moorlab.lab.time() > 60, null, { timeout: 60000 });
+      await page.selectOption("#speed", "1");
+      await pause();
+      await page.waitForTimeout(400);
+      const heave = await page.evaluate(() => JSON.parse(moorlab.lab.summary()).heave_range);
+      assert.ok(heave > 1.0, `heave range ${heave} m`);
+      const row = await page.evaluate(() => [...document.querySelector("#summary tbody tr").cells].map((c) => c.textContent));
+      const [max, , mean, sigma, third] = row.slice(1, 6).map(Number);
+      assert.ok(sigma > 0 && third > mean && third <= max, `σ ${sigma}, highest third ${third}, mean ${mean}, max ${max}`);
+      // Steeper than 1/15: valid, with the warning shown.
+      await page.fill("#f-waves-significant-height", "8");
+      await page.fill("#f-waves-peak-period", "6");
+      assert.match(await page.textContent("#formstate"), /Valid, with warnings: peak steepness 2πHs\/\(gTp²\) = 0\.142\d exceeds 1\/15/);
+      await usePreset("report-appendix-b");
     });
 
     test("frame time while playing each preset (measured, not asserted)", async () => {
