@@ -550,7 +550,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#preset", "report-appendix-b");
     });
 
-    test("an irregular sea moves the surface, is flagged when too steep, and its summary has the random-sea figures", async () => {
+    test("an irregular sea heaves the buoy, is flagged when too steep, and its summary has the random-sea figures", async () => {
       await usePreset("jonswap-sea");
       assert.equal(await page.inputValue("#f-waves-kind"), "jonswap");
       // The buoy heaves in it: its z ranges over more than a metre in a minute.
