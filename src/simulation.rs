@@ -267,7 +267,7 @@ impl Simulation {
         }
         if strides {
             self.record_within(t_before);
-        } else if self.t >= t_stop {
+        } else if self.t >= self.output_time(self.next_output) {
             self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
             self.next_output += 1;
         }

@@ -76,6 +76,22 @@ fn a_line_breaks_where_its_tension_first_exceeds_its_breaking_load() {
 }
 
 #[test]
+fn a_break_between_outputs_keeps_the_outputs_on_their_times() {
+    // The integrator stops at the break, 10.013 s, which is no output time.
+    let mut s = preset("report-test").unwrap();
+    s.solver.duration = 12.0;
+    s.solver.output_interval = 0.05;
+    s.lines[0].break_time = Some(10.013);
+    let sim = run(&s);
+    let r = sim.results();
+    assert_eq!(r.len(), 241, "one output per 0.05 s and t = 0");
+    for (i, &t) in r.time.iter().enumerate() {
+        assert!((t - i as f64 * 0.05).abs() < 1e-9, "output {i} at {t}");
+    }
+    assert!((r.breaks[0].time - 10.013).abs() < 1e-12);
+}
+
+#[test]
 fn breaking_inputs_are_validated() {
     let mut s = preset("report-test").unwrap();
     s.lines[0].breaking_load = Some(-1.0);
