@@ -797,6 +797,7 @@ class App {
       this.sweepShown = done;
       try {
         this.sweep.draw($("plot-sweep"));
+        this.sweep.draw_motion($("plot-sweep-motion"));
       } catch (e) {
         console.warn("sweep plot:", e);
       }

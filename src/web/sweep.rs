@@ -113,6 +113,18 @@ impl SweepRun {
         let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()], times: None }).collect();
         plots::draw_xy(canvas, "Top tension against the swept value", &self.spec.path, "kN", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
     }
+
+    /// Plots the largest offset and the heave range (m) against the swept value.
+    pub fn draw_motion(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
+        let xs: Vec<f64> = self.cases.iter().map(|c| c.value).collect();
+        let offset: Vec<f64> = self.cases.iter().map(|c| c.max_offset).collect();
+        let heave: Vec<f64> = self.cases.iter().map(|c| c.heave_range).collect();
+        let curves = [
+            Curve { label: "largest offset".into(), values: &offset, colour: PALETTE[0], times: None },
+            Curve { label: "heave range".into(), values: &heave, colour: PALETTE[1], times: None },
+        ];
+        plots::draw_xy(canvas, "Buoy motion against the swept value", &self.spec.path, "m", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
+    }
 }
 
 /// Computes the mooring's restoring-force curve of scenario `json` over

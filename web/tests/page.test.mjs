@@ -462,8 +462,10 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const means = csv.slice(1).map((r) => Number(r.split(",")[2]));
       assert.ok(means.every((m, i) => i === 0 || m < means[i - 1]), `means ${means}`);
       // The plot is drawn (not blank).
-      const coloured = colouredPixels(PNG.sync.read(await page.locator("#plot-sweep").screenshot()));
-      assert.ok(coloured > 200, `coloured pixels in the sweep plot: ${coloured}`);
+      for (const id of ["#plot-sweep", "#plot-sweep-motion"]) {
+        const coloured = colouredPixels(PNG.sync.read(await page.locator(id).screenshot()));
+        assert.ok(coloured > 200, `coloured pixels in ${id}: ${coloured}`);
+      }
       // A bad range is refused with its reason; a running sweep can be cancelled.
       await page.fill("#sweep-steps", "0");
       await page.click("#sweep-run");
