@@ -238,8 +238,11 @@ impl Simulation {
         if self.status != Status::Running {
             return &self.status;
         }
-        // A break due at the start (break_time = 0).
-        self.break_lines();
+        // A break due at the start (break_time = 0); later ones are found
+        // at the end of each step.
+        if self.t == 0.0 {
+            self.break_lines();
+        }
         let end = self.scenario.solver.duration;
         let strides = self.integrator.strides_outputs();
         let t_stop = if strides { end } else { self.output_time(self.next_output) };

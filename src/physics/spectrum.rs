@@ -141,15 +141,10 @@ impl IrregularSea {
     }
 
     /// Velocity and its derivatives at height `z` above the seabed, where
-    /// the surface is `surface` = [`IrregularSea::surface`] at (x, t). The
-    /// caller decides whether the point is in the water. Wheeler stretching:
+    /// the surface is `surface` = [`IrregularSea::surface`] and `trig` the
+    /// components' (sin ψ, cos ψ) at the same (x, t). Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
-    pub fn field(&self, x: f64, z: f64, t: f64, surface: (f64, f64, f64)) -> WaveField {
-        let trig: Vec<(f64, f64)> = self.components.iter().map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()).collect();
-        self.field_with(t, z, surface, &trig)
-    }
-
     fn field_with(&self, t: f64, z: f64, surface: (f64, f64, f64), trig: &[(f64, f64)]) -> WaveField {
         let d = self.depth;
         let (eta, eta_t, eta_x) = surface;
