@@ -214,3 +214,215 @@ impl TouchdownCatenary {
         out
     }
 }
+
+/// A mooring line's static shape from its anchor to its fairlead, in closed
+/// form, whatever the geometry: the first guess of the lumped-mass statics.
+///
+/// Frictionless seabed at the anchor's height when `seabed` is set (the
+/// model's statics have no friction: the smoothed Coulomb force vanishes at
+/// rest), so a grounded part carries the horizontal force H and stretches by
+/// H/EA. Fairlead at `(span, height)` from the anchor, `span ≥ 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MooringCatenary {
+    /// Unstretched length L (m).
+    pub length: f64,
+    /// Submerged weight per unstretched length w (N/m); negative for a buoyant line.
+    pub weight: f64,
+    /// Axial stiffness EA (N).
+    pub ea: f64,
+    /// The anchor lies on the seabed and the line may rest on it.
+    pub seabed: bool,
+}
+
+/// Which closed form a [`LineShape`] is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShapeKind {
+    /// Irvine's elastic catenary, no seabed contact.
+    Suspended,
+    /// Elastic catenary from a touchdown point; the grounded part is straight
+    /// and carries H.
+    Touchdown { grounded: f64 },
+    /// H = 0: hanging vertically under the fairlead, the rest lying slack on
+    /// the seabed between the anchor and the foot of the hang.
+    Slack { hanging: f64 },
+    /// A straight line (a weightless line, or no catenary applies): uniform
+    /// strain, tension `EA · max(strain, 0)`.
+    Straight,
+}
+
+/// A solved [`MooringCatenary`]: the forces at the fairlead and the shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineShape {
+    pub kind: ShapeKind,
+    /// Horizontal force the fairlead holds, towards the anchor side positive (N).
+    pub horizontal: f64,
+    /// Vertical force the fairlead holds, upward positive (N).
+    pub vertical: f64,
+    line: MooringCatenary,
+    span: f64,
+    height: f64,
+}
+
+impl MooringCatenary {
+    /// The shape through the fairlead at `(span, height)` from the anchor.
+    /// Never fails: where no catenary applies the line is straight.
+    pub fn shape(&self, span: f64, height: f64) -> LineShape {
+        let span = span.max(0.0);
+        let make = |kind, horizontal, vertical| LineShape { kind, horizontal, vertical, line: *self, span, height };
+        let chord = span.hypot(height);
+        let (w, l, ea) = (self.weight, self.length, self.ea);
+        let straight = || {
+            let t = ea * (chord / l - 1.0).max(0.0);
+            let (c, s) = if chord > 0.0 { (span / chord, height / chord) } else { (0.0, 1.0) };
+            make(ShapeKind::Straight, t * c, t * s + 0.5 * w * l)
+        };
+        if !(chord > 0.0) || w.abs() * l < 1e-9 * ea.min(1e12) || !(ea > 0.0) {
+            return straight();
+        }
+        if self.seabed && w > 0.0 && height > 0.0 {
+            if let Some(shape) = self.grounded_shape(span, height) {
+                return make(shape.0, shape.1, shape.2);
+            }
+        }
+        if span > 1e-9 * l {
+            let irvine = ElasticCatenary { length: l, weight: w, ea };
+            if let Ok((h, v)) = irvine.solve_end_forces(span, height) {
+                return make(ShapeKind::Suspended, h, v);
+            }
+        }
+        straight()
+    }
+
+    /// Height reached by the suspended part of a line with top forces
+    /// `(h, v)` and no vertical force at its foot: `Z(V; H)`.
+    fn rise(&self, h: f64, v: f64) -> f64 {
+        let w = self.weight;
+        // (√(H² + V²) − H)/w, written without cancellation.
+        v * v / (2.0 * w * self.ea) + v * v / ((h * h + v * v).sqrt() + h) / w
+    }
+
+    /// The vertical force that lifts the suspended part to `height` for a
+    /// horizontal force `h` (bisection on the increasing `rise`).
+    /// Newton's method kept inside a shrinking bracket.
+    fn vertical_for(&self, h: f64, height: f64) -> f64 {
+        let w = self.weight;
+        let (mut lo, mut hi) = (0.0, w * height + h);
+        while self.rise(h, hi) < height {
+            hi *= 2.0;
+        }
+        let mut v = 0.5 * (lo + hi);
+        for _ in 0..100 {
+            let r = self.rise(h, v) - height;
+            if r.abs() <= 1e-14 * height || hi - lo <= 1e-15 * hi {
+                break;
+            }
+            if r < 0.0 {
+                lo = v;
+            } else {
+                hi = v;
+            }
+            let slope = v / (w * self.ea) + v / ((h * h + v * v).sqrt() * w);
+            let next = v - r / slope;
+            v = if slope > 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+        }
+        v
+    }
+
+    /// Horizontal reach of a touching-down line with top forces `(h, v)`:
+    /// the grounded part stretched by H/EA plus the suspended span.
+    fn reach(&self, h: f64, v: f64) -> f64 {
+        let (w, l, ea) = (self.weight, self.length, self.ea);
+        let suspended = if h > 0.0 { h / w * (v / h).asinh() } else { 0.0 };
+        l - v / w + l * h / ea + suspended
+    }
+
+    /// The touchdown and slack cases, `None` when the line is fully
+    /// suspended (or cannot reach the fairlead's height).
+    fn grounded_shape(&self, span: f64, height: f64) -> Option<(ShapeKind, f64, f64)> {
+        let (w, l) = (self.weight, self.length);
+        let full = w * l;
+        // The fairlead is above what the whole line can lift to: no touchdown.
+        if self.rise(0.0, full) <= height {
+            return None;
+        }
+        let v0 = self.vertical_for(0.0, height);
+        if span <= self.reach(0.0, v0) {
+            return Some((ShapeKind::Slack { hanging: v0 / w }, 0.0, v0));
+        }
+        // Largest H with touchdown: the whole line suspended (V = wL).
+        let (mut lo, mut hi) = (0.0, full.max(1.0));
+        while self.rise(hi, full) > height {
+            hi *= 2.0;
+            if hi > 1e30 {
+                return None;
+            }
+        }
+        for _ in 0..200 {
+            let mid = if lo > 0.0 && hi > 1e3 * lo { (lo * hi).sqrt() } else { 0.5 * (lo + hi) };
+            if self.rise(mid, full) > height {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 1e-14 * hi {
+                break;
+            }
+        }
+        let h_max = lo;
+        if span >= self.reach(h_max, full) {
+            return None;
+        }
+        let (mut lo, mut hi) = (0.0, h_max);
+        for _ in 0..200 {
+            let mid = if lo > 0.0 && hi > 1e3 * lo { (lo * hi).sqrt() } else { 0.5 * (lo + hi) };
+            if self.reach(mid, self.vertical_for(mid, height)) < span {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 1e-14 * hi {
+                break;
+            }
+        }
+        let h = 0.5 * (lo + hi);
+        let v = self.vertical_for(h, height);
+        Some((ShapeKind::Touchdown { grounded: l - v / w }, h, v))
+    }
+}
+
+impl LineShape {
+    /// Tension at the fairlead (N).
+    pub fn tension(&self) -> f64 {
+        self.horizontal.hypot(self.vertical)
+    }
+
+    /// Position `(x, z)` relative to the anchor of the point at unstretched
+    /// arc length `s` from the anchor (x along the span).
+    pub fn point(&self, s: f64) -> (f64, f64) {
+        let MooringCatenary { length: l, weight: w, ea, .. } = self.line;
+        let (h, v) = (self.horizontal, self.vertical);
+        match self.kind {
+            ShapeKind::Suspended => ElasticCatenary { length: l, weight: w, ea }.position(h, v, s),
+            ShapeKind::Straight => (self.span * s / l, self.height * s / l),
+            ShapeKind::Touchdown { grounded } => {
+                if s <= grounded {
+                    (s * (1.0 + h / ea), 0.0)
+                } else {
+                    let sp = s - grounded;
+                    let x = grounded * (1.0 + h / ea) + h * sp / ea + h / w * (w * sp / h).asinh();
+                    let z = w * sp * sp / (2.0 * ea) + h / w * ((1.0 + (w * sp / h).powi(2)).sqrt() - 1.0);
+                    (x, z)
+                }
+            }
+            ShapeKind::Slack { hanging } => {
+                let grounded = l - hanging;
+                if s <= grounded {
+                    (self.span * s / grounded.max(f64::MIN_POSITIVE), 0.0)
+                } else {
+                    let sp = s - grounded;
+                    (self.span, sp + w * sp * sp / (2.0 * ea))
+                }
+            }
+        }
+    }
+}

@@ -45,7 +45,7 @@ fn check_lists_every_problem_and_fails() {
     let out = moorlab(&["check", "-"], Some(r#"{"lines": [{"length": -5, "masses": 0}], "buoy": {"mass": 0}}"#));
     assert_eq!(out.status.code(), Some(1));
     let err = text(&out.stderr);
-    assert!(err.contains("lines[0].length = -5: must be > 0 m"), "{err}");
+    assert!(err.contains("lines[0].length = -5: must be >= 0.001 m"), "{err}");
     assert!(err.contains("lines[0].masses = 0"), "{err}");
     assert!(err.contains("buoy.mass = 0: must be > 0 kg"), "{err}");
     let garbage = moorlab(&["check", "-"], Some("{not json"));

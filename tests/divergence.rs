@@ -32,7 +32,7 @@ fn a_buoy_too_heavy_to_float_sinks_to_the_seabed_and_says_so() {
     s.solver.start = StartKind::Position;
     s.solver.duration = 120.0;
     let message = diverges(&s);
-    assert!(message.contains("the buoy sank to the seabed") && message.contains("lower buoy.mass"), "{message}");
+    assert!(message.contains("the buoy's hull reached into the seabed") && message.contains("lower buoy.mass"), "{message}");
 }
 
 #[test]

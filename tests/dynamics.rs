@@ -53,15 +53,26 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
         let a0 = l.area();
         let k = l.axial_stiffness() / seg;
         let node_mass = l.mass_per_length * seg;
-        let gravity_pot = |z: f64, mass: f64, volume: f64| mass * g * z - rho * volume * g * z.min(dw);
+        // Buoyancy of a segment from depth da to db below the surface:
+        // ρ g A l ∫₀¹ max(depth(s), 0) ds, depth linear along it.
+        let wet_integral = |za: f64, zb: f64| {
+            let (da, db) = (dw - za, dw - zb);
+            match (da >= 0.0, db >= 0.0) {
+                (true, true) => 0.5 * (da + db),
+                (false, false) => 0.0,
+                (true, false) => da * da / (2.0 * (da - db)),
+                (false, true) => db * db / (2.0 * (db - da)),
+            }
+        };
+        let buoyancy = rho * g * a0 * seg;
         // The half segment at P0 = G rides with the body.
-        potential += gravity_pot(x[1], 0.5 * node_mass, 0.5 * a0 * seg);
+        potential += 0.5 * node_mass * g * x[1];
         let mut prev = (x[0], x[1]);
         for j in 0..n {
             let (px, pz) = (x[off + 2 * j], x[off + 2 * j + 1]);
             let (vx, vz) = (x[m + off + 2 * j], x[m + off + 2 * j + 1]);
             kinetic += 0.5 * node_mass * (vx * vx + vz * vz);
-            potential += gravity_pot(pz, node_mass, a0 * seg);
+            potential += node_mass * g * pz + buoyancy * wet_integral(prev.1, pz);
             if pz < 0.0 {
                 potential += 0.5 * s.environment.seabed.stiffness * pz * pz;
             }
@@ -70,7 +81,7 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
             prev = (px, pz);
         }
         let len = ((l.anchor[0] - prev.0).powi(2) + (l.anchor[1] - prev.1).powi(2)).sqrt();
-        potential += 0.5 * k * (len - seg).max(0.0).powi(2);
+        potential += 0.5 * k * (len - seg).max(0.0).powi(2) + buoyancy * wet_integral(prev.1, l.anchor[1]);
         off += 2 * n;
     }
     (kinetic, kinetic + potential)

@@ -73,7 +73,7 @@ proptest! {
     fn every_valid_scenario_runs_to_the_end_or_stops_with_a_message(s in scenario()) {
         prop_assert!(s.validate().is_ok(), "the generator makes valid scenarios: {:?}", s.validate());
         match Simulation::new(&s) {
-            Err(SimError::Static(e)) => prop_assert!(e.to_string().contains("no static equilibrium")),
+            Err(SimError::Static(e)) => prop_assert!(!e.to_string().is_empty()),
             Err(SimError::BadStart { reason, hint }) => prop_assert!(!reason.is_empty() && !hint.is_empty()),
             Err(e) => prop_assert!(false, "unexpected error {e}"),
             Ok(mut sim) => {

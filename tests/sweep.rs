@@ -34,7 +34,7 @@ fn paths_set_one_field_every_line_or_a_count_and_bad_ones_say_why() {
     // A value the scenario's own validation refuses is that case's error.
     let bad = sweep("lines[*].length", -5.0, 60.0, 2);
     let e = run_case(&bad, &base, -5.0);
-    assert!(e.error.contains("lines[0].length = -5: must be > 0 m") && e.max_tension[0].is_nan(), "{e:?}");
+    assert!(e.error.contains("lines[0].length = -5: must be >= 0.001 m") && e.max_tension[0].is_nan(), "{e:?}");
 }
 
 #[test]

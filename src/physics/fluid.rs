@@ -56,7 +56,7 @@ impl CurrentProfile {
 }
 
 /// Fluid velocity and material acceleration at a wet point.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Kinematics {
     pub velocity: Vector2<f64>,
     pub acceleration: Vector2<f64>,
@@ -88,6 +88,19 @@ impl WaveTrain {
                 (z <= depth + w.elevation_at(&p)).then(|| w.field_at(&p, z))
             }
             WaveTrain::Irregular(w) => w.wet_field(x, z, t),
+        }
+    }
+
+    /// The wave field at `(x, z)`, or at the surface above `x` where `z` lies
+    /// above it, and the surface's height above the seabed.
+    fn clamped_field(&self, x: f64, z: f64, depth: f64, t: f64) -> (WaveField, f64) {
+        match self {
+            WaveTrain::Stokes(w) => {
+                let p = w.phase_at(x, t);
+                let top = depth + w.elevation_at(&p);
+                (w.field_at(&p, z.min(top)), top)
+            }
+            WaveTrain::Irregular(w) => w.clamped_field(x, z, t),
         }
     }
 
@@ -138,12 +151,29 @@ impl Sea {
             None => WaveField::default(),
             Some(w) => w.wet_field(x, z, self.depth, t)?,
         };
+        Some(self.with_current(&wf, z))
+    }
+
+    /// Velocity and material acceleration at `(x, z)` when it is wet, else
+    /// at the surface above `x` — so that they vary continuously as a point
+    /// crosses the surface — and the surface's height above the seabed.
+    pub fn kinematics_clamped(&self, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
+        let (wf, top) = match &self.wave {
+            None => (WaveField::default(), self.depth),
+            Some(w) => w.clamped_field(x, z, self.depth, t),
+        };
+        (self.with_current(&wf, z.min(top)), top)
+    }
+
+    /// The wave field plus the current at height `z`: velocity and the
+    /// material acceleration.
+    fn with_current(&self, wf: &WaveField, z: f64) -> Kinematics {
         let (uc, duc_dz) = self.current.speed_and_shear(z);
         let ux = wf.u + uc;
         let uz = wf.w;
         // aF = ∂U/∂t + (U·∇)U with U = (u_wave + Uc(z), w_wave).
         let ax = wf.du_dt + ux * wf.du_dx + uz * (wf.du_dz + duc_dz);
         let az = wf.dw_dt + ux * wf.dw_dx + uz * wf.dw_dz;
-        Some(Kinematics { velocity: Vector2::new(ux, uz), acceleration: Vector2::new(ax, az) })
+        Kinematics { velocity: Vector2::new(ux, uz), acceleration: Vector2::new(ax, az) }
     }
 }

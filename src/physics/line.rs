@@ -43,6 +43,20 @@ pub struct LineModel {
     /// The segment Sj (1-based j) that has broken, if any: it carries no
     /// force, drag or added mass; its weight stays with its two ends.
     pub broken: Option<usize>,
+    /// Width (m) over which the slack–taut and seabed-contact kinks are
+    /// rounded (softplus). Always 0 — the model — except inside the static
+    /// solver, whose homotopy starts rounded and ends at 0.
+    pub kink_rounding: f64,
+}
+
+/// `max(x, 0)`, or its softplus rounding `ε ln(1 + e^(x/ε))` of width `ε > 0`.
+#[inline]
+pub fn ramp(x: f64, width: f64) -> f64 {
+    if width > 0.0 {
+        x.max(0.0) + width * (-(x.abs() / width)).exp().ln_1p()
+    } else {
+        x.max(0.0)
+    }
 }
 
 impl LineModel {
@@ -67,6 +81,7 @@ impl LineModel {
             anchor_omega: std::f64::consts::TAU / line.anchor_motion.period,
             anchor_phase: line.anchor_motion.phase,
             broken: None,
+            kink_rounding: 0.0,
         }
     }
 
@@ -129,9 +144,12 @@ impl LineModel {
         let half_buoyancy = 0.5 * rho * self.area * l * g;
         let seg_volume = self.area * l;
 
-        // Fluid kinematics at each point, used for buoyancy and fluid inertia.
+        // Fluid kinematics at each point (at the surface above it when it is
+        // dry) and its depth below the surface.
         for (k, p) in pos.iter().enumerate() {
-            loads.fluid[k] = sea.kinematics(p.x, p.y, t);
+            let (kin, top) = sea.kinematics_clamped(p.x, p.y, t);
+            loads.fluid[k] = kin;
+            loads.submergence[k] = top - p.y;
         }
 
         for j in 1..=n + 1 {
@@ -143,11 +161,13 @@ impl LineModel {
             // which validation excludes.
             let tangent = if len > 0.0 { d / len } else { Vector2::new(0.0, -1.0) };
             let broken = self.broken == Some(j);
-            let stretch = if broken { 0.0 } else { (len - l).max(0.0) };
+            let stretch = if broken { 0.0 } else { ramp(len - l, self.kink_rounding) };
             let tension = self.seg_stiffness * stretch;
-            let damping = if stretch > 0.0 { self.damping * (vb - va).dot(&tangent) } else { 0.0 };
-            let axial = tension + damping;
-            if stretch == 0.0 && !broken {
+            let damping = if len > l && !broken { self.damping * (vb - va).dot(&tangent) } else { 0.0 };
+            // A line cannot be pushed: the damper only slows the spring's
+            // release, it never turns the segment's force compressive.
+            let axial = (tension + damping).max(0.0);
+            if len <= l && !broken {
                 loads.slack_segments += 1;
             }
             loads.tension[j - 1] = axial;
@@ -158,29 +178,31 @@ impl LineModel {
             let mut on_a = tangent * axial;
             let mut on_b = -tangent * axial;
 
+            // The segment's wetted fraction under the instantaneous surface:
+            // every fluid load scales with it, so none jumps as a point
+            // crosses the surface.
+            let wet = wetted_fraction(loads.submergence[j - 1], loads.submergence[j]);
+
             // Force 5: Morison drag on the segment, half to each end.
-            let mid = (a + b) * 0.5;
-            if let Some(uf) = sea.velocity(mid.x, mid.y, t).filter(|_| !broken) {
+            if wet > 0.0 && !broken {
+                let mid = (a + b) * 0.5;
+                let uf = sea.kinematics_clamped(mid.x, mid.y, t).0.velocity;
                 let vr = uf - (va + vb) * 0.5;
                 let vt = tangent * vr.dot(&tangent);
                 let vn = vr - vt;
                 let drag = vt * (0.5 * rho * std::f64::consts::PI * self.diameter * len * self.cdt * vt.norm())
                     + vn * (0.5 * rho * self.diameter * len * self.cdn * vn.norm());
-                on_a += drag * 0.5;
-                on_b += drag * 0.5;
+                on_a += drag * (0.5 * wet);
+                on_b += drag * (0.5 * wet);
 
                 // Force 6: added mass AS = ρA0 Z3 (Can n nᵀ + Cat t tᵀ), and the
                 // fluid inertia ES aF with ES = ρ VS I + AS, half to each end.
                 let normal = Vector2::new(-tangent.y, tangent.x);
-                let ma = rho * self.area * len;
+                let ma = wet * rho * self.area * len;
                 let added = normal * normal.transpose() * (ma * self.can) + tangent * tangent.transpose() * (ma * self.cat);
-                let inertia = Matrix2::identity() * (rho * seg_volume) + added;
-                if let Some(k) = loads.fluid[j - 1] {
-                    on_a += inertia * k.acceleration * 0.5;
-                }
-                if let Some(k) = loads.fluid[j] {
-                    on_b += inertia * k.acceleration * 0.5;
-                }
+                let inertia = Matrix2::identity() * (wet * rho * seg_volume) + added;
+                on_a += inertia * loads.fluid[j - 1].acceleration * 0.5;
+                on_b += inertia * loads.fluid[j].acceleration * 0.5;
                 if j >= 2 {
                     loads.mass[j - 2] += added * 0.5;
                 }
@@ -189,15 +211,11 @@ impl LineModel {
                 }
             }
 
-            // Force 3: half the segment's weight and (if wet) buoyancy per end.
-            on_a.y -= half_weight;
-            on_b.y -= half_weight;
-            if loads.fluid[j - 1].is_some() {
-                on_a.y += half_buoyancy;
-            }
-            if loads.fluid[j].is_some() {
-                on_b.y += half_buoyancy;
-            }
+            // Force 3: half the segment's weight per end, and the buoyancy of
+            // its wetted part shared by the lever rule.
+            let (share_a, share_b) = buoyancy_shares(loads.submergence[j - 1], loads.submergence[j]);
+            on_a.y += 2.0 * half_buoyancy * share_a - half_weight;
+            on_b.y += 2.0 * half_buoyancy * share_b - half_weight;
             loads.force[j - 1] += on_a;
             loads.force[j] += on_b;
         }
@@ -206,11 +224,40 @@ impl LineModel {
         let node_mass = self.node_mass();
         for k in 1..=n {
             if pos[k].y < 0.0 {
-                loads.force[k] += seabed.force(pos[k].y, vel[k]);
                 loads.seabed_nodes += 1;
+            }
+            if pos[k].y < 0.0 || self.kink_rounding > 0.0 {
+                loads.force[k] += seabed.force(-ramp(-pos[k].y, self.kink_rounding), vel[k]);
             }
             loads.mass[k - 1] += Matrix2::identity() * node_mass;
         }
+    }
+}
+
+/// The fraction of a straight segment below the surface, from the depths
+/// of its ends below it (negative above): linear between them, so that it
+/// varies continuously with the ends' positions (as MoorDyn's).
+pub fn wetted_fraction(depth_a: f64, depth_b: f64) -> f64 {
+    match (depth_a >= 0.0, depth_b >= 0.0) {
+        (true, true) => 1.0,
+        (false, false) => 0.0,
+        (true, false) => depth_a / (depth_a - depth_b),
+        (false, true) => depth_b / (depth_b - depth_a),
+    }
+}
+
+/// The shares of a segment's full buoyancy carried by its two ends: the
+/// buoyancy of its wetted part, acting at that part's middle, split by the
+/// lever rule (½ and ½ when it is wholly wet). Exactly the gradient of the
+/// potential `−ρ g A l ∫ max(depth, 0) ds` along the segment, so buoyancy
+/// stays conservative as the segment crosses the surface.
+pub fn buoyancy_shares(depth_a: f64, depth_b: f64) -> (f64, f64) {
+    let wet = wetted_fraction(depth_a, depth_b);
+    match (depth_a >= 0.0, depth_b >= 0.0) {
+        (true, true) => (0.5, 0.5),
+        (false, false) => (0.0, 0.0),
+        (true, false) => (wet * (1.0 - wet / 2.0), wet * wet / 2.0),
+        (false, true) => (wet * wet / 2.0, wet * (1.0 - wet / 2.0)),
     }
 }
 
@@ -222,8 +269,10 @@ pub struct LineLoads {
     pub force: Vec<Vector2<f64>>,
     /// Mass block of each lumped mass P1..Pn (kg).
     pub mass: Vec<Matrix2<f64>>,
-    /// Fluid kinematics at each point, `None` where it is above the water.
-    pub fluid: Vec<Option<Kinematics>>,
+    /// Fluid kinematics at each point (at the surface above it when it is dry).
+    pub fluid: Vec<Kinematics>,
+    /// Depth of each point below the instantaneous surface (m; negative above it).
+    pub submergence: Vec<f64>,
     /// Axial force in each segment S1..S(n+1), spring plus structural damping (N).
     pub tension: Vec<f64>,
     /// Axial force in S1 (N).
@@ -245,7 +294,9 @@ impl LineLoads {
         self.mass.clear();
         self.mass.resize(n, Matrix2::zeros());
         self.fluid.clear();
-        self.fluid.resize(n + 2, None);
+        self.fluid.resize(n + 2, Kinematics::default());
+        self.submergence.clear();
+        self.submergence.resize(n + 2, 0.0);
         self.tension.clear();
         self.tension.resize(n + 1, 0.0);
         self.top_tension = 0.0;

@@ -131,13 +131,28 @@ impl IrregularSea {
     /// The field at `(x, z)` and time `t`, `None` above the surface: the
     /// phases are evaluated once for both.
     pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
+        let (trig, n) = self.trig(x, t);
+        let surface = self.surface_from(t, trig[..n].iter().copied());
+        (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, &trig[..n]))
+    }
+
+    /// The field at `(x, z)`, or at the surface above `x` where `z` lies above
+    /// it, and the surface's height above the seabed.
+    pub fn clamped_field(&self, x: f64, z: f64, t: f64) -> (WaveField, f64) {
+        let (trig, n) = self.trig(x, t);
+        let surface = self.surface_from(t, trig[..n].iter().copied());
+        let top = self.depth + surface.0;
+        (self.field_with(t, z.min(top), surface, &trig[..n]), top)
+    }
+
+    /// Every component's (sin ψ, cos ψ) at `(x, t)`, and how many there are.
+    fn trig(&self, x: f64, t: f64) -> ([(f64, f64); MAX_COMPONENTS], usize) {
         let mut trig = [(0.0, 0.0); MAX_COMPONENTS];
         let n = self.components.len().min(MAX_COMPONENTS);
         for (slot, c) in trig.iter_mut().zip(&self.components) {
             *slot = (self.direction * c.k * x - c.omega * t + c.phase).sin_cos();
         }
-        let surface = self.surface_from(t, trig[..n].iter().copied());
-        (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, &trig[..n]))
+        (trig, n)
     }
 
     /// Velocity and its derivatives at height `z` above the seabed, where

@@ -239,16 +239,26 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         c.range(&p("attachment[0]"), l.attachment[0], -1000.0, false, 1000.0, "m");
         c.range(&p("attachment[1]"), l.attachment[1], -1000.0, false, 1000.0, "m");
         c.range(&p("anchor[0]"), l.anchor[0], -1e5, false, 1e5, "m");
-        c.range(&p("anchor[1]"), l.anchor[1], -1e5, false, 1e5, "m");
+        // The seabed is z = 0: an anchor (and every point of its motion) on or above it.
+        c.range(&p("anchor[1]"), l.anchor[1], 0.0, false, 1e5, "m");
+        if l.anchor[1] >= 0.0 && l.anchor[1] < l.anchor_motion.amplitude[1].abs() {
+            c.push(
+                p("anchor_motion.amplitude[1]"),
+                l.anchor_motion.amplitude[1].to_string(),
+                format!("the far end would move {:.3} m below the seabed: at most anchor[1] = {} m", l.anchor_motion.amplitude[1].abs() - l.anchor[1], l.anchor[1]),
+            );
+        }
         c.range(&p("anchor_motion.amplitude[0]"), l.anchor_motion.amplitude[0], -1000.0, false, 1000.0, "m");
         c.range(&p("anchor_motion.amplitude[1]"), l.anchor_motion.amplitude[1], -1000.0, false, 1000.0, "m");
         if l.anchor_motion.amplitude != [0.0, 0.0] {
             c.range(&p("anchor_motion.period"), l.anchor_motion.period, 0.1, false, 1e5, "s");
             c.finite(&p("anchor_motion.phase"), l.anchor_motion.phase, "rad");
         }
-        c.range(&p("length"), l.length, 0.0, true, 1e5, "m");
-        c.range(&p("diameter"), l.diameter, 0.0, true, 10.0, "m");
-        c.positive(&p("mass_per_length"), l.mass_per_length, 1e6, "kg/m");
+        // Lower bounds well above underflow: the statics and the stiffness
+        // scales multiply these together.
+        c.range(&p("length"), l.length, 1e-3, false, 1e5, "m");
+        c.range(&p("diameter"), l.diameter, 1e-6, false, 10.0, "m");
+        c.range(&p("mass_per_length"), l.mass_per_length, 1e-6, false, 1e6, "kg/m");
         c.range(&p("modulus"), l.modulus, 1e3, false, 1e13, "Pa");
         if l.masses < 1 || l.masses > MAX_MASSES_PER_LINE {
             c.push(p("masses"), l.masses.to_string(), format!("must be between 1 and {MAX_MASSES_PER_LINE}"));
@@ -314,7 +324,7 @@ mod tests {
         s.lines[1].masses = 0;
         let err = s.validate().unwrap_err();
         let text = err.to_string();
-        assert!(text.contains("lines[0].length = -5: must be > 0 m"), "{text}");
+        assert!(text.contains("lines[0].length = -5: must be >= 0.001 m"), "{text}");
         assert!(text.contains("lines[1].length = -5"), "{text}");
         assert!(text.contains("lines[1].masses = 0: must be between 1 and 1000"), "{text}");
         assert!(text.contains("buoy.mass = NaN: must be a finite number kg"), "{text}");

@@ -2,22 +2,36 @@
 //! every velocity zero, in still water with the current).
 //!
 //! The residual is the system's own generalised force vector at rest, so the
-//! statics cannot drift from the dynamics. Newton's method with a
-//! backtracking line search solves it; its Jacobian is built by finite
-//! differences in a few colour groups (the coupling is block tridiagonal
-//! along each line, plus each line's first mass with the body) and solved in
-//! O(total masses) by block elimination and a 3×3 Schur complement for the
-//! body. When a Newton step does not reduce the residual, Levenberg–Marquardt
-//! damping takes over (pseudo-transient continuation, an implicit dynamic
-//! relaxation) and is relaxed again as the iteration recovers, which copes
-//! with slack segments and nodes resting on the seabed. A solve that does
-//! not converge is an error, never an answer.
+//! statics cannot drift from the dynamics. The solve goes in three steps,
+//! each the physics of the line helping the next:
+//!
+//! 1. **The buoy on closed-form lines.** Each line is replaced by its exact
+//!    elastic catenary with touchdown on a frictionless seabed
+//!    ([`MooringCatenary`]), so the buoy's equilibrium is a 3-unknown Newton
+//!    solve. Here a buoy that cannot float, or that its lines drag under, is
+//!    found and named with its forces.
+//! 2. **The lumped lines placed on those catenaries**, node k at its
+//!    unstretched arc length, every segment stretched as the catenary's
+//!    tension says, grounded nodes sunk to where the seabed carries them.
+//! 3. **Newton on the whole lumped system** with a structured Jacobian
+//!    (finite differences in a few colour groups, solved in O(masses)), a
+//!    backtracking line search and Levenberg–Marquardt damping. If it stalls
+//!    — a near-inextensible line, whose closed-form guess is off by more
+//!    than its tiny stretch — a continuation in stiffness takes over: every
+//!    line starts soft enough to stretch 2% under its own weight, its shape
+//!    again from the catenary at that stiffness, and stiffens stage by stage
+//!    to its real EA, a stage that fails being split in two.
+//!
+//! Every loop has a bound. A solve that does not converge is an error that
+//! names the largest out-of-balance force, never an answer; a converged one
+//! is checked for physics (the hull clear of the seabed, no line stretched
+//! to twice its length).
 
-use nalgebra::{Vector2, Vector3};
+use nalgebra::{Matrix3, Vector2, Vector3};
 
 use super::blocks::BlockMatrix;
 
-use crate::catenary::{ElasticCatenary, TouchdownCatenary};
+use crate::catenary::{LineShape, MooringCatenary};
 use crate::physics::body::BodyModel;
 use crate::physics::System;
 
@@ -25,10 +39,33 @@ use crate::physics::System;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum StaticError {
     #[error(
-        "no static equilibrium found after {iterations} iterations: the largest out-of-balance force is {residual:.3e} N at {worst}. \
-         Check that the lines can reach their anchors and that the buoy floats"
+        "the static solver did not converge after {iterations} iterations: the largest out-of-balance force is {residual:.3e} N at {worst}"
     )]
     NotConverged { iterations: usize, residual: f64, worst: String },
+    #[error(
+        "the buoy cannot float: it weighs {:.4} MN but displaces only {:.4} MN fully submerged. Lower buoy.mass, or enlarge the buoy (diameter, height)",
+        weight / 1e6, buoyancy / 1e6
+    )]
+    Sinks { weight: f64, buoyancy: f64 },
+    #[error(
+        "the lines drag the buoy under: fully submerged they pull it down with {:.4} MN, more than its reserve buoyancy of {:.4} MN (full buoyancy {:.4} MN less its weight {:.4} MN), so it would sink to the seabed. Lighten or lengthen the lines, or enlarge the buoy",
+        pull / 1e6, (buoyancy - weight) / 1e6, buoyancy / 1e6, weight / 1e6
+    )]
+    PulledUnder { pull: f64, buoyancy: f64, weight: f64 },
+    #[error(
+        "the buoy's hull would reach {:.3} m into the seabed (its lowest point at z = {:.3} m): the water ({depth} m) is too shallow for it. Deepen environment.depth or raise buoy.position.z",
+        -lowest, lowest
+    )]
+    HullInSeabed { lowest: f64, depth: f64 },
+    #[error(
+        "the water ({depth} m) is too shallow for the buoy: with its lines' pull it floats at a draft of {needed:.3} m and would rest on the seabed. Deepen environment.depth, or lighten the buoy"
+    )]
+    Aground { needed: f64, depth: f64 },
+    #[error(
+        "line {line} would have to stretch {:.0}% to reach its anchor from the buoy's equilibrium (segment {segment}): it is far too short or too soft for the distance. Lengthen it, move its anchor closer, or raise its modulus",
+        100.0 * (stretch - 1.0)
+    )]
+    Overstretched { line: usize, segment: usize, stretch: f64 },
 }
 
 /// A converged equilibrium.
@@ -36,6 +73,7 @@ pub enum StaticError {
 pub struct StaticSolution {
     /// Full state `[q, u]` with `u = 0`.
     pub state: Vec<f64>,
+    /// Newton iterations over all stages (buoy-on-catenaries iterations included).
     pub iterations: usize,
     /// Largest out-of-balance generalised force (N or N·m).
     pub residual: f64,
@@ -44,7 +82,7 @@ pub struct StaticSolution {
 /// Settings of the static solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StaticOptions {
-    /// Rounds of dynamic relaxation (2000 pseudo-time steps each) allowed.
+    /// Newton iterations allowed per stage.
     pub max_iterations: usize,
     /// Converged when every residual is below `tolerance` times its scale
     /// (a lumped mass's weight for a mass, the buoy's weight for the body).
@@ -53,10 +91,21 @@ pub struct StaticOptions {
 
 impl Default for StaticOptions {
     fn default() -> Self {
-        StaticOptions { max_iterations: 50, tolerance: 1e-9 }
+        StaticOptions { max_iterations: 25, tolerance: 1e-9 }
     }
 }
 
+/// The smallest Levenberg–Marquardt damping: it keeps a direction in which
+/// nothing pushes (a slack chain's masses on the seabed) from a zero pivot,
+/// at a cost of one part in a million of Newton's rate elsewhere.
+const MU_FLOOR: f64 = 1e-3;
+
+/// How many past merits the line search compares with.
+const NONMONOTONE_MEMORY: usize = 6;
+
+/// A stretch beyond which a line is refused (twice its length), as the
+/// dynamics refuse it.
+pub const MAX_STRETCH: f64 = 2.0;
 
 struct Solver<'a> {
     sys: &'a mut System,
@@ -99,96 +148,187 @@ impl Solver<'_> {
     fn solve(&self, jac: &BlockMatrix, r: &[f64], mu: f64) -> Option<Vec<f64>> {
         let mut a = jac.clone();
         a.combine(-1.0, jac, 0.0);
-        let d: Vec<f64> = jac.diagonal().iter().zip(&self.scale).map(|(j, s)| mu * j.abs().max(*s)).collect();
+        let d: Vec<f64> = self.scale.iter().map(|s| mu * s).collect();
         a.add_diagonal(&d);
         let mut delta = vec![0.0; r.len()];
         a.solve(r, self.hold_body, &mut delta)?;
-        Some(delta)
+        delta.iter().all(|v| v.is_finite()).then_some(delta)
+    }
+
+    /// Sets every line's stiffness to `factor` times its real one (never
+    /// softer than its own floor `soft`).
+    fn set_stiffness(&mut self, real: &[f64], soft: &[f64], factor: f64) {
+        for (i, l) in self.sys.lines.iter_mut().enumerate() {
+            l.seg_stiffness = real[i] * factor.max(soft[i]);
+        }
     }
 }
 
+/// Line `i` of `system` as a closed-form catenary from its anchor to its
+/// fairlead with the body at `pose`: the shape, the anchor, and the sign of
+/// the fairlead's side (+1 when it lies at larger x than the anchor).
+fn line_shape(system: &System, i: usize, pose: &Vector3<f64>) -> (LineShape, Vector2<f64>, f64) {
+    let line = &system.lines[i];
+    let (top, _) = BodyModel::point(pose, &line.attachment);
+    let (anchor, _, _) = line.far_end(0.0);
+    let length = line.seg_length * (line.n as f64 + 1.0);
+    let weight = (line.mass_per_length - system.sea.density * line.area) * system.sea.gravity;
+    let ea = line.seg_stiffness * line.seg_length;
+    let catenary = MooringCatenary { length, weight, ea, seabed: anchor.y <= 1e-9 * length };
+    let sign = if top.x >= anchor.x { 1.0 } else { -1.0 };
+    (catenary.shape((top.x - anchor.x).abs(), top.y - anchor.y), anchor, sign)
+}
+
 /// A first guess for the static solver: the buoy at `pose`, at rest, and each
-/// line on its closed-form catenary between its ends (Irvine's elastic one
-/// when fully suspended, Appendix A's with touchdown when it reaches the
-/// seabed), or straight when neither applies.
+/// line's masses on its closed-form catenary between its ends (Irvine's
+/// elastic one when fully suspended, with a frictionless grounded part when
+/// it touches down, hanging slack when it cannot be taut), grounded masses
+/// sunk to where the seabed carries their weight.
 pub fn initial_guess(system: &System, pose: Vector3<f64>) -> Vec<f64> {
     let m = system.dof();
     let mut x = vec![0.0; 2 * m];
     x[0] = pose.x;
     x[1] = pose.y;
     x[2] = pose.z;
-    let g = system.sea.gravity;
-    for (i, line) in system.lines.iter().enumerate() {
-        let (top, _) = BodyModel::point(&pose, &line.attachment);
-        let (anchor, _, _) = line.far_end(0.0);
-        let length = line.seg_length * (line.n as f64 + 1.0);
-        let weight = (line.mass_per_length - system.sea.density * line.area) * g;
-        // Nodes on the seabed start at the depth where it carries their weight.
-        let sink = (weight * line.seg_length / system.seabed.stiffness).max(0.0);
-        let shape = catenary_shape(top, anchor, length, weight, line.seg_stiffness * line.seg_length, sink);
-        let off = system.line_offset(i);
-        for k in 0..line.n {
-            let from_top = (k + 1) as f64 * line.seg_length;
-            let p = match &shape {
-                Some(f) => f(length - from_top),
-                None => top + (anchor - top) * (from_top / length),
-            };
-            x[off + 2 * k] = p.x;
-            x[off + 2 * k + 1] = p.y;
-        }
-    }
+    place_lines(system, &pose, &mut x);
     x
 }
 
-/// Position along a closed-form catenary from `anchor` to `top` as a
-/// function of unstretched arc length from the anchor, if one applies.
-fn catenary_shape(top: Vector2<f64>, anchor: Vector2<f64>, length: f64, weight: f64, ea: f64, sink: f64) -> Option<Box<dyn Fn(f64) -> Vector2<f64>>> {
-    let (a, b) = ((top.x - anchor.x).abs(), top.y - anchor.y);
-    let sign = if top.x >= anchor.x { 1.0 } else { -1.0 };
-    if weight <= 0.0 || a < 1e-6 * length || b <= 0.0 {
-        return None;
-    }
-    let irvine = ElasticCatenary { length, weight, ea };
-    if let Ok((h, v)) = irvine.solve_end_forces(a, b) {
-        // Fully suspended only if the anchor end does not dip below the anchor.
-        if v >= weight * length || anchor.y > 0.0 {
-            return Some(Box::new(move |s| {
-                let (x, z) = irvine.position(h, v, s);
-                Vector2::new(anchor.x + sign * x, anchor.y + z)
-            }));
+/// Puts every line's masses of `q` on its catenary with the body at `pose`.
+fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
+    let g = system.sea.gravity;
+    for (i, line) in system.lines.iter().enumerate() {
+        let (shape, anchor, sign) = line_shape(system, i, pose);
+        let weight = (line.mass_per_length - system.sea.density * line.area) * g;
+        let sink = (weight * line.seg_length / system.seabed.stiffness).max(0.0);
+        let length = line.seg_length * (line.n as f64 + 1.0);
+        let off = system.line_offset(i);
+        for k in 0..line.n {
+            let (x, z) = shape.point(length - (k + 1) as f64 * line.seg_length);
+            let z = if z <= 0.0 && anchor.y <= 0.0 { z - sink } else { z };
+            q[off + 2 * k] = anchor.x + sign * x;
+            q[off + 2 * k + 1] = anchor.y + z;
         }
     }
-    if anchor.y.abs() > 1e-9 {
-        return None;
+}
+
+/// The generalised force on the buoy at `pose` with every line replaced by
+/// its catenary, and the vertical pull of the lines alone.
+fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let mut f = system.body.loads(&system.sea, 0.0, pose, &Vector3::zeros()).force;
+    let mut pull = 0.0;
+    for (i, line) in system.lines.iter().enumerate() {
+        let (shape, _, sign) = line_shape(system, i, pose);
+        let (_, dp0) = BodyModel::point(pose, &line.attachment);
+        let force = Vector2::new(-sign * shape.horizontal, -shape.vertical);
+        f += Vector3::new(force.x, force.y, force.dot(&dp0));
+        pull -= force.y;
     }
-    let touchdown = TouchdownCatenary { length, weight, height: b };
-    let h = touchdown.horizontal_force(a).ok()?;
-    let suspended = touchdown.suspended_length(h);
-    let grounded = length - suspended;
-    let x_touch = a - touchdown.suspended_span(h);
-    Some(Box::new(move |s| {
-        if s <= grounded {
-            Vector2::new(anchor.x + sign * s * x_touch / grounded.max(1e-12), -sink)
-        } else {
-            let sp = s - grounded;
-            let x = x_touch + h / weight * (weight * sp / h).asinh();
-            let z = h / weight * ((1.0 + (weight * sp / h).powi(2)).sqrt() - 1.0);
-            Vector2::new(anchor.x + sign * x, z)
+    (f, pull)
+}
+
+/// Step 1: the buoy's pose in equilibrium with its lines as catenaries,
+/// by damped Newton on (x, z, θ) from `start`. The hull is kept clear of the
+/// seabed; a buoy held there by a net downward force is dragged under.
+fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, usize), StaticError> {
+    let body = &system.body;
+    let (rho, g) = (system.sea.density, system.sea.gravity);
+    let buoyancy = rho * g * body.base_area() * body.height;
+    let weight = body.mass * g;
+    let scale = Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * buoyancy.max(weight);
+    let lowest_z = body.gk + 1e-6;
+    let residual = |q: &Vector3<f64>| body_on_catenaries(system, q).0;
+    let merit = |r: &Vector3<f64>| r.component_div(&scale).norm();
+    let mut q = start;
+    q.y = q.y.max(lowest_z);
+    let mut r = residual(&q);
+    let mut mu = 0.0f64;
+    let mut iterations = 0;
+    while iterations < 200 && merit(&r) > 1e-12 {
+        iterations += 1;
+        let mut jac = Matrix3::zeros();
+        for j in 0..3 {
+            let h = if j == 2 { 1e-7 } else { 1e-7 * q[j].abs().max(1.0) };
+            let mut qp = q;
+            qp[j] += h;
+            jac.set_column(j, &((residual(&qp) - r) / h));
         }
-    }))
+        let mut accepted = false;
+        while !accepted && mu <= 1e12 {
+            let damped = -jac + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| mu * jac[(i, i)].abs().max(scale[i] * 1e-3)));
+            let Some(delta) = damped.lu().solve(&r).filter(|d| d.iter().all(|v| v.is_finite())) else {
+                mu = (mu * 10.0).max(1e-6);
+                continue;
+            };
+            let limit = Vector3::new(0.25 * body.diameter.max(1.0), 0.25 * body.height.max(1.0), 0.2);
+            let biggest = delta.component_div(&limit).abs().max();
+            let mut alpha = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
+            let full = alpha;
+            for _ in 0..30 {
+                let mut trial = q + delta * alpha;
+                trial.y = trial.y.max(lowest_z);
+                let rt = residual(&trial);
+                if merit(&rt) < merit(&r) * (1.0 - 1e-4 * alpha) {
+                    q = trial;
+                    r = rt;
+                    accepted = true;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if accepted {
+                mu = if alpha == full { mu * 0.1 } else { mu };
+                mu = if mu < 1e-9 { 0.0 } else { mu };
+            } else {
+                mu = (mu * 10.0).max(1e-6);
+            }
+        }
+        if !accepted {
+            break;
+        }
+    }
+    // Held on the seabed by a downward force: no floating equilibrium.
+    if q.y <= lowest_z * (1.0 + 1e-9) + 1e-9 && r.y < 0.0 {
+        let draft = system.sea.depth - q.y + body.gk;
+        if draft < body.height {
+            // Resting on the seabed before it is even fully submerged.
+            let (_, pull) = body_on_catenaries(system, &q);
+            let needed = ((weight + pull) / (rho * g * body.base_area())).min(body.height);
+            return Err(StaticError::Aground { needed, depth: system.sea.depth });
+        }
+        let mut submerged = q;
+        submerged.y = system.sea.depth + body.gk - body.height;
+        let (_, pull) = body_on_catenaries(system, &submerged);
+        return Err(StaticError::PulledUnder { pull, buoyancy, weight });
+    }
+    Ok((q, iterations))
+}
+
+/// The lowest point of the buoy's hull at `pose` (m above the seabed).
+pub fn hull_lowest_point(body: &BodyModel, pose: &Vector3<f64>) -> f64 {
+    let half = body.diameter / 2.0;
+    let top = body.height - body.gk;
+    [(-half, -body.gk), (half, -body.gk), (-half, top), (half, top)]
+        .iter()
+        .map(|&(a, b)| BodyModel::point(pose, &Vector2::new(a, b)).0.y)
+        .fold(f64::INFINITY, f64::min)
 }
 
 impl Solver<'_> {
     /// Newton with backtracking line search and Levenberg–Marquardt damping,
     /// at most `max_iter` iterations. `Ok` with the iterations used once
-    /// converged; `Err` when it stalls or runs out of iterations.
-    fn newton(&mut self, q: &mut Vec<f64>, max_iter: usize, tol: &[f64], max_move: &[f64]) -> Result<usize, ()> {
+    /// converged; `Err` with them when it stalls or runs out of iterations.
+    fn newton(&mut self, q: &mut Vec<f64>, max_iter: usize, tol: &[f64], max_move: &[f64]) -> Result<usize, usize> {
         let mut r = Vec::new();
         self.residual(q, &mut r);
         let mut merit = self.merit(&r);
-        let mut mu = 0.0f64;
+        let mut mu = MU_FLOOR;
         let mut trial_r = Vec::new();
         let mut jac = BlockMatrix::zeros(self.sys);
+        // Non-monotone line search (Grippo et al.): a step is measured
+        // against the worst of the last few merits, so that a kink crossed
+        // on the way to the solution does not stall the iteration.
+        let mut recent = std::collections::VecDeque::from([merit]);
         for iter in 0..max_iter {
             if r.iter().zip(tol).all(|(v, t)| v.abs() <= *t) && q.iter().all(|v| v.is_finite()) {
                 return Ok(iter);
@@ -204,14 +344,19 @@ impl Solver<'_> {
                 let biggest = delta.iter().zip(max_move).map(|(d, c)| d.abs() / c).fold(0.0f64, f64::max);
                 let full = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
                 let mut alpha = full;
-                for _ in 0..10 {
+                for _ in 0..12 {
                     let trial: Vec<f64> = q.iter().zip(&delta).map(|(a, d)| a + alpha * d).collect();
                     self.residual(&trial, &mut trial_r);
                     let tm = self.merit(&trial_r);
-                    if tm.is_finite() && tm < merit * (1.0 - 1e-4 * alpha) {
+                    let reference = recent.iter().copied().fold(merit, f64::max);
+                    if tm.is_finite() && tm < reference * (1.0 - 1e-4 * alpha) {
                         *q = trial;
                         std::mem::swap(&mut r, &mut trial_r);
                         merit = tm;
+                        recent.push_back(tm);
+                        if recent.len() > NONMONOTONE_MEMORY {
+                            recent.pop_front();
+                        }
                         accepted = true;
                         break;
                     }
@@ -221,172 +366,242 @@ impl Solver<'_> {
                     if alpha == full {
                         mu *= 0.1;
                     }
-                    if mu < 1e-9 {
-                        mu = 0.0;
-                    }
+                    mu = mu.max(MU_FLOOR);
                 } else {
                     mu = (mu * 10.0).max(1e-6);
                 }
             }
             if !accepted {
-                return Err(());
+                return Err(iter + 1);
             }
         }
-        Err(())
-    }
-
-    /// Dynamic relaxation with kinetic damping: explicit pseudo-time steps
-    /// (Δτ = 1) with fictitious masses from a Gershgorin bound of each row's
-    /// stiffness, so every step is stable; the velocities are zeroed at each
-    /// peak of kinetic energy. Slow but sure: it brings Newton within reach.
-    fn relax(&mut self, q: &mut [f64], iterations: usize, masses: &[f64]) {
-        let m = q.len();
-        let mut v = vec![0.0; m];
-        let mut r = Vec::new();
-        let mut ke_old = 0.0;
-        for _ in 0..iterations {
-            self.residual(q, &mut r);
-            let mut ke = 0.0;
-            for i in 0..m {
-                v[i] += r[i] / masses[i];
-                ke += masses[i] * v[i] * v[i];
-            }
-            if ke < ke_old {
-                v.iter_mut().for_each(|x| *x = 0.0);
-                ke = 0.0;
-            }
-            ke_old = ke;
-            for i in 0..m {
-                q[i] += v[i];
-            }
-        }
+        Err(max_iter)
     }
 }
 
-/// Static equilibrium of `system` in still water, from the first guess
-/// `guess` (a state `[q, u]` or just `q`). With `hold_body`, or a body in
+/// Static equilibrium of `system` in still water. The buoy starts from the
+/// pose in `guess` (a state `[q, u]` or just `q`; the lines' part is not
+/// used: each line starts on its catenary). With `hold_body`, or a body in
 /// prescribed motion, the body stays where it is (its pose at t = 0) and
 /// only the lines are solved.
 pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: StaticOptions) -> Result<StaticSolution, StaticError> {
     let mut sys = system.still_water();
     let m = sys.dof();
     let hold_body = hold_body || sys.body_is_prescribed();
+    let mut pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * m]) } else { Vector3::new(guess[0], guess[1], guess[2]) };
+    let mut iterations = 0;
+    if !hold_body {
+        check_floats(&sys)?;
+        let (settled, it) = settle_body(&sys, pose)?;
+        pose = settled;
+        iterations += it;
+    }
+    let (scale, max_move) = scales(&sys);
+    let real: Vec<f64> = sys.lines.iter().map(|l| l.seg_stiffness).collect();
+    let soft = soft_floors(&sys);
+    let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] };
+    let mut q = vec![0.0; m];
+    q[..3].copy_from_slice(pose.as_slice());
+    // Straight to the real stiffness from the catenaries; a continuation in
+    // stiffness when that stalls.
+    let path = Homotopy { real: &real, soft: &soft, floor: soft.iter().copied().fold(1.0f64, f64::min) };
+    let direct = attempt(&mut solver, &mut q, &path, 1.0, true, &max_move, opts);
+    iterations += match direct {
+        Ok(it) | Err(it) => it,
+    };
+    let converged = direct.is_ok() || {
+        let (ok, it) = continuation(&mut solver, &mut q, pose, &path, &max_move, opts);
+        iterations += it;
+        ok
+    };
+    let mut r = Vec::new();
+    path.apply(&mut solver, 1.0);
+    if !converged {
+        // Report the out-of-balance force of the closed-form start.
+        place_lines(solver.sys, &pose, &mut q);
+    }
+    solver.residual(&q, &mut r);
+    if !converged {
+        let (worst, wi) = solver.worst(&r);
+        let where_ = coordinate_name(solver.sys, wi);
+        return Err(StaticError::NotConverged { iterations, residual: worst * solver.scale[wi], worst: where_ });
+    }
+    check_physical(solver.sys, &q)?;
+    let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    q.resize(2 * m, 0.0);
+    Ok(StaticSolution { state: q, iterations, residual })
+}
+
+/// A point on the homotopy from a soft, rounded mooring (λ = 0) to the
+/// model itself (λ = 1): every line's stiffness is `soft^(1−λ)` times its
+/// real one (never below its floor), and the slack–taut and seabed kinks
+/// are rounded over `ROUNDING · l · (ROUNDING_END/ROUNDING)^λ` (exactly
+/// sharp at λ = 1).
+struct Homotopy<'r> {
+    real: &'r [f64],
+    soft: &'r [f64],
+    floor: f64,
+}
+
+/// Rounding of the kinks at the start of the homotopy, per segment length.
+const ROUNDING: f64 = 0.05;
+/// ... and just before its end.
+const ROUNDING_END: f64 = 1e-12;
+
+impl Homotopy<'_> {
+    fn apply(&self, solver: &mut Solver, lambda: f64) {
+        let factor = if lambda >= 1.0 { 1.0 } else { self.floor.powf(1.0 - lambda) };
+        let rounding = if lambda >= 1.0 { 0.0 } else { ROUNDING * (ROUNDING_END / ROUNDING).powf(lambda) };
+        solver.set_stiffness(self.real, self.soft, factor);
+        for l in solver.sys.lines.iter_mut() {
+            l.kink_rounding = rounding * l.seg_length;
+        }
+    }
+}
+
+/// One Newton solve at the homotopy's `lambda`, from `q` (or, with `place`,
+/// from the lines put on their catenaries there). `q` keeps the result
+/// only when it converges.
+fn attempt(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, lambda: f64, place: bool, max_move: &[f64], opts: StaticOptions) -> Result<usize, usize> {
+    path.apply(solver, lambda);
+    let mut trial = q.clone();
+    if place {
+        let pose = Vector3::new(q[0], q[1], q[2]);
+        place_lines(solver.sys, &pose, &mut trial);
+    }
+    let tol = tolerances(solver, &trial, if lambda >= 1.0 { opts.tolerance } else { 1e-6 });
+    let budget = if place { 4 * opts.max_iterations } else { opts.max_iterations };
+    let result = solver.newton(&mut trial, budget, &tol, max_move);
+    if result.is_ok() {
+        *q = trial;
+    }
+    result
+}
+
+/// Follows the homotopy from λ = 0 (the lines placed on their catenaries)
+/// to 1, each stage from the last, a failed stage halved (at most
+/// `MAX_STAGES` stages). Returns whether it reached λ = 1, and the iterations.
+fn continuation(solver: &mut Solver, q: &mut Vec<f64>, pose: Vector3<f64>, path: &Homotopy, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
+    const MAX_STAGES: usize = 200;
+    let mut iterations = 0;
+    q[..3].copy_from_slice(pose.as_slice());
+    let (mut done, mut step) = (0.0f64, 1.0 / 12.0);
+    let mut place = true;
+    for _ in 0..MAX_STAGES {
+        let next = if done + step > 1.0 - 1e-9 { 1.0 } else { done + step };
+        match attempt(solver, q, path, if place { 0.0 } else { next }, place, max_move, opts) {
+            Ok(it) => {
+                iterations += it;
+                if place {
+                    place = false;
+                    continue;
+                }
+                done = next;
+                if done >= 1.0 {
+                    return (true, iterations);
+                }
+                step = (step * 1.5).min(1.0 / 6.0);
+            }
+            Err(it) => {
+                iterations += it;
+                if place {
+                    return (false, iterations);
+                }
+                step /= 2.0;
+            }
+        }
+    }
+    (false, iterations)
+}
+
+/// The buoy's full buoyancy against its weight, before anything else.
+fn check_floats(sys: &System) -> Result<(), StaticError> {
+    let body = &sys.body;
     let g = sys.sea.gravity;
-    let body_weight = sys.body.mass * g;
+    let buoyancy = sys.sea.density * g * body.base_area() * body.height;
+    let weight = body.mass * g;
+    // Buoyant lines or anchors above the buoy could hold it up; otherwise
+    // the lines only add to its load.
+    let can_be_lifted = sys.lines.iter().any(|l| l.mass_per_length < sys.sea.density * l.area || l.anchor.y > sys.sea.depth - body.height);
+    if weight > buoyancy && !can_be_lifted {
+        return Err(StaticError::Sinks { weight, buoyancy });
+    }
+    Ok(())
+}
+
+/// A converged state that is still not physics: the hull in the seabed, a
+/// line stretched beyond [`MAX_STRETCH`].
+fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
+    let pose = Vector3::new(q[0], q[1], q[2]);
+    let pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * sys.dof()]) } else { pose };
+    let lowest = hull_lowest_point(&sys.body, &pose);
+    if lowest < 0.0 {
+        return Err(StaticError::HullInSeabed { lowest, depth: sys.sea.depth });
+    }
+    for (i, line) in sys.lines.iter().enumerate() {
+        let off = sys.line_offset(i);
+        let (top, _) = BodyModel::point(&pose, &line.attachment);
+        let mut points = vec![top];
+        points.extend((0..line.n).map(|k| Vector2::new(q[off + 2 * k], q[off + 2 * k + 1])));
+        points.push(line.far_end(0.0).0);
+        if let Some((j, pair)) = points.windows(2).enumerate().find(|(_, p)| (p[1] - p[0]).norm() > MAX_STRETCH * line.seg_length) {
+            return Err(StaticError::Overstretched { line: i + 1, segment: j + 1, stretch: (pair[1] - pair[0]).norm() / line.seg_length });
+        }
+    }
+    Ok(())
+}
+
+/// The name of coordinate `i` of q, for messages.
+fn coordinate_name(sys: &System, i: usize) -> String {
+    if i < 3 {
+        return ["the buoy (x)", "the buoy (z)", "the buoy (roll)"][i].to_string();
+    }
+    let line = (0..sys.lines.len()).rev().find(|&a| sys.line_offset(a) <= i).unwrap_or(0);
+    format!("line {} mass {}", line + 1, (i - sys.line_offset(line)) / 2 + 1)
+}
+
+/// Each row's force scale (a lumped mass's weight, the buoy's) and the
+/// largest move of its coordinate in one Newton step.
+fn scales(sys: &System) -> (Vec<f64>, Vec<f64>) {
+    let g = sys.sea.gravity;
+    let body_weight = (sys.body.mass * g).max(sys.sea.density * g * sys.body.base_area() * sys.body.height * 1e-3);
     let mut scale = vec![body_weight, body_weight, body_weight * sys.body.diameter.max(1.0)];
     let mut max_move = vec![1.0, 1.0, 0.1];
     for l in &sys.lines {
         let w = (l.node_mass() * g).max(1e-3);
-        scale.extend(std::iter::repeat(w).take(2 * l.n));
-        max_move.extend(std::iter::repeat(0.5 * l.seg_length).take(2 * l.n));
+        scale.extend(std::iter::repeat_n(w, 2 * l.n));
+        let length = l.seg_length * (l.n + 1) as f64;
+        max_move.extend(std::iter::repeat_n((0.05 * length).max(0.5 * l.seg_length), 2 * l.n));
     }
-    let mut q = guess[..m].to_vec();
-    if sys.body_is_prescribed() {
-        let pose = sys.body_pose(0.0, &vec![0.0; 2 * m]);
-        q[0] = pose.x;
-        q[1] = pose.y;
-        q[2] = pose.z;
-    }
-    // Continuation in stiffness: a nearly inextensible line hangs with
-    // segments slack by a hair in any closed-form guess, where Newton has no
-    // stiffness to work with. Each line starts soft enough to stretch 2%
-    // under its own weight (all segments taut), then stiffens tenfold per
-    // stage to its real EA, each stage starting from the last.
-    let real: Vec<f64> = sys.lines.iter().map(|l| l.seg_stiffness).collect();
-    let soft: Vec<f64> = sys
-        .lines
+    (scale, max_move)
+}
+
+/// Each line's softest stiffness factor in the continuation: soft enough to
+/// stretch 2% under its own weight (1 when it already does).
+fn soft_floors(sys: &System) -> Vec<f64> {
+    let g = sys.sea.gravity;
+    sys.lines
         .iter()
         .map(|l| {
             let ea = l.seg_stiffness * l.seg_length;
             let weight = l.mass_per_length * g * l.seg_length * (l.n as f64 + 1.0);
             (weight / 0.02 / ea).min(1.0)
         })
-        .collect();
-    let mut stages = Vec::new();
-    let mut f = soft.iter().copied().fold(1.0f64, f64::min);
-    while f < 1.0 {
-        stages.push(f);
-        f *= 10.0;
-    }
-    stages.push(1.0);
-    let relax_chunk = 2000;
-    let mut relax_rounds = 0;
-    let mut newton_iterations = 0;
-    let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] };
-    let mut failed = false;
-    for (stage, &f) in stages.iter().enumerate() {
-        for (i, l) in solver.sys.lines.iter_mut().enumerate() {
-            l.seg_stiffness = real[i] * f.max(soft[i]);
-        }
-        let last = stage + 1 == stages.len();
-        let (masses, tol) = stage_bounds(&solver, hold_body, &q, if last { opts.tolerance } else { 1e-6 });
-        let mut attempt = q.clone();
-        let mut converged = solver.newton(&mut attempt, 200, &tol, &max_move);
-        // Newton stalls far from equilibrium: relax towards it (dynamic
-        // relaxation), then try Newton again, within the budget.
-        while converged.is_err() && relax_rounds < opts.max_iterations {
-            solver.relax(&mut q, relax_chunk, &masses);
-            relax_rounds += 1;
-            attempt = q.clone();
-            converged = solver.newton(&mut attempt, 30, &tol, &max_move);
-        }
-        match converged {
-            Ok(it) => {
-                newton_iterations += it;
-                q = attempt;
-            }
-            Err(()) => {
-                failed = true;
-                break;
-            }
-        }
-    }
-    let mut r = Vec::new();
-    solver.residual(&q, &mut r);
-    let iterations = newton_iterations + relax_rounds * relax_chunk;
-    if !failed {
-        let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        q.resize(2 * m, 0.0);
-        return Ok(StaticSolution { state: q, iterations, residual });
-    }
-    let (worst, wi) = solver.worst(&r);
-    let where_ = if wi < 3 {
-        ["the buoy (x)", "the buoy (z)", "the buoy (roll)"][wi].to_string()
-    } else {
-        let line = (0..solver.sys.lines.len()).rev().find(|&a| solver.sys.line_offset(a) <= wi).unwrap_or(0);
-        format!("line {} mass {}", line + 1, (wi - solver.sys.line_offset(line)) / 2 + 1)
-    };
-    Err(StaticError::NotConverged { iterations, residual: worst * solver.scale[wi], worst: where_ })
+        .collect()
 }
 
-/// Upper bounds of each row's stiffness (N/m, N·m/rad), the fictitious
-/// masses of the dynamic relaxation; and each row's convergence threshold:
-/// `tolerance` times its scale, or the rounding noise of the stiffest spring
-/// acting on it, whichever is larger.
-fn stage_bounds(solver: &Solver, hold_body: bool, q: &[f64], tolerance: f64) -> (Vec<f64>, Vec<f64>) {
+/// Each row's convergence threshold: `tolerance` times its scale, or the
+/// rounding noise of the stiffest spring acting on it, whichever is larger.
+fn tolerances(solver: &Solver, q: &[f64], tolerance: f64) -> Vec<f64> {
     let sys = &*solver.sys;
-    let (rho, g) = (sys.sea.density, sys.sea.gravity);
-    let kb = sys.seabed.stiffness;
-    let heave = rho * g * sys.body.base_area();
-    let mut masses = vec![heave, heave, heave * sys.body.diameter.powi(2)];
+    let mut stiffness = vec![0.0; 3];
     for l in &sys.lines {
-        masses.extend(std::iter::repeat(8.0 * l.seg_stiffness + kb).take(2 * l.n));
-        let lever = l.attachment.norm_squared() + sys.body.height.powi(2);
-        masses[0] += 4.0 * l.seg_stiffness;
-        masses[1] += 4.0 * l.seg_stiffness;
-        masses[2] += 8.0 * l.seg_stiffness * lever;
-    }
-    if hold_body {
-        masses[..3].iter_mut().for_each(|v| *v = f64::INFINITY);
+        stiffness.extend(std::iter::repeat_n(2.0 * l.seg_stiffness, 2 * l.n));
+        let k = if solver.hold_body { 0.0 } else { l.seg_stiffness };
+        stiffness[..3].iter_mut().for_each(|v| *v += k);
     }
     let extent = q.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-    let tol = solver
-        .scale
-        .iter()
-        .zip(&masses)
-        .map(|(s, k)| (tolerance * s).max(if k.is_finite() { 1e3 * f64::EPSILON * k * extent } else { 0.0 }))
-        .collect();
-    (masses, tol)
+    solver.scale.iter().zip(&stiffness).map(|(s, k)| (tolerance * s).max(1e2 * f64::EPSILON * k * extent)).collect()
 }
 
 #[cfg(test)]
