@@ -276,7 +276,7 @@ impl MooringCatenary {
             let (c, s) = if chord > 0.0 { (span / chord, height / chord) } else { (0.0, 1.0) };
             make(ShapeKind::Straight, t * c, t * s + 0.5 * w * l)
         };
-        if !(chord > 0.0) || w.abs() * l < 1e-9 * ea.min(1e12) || !(ea > 0.0) {
+        if chord.is_nan() || chord <= 0.0 || ea.is_nan() || ea <= 0.0 || w.abs() * l < 1e-9 * ea.min(1e12) {
             return straight();
         }
         if self.seabed && w > 0.0 && height > 0.0 {

@@ -86,6 +86,14 @@ fn moordyn_reads_the_exported_file_and_finds_the_same_static_tension() {
             // at a slack line; at 58 m both touch down normally.
             s.lines.iter_mut().for_each(|l| l.length = 58.0);
         }
+        // In still water nothing holds these buoys off their anchors: free,
+        // they drift until the lines hang slack (H = 0), where MoorDyn's
+        // catenary start gives no answer. Hold each where the current
+        // holds it, so that both programs solve the same taut geometry.
+        let pose = static_report(&preset(name).unwrap()).unwrap().body;
+        s.buoy.motion.kind = moorlab::scenario::MotionKind::Prescribed;
+        s.buoy.motion.amplitude = [0.0; 3];
+        s.buoy.position = moorlab::scenario::Pose { x: pose.x, z: Some(pose.z), theta: pose.theta };
         let r = static_report(&s).unwrap();
         let file = dir.join(format!("{name}.dat"));
         std::fs::write(&file, export(&s, [r.body.x, r.body.z, r.body.theta])).unwrap();
