@@ -393,8 +393,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.fill("#f-buoy-mass", heavy);
       await page.click("#apply");
       await page.waitForFunction(() => !document.querySelector("#message").hidden);
-      // Either no equilibrium exists, or the only one hangs the buoy below the seabed.
-      assert.match(await page.textContent("#message"), /Could not start this scenario: (no static equilibrium|the start state is not physical: the buoy sank to the seabed)/);
+      // The static solver names the reason: its weight against its full displacement.
+      assert.match(await page.textContent("#message"), /Could not start this scenario: the buoy cannot float: it weighs .* MN but displaces only .* MN fully submerged/);
       assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit is still in the form");
       assert.equal(await page.evaluate(() => moorlab.scenario.buoy.mass), massBefore, "the last good scenario still runs");
       // Held at a position for the start, then released: it sinks, and the run stops saying so.
@@ -405,7 +405,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.click("#apply");
       await page.waitForFunction(() => moorlab.lab.failed(), null, { timeout: 30000 });
       await page.selectOption("#speed", "1");
-      assert.match(await page.textContent("#message"), /the buoy sank to the seabed.*lower buoy\.mass/);
+      assert.match(await page.textContent("#message"), /the buoy's hull reached into the seabed.*lower buoy\.mass/);
       assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit survives the failed run");
       const shown = await page.evaluate(() => ["status", "clock", "readout", "summary"].map((id) => document.getElementById(id).textContent).join(" "));
       assert.ok(!/NaN|Infinity/.test(shown), shown);
