@@ -6,6 +6,12 @@
 //! lumped masses, the force the line exerts on the body at P0 (including the
 //! half of S1 that belongs to P0) and on the far end, and each mass block
 //! `mk I + ½(AS_k + AS_(k+1))`.
+//!
+//! Beyond MODEL.md (issue #10, as MoorDyn does): a segment that crosses the
+//! instantaneous surface carries its fluid loads (forces 3, 5, 6) in
+//! proportion to its wetted fraction, its buoyancy shared between its ends
+//! by the lever rule ([`buoyancy_shares`]); and a segment's axial force
+//! (forces 1–2 together) is never compressive.
 
 use nalgebra::{Matrix2, Vector2};
 
@@ -141,7 +147,7 @@ impl LineModel {
         let g = sea.gravity;
         let l = self.seg_length;
         let half_weight = 0.5 * self.mass_per_length * l * g;
-        let half_buoyancy = 0.5 * rho * self.area * l * g;
+        let buoyancy = rho * self.area * l * g;
         let seg_volume = self.area * l;
 
         // Fluid kinematics at each point (at the surface above it when it is
@@ -213,9 +219,9 @@ impl LineModel {
 
             // Force 3: half the segment's weight per end, and the buoyancy of
             // its wetted part shared by the lever rule.
-            let (share_a, share_b) = buoyancy_shares(loads.submergence[j - 1], loads.submergence[j]);
-            on_a.y += 2.0 * half_buoyancy * share_a - half_weight;
-            on_b.y += 2.0 * half_buoyancy * share_b - half_weight;
+            let (share_a, share_b) = buoyancy_shares(loads.submergence[j - 1], loads.submergence[j], wet);
+            on_a.y += buoyancy * share_a - half_weight;
+            on_b.y += buoyancy * share_b - half_weight;
             loads.force[j - 1] += on_a;
             loads.force[j] += on_b;
         }
@@ -250,9 +256,9 @@ pub fn wetted_fraction(depth_a: f64, depth_b: f64) -> f64 {
 /// buoyancy of its wetted part, acting at that part's middle, split by the
 /// lever rule (½ and ½ when it is wholly wet). Exactly the gradient of the
 /// potential `−ρ g A l ∫ max(depth, 0) ds` along the segment, so buoyancy
-/// stays conservative as the segment crosses the surface.
-pub fn buoyancy_shares(depth_a: f64, depth_b: f64) -> (f64, f64) {
-    let wet = wetted_fraction(depth_a, depth_b);
+/// stays conservative as the segment crosses the surface. `wet` is the
+/// segment's [`wetted_fraction`].
+pub fn buoyancy_shares(depth_a: f64, depth_b: f64, wet: f64) -> (f64, f64) {
     match (depth_a >= 0.0, depth_b >= 0.0) {
         (true, true) => (0.5, 0.5),
         (false, false) => (0.0, 0.0),

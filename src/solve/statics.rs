@@ -95,9 +95,10 @@ impl Default for StaticOptions {
     }
 }
 
-/// The smallest Levenberg–Marquardt damping: it keeps a direction in which
-/// nothing pushes (a slack chain's masses on the seabed) from a zero pivot,
-/// at a cost of one part in a million of Newton's rate elsewhere.
+/// The smallest Levenberg–Marquardt damping, in each row's force scale per
+/// metre: it keeps a direction in which nothing pushes (a slack chain's
+/// masses on the seabed) from a zero pivot, and is negligible beside any
+/// real stiffness (a taut segment's is many thousand times larger).
 const MU_FLOOR: f64 = 1e-3;
 
 /// How many past merits the line search compares with.
@@ -144,7 +145,9 @@ impl Solver<'_> {
         jac.fill_finite_difference(q, r0, 1e-9, hold, true, |v, out| self.residual(v, out));
     }
 
-    /// Solves (−J + μ D) δ = r, D = diag(max(|J_ii|, scale_i / 1 m)).
+    /// Solves (−J + μ D) δ = r, D = diag(scale_i / 1 m): damping isotropic in
+    /// each mass, so that it slows the stiff axial directions no more than
+    /// the soft transverse ones.
     fn solve(&self, jac: &BlockMatrix, r: &[f64], mu: f64) -> Option<Vec<f64>> {
         let mut a = jac.clone();
         a.combine(-1.0, jac, 0.0);
