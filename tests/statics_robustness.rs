@@ -40,9 +40,12 @@ fn solve(label: &str, s: &Scenario) -> StaticReport {
         r.body.x, r.body.z, -f[0], -f[1], r.iterations, r.residual
     );
     // The residual is the largest out-of-balance force: far below a
-    // lumped mass's weight.
+    // lumped mass's weight, or, for a near-inextensible line, at the
+    // rounding noise of its segments' forces (stiffness EA/l times the
+    // last bit of a coordinate of order 100 m).
     let node_weight = s.lines.iter().map(|l| l.mass_per_length * l.length / (l.masses + 1) as f64 * 9.81).fold(f64::INFINITY, f64::min);
-    assert!(r.residual < 1e-3 * node_weight.max(1.0), "{label}: residual {} N", r.residual);
+    let noise = s.lines.iter().map(|l| l.axial_stiffness() * (l.masses + 1) as f64 / l.length * 100.0 * f64::EPSILON * 1e2).fold(0.0, f64::max);
+    assert!(r.residual < (1e-3 * node_weight.max(1.0)).max(noise), "{label}: residual {} N", r.residual);
     r
 }
 
@@ -82,7 +85,7 @@ fn every_preset_converges_from_10_to_1000_masses_per_line() {
 
 #[test]
 fn many_lines_converge() {
-    for (count, n) in [(16, 50), (8, 100), (4, 100)] {
+    for (count, n) in [(16, 50), (8, 100), (4, 100), (4, 250)] {
         let r = solve(&format!("Appendix B lines ×{}, {count} × {n} masses", count / 2), &many_lines(count, n));
         // Identical lines sharing an anchor carry identical loads.
         if count >= 8 {
@@ -113,11 +116,11 @@ fn held_lines_match_the_elastic_catenary_off_the_presets() {
     base.lines[0].cdn = 0.0;
     base.lines[0].cdt = 0.0;
     let top = (30.0, 45.0);
-    // Anchor above the seabed, fully suspended, stiffness from 1e9 to 1e12 N.
+    // Anchor above the seabed, fully suspended, stiffness from 1e9 to 1e13 N.
     let d = 1.2;
     let area = std::f64::consts::PI * d * d / 4.0;
-    for ea in [1e9, 1e11, 1e12] {
-        for n in [20, 100] {
+    for ea in [1e9, 1e11, 1e12, 1e13] {
+        for n in [20, 100, 400] {
             let mut s = base.clone();
             s.lines[0].anchor = [0.0, 5.0];
             s.lines[0].diameter = d;

@@ -65,6 +65,16 @@ pub fn ramp(x: f64, width: f64) -> f64 {
     }
 }
 
+/// The derivative of [`ramp`]: a step, or the logistic function of `x / width`.
+#[inline]
+pub fn ramp_slope(x: f64, width: f64) -> f64 {
+    if width <= 0.0 {
+        return if x > 0.0 { 1.0 } else { 0.0 };
+    }
+    let e = (-(x.abs() / width)).exp();
+    if x >= 0.0 { 1.0 / (1.0 + e) } else { e / (1.0 + e) }
+}
+
 impl LineModel {
     pub fn new(line: &scenario::Line) -> Self {
         let n = line.masses;
@@ -124,17 +134,23 @@ impl LineModel {
     pub fn segment_jacobian(&self, a: Vector2<f64>, b: Vector2<f64>, va: Vector2<f64>, vb: Vector2<f64>) -> (Matrix2<f64>, Matrix2<f64>, Vector2<f64>) {
         let d = b - a;
         let len = d.norm();
-        if len <= self.seg_length {
+        let excess = len - self.seg_length;
+        let rounded = self.kink_rounding > 0.0;
+        if len == 0.0 || (excess <= 0.0 && !rounded) {
             return (Matrix2::zeros(), Matrix2::zeros(), Vector2::zeros());
         }
         let e = d / len;
         let dv = vb - va;
-        let axial = self.seg_stiffness * (len - self.seg_length) + self.damping * dv.dot(&e);
+        // The rounded kink of the static solver's homotopy: its slope is
+        // the logistic function of excess / width.
+        let slope = if rounded { ramp_slope(excess, self.kink_rounding) } else { 1.0 };
+        let damping = if excess > 0.0 { self.damping } else { 0.0 };
+        let axial = self.seg_stiffness * ramp(excess, self.kink_rounding) + damping * dv.dot(&e);
         // ∂e/∂b = (I − e eᵀ)/|b − a|.
         let transverse = (Matrix2::identity() - e * e.transpose()) / len;
         let along = e * e.transpose();
-        let stiffness = along * self.seg_stiffness + e * (transverse * dv).transpose() * self.damping + transverse * axial;
-        (stiffness, along * self.damping, e * axial)
+        let stiffness = along * (self.seg_stiffness * slope) + e * (transverse * dv).transpose() * damping + transverse * axial;
+        (stiffness, along * damping, e * axial)
     }
 
     /// Adds every force of the line at time `t` into `loads`, from the

@@ -139,10 +139,21 @@ impl Solver<'_> {
             .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
     }
 
-    /// The Jacobian of the residual at `q`, into `jac`.
-    fn jacobian(&mut self, q: &[f64], r0: &[f64], jac: &mut BlockMatrix) {
+    /// The Jacobian of the residual at `q`, into `jac`: the axial springs
+    /// analytically (finite differences of a stiff line's forces would drown
+    /// its transverse stiffness, tension / length, in rounding noise), every
+    /// other force by finite differences with the springs taken out.
+    fn jacobian(&mut self, q: &[f64], jac: &mut BlockMatrix, springs: &mut BlockMatrix, unused: &mut BlockMatrix) {
+        let mut r0 = Vec::new();
+        self.residual(q, &mut r0);
+        springs.fill_spring_jacobian(unused, self.sys, 0.0, &self.x);
+        let stiffness: Vec<f64> = self.sys.lines.iter().map(|l| l.seg_stiffness).collect();
+        self.sys.lines.iter_mut().for_each(|l| l.seg_stiffness = 0.0);
+        self.residual(q, &mut r0);
         let hold = self.hold_body;
-        jac.fill_finite_difference(q, r0, 1e-9, hold, true, |v, out| self.residual(v, out));
+        jac.fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
+        self.sys.lines.iter_mut().zip(&stiffness).for_each(|(l, k)| l.seg_stiffness = *k);
+        jac.combine(1.0, springs, 1.0);
     }
 
     /// Solves (−J + μ D) δ = r, D = diag(scale_i / 1 m): damping isotropic in
@@ -328,6 +339,7 @@ impl Solver<'_> {
         let mut mu = MU_FLOOR;
         let mut trial_r = Vec::new();
         let mut jac = BlockMatrix::zeros(self.sys);
+        let (mut springs, mut unused) = (jac.clone(), jac.clone());
         // Non-monotone line search (Grippo et al.): a step is measured
         // against the worst of the last few merits, so that a kink crossed
         // on the way to the solution does not stall the iteration.
@@ -336,7 +348,7 @@ impl Solver<'_> {
             if r.iter().zip(tol).all(|(v, t)| v.abs() <= *t) && q.iter().all(|v| v.is_finite()) {
                 return Ok(iter);
             }
-            self.jacobian(q, &r, &mut jac);
+            self.jacobian(q, &mut jac, &mut springs, &mut unused);
             let mut accepted = false;
             while !accepted && mu <= 1e12 {
                 let Some(delta) = self.solve(&jac, &r, mu) else {
@@ -631,7 +643,8 @@ mod tests {
         let mut r = Vec::new();
         solver.residual(&q, &mut r);
         let mut jac = BlockMatrix::zeros(solver.sys);
-        solver.jacobian(&q, &r, &mut jac);
+        let (mut springs, mut unused) = (jac.clone(), jac.clone());
+        solver.jacobian(&q, &mut jac, &mut springs, &mut unused);
         let delta = solver.solve(&jac, &r, 0.0).unwrap();
         // Dense J by one column at a time.
         let mut jd = vec![vec![0.0; m]; m];
