@@ -85,7 +85,7 @@ fn every_preset_converges_from_10_to_1000_masses_per_line() {
 
 #[test]
 fn many_lines_converge() {
-    for (count, n) in [(16, 50), (8, 100), (4, 100), (4, 250)] {
+    for (count, n) in [(16, 50), (8, 100), (4, 250), (16, 250), (8, 500), (4, 1000)] {
         let r = solve(&format!("Appendix B lines ×{}, {count} × {n} masses", count / 2), &many_lines(count, n));
         // Identical lines sharing an anchor carry identical loads.
         if count >= 8 {

@@ -101,6 +101,15 @@ impl LineModel {
         }
     }
 
+    /// The same line discretised into `n` lumped masses: its length, EA,
+    /// damping coefficient and everything else kept.
+    pub fn with_masses(&self, n: usize) -> LineModel {
+        let length = self.seg_length * (self.n as f64 + 1.0);
+        let ea = self.seg_stiffness * self.seg_length;
+        let seg_length = length / (n as f64 + 1.0);
+        LineModel { n, seg_length, seg_stiffness: ea / seg_length, ..self.clone() }
+    }
+
     /// Mass of one lumped mass, ½ μ (l + l) (kg).
     pub fn node_mass(&self) -> f64 {
         self.mass_per_length * self.seg_length

@@ -81,27 +81,45 @@ impl System {
             m.centre = nominal;
         }
         let lines: Vec<LineModel> = s.lines.iter().map(LineModel::new).collect();
-        let mut offsets = Vec::with_capacity(lines.len());
-        let mut dof = 3;
-        for l in &lines {
-            offsets.push(dof);
-            dof += 2 * l.n;
-        }
-        System {
+        let mut system = System {
             sea,
             seabed: Seabed::from(&s.environment.seabed),
             body: probe,
-            pos: lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect(),
-            vel: lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect(),
-            loads: lines.iter().map(|l| LineLoads::new(l.n)).collect(),
+            pos: Vec::new(),
+            vel: Vec::new(),
+            loads: Vec::new(),
             lines,
-            offsets,
-            dof,
+            offsets: Vec::new(),
+            dof: 3,
             body_loads: BodyLoads::default(),
             evaluations: 0,
             frozen: false,
             nominal,
+        };
+        system.lay_out();
+        system
+    }
+
+    /// The state layout and scratch for the current lines.
+    fn lay_out(&mut self) {
+        self.offsets.clear();
+        self.dof = 3;
+        for l in &self.lines {
+            self.offsets.push(self.dof);
+            self.dof += 2 * l.n;
         }
+        self.pos = self.lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect();
+        self.vel = self.lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect();
+        self.loads = self.lines.iter().map(|l| LineLoads::new(l.n)).collect();
+    }
+
+    /// The same system with line `i` discretised into `masses[i]` lumped
+    /// masses (the static solver's coarse levels).
+    pub fn with_line_masses(&self, masses: &[usize]) -> System {
+        let mut s = self.clone();
+        s.lines = self.lines.iter().zip(masses).map(|(l, &n)| l.with_masses(n)).collect();
+        s.lay_out();
+        s
     }
 
     /// Number of degrees of freedom m = 3 + 2 Σ n.

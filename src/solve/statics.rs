@@ -62,10 +62,10 @@ pub enum StaticError {
     )]
     Aground { needed: f64, depth: f64 },
     #[error(
-        "line {line} would have to stretch {:.0}% to reach its anchor from the buoy's equilibrium (segment {segment}): it is far too short or too soft for the distance. Lengthen it, move its anchor closer, or raise its modulus",
+        "line {line} would have to stretch {:.0}% to reach its anchor from the buoy ({where_}): it is far too short or too soft for the distance. Lengthen it, move its anchor closer, or raise its modulus",
         100.0 * (stretch - 1.0)
     )]
-    Overstretched { line: usize, segment: usize, stretch: f64 },
+    Overstretched { line: usize, stretch: f64, where_: String },
 }
 
 /// A converged equilibrium.
@@ -91,7 +91,7 @@ pub struct StaticOptions {
 
 impl Default for StaticOptions {
     fn default() -> Self {
-        StaticOptions { max_iterations: 25, tolerance: 1e-9 }
+        StaticOptions { max_iterations: 25, tolerance: 1e-6 }
     }
 }
 
@@ -100,6 +100,12 @@ impl Default for StaticOptions {
 /// masses on the seabed) from a zero pivot, and is negligible beside any
 /// real stiffness (a taut segment's is many thousand times larger).
 const MU_FLOOR: f64 = 1e-3;
+
+/// Newton is stalled when its merit has not halved in this many iterations…
+const STALL_WINDOW: usize = 10;
+/// … and its residual is then accepted if below this fraction of each
+/// row's scale (a lumped mass's weight, the buoy's).
+const STALL_FRACTION: f64 = 1e-3;
 
 /// How many past merits the line search compares with.
 const NONMONOTONE_MEMORY: usize = 6;
@@ -344,8 +350,18 @@ impl Solver<'_> {
         // against the worst of the last few merits, so that a kink crossed
         // on the way to the solution does not stall the iteration.
         let mut recent = std::collections::VecDeque::from([merit]);
+        let mut history = Vec::with_capacity(max_iter);
         for iter in 0..max_iter {
             if r.iter().zip(tol).all(|(v, t)| v.abs() <= *t) && q.iter().all(|v| v.is_finite()) {
+                return Ok(iter);
+            }
+            // Stalled by a kink (a mass that touches the seabed or a
+            // segment at the edge of slack, flipping from step to step) when
+            // already out of balance by less than STALL_FRACTION of each
+            // row's scale (a mass's weight): that is the answer.
+            history.push(merit);
+            let small = r.iter().zip(&self.scale).all(|(v, s)| v.abs() <= STALL_FRACTION * s);
+            if iter >= STALL_WINDOW && merit > 0.5 * history[iter - STALL_WINDOW] && small {
                 return Ok(iter);
             }
             self.jacobian(q, &mut jac, &mut springs, &mut unused);
@@ -400,13 +416,142 @@ impl Solver<'_> {
 /// prescribed motion, the body stays where it is (its pose at t = 0) and
 /// only the lines are solved.
 pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: StaticOptions) -> Result<StaticSolution, StaticError> {
-    let mut sys = system.still_water();
+    let sys = system.still_water();
     let m = sys.dof();
     let hold_body = hold_body || sys.body_is_prescribed();
-    let mut pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * m]) } else { Vector3::new(guess[0], guess[1], guess[2]) };
-    let mut iterations = 0;
+    let pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * m]) } else { Vector3::new(guess[0], guess[1], guess[2]) };
     if !hold_body {
         check_floats(&sys)?;
+    }
+    // A held buoy's pose is known: what is impossible there is refused
+    // before any solve.
+    if hold_body {
+        check_hull(&sys, &pose)?;
+        check_reach(&sys, &pose)?;
+    }
+    let (mut q, iterations) = equilibrium(&sys, pose, hold_body, opts)?;
+    check_physical(&sys, &q)?;
+    let mut r = Vec::new();
+    let (scale, _) = scales(&sys);
+    let mut sys = sys;
+    Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] }.residual(&q, &mut r);
+    let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    q.resize(2 * m, 0.0);
+    Ok(StaticSolution { state: q, iterations, residual })
+}
+
+/// Lines with more masses than this are first solved on a coarser level.
+const COARSEST: usize = 24;
+/// Newton iterations allowed from an interpolated coarse solution: it is
+/// close, but a slack chain's kinks are crossed a few masses at a time.
+const REFINE_ITERATIONS: usize = 400;
+/// Each coarser level has about this many times fewer masses a line.
+const COARSENING: usize = 4;
+
+/// The coordinates `q` of an equilibrium and the Newton iterations it took
+/// (over every level and stage).
+///
+/// Nested iteration: when a line has more than [`COARSEST`] masses the same
+/// mooring is solved with [`COARSENING`] times fewer, and its shape,
+/// interpolated along the lines, is the start of Newton's method here. The
+/// coarse solution already knows which parts of each line are taut, slack
+/// or on the seabed, and what the current does to them, which no closed
+/// form does; what is left is a correction of a segment's size. When that
+/// fails, or on the coarsest level, the full start from the catenaries.
+fn equilibrium(sys: &System, pose: Vector3<f64>, hold_body: bool, opts: StaticOptions) -> Result<(Vec<f64>, usize), StaticError> {
+    let mut iterations = 0;
+    if sys.lines.iter().any(|l| l.n > COARSEST) {
+        let counts: Vec<usize> = sys.lines.iter().map(|l| if l.n > COARSEST { l.n.div_ceil(COARSENING).max(COARSEST / 2) } else { l.n }).collect();
+        let coarse = sys.with_line_masses(&counts);
+        if let Ok((qc, it)) = equilibrium(&coarse, pose, hold_body, opts) {
+            iterations += it;
+            let (q, it) = refine_to(&coarse, &qc, sys, hold_body, opts);
+            iterations += it;
+            if let Some(q) = q {
+                return Ok((q, iterations));
+            }
+        }
+    }
+    let (q, it) = from_catenaries(sys, pose, hold_body, opts)?;
+    Ok((q, iterations + it))
+}
+
+/// The equilibrium of `fine` by Newton's method from the solution `qc` of
+/// its coarser level, interpolated; when that fails, through a level
+/// halfway (twice the coarse masses) first. `None` when no route works.
+fn refine_to(coarse: &System, qc: &[f64], fine: &System, hold_body: bool, opts: StaticOptions) -> (Option<Vec<f64>>, usize) {
+    let mut q = refine(coarse, qc, fine);
+    let mut sys = fine.clone();
+    let (scale, max_move) = scales(&sys);
+    let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * fine.dof()] };
+    let tol = tolerances(&solver, &q, opts.tolerance);
+    let result = solver.newton(&mut q, REFINE_ITERATIONS, &tol, &max_move);
+    let mut iterations = match result {
+        Ok(it) => return (Some(q), it),
+        Err(it) => it,
+    };
+    let halfway: Vec<usize> = coarse.lines.iter().zip(&fine.lines).map(|(c, f)| (2 * c.n).min(f.n)).collect();
+    if halfway.iter().zip(&fine.lines).all(|(h, f)| *h == f.n) {
+        return (None, iterations);
+    }
+    let middle = coarse.with_line_masses(&halfway);
+    let (qm, it) = refine_to(coarse, qc, &middle, hold_body, opts);
+    iterations += it;
+    let Some(qm) = qm else { return (None, iterations) };
+    let (q, it) = refine_to(&middle, &qm, fine, hold_body, opts);
+    (q, iterations + it)
+}
+
+/// The coordinates of `fine` interpolated from the solution `qc` of its
+/// coarse level: the same pose, each mass placed at its arc length along
+/// the coarse line's polygon.
+fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
+    let mut q = vec![0.0; fine.dof()];
+    q[..3].copy_from_slice(&qc[..3]);
+    let pose = Vector3::new(qc[0], qc[1], qc[2]);
+    let pose = if coarse.body_is_prescribed() { coarse.body_pose(0.0, &vec![0.0; 2 * coarse.dof()]) } else { pose };
+    for (i, (cl, fl)) in coarse.lines.iter().zip(&fine.lines).enumerate() {
+        let (off_c, off_f) = (coarse.line_offset(i), fine.line_offset(i));
+        let point = |j: usize| -> Vector2<f64> {
+            match j {
+                0 => BodyModel::point(&pose, &cl.attachment).0,
+                j if j > cl.n => cl.far_end(0.0).0,
+                j => Vector2::new(qc[off_c + 2 * (j - 1)], qc[off_c + 2 * (j - 1) + 1]),
+            }
+        };
+        // Catmull–Rom through the coarse points (mirrored past the ends):
+        // a polygon would cut each corner short by more than a taut
+        // segment's stretch near touchdown, leaving those segments slack.
+        let ghost = |j: isize| -> Vector2<f64> {
+            let last = cl.n as isize + 1;
+            match j {
+                j if j < 0 => point(0) * 2.0 - point(1),
+                j if j > last => point(cl.n + 1) * 2.0 - point(cl.n),
+                j => point(j as usize),
+            }
+        };
+        for k in 0..fl.n {
+            let u = (k + 1) as f64 / (fl.n + 1) as f64 * (cl.n + 1) as f64;
+            let j = (u.floor() as usize).min(cl.n) as isize;
+            let t = u - j as f64;
+            let [p0, p1, p2, p3] = [ghost(j - 1), ghost(j), ghost(j + 1), ghost(j + 2)];
+            let p = (p1 * 2.0 + (p2 - p0) * t + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3) * (t * t) + (p1 * 3.0 - p0 - p2 * 3.0 + p3) * (t * t * t)) * 0.5;
+            q[off_f + 2 * k] = p.x;
+            // A mass resting on the seabed sinks in by its weight over the
+            // per-mass stiffness: a finer mass sinks in proportionally less.
+            q[off_f + 2 * k + 1] = if p.y < 0.0 { p.y * fl.seg_length / cl.seg_length } else { p.y };
+        }
+    }
+    q
+}
+
+/// The full start: the buoy settled on the lines' catenaries, the masses
+/// placed on them, Newton, and the homotopy when Newton stalls.
+fn from_catenaries(sys: &System, mut pose: Vector3<f64>, hold_body: bool, opts: StaticOptions) -> Result<(Vec<f64>, usize), StaticError> {
+    let mut sys = sys.clone();
+    let m = sys.dof();
+    let mut iterations = 0;
+    if !hold_body {
         let (settled, it) = settle_body(&sys, pose)?;
         pose = settled;
         iterations += it;
@@ -417,8 +562,8 @@ pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: Stati
     let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] };
     let mut q = vec![0.0; m];
     q[..3].copy_from_slice(pose.as_slice());
-    // Straight to the real stiffness from the catenaries; a continuation in
-    // stiffness when that stalls.
+    // Straight to the real stiffness from the catenaries; the homotopy when
+    // that stalls.
     let path = Homotopy { real: &real, soft: &soft, floor: soft.iter().copied().fold(1.0f64, f64::min) };
     let direct = attempt(&mut solver, &mut q, &path, 1.0, true, &max_move, opts);
     iterations += match direct {
@@ -429,22 +574,16 @@ pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: Stati
         iterations += it;
         ok
     };
-    let mut r = Vec::new();
     path.apply(&mut solver, 1.0);
-    if !converged {
-        // Report the out-of-balance force of the closed-form start.
-        place_lines(solver.sys, &pose, &mut q);
+    if converged {
+        return Ok((q, iterations));
     }
+    // Report the out-of-balance force of the closed-form start.
+    place_lines(solver.sys, &pose, &mut q);
+    let mut r = Vec::new();
     solver.residual(&q, &mut r);
-    if !converged {
-        let (worst, wi) = solver.worst(&r);
-        let where_ = coordinate_name(solver.sys, wi);
-        return Err(StaticError::NotConverged { iterations, residual: worst * solver.scale[wi], worst: where_ });
-    }
-    check_physical(solver.sys, &q)?;
-    let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    q.resize(2 * m, 0.0);
-    Ok(StaticSolution { state: q, iterations, residual })
+    let (worst, wi) = solver.worst(&r);
+    Err(StaticError::NotConverged { iterations, residual: worst * solver.scale[wi], worst: coordinate_name(solver.sys, wi) })
 }
 
 /// A point on the homotopy from a soft, rounded mooring (λ = 0) to the
@@ -494,34 +633,38 @@ fn attempt(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, lambda: f64, 
 }
 
 /// Follows the homotopy from λ = 0 (the lines placed on their catenaries)
-/// to 1, each stage from the last, a failed stage halved (at most
-/// `MAX_STAGES` stages). Returns whether it reached λ = 1, and the iterations.
+/// to 1. Returns whether it reached λ = 1, and the iterations.
 fn continuation(solver: &mut Solver, q: &mut Vec<f64>, pose: Vector3<f64>, path: &Homotopy, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
-    const MAX_STAGES: usize = 200;
-    let mut iterations = 0;
     q[..3].copy_from_slice(pose.as_slice());
-    let (mut done, mut step) = (0.0f64, 1.0 / 12.0);
-    let mut place = true;
+    match attempt(solver, q, path, 0.0, true, max_move, opts) {
+        Ok(it) => {
+            let (ok, more) = follow(solver, q, path, 0.0, 1.0 / 12.0, max_move, opts);
+            (ok, it + more)
+        }
+        Err(it) => (false, it),
+    }
+}
+
+/// Follows the homotopy from the solution `q` at λ = `from` to λ = 1, in
+/// steps starting at `step`, each stage from the last, a failed stage
+/// halved (at most `MAX_STAGES` stages).
+fn follow(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, from: f64, step: f64, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
+    const MAX_STAGES: usize = 200;
+    let (mut done, mut step, mut iterations) = (from, step, 0);
+    let largest = step.max(1.0 / 6.0);
     for _ in 0..MAX_STAGES {
         let next = if done + step > 1.0 - 1e-9 { 1.0 } else { done + step };
-        match attempt(solver, q, path, if place { 0.0 } else { next }, place, max_move, opts) {
+        match attempt(solver, q, path, next, false, max_move, opts) {
             Ok(it) => {
                 iterations += it;
-                if place {
-                    place = false;
-                    continue;
-                }
                 done = next;
                 if done >= 1.0 {
                     return (true, iterations);
                 }
-                step = (step * 1.5).min(1.0 / 6.0);
+                step = (step * 1.5).min(largest);
             }
             Err(it) => {
                 iterations += it;
-                if place {
-                    return (false, iterations);
-                }
                 step /= 2.0;
             }
         }
@@ -549,10 +692,7 @@ fn check_floats(sys: &System) -> Result<(), StaticError> {
 fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
     let pose = Vector3::new(q[0], q[1], q[2]);
     let pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * sys.dof()]) } else { pose };
-    let lowest = hull_lowest_point(&sys.body, &pose);
-    if lowest < 0.0 {
-        return Err(StaticError::HullInSeabed { lowest, depth: sys.sea.depth });
-    }
+    check_hull(sys, &pose)?;
     for (i, line) in sys.lines.iter().enumerate() {
         let off = sys.line_offset(i);
         let (top, _) = BodyModel::point(&pose, &line.attachment);
@@ -560,7 +700,30 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
         points.extend((0..line.n).map(|k| Vector2::new(q[off + 2 * k], q[off + 2 * k + 1])));
         points.push(line.far_end(0.0).0);
         if let Some((j, pair)) = points.windows(2).enumerate().find(|(_, p)| (p[1] - p[0]).norm() > MAX_STRETCH * line.seg_length) {
-            return Err(StaticError::Overstretched { line: i + 1, segment: j + 1, stretch: (pair[1] - pair[0]).norm() / line.seg_length });
+            let stretch = (pair[1] - pair[0]).norm() / line.seg_length;
+            return Err(StaticError::Overstretched { line: i + 1, stretch, where_: format!("segment {} at the equilibrium", j + 1) });
+        }
+    }
+    Ok(())
+}
+
+/// The buoy's hull clear of the seabed at `pose`.
+fn check_hull(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+    let lowest = hull_lowest_point(&sys.body, pose);
+    if lowest < 0.0 {
+        return Err(StaticError::HullInSeabed { lowest, depth: sys.sea.depth });
+    }
+    Ok(())
+}
+
+/// A held buoy too far from an anchor: the straight distance alone would
+/// stretch the line beyond [`MAX_STRETCH`], whatever its shape.
+fn check_reach(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+    for (i, line) in sys.lines.iter().enumerate() {
+        let length = line.seg_length * (line.n as f64 + 1.0);
+        let chord = (BodyModel::point(pose, &line.attachment).0 - line.far_end(0.0).0).norm();
+        if chord > MAX_STRETCH * length {
+            return Err(StaticError::Overstretched { line: i + 1, stretch: chord / length, where_: format!("{chord:.3} m from its anchor, held") });
         }
     }
     Ok(())
