@@ -3,16 +3,26 @@
 //! y = 0.
 //!
 //! Mapping (MoorDyn → Moorlab): z above the surface → z above the seabed
-//! (`+ depth`); a `Fixed` point is an anchor, a `Coupled` (or `Vessel`)
-//! point an attachment on the buoy; `NumSegs` segments are `NumSegs − 1`
-//! lumped masses; `EA` → modulus `EA / (π d²/4)`; `BA/-zeta` negative → a
-//! damping ratio, positive → a coefficient `BA / l` per segment; `Cd`,
-//! `CdAx`, `Ca`, `CaAx` → `cdn`, `cdt`, `can`, `cat`. MoorDyn's seabed
-//! stiffness `kbot` and damping `cbot` are per area (Pa/m, Pa·s/m);
-//! Moorlab's are per lumped mass, so they are scaled by the first line's
-//! `d × l`. Everything else out of Moorlab's scope (free points, bodies,
-//! rods, failure options, points off the plane) is an error naming its line
-//! of the file.
+//! (`+ depth`). Section headers in every spelling MoorDyn reads (`POINTS`,
+//! `POINT PROPERTIES`, `CONNECTION PROPERTIES`, `NODE PROPERTIES`;
+//! `LINE TYPES`, `LINE DICTIONARY`; `LINES`, `LINE PROPERTIES`). A `Fixed`
+//! (`Anchor`) point is an anchor; a `Coupled` point an attachment on the
+//! buoy in global coordinates (MoorDyn-C: where the coupling puts it, here
+//! relative to the base buoy's equilibrium); a `Vessel` (`Fairlead`) point
+//! an attachment in coordinates relative to the vessel's reference point
+//! (MoorDyn-F and v1), which at rest lies at the global origin on the
+//! still-water surface: on the buoy's axis at its waterline, the buoy
+//! starting at x = 0. `NumSegs` segments are `NumSegs − 1` lumped masses;
+//! `EA` → modulus `EA / (π d²/4)`; `BA/-zeta` negative → a damping ratio,
+//! positive → a coefficient `BA / l` per segment; `Cd`, `CdAx`, `Ca`, `CaAx`
+//! → `cdn`, `cdt`, `can`, `cat`. Options `WtrDpth`, `WtrDnsty`/`rho`, `g`,
+//! `FrictionCoefficient` are read; MoorDyn's seabed stiffness `kBot` and
+//! damping `cBot` are per area (Pa/m, Pa·s/m), Moorlab's per lumped mass,
+//! so they are scaled by the first line's `d × l`. Everything else out of
+//! Moorlab's scope (free points, bodies, rods, failure options, points off
+//! the plane) is an error naming its line of the file, and so is every
+//! problem the imported scenario's validation finds in a value the file
+//! gave.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -104,7 +114,65 @@ enum Section {
     Outputs,
 }
 
+/// The file's lines that one imported line was read from.
+struct LineRows {
+    line: usize,
+    kind: usize,
+    anchor: usize,
+    fairlead: usize,
+}
+
+/// The file's line behind a validation problem at `path`, if the file
+/// gave that value.
+fn source_row(path: &str, rows: &[LineRows], options: &HashMap<String, (usize, f64)>) -> Option<usize> {
+    let option = |names: &[&str]| names.iter().find_map(|k| options.get(*k).map(|o| o.0));
+    if let Some(rest) = path.strip_prefix("lines[") {
+        let (index, field) = rest.split_once("].")?;
+        let r = rows.get(index.parse::<usize>().ok()?)?;
+        let field = field.split(['.', '[']).next().unwrap_or(field);
+        return Some(match field {
+            "anchor" | "anchor_motion" => r.anchor,
+            "attachment" => r.fairlead,
+            "length" | "masses" | "name" => r.line,
+            _ => r.kind,
+        });
+    }
+    match path {
+        "lines" => rows.first().map(|r| r.line),
+        "environment.depth" => option(&["wtrdpth", "depth", "waterdepth"]),
+        "environment.water_density" => option(&["rho", "wtrdnsty"]),
+        "environment.gravity" => option(&["g", "gravity"]),
+        "environment.seabed.stiffness" => option(&["kbot"]),
+        "environment.seabed.damping" => option(&["cbot"]),
+        "environment.seabed.friction" => option(&["frictioncoefficient"]),
+        _ => None,
+    }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum PointKind {
+    /// `Fixed`/`Anchor`: global coordinates, a line's anchor.
+    Anchor,
+    /// `Coupled`: global coordinates, moved by the coupling (MoorDyn-C).
+    Coupled,
+    /// `Vessel`/`Fairlead`: coordinates relative to the vessel's reference
+    /// point (MoorDyn-F, MoorDyn v1), which at rest lies at the global
+    /// origin on the still-water surface.
+    Vessel,
+}
+
+#[derive(Clone, Copy)]
+struct Point {
+    kind: PointKind,
+    x: f64,
+    z: f64,
+    /// The file's line that defines it.
+    row: usize,
+}
+
 struct LineType {
+    /// The file's line that defines it.
+    row: usize,
     d: f64,
     mass: f64,
     ea: f64,
@@ -126,7 +194,7 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
     }
     let mut section = Section::None;
     let mut types: HashMap<String, LineType> = HashMap::new();
-    let mut points: HashMap<usize, (bool, f64, f64)> = HashMap::new();
+    let mut points: HashMap<usize, Point> = HashMap::new();
     let mut lines: Vec<(usize, String, usize, usize, f64, usize)> = Vec::new();
     let mut options: HashMap<String, (usize, f64)> = HashMap::new();
     let mut warnings = Vec::new();
@@ -140,9 +208,12 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
         if row.starts_with("---") {
             let upper = row.to_ascii_uppercase();
             let named = |w: &[&str]| w.iter().any(|w| upper.contains(w));
+            // Every spelling MoorDyn reads: POINTS, POINT PROPERTIES,
+            // CONNECTION PROPERTIES, NODE PROPERTIES; LINE TYPES, LINE
+            // DICTIONARY; LINES, LINE PROPERTIES.
             section = if named(&["LINE TYPES", "LINE DICTIONARY"]) {
                 Section::Types
-            } else if named(&["POINTS", "CONNECTION", "NODE PROPERTIES"]) {
+            } else if named(&["POINT", "CONNECTION", "NODE"]) {
                 Section::Points
             } else if named(&["LINES", "LINE PROPERTIES"]) {
                 Section::Lines
@@ -177,6 +248,7 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
                     return Err(at(n, format!("a line type needs 10 columns (TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx), found {}", words.len())));
                 }
                 let t = LineType {
+                    row: n,
                     d: number(1, "Diam")?,
                     mass: number(2, "Mass/m")?,
                     ea: number(3, "EA")?,
@@ -196,9 +268,10 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
                     return Err(at(n, format!("a point needs at least ID Attachment X Y Z, found {} columns", words.len())));
                 }
                 let id = index(0, "point ID")?;
-                let fixed = match words[1].to_ascii_lowercase().as_str() {
-                    "fixed" | "fix" | "anchor" => true,
-                    "coupled" | "vessel" | "vesfix" | "cpld" => false,
+                let kind = match words[1].to_ascii_lowercase().as_str() {
+                    "fixed" | "fix" | "anchor" => PointKind::Anchor,
+                    "coupled" | "cpld" => PointKind::Coupled,
+                    "vessel" | "vesfix" | "fairlead" | "ves" => PointKind::Vessel,
                     other => return Err(at(n, format!("point {id} is {other:?}: Moorlab has only fixed points (anchors) and points coupled to its buoy"))),
                 };
                 let (x, y, z) = (number(2, "X")?, number(3, "Y")?, number(4, "Z")?);
@@ -208,7 +281,7 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
                 if words.len() >= 6 && number(5, "Mass")? != 0.0 {
                     warnings.push(format!("line {n}: point {id}'s own mass is not modelled; ignored"));
                 }
-                points.insert(id, (fixed, x, z));
+                points.insert(id, Point { kind, x, z, row: n });
             }
             Section::Lines => {
                 if words.len() < 6 {
@@ -249,22 +322,45 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
     if let Some((_, g)) = option(&["g", "gravity"]) {
         s.environment.gravity = g;
     }
-    for (name, (n, _)) in &options {
-        if !["wtrdpth", "depth", "waterdepth", "rho", "wtrdnsty", "g", "gravity", "kbot", "cbot"].contains(&name.as_str()) {
+    let mut unused: Vec<(&String, &usize)> = options.iter().map(|(name, (n, _))| (name, n)).collect();
+    unused.sort_by_key(|(_, n)| **n);
+    for (name, n) in unused {
+        if !["wtrdpth", "depth", "waterdepth", "rho", "wtrdnsty", "g", "gravity", "kbot", "cbot", "frictioncoefficient"].contains(&name.as_str()) {
             warnings.push(format!("line {n}: option {name:?} has no Moorlab equivalent (Moorlab chooses its own steps and start); ignored"));
         }
     }
+    // Attachments are relative to G. The buoy floats as in `base`, so its
+    // still-water line lies `base depth − base G height` above G whatever
+    // the file's depth.
+    let waterline_above_g = base.environment.depth - base_pose[1];
     let depth = s.environment.depth;
+    let mut vessel: Option<usize> = None;
+    let mut coupled: Option<usize> = None;
     let mut out = Vec::new();
+    // Where each line's fields came from, for validation messages.
+    let mut rows = Vec::new();
     for (n, ty, a, b, length, segs) in lines {
         let t = &types[&ty];
         let point = |id: usize| points.get(&id).copied().ok_or_else(|| at(n, format!("point {id} is not in the POINTS section")));
         let (pa, pb) = (point(a)?, point(b)?);
-        let (anchor, fairlead) = match (pa.0, pb.0) {
+        let (anchor, fairlead) = match (pa.kind == PointKind::Anchor, pb.kind == PointKind::Anchor) {
             (true, false) => (pa, pb),
             (false, true) => (pb, pa),
             _ => return Err(at(n, "a line must join one fixed point (its anchor) to one coupled point (on the buoy)")),
         };
+        let attachment = match fairlead.kind {
+            PointKind::Vessel => {
+                vessel.get_or_insert(fairlead.row);
+                [fairlead.x, fairlead.z + waterline_above_g]
+            }
+            _ => {
+                coupled.get_or_insert(fairlead.row);
+                [fairlead.x - base_pose[0], fairlead.z + waterline_above_g]
+            }
+        };
+        if let (Some(v), Some(c)) = (vessel, coupled) {
+            return Err(at(v.max(c), "the file mixes Vessel points (relative to the vessel) and Coupled points (global): use one kind for all fairleads"));
+        }
         if segs < 2 {
             return Err(at(n, format!("NumSegs = {segs}: Moorlab needs at least 2 segments (1 lumped mass)")));
         }
@@ -272,10 +368,11 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
         let seg = length / segs as f64;
         let area = std::f64::consts::PI * t.d * t.d / 4.0;
         let damping = if t.ba < 0.0 { StructuralDamping { kind: DampingKind::Ratio, value: -t.ba } } else { StructuralDamping { kind: DampingKind::Coefficient, value: t.ba / seg } };
+        rows.push(LineRows { line: n, kind: t.row, anchor: anchor.row, fairlead: fairlead.row });
         out.push(Line {
             name: format!("line {}", out.len() + 1),
-            attachment: [fairlead.1 - base_pose[0], fairlead.2 + depth - base_pose[1]],
-            anchor: [anchor.1, anchor.2 + depth],
+            attachment,
+            anchor: [anchor.x, anchor.z + depth],
             length,
             diameter: t.d,
             mass_per_length: t.mass,
@@ -289,6 +386,11 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
             ..Line::default()
         });
     }
+    if let Some(row) = vessel {
+        // The vessel's reference point rests at the origin: so does G.
+        s.buoy.position.x = 0.0;
+        warnings.push(format!("line {row}: Vessel points are read relative to the vessel's reference point, on the buoy's axis at its still-water line; the buoy starts at x = 0 m"));
+    }
     s.lines = out;
     let first = &s.lines[0];
     let area_per_node = first.diameter * first.length / (first.masses as f64 + 1.0);
@@ -298,6 +400,15 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
     if let Some((_, c)) = option(&["cbot"]) {
         s.environment.seabed.damping = c * area_per_node;
     }
-    s.validate().map_err(|p| MoorDynError::File(format!("the imported scenario has problems:\n{p}")))?;
+    if let Some((_, mu)) = option(&["frictioncoefficient"]) {
+        s.environment.seabed.friction = mu;
+    }
+    s.validate().map_err(|p| {
+        let located: Vec<String> = p.0.iter().map(|problem| match source_row(&problem.path, &rows, &options) {
+            Some(row) => format!("line {row}: {problem}"),
+            None => format!("(the base scenario) {problem}"),
+        }).collect();
+        MoorDynError::File(format!("the imported scenario has problems:\n{}", located.join("\n")))
+    })?;
     Ok((s, warnings))
 }

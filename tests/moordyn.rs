@@ -1,8 +1,11 @@
 //! MoorDyn v2 interoperability: export then import gives the scenario
-//! back; what is out of scope is refused with the file's line number; and,
-//! where MoorDyn itself is installed (`pip install moordyn`; the test
-//! command makes a venv with it), MoorDyn reads the exported file and finds
-//! the same static fairlead tension within 1%.
+//! back; MoorDyn's own test inputs (`tests/data/moordyn/`) import in every
+//! section spelling MoorDyn reads, and a 3-D one is refused; what is out of
+//! scope is refused with the file's line number, validation problems too;
+//! and, where MoorDyn itself is installed (`pip install moordyn`; the test
+//! command makes a venv with it), MoorDyn finds the same static fairlead
+//! tension within 1%, both for Moorlab's exported files and for MoorDyn's
+//! own inputs.
 
 use moorlab::moordyn::{export, import};
 use moorlab::report::static_report;
@@ -74,7 +77,6 @@ fn moordyn_reads_the_exported_file_and_finds_the_same_static_tension() {
         println!("MoorDyn is not installed here (no MOORLAB_MOORDYN_PYTHON, no bench/.venv): this comparison did not run");
         return;
     };
-    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/moordyn_static.py");
     let dir = std::env::temp_dir().join(format!("moorlab-moordyn-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for name in ["report-test", "report-appendix-b"] {
@@ -98,10 +100,8 @@ fn moordyn_reads_the_exported_file_and_finds_the_same_static_tension() {
         let file = dir.join(format!("{name}.dat"));
         std::fs::write(&file, export(&s, [r.body.x, r.body.z, r.body.theta])).unwrap();
         // Each line's coupled point where its fairlead is, in MoorDyn's z.
-        let coords = r.lines.iter().flat_map(|l| [l.nodes[0][0].to_string(), (l.nodes[0][1] - s.environment.depth).to_string()]);
-        let out = std::process::Command::new(&python).arg(&script).arg(&file).args(coords).output().unwrap();
-        assert!(out.status.success(), "{name}: MoorDyn failed: {}", String::from_utf8_lossy(&out.stderr));
-        let tensions: Vec<f64> = String::from_utf8_lossy(&out.stdout).split_whitespace().map(|v| v.parse().unwrap()).collect();
+        let coords: Vec<f64> = r.lines.iter().flat_map(|l| [l.nodes[0][0], l.nodes[0][1] - s.environment.depth]).collect();
+        let tensions = moordyn_fairlead_tensions(&python, &file, &coords);
         for (i, (md, line)) in tensions.iter().zip(&r.lines).enumerate() {
             let e = (md - line.top_tension) / line.top_tension;
             println!("{name} line {}: MoorDyn fairlead tension {md:.1} N, Moorlab top tension {:.1} N ({:+.3}%)", i + 1, line.top_tension, 100.0 * e);
@@ -109,4 +109,97 @@ fn moordyn_reads_the_exported_file_and_finds_the_same_static_tension() {
         }
     }
     std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// MoorDyn's static fairlead tension of every line of `file`, its coupled
+/// points at `coords` (x, z in MoorDyn's frame, pairwise), from MoorDyn's
+/// own initial-condition solve (`tests/data/moordyn_static.py`).
+fn moordyn_fairlead_tensions(python: &std::path::Path, file: &std::path::Path, coords: &[f64]) -> Vec<f64> {
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/moordyn_static.py");
+    let out = std::process::Command::new(python).arg(&script).arg(file).args(coords.iter().map(|v| v.to_string())).output().unwrap();
+    assert!(out.status.success(), "{}: MoorDyn failed: {}", file.display(), String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).split_whitespace().map(|v| v.parse().unwrap()).collect()
+}
+
+fn data(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/moordyn").join(name)
+}
+
+/// MoorDyn's file imported onto `report-test` (its static pose as the base).
+fn import_file(name: &str) -> Result<(moorlab::Scenario, Vec<String>), String> {
+    let base = preset("report-test").unwrap();
+    let pose = static_report(&base).unwrap().body;
+    import(&std::fs::read_to_string(data(name)).unwrap(), &base, [pose.x, pose.z]).map_err(|e| e.to_string())
+}
+
+#[test]
+fn moordyns_own_planar_test_inputs_import_and_a_3d_one_is_refused() {
+    let base = preset("report-test").unwrap();
+    let pose = static_report(&base).unwrap().body;
+    for (name, depth, anchor_x, length, segs) in [("WD0050_Chain.txt", 50.0, 400.0, 410.0, 41), ("WD0200_Chain.txt", 200.0, 700.0, 760.0, 82)] {
+        let (s, warnings) = import_file(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let l = &s.lines[0];
+        assert_eq!(s.environment.depth, depth, "{name}: WtrDpth");
+        assert_eq!((l.anchor, l.length, l.masses), ([anchor_x, 0.0], length, segs - 1), "{name}");
+        // The Vessel point at the vessel's origin: on the buoy's axis at its
+        // still-water line, which lies (depth − G height) above G.
+        assert!(l.attachment[0] == 0.0 && (l.attachment[1] - (base.environment.depth - pose.z)).abs() < 1e-12, "{name}: {:?}", l.attachment);
+        assert_eq!(s.buoy.position.x, 0.0);
+        // kBot (Pa/m) times the contact area d × l of a segment.
+        let area = 0.252 * length / segs as f64;
+        assert!((s.environment.seabed.stiffness - 1e5 * area).abs() < 1e-6 * 1e5 * area);
+        assert_eq!(s.environment.seabed.friction, 0.5, "{name}: FrictionCoefficient");
+        assert!((l.axial_stiffness() - 1.674e9).abs() < 1.0 && l.damping.value == 1.0, "{name}: EA, damping ratio");
+        assert!(warnings.iter().any(|w| w.contains("Vessel points are read relative")), "{warnings:?}");
+        // Every section spelling MoorDyn accepts reads the same.
+        let text = std::fs::read_to_string(data(name)).unwrap();
+        for (from, to) in [("POINT PROPERTIES", "POINTS"), ("POINT PROPERTIES", "CONNECTION PROPERTIES"), ("POINT PROPERTIES", "NODE PROPERTIES"), ("LINE TYPES", "LINE DICTIONARY"), ("- LINES -", "- LINE PROPERTIES -")] {
+            let respelt = text.replacen(from, to, 1);
+            let (again, _) = import(&respelt, &base, [pose.x, pose.z]).unwrap_or_else(|e| panic!("{name} with {to}: {e}"));
+            assert_eq!(again, s, "{name} with {to}");
+        }
+    }
+    let e = import_file("lines.txt").unwrap_err();
+    assert!(e.contains("line 11: point 2 has Y = 739.47 m"), "{e}");
+}
+
+#[test]
+fn validation_problems_of_an_imported_file_name_its_line() {
+    let base = preset("report-test").unwrap();
+    let text = std::fs::read_to_string(data("WD0050_Chain.txt")).unwrap();
+    let row = |needle: &str| text.lines().position(|l| l.contains(needle)).unwrap() + 1;
+    let cases = [
+        // 30 m of water puts the anchor (50 m down) 20 m below the seabed.
+        (text.replacen("50            WtrDpth", "30            WtrDpth", 1), format!("line {}: lines[0].anchor[1]", row("1     Fixed"))),
+        (text.replacen("1.674e9", "0.0", 1), format!("line {}: lines[0].modulus", row("chain      0.252"))),
+        (text.replacen("410       41", "0.0001    41", 1), format!("line {}: lines[0].length", row("410       41"))),
+    ];
+    for (bad, want) in cases {
+        let e = import(&bad, &base, [28.0, 50.3]).unwrap_err().to_string();
+        assert!(e.contains(&want), "{e}\n  wanted: {want}");
+    }
+}
+
+#[test]
+fn moordyn_solves_its_own_test_inputs_as_moorlab_does() {
+    let Some(python) = moordyn_python() else {
+        println!("MoorDyn is not installed here (no MOORLAB_MOORDYN_PYTHON, no bench/.venv): this comparison did not run");
+        return;
+    };
+    for name in ["WD0050_Chain.txt", "WD0200_Chain.txt"] {
+        let (mut s, _) = import_file(name).unwrap();
+        // MoorDyn's run has no current; the buoy is held with its fairlead
+        // on MoorDyn's vessel point, the origin at the surface.
+        s.current.speed = 0.0;
+        let l = &s.lines[0];
+        s.buoy.motion.kind = moorlab::scenario::MotionKind::Prescribed;
+        s.buoy.motion.amplitude = [0.0; 3];
+        s.buoy.position = moorlab::scenario::Pose { x: -l.attachment[0], z: Some(s.environment.depth - l.attachment[1]), theta: 0.0 };
+        let r = static_report(&s).unwrap();
+        let md = moordyn_fairlead_tensions(&python, &data(name), &[0.0, 0.0])[0];
+        let ours = r.lines[0].top_tension;
+        let e = (md - ours) / md;
+        println!("{name}: MoorDyn fairlead tension {md:.1} N, Moorlab top tension {ours:.1} N ({:+.3}%)", 100.0 * e);
+        assert!(e.abs() < 0.01, "{name}: {md} vs {ours}");
+    }
 }
