@@ -28,6 +28,10 @@ impl PrescribedMotion {
     }
 }
 
+/// The fraction of the hull's height over which the waterplane's share of
+/// the metacentric height fades to nothing as the top goes under.
+pub const WATERPLANE_FADE: f64 = 0.05;
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyModel {
     pub diameter: f64,
@@ -110,9 +114,20 @@ impl BodyModel {
         (pos, dtheta)
     }
 
-    /// Metacentric height GM at draft `dk` (m).
+    /// Metacentric height GM at draft `dk` (m): `KB + BM − KG` (MODEL.md,
+    /// force 8, option), with KB the middle of the wetted height and
+    /// `BM = I_wp / V = D²/(16 · wetted height)` while the waterplane cuts
+    /// the hull. Fully submerged there is no waterplane and GM = KB − KG
+    /// (issue #10); BM fades out linearly over the last
+    /// [`WATERPLANE_FADE`] of the height, so that the couple stays
+    /// continuous as the top goes under.
     pub fn metacentric_height(&self, dk: f64) -> f64 {
-        self.gm.unwrap_or_else(|| dk / 2.0 + self.diameter * self.diameter / (16.0 * dk) - self.gk)
+        self.gm.unwrap_or_else(|| {
+            let wet = dk.clamp(0.0, self.height);
+            let freeboard = self.height - dk;
+            let waterplane = (freeboard / (WATERPLANE_FADE * self.height)).clamp(0.0, 1.0);
+            wet / 2.0 + waterplane * self.diameter * self.diameter / (16.0 * wet) - self.gk
+        })
     }
 
     /// The body's loads at `q` = (x, z, θ) moving at `u`, time `t`.
@@ -148,6 +163,30 @@ impl BodyModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Fully submerged, GM = KB − KG with KB at mid-height; the restoring
+    /// couple GM ρ Vs g varies continuously as the top goes under.
+    #[test]
+    fn submerged_metacentric_height_has_no_waterplane_and_is_continuous() {
+        let b = BodyModel::new(&scenario::Buoy::default(), Vector3::zeros());
+        let (h, gk, d) = (b.height, b.gk, b.diameter);
+        for dk in [h, h + 0.1, 2.0 * h, 100.0] {
+            assert!((b.metacentric_height(dk) - (h / 2.0 - gk)).abs() < 1e-12, "dk = {dk}");
+        }
+        // Floating well clear of full submergence: KB + BM − KG.
+        let dk = 2.5;
+        assert!((b.metacentric_height(dk) - (dk / 2.0 + d * d / (16.0 * dk) - gk)).abs() < 1e-12);
+        // The couple per radian, GM · wetted height (∝ GM Vs), in 1 mm steps
+        // through full submergence: no step bigger than its slope allows.
+        let couple = |dk: f64| b.metacentric_height(dk) * dk.clamp(0.0, h);
+        let steepest = d * d / 16.0 / (WATERPLANE_FADE * h);
+        let mut dk = h - 0.5;
+        while dk < h + 0.5 {
+            let jump = (couple(dk + 1e-3) - couple(dk)).abs();
+            assert!(jump <= 1e-3 * (steepest + h), "a jump of {jump} at dk = {dk}");
+            dk += 1e-3;
+        }
+    }
 
     /// Kinematics: the partial velocity v^P0_3 is the θ-derivative of P0's
     /// position (the report's eq. 10 has a sign slip; MODEL.md).
