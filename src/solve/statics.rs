@@ -2,30 +2,34 @@
 //! every velocity zero, in still water with the current).
 //!
 //! The residual is the system's own generalised force vector at rest, so the
-//! statics cannot drift from the dynamics. The solve goes in three steps,
-//! each the physics of the line helping the next:
+//! statics cannot drift from the dynamics. The solve:
 //!
-//! 1. **The buoy on closed-form lines.** Each line is replaced by its exact
-//!    elastic catenary with touchdown on a frictionless seabed
-//!    ([`MooringCatenary`]), so the buoy's equilibrium is a 3-unknown Newton
-//!    solve. Here a buoy that cannot float, or that its lines drag under, is
-//!    found and named with its forces.
-//! 2. **The lumped lines placed on those catenaries**, node k at its
-//!    unstretched arc length, every segment stretched as the catenary's
-//!    tension says, grounded nodes sunk to where the seabed carries them.
-//! 3. **Newton on the whole lumped system** with a structured Jacobian
-//!    (finite differences in a few colour groups, solved in O(masses)), a
-//!    backtracking line search and Levenberg–Marquardt damping. If it stalls
-//!    — a near-inextensible line, whose closed-form guess is off by more
-//!    than its tiny stretch — a continuation in stiffness takes over: every
-//!    line starts soft enough to stretch 2% under its own weight, its shape
-//!    again from the catenary at that stiffness, and stiffens stage by stage
-//!    to its real EA, a stage that fails being split in two.
+//! 1. **Nested iteration.** A line with more than 24 masses is
+//!    first solved with four times fewer; that shape, interpolated
+//!    along the line, starts Newton's method on the finer level (a level
+//!    halfway is inserted when that fails). The coarse solution already
+//!    knows which parts of each line are taut, slack or on the seabed, and
+//!    what the current does to them, which no closed form does.
+//! 2. **From closed forms** (the coarsest level, or a finer one whose
+//!    refinement failed): the buoy settled with every line replaced by its
+//!    exact elastic catenary with touchdown on a frictionless seabed
+//!    ([`MooringCatenary`]) — a 3-unknown Newton solve, where a buoy that
+//!    cannot float, or that its lines drag under, is found and named with
+//!    its forces — and the lumped masses placed on those catenaries. When
+//!    Newton stalls from there (a near-inextensible line, a slack chain
+//!    pushed by the current), a homotopy takes over: every line starts soft
+//!    enough to stretch 2% under its own weight, with the slack–taut and
+//!    seabed kinks rounded, and stiffens and sharpens stage by stage to the
+//!    model itself, a failed stage being halved.
+//! 3. **Newton's method** on the whole lumped system: the springs' Jacobian
+//!    analytic, the rest by finite differences in a few colour groups,
+//!    solved in O(masses); a non-monotone line search and
+//!    Levenberg–Marquardt damping.
 //!
 //! Every loop has a bound. A solve that does not converge is an error that
 //! names the largest out-of-balance force, never an answer; a converged one
 //! is checked for physics (the hull clear of the seabed, no line stretched
-//! to twice its length).
+//! to twice its length), a held buoy's pose before any solve.
 
 use nalgebra::{Matrix3, Vector2, Vector3};
 
@@ -633,25 +637,18 @@ fn attempt(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, lambda: f64, 
 }
 
 /// Follows the homotopy from λ = 0 (the lines placed on their catenaries)
-/// to 1. Returns whether it reached λ = 1, and the iterations.
+/// to 1, each stage from the last, a failed stage halved (at most
+/// `MAX_STAGES` stages). Returns whether it reached λ = 1, and the
+/// iterations.
 fn continuation(solver: &mut Solver, q: &mut Vec<f64>, pose: Vector3<f64>, path: &Homotopy, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
-    q[..3].copy_from_slice(pose.as_slice());
-    match attempt(solver, q, path, 0.0, true, max_move, opts) {
-        Ok(it) => {
-            let (ok, more) = follow(solver, q, path, 0.0, 1.0 / 12.0, max_move, opts);
-            (ok, it + more)
-        }
-        Err(it) => (false, it),
-    }
-}
-
-/// Follows the homotopy from the solution `q` at λ = `from` to λ = 1, in
-/// steps starting at `step`, each stage from the last, a failed stage
-/// halved (at most `MAX_STAGES` stages).
-fn follow(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, from: f64, step: f64, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
     const MAX_STAGES: usize = 200;
-    let (mut done, mut step, mut iterations) = (from, step, 0);
-    let largest = step.max(1.0 / 6.0);
+    const LARGEST_STEP: f64 = 1.0 / 6.0;
+    q[..3].copy_from_slice(pose.as_slice());
+    let mut iterations = match attempt(solver, q, path, 0.0, true, max_move, opts) {
+        Ok(it) => it,
+        Err(it) => return (false, it),
+    };
+    let (mut done, mut step) = (0.0f64, LARGEST_STEP / 2.0);
     for _ in 0..MAX_STAGES {
         let next = if done + step > 1.0 - 1e-9 { 1.0 } else { done + step };
         match attempt(solver, q, path, next, false, max_move, opts) {
@@ -661,7 +658,7 @@ fn follow(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, from: f64, ste
                 if done >= 1.0 {
                     return (true, iterations);
                 }
-                step = (step * 1.5).min(largest);
+                step = (step * 1.5).min(LARGEST_STEP);
             }
             Err(it) => {
                 iterations += it;
