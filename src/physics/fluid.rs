@@ -29,6 +29,7 @@ impl CurrentProfile {
     }
 
     /// Speed (m/s) and its vertical gradient (1/s) at height `z`.
+    #[inline]
     pub fn speed_and_shear(&self, z: f64) -> (f64, f64) {
         let p = &self.points;
         match p.len() {
@@ -157,16 +158,34 @@ impl Sea {
     /// Velocity and material acceleration at `(x, z)` when it is wet, else
     /// at the surface above `x` — so that they vary continuously as a point
     /// crosses the surface — and the surface's height above the seabed.
+    #[inline]
     pub fn kinematics_clamped(&self, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
-        let (wf, top) = match &self.wave {
-            None => (WaveField::default(), self.depth),
-            Some(w) => w.clamped_field(x, z, self.depth, t),
-        };
-        (self.with_current(&wf, z.min(top)), top)
+        match &self.wave {
+            // Still water: the current alone, whose material acceleration
+            // vanishes (it is horizontal and varies only with height).
+            None => {
+                let velocity = Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0);
+                (Kinematics { velocity, acceleration: Vector2::zeros() }, self.depth)
+            }
+            Some(w) => {
+                let (wf, top) = w.clamped_field(x, z, self.depth, t);
+                (self.with_current(&wf, z.min(top)), top)
+            }
+        }
+    }
+
+    /// The fluid velocity of [`Sea::kinematics_clamped`] alone.
+    #[inline]
+    pub fn velocity_clamped(&self, x: f64, z: f64, t: f64) -> Vector2<f64> {
+        match &self.wave {
+            None => Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0),
+            Some(_) => self.kinematics_clamped(x, z, t).0.velocity,
+        }
     }
 
     /// The wave field plus the current at height `z`: velocity and the
     /// material acceleration.
+    #[inline]
     fn with_current(&self, wf: &WaveField, z: f64) -> Kinematics {
         let (uc, duc_dz) = self.current.speed_and_shear(z);
         let ux = wf.u + uc;

@@ -217,7 +217,7 @@ impl LineModel {
             // Force 5: Morison drag on the segment, half to each end.
             if wet > 0.0 && !broken {
                 let mid = (a + b) * 0.5;
-                let uf = sea.kinematics_clamped(mid.x, mid.y, t).0.velocity;
+                let uf = sea.velocity_clamped(mid.x, mid.y, t);
                 let vr = uf - (va + vb) * 0.5;
                 let vt = tangent * vr.dot(&tangent);
                 let vn = vr - vt;
