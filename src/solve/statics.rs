@@ -95,7 +95,7 @@ pub struct StaticOptions {
 
 impl Default for StaticOptions {
     fn default() -> Self {
-        StaticOptions { max_iterations: 25, tolerance: 1e-6 }
+        StaticOptions { max_iterations: 25, tolerance: 1e-7 }
     }
 }
 
@@ -117,6 +117,20 @@ const NONMONOTONE_MEMORY: usize = 6;
 /// A stretch beyond which a line is refused (twice its length), as the
 /// dynamics refuse it.
 pub const MAX_STRETCH: f64 = 2.0;
+
+/// Newton's Jacobian in its two parts: the springs' (analytic, every
+/// iteration) and the rest's (finite differences, refreshed only when the
+/// seabed contacts change, a step is refused, or every `REST_REFRESH`
+/// iterations: drag, buoyancy and the seabed vary slowly between kinks).
+struct JacobianParts {
+    springs: BlockMatrix,
+    unused: BlockMatrix,
+    rest: BlockMatrix,
+    total: BlockMatrix,
+}
+
+/// Iterations between refreshes of the Jacobian's finite-difference part.
+const REST_REFRESH: usize = 8;
 
 struct Solver<'a> {
     sys: &'a mut System,
@@ -153,17 +167,27 @@ impl Solver<'_> {
     /// analytically (finite differences of a stiff line's forces would drown
     /// its transverse stiffness, tension / length, in rounding noise), every
     /// other force by finite differences with the springs taken out.
-    fn jacobian(&mut self, q: &[f64], jac: &mut BlockMatrix, springs: &mut BlockMatrix, unused: &mut BlockMatrix) {
+    fn jacobian(&mut self, q: &[f64], parts: &mut JacobianParts, refresh_rest: bool) {
         let mut r0 = Vec::new();
         self.residual(q, &mut r0);
-        springs.fill_spring_jacobian(unused, self.sys, 0.0, &self.x);
-        let stiffness: Vec<f64> = self.sys.lines.iter().map(|l| l.seg_stiffness).collect();
-        self.sys.lines.iter_mut().for_each(|l| l.seg_stiffness = 0.0);
-        self.residual(q, &mut r0);
-        let hold = self.hold_body;
-        jac.fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
-        self.sys.lines.iter_mut().zip(&stiffness).for_each(|(l, k)| l.seg_stiffness = *k);
-        jac.combine(1.0, springs, 1.0);
+        parts.springs.fill_spring_jacobian(&mut parts.unused, self.sys, 0.0, &self.x);
+        if refresh_rest {
+            let stiffness: Vec<f64> = self.sys.lines.iter().map(|l| l.seg_stiffness).collect();
+            self.sys.lines.iter_mut().for_each(|l| l.seg_stiffness = 0.0);
+            self.residual(q, &mut r0);
+            let hold = self.hold_body;
+            parts.rest.fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
+            self.sys.lines.iter_mut().zip(&stiffness).for_each(|(l, k)| l.seg_stiffness = *k);
+        }
+        parts.total.copy_from(&parts.rest);
+        parts.total.combine(1.0, &parts.springs, 1.0);
+    }
+
+    /// Which lumped masses are in the seabed at `q`: the kink of the
+    /// contact force that the finite-difference part of the Jacobian holds.
+    fn contacts(&self, q: &[f64]) -> Vec<bool> {
+        let sys = &*self.sys;
+        (0..sys.lines.len()).flat_map(|i| (0..sys.lines[i].n).map(move |k| q[sys.line_offset(i) + 2 * k + 1] < 0.0)).collect()
     }
 
     /// Solves (−J + μ D) δ = r, D = diag(scale_i / 1 m): damping isotropic in
@@ -348,8 +372,9 @@ impl Solver<'_> {
         let mut merit = self.merit(&r);
         let mut mu = MU_FLOOR;
         let mut trial_r = Vec::new();
-        let mut jac = BlockMatrix::zeros(self.sys);
-        let (mut springs, mut unused) = (jac.clone(), jac.clone());
+        let zero = BlockMatrix::zeros(self.sys);
+        let mut parts = JacobianParts { springs: zero.clone(), unused: zero.clone(), rest: zero.clone(), total: zero };
+        let (mut since_refresh, mut contacts, mut refused) = (usize::MAX, Vec::new(), false);
         // Non-monotone line search (Grippo et al.): a step is measured
         // against the worst of the last few merits, so that a kink crossed
         // on the way to the solution does not stall the iteration.
@@ -368,8 +393,14 @@ impl Solver<'_> {
             if iter >= STALL_WINDOW && merit > 0.5 * history[iter - STALL_WINDOW] && small {
                 return Ok(iter);
             }
-            self.jacobian(q, &mut jac, &mut springs, &mut unused);
+            let now = self.contacts(q);
+            let refresh = refused || since_refresh >= REST_REFRESH || now != contacts;
+            self.jacobian(q, &mut parts, refresh);
+            since_refresh = if refresh { 1 } else { since_refresh + 1 };
+            contacts = now;
+            let jac = &parts.total;
             let mut accepted = false;
+            let mu_before = mu;
             while !accepted && mu <= 1e12 {
                 let Some(delta) = self.solve(&jac, &r, mu) else {
                     mu = (mu * 10.0).max(1e-6);
@@ -406,6 +437,7 @@ impl Solver<'_> {
                     mu = (mu * 10.0).max(1e-6);
                 }
             }
+            refused = mu > mu_before;
             if !accepted {
                 return Err(iter + 1);
             }
@@ -802,10 +834,10 @@ mod tests {
         let q = guess[..m].to_vec();
         let mut r = Vec::new();
         solver.residual(&q, &mut r);
-        let mut jac = BlockMatrix::zeros(solver.sys);
-        let (mut springs, mut unused) = (jac.clone(), jac.clone());
-        solver.jacobian(&q, &mut jac, &mut springs, &mut unused);
-        let delta = solver.solve(&jac, &r, 0.0).unwrap();
+        let zero = BlockMatrix::zeros(solver.sys);
+        let mut parts = JacobianParts { springs: zero.clone(), unused: zero.clone(), rest: zero.clone(), total: zero };
+        solver.jacobian(&q, &mut parts, true);
+        let delta = solver.solve(&parts.total, &r, 0.0).unwrap();
         // Dense J by one column at a time.
         let mut jd = vec![vec![0.0; m]; m];
         let mut r1 = Vec::new();
