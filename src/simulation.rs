@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 use crate::physics::System;
 use crate::results::{BreakCause, LineBreak, Results};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
-use crate::solve::{hull_lowest_point, initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW, StaticError, StaticOptions};
+use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW, StaticError, StaticOptions};
 
 /// Why a simulation could not start or go on.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -207,9 +207,10 @@ impl Simulation {
             ));
         }
         let pose = nalgebra::Vector3::new(q[0], q[1], q[2]);
-        if !self.system.body_is_prescribed() && hull_lowest_point(&self.system.body, &pose) < 0.0 {
+        let lowest = self.system.body.lowest_point(&pose);
+        if !self.system.body_is_prescribed() && lowest < 0.0 {
             return Err((
-                format!("the buoy's hull reached into the seabed (its lowest point at z = {:.2} m)", hull_lowest_point(&self.system.body, &pose)),
+                format!("the buoy's hull reached into the seabed (its lowest point at z = {lowest:.2} m)"),
                 "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.".into(),
             ));
         }

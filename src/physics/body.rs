@@ -114,6 +114,17 @@ impl BodyModel {
         (pos, dtheta)
     }
 
+    /// The lowest point of the hull (its four corners in the plane) with G
+    /// at `pose` (m above the seabed).
+    pub fn lowest_point(&self, pose: &Vector3<f64>) -> f64 {
+        let half = self.diameter / 2.0;
+        let top = self.height - self.gk;
+        [(-half, -self.gk), (half, -self.gk), (-half, top), (half, top)]
+            .iter()
+            .map(|&(a, b)| BodyModel::point(pose, &Vector2::new(a, b)).0.y)
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Metacentric height GM at draft `dk` (m): `KB + BM − KG` (MODEL.md,
     /// force 8, option), with KB the middle of the wetted height and
     /// `BM = I_wp / V = D²/(16 · wetted height)` while the waterplane cuts

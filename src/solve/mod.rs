@@ -9,4 +9,4 @@ pub mod statics;
 
 pub use integrator::{DormandPrince, Integrator, IntegratorError, OdeSystem, StepCounts};
 pub use rosenbrock::RosenbrockW;
-pub use statics::{hull_lowest_point, initial_guess, solve_static, StaticError, StaticOptions, StaticSolution};
+pub use statics::{initial_guess, solve_static, StaticError, StaticOptions, StaticSolution};

@@ -352,15 +352,6 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
     Ok((q, iterations))
 }
 
-/// The lowest point of the buoy's hull at `pose` (m above the seabed).
-pub fn hull_lowest_point(body: &BodyModel, pose: &Vector3<f64>) -> f64 {
-    let half = body.diameter / 2.0;
-    let top = body.height - body.gk;
-    [(-half, -body.gk), (half, -body.gk), (-half, top), (half, top)]
-        .iter()
-        .map(|&(a, b)| BodyModel::point(pose, &Vector2::new(a, b)).0.y)
-        .fold(f64::INFINITY, f64::min)
-}
 
 impl Solver<'_> {
     /// Newton with backtracking line search and Levenberg–Marquardt damping,
@@ -738,7 +729,7 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
 
 /// The buoy's hull clear of the seabed at `pose`.
 fn check_hull(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
-    let lowest = hull_lowest_point(&sys.body, pose);
+    let lowest = sys.body.lowest_point(pose);
     if lowest < 0.0 {
         return Err(StaticError::HullInSeabed { lowest, depth: sys.sea.depth });
     }
