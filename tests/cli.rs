@@ -154,3 +154,51 @@ fn compare_gives_both_runs_figures_and_their_difference() {
     assert!(!bad.status.success() && text(&bad.stderr).contains("compare needs two scenario FILEs"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// Every write goes through one path: a full device is a message and exit
+/// status 1, a reader that stops early (`| head`) a quiet exit status 1,
+/// never a panic (exit 101).
+#[test]
+fn full_devices_and_closed_pipes_are_exit_1_never_a_panic() {
+    for args in [vec!["presets"], vec!["preset", "report-test"], vec!["help"]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_moorlab")).args(&args).stdout(std::fs::File::create("/dev/full").unwrap()).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        assert!(text(&out.stderr).contains("cannot write to standard output"), "{args:?}: {}", text(&out.stderr));
+    }
+    // A reader that takes 100 bytes of a long CSV and goes away.
+    let preset = moorlab(&["preset", "report-test"], None);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_moorlab"))
+        .args(["run", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(&preset.stdout).unwrap();
+    let mut head = [0u8; 100];
+    std::io::Read::read_exact(child.stdout.as_mut().unwrap(), &mut head).unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stderr.is_empty(), "quiet on a closed pipe: {}", text(&out.stderr));
+}
+
+/// `--out` is checked before the run and written whole or not at all.
+#[test]
+fn output_files_are_checked_first_and_appear_whole() {
+    let dir = std::env::temp_dir().join(format!("moorlab-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let preset = text(&moorlab(&["preset", "report-test"], None).stdout);
+    let missing = dir.join("no such folder").join("x.csv");
+    let bad = moorlab(&["run", "-", "--out", missing.to_str().unwrap()], Some(&preset));
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(text(&bad.stderr).contains(&format!("cannot write {}", missing.display())), "{}", text(&bad.stderr));
+    let target = dir.join("run.csv");
+    let good = moorlab(&["run", "-", "--out", target.to_str().unwrap()], Some(&preset));
+    assert!(good.status.success(), "{}", text(&good.stderr));
+    let rows = std::fs::read_to_string(&target).unwrap().lines().count();
+    assert_eq!(rows, 3002, "a header and 3001 output times");
+    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(left, [std::ffi::OsString::from("run.csv")], "no temporary file left behind");
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -1,7 +1,13 @@
 //! The `moorlab` command line: presets, validation, statics and batch runs.
 //! Every error is a message on stderr and a non-zero exit, never a panic.
+//! Every write goes through [`out`] (standard output), [`note`] (standard
+//! error) or an [`AtomicFile`]: a failed write is exit status 1, quietly for
+//! a closed pipe (as `moorlab presets | head -1` needs), with a message
+//! otherwise; an output file appears whole or not at all.
 
+use std::fmt::Display;
 use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -38,6 +44,102 @@ usage:
                                            line's statics, as CSV
 FILE may be - for standard input.";
 
+/// Why a command failed.
+enum Failure {
+    /// A message for standard error.
+    Message(String),
+    /// Standard output was closed by its reader: stop, quietly.
+    ClosedPipe,
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Failure::Message(message)
+    }
+}
+
+impl From<&str> for Failure {
+    fn from(message: &str) -> Self {
+        Failure::Message(message.to_string())
+    }
+}
+
+/// A failed write to `what`.
+fn write_failure(what: &str, e: std::io::Error) -> Failure {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        Failure::ClosedPipe
+    } else {
+        Failure::Message(format!("cannot write {what}: {e}"))
+    }
+}
+
+/// A failed CSV write to `what`.
+fn csv_failure(what: &str, e: csv::Error) -> Failure {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => write_failure(what, e),
+        other => Failure::Message(format!("cannot write {what}: {other:?}")),
+    }
+}
+
+/// Writes `text` and a newline to standard output.
+fn out(text: impl Display) -> Result<(), Failure> {
+    let mut stdout = std::io::stdout().lock();
+    writeln!(stdout, "{text}").and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))
+}
+
+/// Writes a line to standard error; if even that fails there is no one to
+/// tell, and the exit status says the rest.
+fn note(text: impl Display) {
+    let _ = writeln!(std::io::stderr(), "{text}");
+}
+
+/// An output file written under a temporary name beside its target and
+/// renamed onto it once complete: a full disk or a failed run never leaves
+/// a partial file. Created before the work starts, so that a bad path is
+/// found at once.
+struct AtomicFile {
+    target: PathBuf,
+    temporary: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl AtomicFile {
+    fn create(target: &str) -> Result<AtomicFile, Failure> {
+        let target = PathBuf::from(target);
+        let name = target.file_name().ok_or_else(|| format!("cannot write {}: not a file name", target.display()))?;
+        let temporary = target.with_file_name(format!(".{}.moorlab-{}.tmp", name.to_string_lossy(), std::process::id()));
+        let file = std::fs::File::create(&temporary).map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+        Ok(AtomicFile { target, temporary, file: Some(std::io::BufWriter::new(file)) })
+    }
+
+    fn writer(&mut self) -> &mut std::io::BufWriter<std::fs::File> {
+        self.file.as_mut().expect("written only before commit")
+    }
+
+    /// Flushes and renames onto the target.
+    fn commit(mut self) -> Result<(), Failure> {
+        let what = self.target.display().to_string();
+        let file = self.file.take().expect("committed once");
+        let file = file.into_inner().map_err(|e| write_failure(&what, e.into_error()))?;
+        file.sync_all().map_err(|e| write_failure(&what, e))?;
+        std::fs::rename(&self.temporary, &self.target).map_err(|e| write_failure(&what, e))
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.file.is_some() || self.temporary.exists() {
+            self.file = None;
+            let _ = std::fs::remove_file(&self.temporary);
+        }
+    }
+}
+
+/// The file name for messages.
+fn shown(path: &Path) -> String {
+    path.display().to_string()
+}
+
 /// Largest scenario file read (bytes).
 const MAX_INPUT_BYTES: u64 = 1 << 20;
 
@@ -67,7 +169,7 @@ fn warnings(s: &Scenario) {
     let sea = moorlab::physics::system::sea_of(s);
     if let Some(w) = &sea.wave {
         for warning in w.validity_warnings(sea.gravity) {
-            eprintln!("warning: {warning}");
+            note(format!("warning: {warning}"));
         }
     }
 }
@@ -76,33 +178,36 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string_pretty(value).expect("plain data always serialises")
 }
 
-fn run(args: &[String]) -> Result<(), String> {
+fn run(args: &[String]) -> Result<(), Failure> {
     let mut file = None;
-    let mut out = None;
+    let mut out_path = None;
     let mut summary = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--out" => out = Some(it.next().ok_or("--out needs a file name")?.clone()),
+            "--out" => out_path = Some(it.next().ok_or("--out needs a file name")?.clone()),
             "--summary" => summary = true,
             f if file.is_none() && (f == "-" || !f.starts_with('-')) => file = Some(f.to_string()),
-            other => return Err(format!("unexpected argument {other:?}\n\n{USAGE}")),
+            other => return Err(format!("unexpected argument {other:?}\n\n{USAGE}").into()),
         }
     }
     let file = file.ok_or_else(|| format!("run needs a scenario FILE\n\n{USAGE}"))?;
     let scenario = load(&file)?;
     warnings(&scenario);
+    // The output file exists (under a temporary name) before the run starts.
+    let mut target = out_path.as_deref().map(AtomicFile::create).transpose()?;
     let start = Instant::now();
     let mut sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
     let outcome = sim.run();
     let wall = start.elapsed().as_secs_f64();
     let results = sim.results();
-    if let Some(path) = &out {
-        let f = std::fs::File::create(path).map_err(|e| format!("cannot write {path}: {e}"))?;
-        results.write_csv(std::io::BufWriter::new(f)).map_err(|e| format!("cannot write {path}: {e}"))?;
+    if let Some(mut f) = target.take() {
+        let what = shown(&f.target);
+        results.write_csv(f.writer()).map_err(|e| csv_failure(&what, e))?;
+        f.commit()?;
     } else if !summary {
         let stdout = std::io::stdout();
-        results.write_csv(stdout.lock()).map_err(|e| format!("cannot write the CSV: {e}"))?;
+        results.write_csv(stdout.lock()).map_err(|e| csv_failure("the CSV", e))?;
     }
     if summary {
         let (steps, rhs) = sim.work();
@@ -115,10 +220,10 @@ fn run(args: &[String]) -> Result<(), String> {
         map.insert("steps".into(), steps.into());
         map.insert("rhs_evaluations".into(), rhs.into());
         map.insert("simulated_seconds".into(), sim.time().into());
-        println!("{}", to_json(&map));
+        out(to_json(&map))?;
     }
     // A diverged run keeps what it recorded (written above) and fails.
-    outcome.map_err(|e| e.to_string())
+    outcome.map_err(|e| Failure::Message(e.to_string()))
 }
 
 /// The value after `--name`, if given.
@@ -134,7 +239,7 @@ fn number(args: &[String], name: &str) -> Result<f64, String> {
     text.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{name} {text:?} is not a finite number"))
 }
 
-fn sweep(args: &[String]) -> Result<(), String> {
+fn sweep(args: &[String]) -> Result<(), Failure> {
     let file = args.first().ok_or_else(|| format!("sweep needs a scenario FILE\n\n{USAGE}"))?;
     let base = load(file)?;
     let path = option(args, "--param")?.ok_or("sweep needs --param PATH, e.g. lines[0].length")?.to_string();
@@ -147,6 +252,8 @@ fn sweep(args: &[String]) -> Result<(), String> {
         Some(t) => t.parse::<usize>().ok().filter(|&n| (1..=256).contains(&n)).ok_or_else(|| format!("--threads {t:?}: a whole number from 1 to 256"))?,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
+    // The output file exists (under a temporary name) before any case runs.
+    let target = option(args, "--out")?.map(AtomicFile::create).transpose()?;
     let values = spec.values();
     let next = std::sync::atomic::AtomicUsize::new(0);
     let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> = values.iter().map(|_| std::sync::Mutex::new(None)).collect();
@@ -157,20 +264,24 @@ fn sweep(args: &[String]) -> Result<(), String> {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let Some(&v) = values.get(i) else { break };
                 let result = moorlab::sweep::run_case(&spec, &base, v);
-                eprintln!("case {}/{}: {} = {v} {}", i + 1, values.len(), spec.path, if result.error.is_empty() { "done".to_string() } else { result.error.clone() });
+                note(format!("case {}/{}: {} = {v} {}", i + 1, values.len(), spec.path, if result.error.is_empty() { "done".to_string() } else { result.error.clone() }));
                 *cases[i].lock().expect("no case panics") = Some(result);
             });
         }
     });
     let cases: Vec<_> = cases.into_iter().map(|c| c.into_inner().expect("no case panics").expect("every case ran")).collect();
-    eprintln!("{} cases in {:.2} s on {threads} threads", cases.len(), start.elapsed().as_secs_f64());
+    note(format!("{} cases in {:.2} s on {threads} threads", cases.len(), start.elapsed().as_secs_f64()));
     let names: Vec<String> = base.lines.iter().map(|l| l.name.clone()).collect();
     let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
-    match option(args, "--out")? {
-        Some(out) => std::fs::write(out, csv).map_err(|e| format!("cannot write {out}: {e}")),
+    match target {
+        Some(mut f) => {
+            let what = shown(&f.target);
+            f.writer().write_all(csv.as_bytes()).map_err(|e| write_failure(&what, e))?;
+            f.commit()
+        }
         None => {
-            print!("{csv}");
-            Ok(())
+            let mut stdout = std::io::stdout().lock();
+            stdout.write_all(csv.as_bytes()).and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))
         }
     }
 }
@@ -182,18 +293,19 @@ fn whole(args: &[String], name: &str, default: usize) -> Result<usize, String> {
     }
 }
 
-fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<(), String> {
+fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<(), Failure> {
+    let what = "to standard output";
     let mut w = csv::Writer::from_writer(std::io::stdout().lock());
-    w.write_record(header).map_err(|e| e.to_string())?;
+    w.write_record(header).map_err(|e| csv_failure(what, e))?;
     for row in rows {
-        w.write_record(row.iter().map(|v| v.to_string())).map_err(|e| e.to_string())?;
+        w.write_record(row.iter().map(|v| v.to_string())).map_err(|e| csv_failure(what, e))?;
     }
-    w.flush().map_err(|e| e.to_string())
+    w.flush().map_err(|e| write_failure(what, e))
 }
 
-fn compare(args: &[String]) -> Result<(), String> {
+fn compare(args: &[String]) -> Result<(), Failure> {
     let (Some(a), Some(b)) = (args.first(), args.get(1)) else {
-        return Err(format!("compare needs two scenario FILEs\n\n{USAGE}"));
+        return Err(format!("compare needs two scenario FILEs\n\n{USAGE}").into());
     };
     let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
     let figures = |path: &str| -> Result<moorlab::sweep::CaseResult, String> {
@@ -204,13 +316,12 @@ fn compare(args: &[String]) -> Result<(), String> {
     };
     let (ra, rb) = (figures(a)?, figures(b)?);
     if ra.max_tension.len() != rb.max_tension.len() {
-        return Err(format!("{a} has {} lines and {b} {}: compare needs the same lines", ra.max_tension.len(), rb.max_tension.len()));
+        return Err(format!("{a} has {} lines and {b} {}: compare needs the same lines", ra.max_tension.len(), rb.max_tension.len()).into());
     }
-    println!("{}", to_json(&moorlab::sweep::compare(&ra, &rb)));
-    Ok(())
+    out(to_json(&moorlab::sweep::compare(&ra, &rb)))
 }
 
-fn restoring(args: &[String]) -> Result<(), String> {
+fn restoring(args: &[String]) -> Result<(), Failure> {
     let file = args.first().ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
     let s = load(file)?;
     let curve = moorlab::quasistatic::restoring_curve(&s, number(args, "--from")?, number(args, "--to")?, whole(args, "--steps", 21)?)?;
@@ -219,7 +330,7 @@ fn restoring(args: &[String]) -> Result<(), String> {
     print_csv(&header, curve.into_iter().map(|p| [p.offset, p.fx, p.fz].into_iter().chain(p.line_fx).collect()))
 }
 
-fn excursion(args: &[String]) -> Result<(), String> {
+fn excursion(args: &[String]) -> Result<(), Failure> {
     let file = args.first().ok_or_else(|| format!("excursion needs a scenario FILE\n\n{USAGE}"))?;
     let s = load(file)?;
     let line = whole(args, "--line", 1)?;
@@ -231,33 +342,27 @@ fn excursion(args: &[String]) -> Result<(), String> {
     print_csv(&header, curve.into_iter().map(|p| vec![p.scope, p.closed_form, p.lumped]))
 }
 
-fn main_inner(args: &[String]) -> Result<(), String> {
+fn main_inner(args: &[String]) -> Result<(), Failure> {
     match args.first().map(String::as_str) {
         Some("presets") => {
-            for name in preset_names() {
-                println!("{name}");
-            }
-            Ok(())
+            out(preset_names().join("\n"))
         }
         Some("preset") => {
             let name = args.get(1).ok_or_else(|| format!("preset needs a NAME, one of: {}", preset_names().join(", ")))?;
             let s = preset(name).ok_or_else(|| format!("no preset named {name:?}; the presets are: {}", preset_names().join(", ")))?;
-            println!("{}", s.to_json());
-            Ok(())
+            out(s.to_json())
         }
         Some("check") => {
             let file = args.get(1).ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             warnings(&s);
-            println!("{file}: valid ({} lines, {} lumped masses)", s.lines.len(), s.total_masses());
-            Ok(())
+            out(format!("{file}: valid ({} lines, {} lumped masses)", s.lines.len(), s.total_masses()))
         }
         Some("static") => {
             let file = args.get(1).ok_or_else(|| format!("static needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             let report = static_report(&s).map_err(|e| e.to_string())?;
-            println!("{}", to_json(&report));
-            Ok(())
+            out(to_json(&report))
         }
         Some("run") => run(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
@@ -267,8 +372,8 @@ fn main_inner(args: &[String]) -> Result<(), String> {
             let file = args.get(1).ok_or_else(|| format!("export needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             let r = static_report(&s).map_err(|e| e.to_string())?;
-            print!("{}", moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]));
-            Ok(())
+            let text = moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]);
+            out(text.trim_end_matches('\n'))
         }
         Some("import") => {
             let file = args.get(1).ok_or_else(|| format!("import needs a MoorDyn input file\n\n{USAGE}"))?;
@@ -280,30 +385,24 @@ fn main_inner(args: &[String]) -> Result<(), String> {
             let pose = static_report(&base).map(|r| [r.body.x, r.body.z]).unwrap_or([base.buoy.position.x, base.buoy.position.z.unwrap_or(base.environment.depth)]);
             let (s, warnings) = moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
             for w in warnings {
-                eprintln!("warning: {file}: {w}");
+                note(format!("warning: {file}: {w}"));
             }
-            println!("{}", s.to_json());
-            Ok(())
+            out(s.to_json())
         }
         Some("excursion") => excursion(&args[1..]),
-        Some("help" | "--help" | "-h") => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Some(other) => Err(format!("unknown command {other:?}\n\n{USAGE}")),
-        None => Err(USAGE.to_string()),
+        Some("help" | "--help" | "-h") => out(USAGE),
+        Some(other) => Err(format!("unknown command {other:?}\n\n{USAGE}").into()),
+        None => Err(USAGE.into()),
     }
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match main_inner(&args) {
-        Ok(()) => {
-            let _ = std::io::stdout().flush();
-            ExitCode::SUCCESS
-        }
-        Err(message) => {
-            eprintln!("moorlab: {message}");
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::ClosedPipe) => ExitCode::FAILURE,
+        Err(Failure::Message(message)) => {
+            note(format!("moorlab: {message}"));
             ExitCode::FAILURE
         }
     }
