@@ -41,8 +41,9 @@ pub enum SweepError {
 impl Sweep {
     /// Checks the range and that the path names a number in `base`.
     pub fn validate(&self, base: &Scenario) -> Result<(), SweepError> {
-        if !self.from.is_finite() || !self.to.is_finite() {
-            return Err(SweepError::Spec(format!("the range {} to {} must be finite numbers", self.from, self.to)));
+        // The span too: -1e308 to 1e308 would step by infinity.
+        if !self.from.is_finite() || !self.to.is_finite() || !(self.to - self.from).is_finite() {
+            return Err(SweepError::Spec(format!("the range {:?} to {:?} must be finite numbers a finite distance apart", self.from, self.to)));
         }
         if !(self.after >= 0.0 && self.after < base.solver.duration) {
             return Err(SweepError::Spec(format!("after = {}: must be from 0 to less than the duration, {} s", self.after, base.solver.duration)));

@@ -226,6 +226,63 @@ fn run(args: &[String]) -> Result<(), Failure> {
     outcome.map_err(|e| Failure::Message(e.to_string()))
 }
 
+/// What a command takes: how many positional arguments, its options that
+/// take a value, and its flags.
+struct Grammar {
+    positional: usize,
+    options: &'static [&'static str],
+    flags: &'static [&'static str],
+}
+
+fn grammar(command: &str) -> Option<Grammar> {
+    let g = |positional, options, flags| Some(Grammar { positional, options, flags });
+    match command {
+        "presets" | "help" | "--help" | "-h" => g(0, &[], &[]),
+        "preset" | "check" | "static" | "export" => g(1, &[], &[]),
+        "run" => g(1, &["--out"], &["--summary"]),
+        "sweep" => g(1, &["--param", "--from", "--to", "--steps", "--after", "--out", "--threads"], &[]),
+        "compare" => g(2, &["--after"], &[]),
+        "import" => g(1, &["--onto"], &[]),
+        "restoring" => g(1, &["--from", "--to", "--steps"], &[]),
+        "excursion" => g(1, &["--line", "--steps"], &[]),
+        _ => None,
+    }
+}
+
+/// Refuses what `command` does not take: an unknown option, an option
+/// given twice, an option without its value, a positional argument too many.
+fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
+    let Some(g) = grammar(command) else { return Ok(()) };
+    let known = || {
+        let all: Vec<&str> = g.options.iter().chain(g.flags).copied().collect();
+        if all.is_empty() { format!("{command} takes no options") } else { format!("{command} takes {}", all.join(", ")) }
+    };
+    let mut seen: Vec<&str> = Vec::new();
+    let mut positional = 0;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let a = a.as_str();
+        if a.starts_with("--") || (a.starts_with('-') && a != "-" && a.parse::<f64>().is_err()) {
+            if !g.options.contains(&a) && !g.flags.contains(&a) {
+                return Err(format!("unknown option {a:?}: {}", known()));
+            }
+            if seen.contains(&a) {
+                return Err(format!("{a} is given twice"));
+            }
+            seen.push(a);
+            if g.options.contains(&a) && it.next().is_none() {
+                return Err(format!("{a} needs a value"));
+            }
+        } else {
+            positional += 1;
+            if positional > g.positional {
+                return Err(format!("unexpected argument {a:?}: {command} takes {} file or name argument{}", g.positional, if g.positional == 1 { "" } else { "s" }));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The value after `--name`, if given.
 fn option<'a>(args: &'a [String], name: &str) -> Result<Option<&'a str>, String> {
     match args.iter().position(|a| a == name) {
@@ -248,9 +305,10 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
     let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
     let spec = moorlab::sweep::Sweep { path, from: number(args, "--from")?, to: number(args, "--to")?, steps, after };
     spec.validate(&base).map_err(|e| e.to_string())?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads = match option(args, "--threads")? {
-        Some(t) => t.parse::<usize>().ok().filter(|&n| (1..=256).contains(&n)).ok_or_else(|| format!("--threads {t:?}: a whole number from 1 to 256"))?,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        Some(t) => t.parse::<usize>().ok().filter(|&n| (1..=cores).contains(&n)).ok_or_else(|| format!("--threads {t:?}: a whole number from 1 to {cores}, the cores here"))?,
+        None => cores,
     };
     // The output file exists (under a temporary name) before any case runs.
     let target = option(args, "--out")?.map(AtomicFile::create).transpose()?;
@@ -277,13 +335,18 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
         Some(mut f) => {
             let what = shown(&f.target);
             f.writer().write_all(csv.as_bytes()).map_err(|e| write_failure(&what, e))?;
-            f.commit()
+            f.commit()?;
         }
         None => {
             let mut stdout = std::io::stdout().lock();
-            stdout.write_all(csv.as_bytes()).and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))
+            stdout.write_all(csv.as_bytes()).and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))?;
         }
     }
+    // The table is written either way; a sweep with no answer is a failure.
+    if cases.iter().all(|c| !c.error.is_empty()) {
+        return Err(format!("every one of the {} cases failed; the first: {}", cases.len(), cases[0].error).into());
+    }
+    Ok(())
 }
 
 fn whole(args: &[String], name: &str, default: usize) -> Result<usize, String> {
@@ -308,13 +371,20 @@ fn compare(args: &[String]) -> Result<(), Failure> {
         return Err(format!("compare needs two scenario FILEs\n\n{USAGE}").into());
     };
     let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
-    let figures = |path: &str| -> Result<moorlab::sweep::CaseResult, String> {
-        let s = load(path)?;
-        let mut sim = Simulation::new(&s).map_err(|e| format!("{path}: {e}"))?;
+    // Each file read once (either may be standard input), checked, then run.
+    let (sa, sb) = (load(a)?, load(b)?);
+    for (path, s) in [(a, &sa), (b, &sb)] {
+        let duration = s.solver.duration;
+        if !(after >= 0.0 && after < duration) {
+            return Err(format!("--after {after}: must be from 0 to less than {path}'s duration, {duration} s").into());
+        }
+    }
+    let figures = |path: &str, s: &Scenario| -> Result<moorlab::sweep::CaseResult, String> {
+        let mut sim = Simulation::new(s).map_err(|e| format!("{path}: {e}"))?;
         let error = sim.run().err().map(|e| e.to_string()).unwrap_or_default();
         Ok(moorlab::sweep::CaseResult::of(0.0, sim.results(), error, after))
     };
-    let (ra, rb) = (figures(a)?, figures(b)?);
+    let (ra, rb) = (figures(a, &sa)?, figures(b, &sb)?);
     if ra.max_tension.len() != rb.max_tension.len() {
         return Err(format!("{a} has {} lines and {b} {}: compare needs the same lines", ra.max_tension.len(), rb.max_tension.len()).into());
     }
@@ -343,6 +413,9 @@ fn excursion(args: &[String]) -> Result<(), Failure> {
 }
 
 fn main_inner(args: &[String]) -> Result<(), Failure> {
+    if let Some(command) = args.first() {
+        check_arguments(command, &args[1..])?;
+    }
     match args.first().map(String::as_str) {
         Some("presets") => {
             out(preset_names().join("\n"))
