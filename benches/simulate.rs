@@ -25,12 +25,19 @@ fn simulate(s: &Scenario) -> Simulation {
 
 fn main() {
     println!("scenario                 simulated  wall (s)   steps   rhs evals  rhs/s");
-    for (name, s) in [("report-test (offset 5 m)", report_test()), ("report-appendix-b", appendix_b())] {
+    for (name, s) in [
+        ("report-test (offset 5 m)", report_test()),
+        ("report-appendix-b", appendix_b()),
+    ] {
         let start = std::time::Instant::now();
         let sim = simulate(&s);
         let wall = start.elapsed().as_secs_f64();
         let (steps, rhs) = sim.work();
-        println!("{name:24} {:7.0} s  {wall:8.3}  {steps:7}  {rhs:9}  {:.3e}", sim.time(), rhs as f64 / wall);
+        println!(
+            "{name:24} {:7.0} s  {wall:8.3}  {steps:7}  {rhs:9}  {:.3e}",
+            sim.time(),
+            rhs as f64 / wall
+        );
     }
     println!();
     divan::main();

@@ -12,7 +12,11 @@ use moorlab::Simulation;
 
 fn main() {
     let words: Vec<String> = std::env::args().skip(1).collect();
-    let integrator = if words.iter().any(|w| w == "rosenbrock") { IntegratorKind::Rosenbrock } else { IntegratorKind::Dopri5 };
+    let integrator = if words.iter().any(|w| w == "rosenbrock") {
+        IntegratorKind::Rosenbrock
+    } else {
+        IntegratorKind::Dopri5
+    };
     let args: Vec<f64> = words.iter().filter_map(|a| a.parse().ok()).collect();
     let tol = args.get(4).copied().unwrap_or(1e-6);
     let runs = args.first().map_or(5, |&v| v as usize).max(1);
@@ -24,7 +28,11 @@ fn main() {
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [0.0, 1.5, 0.0];
     s.buoy.motion.period = 7.0;
-    s.buoy.position = Pose { x: 28.8873, z: Some(50.3312), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 28.8873,
+        z: Some(50.3312),
+        theta: 0.0,
+    };
     s.lines[0].masses = masses;
     // More lines: copies of the first (the cost scales; each hangs the same way).
     let first = s.lines[0].clone();
@@ -46,7 +54,13 @@ fn main() {
     walls.sort_by(f64::total_cmp);
     let sim = last.expect("at least one run");
     let r = sim.results();
-    let steady: Vec<f64> = r.time.iter().zip(&r.lines[0].top_tension).filter(|(t, _)| **t > duration / 2.0).map(|(_, v)| *v).collect();
+    let steady: Vec<f64> = r
+        .time
+        .iter()
+        .zip(&r.lines[0].top_tension)
+        .filter(|(t, _)| **t > duration / 2.0)
+        .map(|(_, v)| *v)
+        .collect();
     let (steps, rhs) = sim.work();
     println!(
         "{}",

@@ -36,7 +36,8 @@ impl ElasticCatenary {
         let (w, l, ea) = (self.weight, self.length, self.ea);
         let va = v - w * l;
         let x = h * s / ea + h / w * (((va + w * s) / h).asinh() - (va / h).asinh());
-        let z = s / ea * (va + 0.5 * w * s) + ((h * h + (va + w * s).powi(2)).sqrt() - (h * h + va * va).sqrt()) / w;
+        let z = s / ea * (va + 0.5 * w * s)
+            + ((h * h + (va + w * s).powi(2)).sqrt() - (h * h + va * va).sqrt()) / w;
         (x, z)
     }
 
@@ -148,7 +149,11 @@ impl TouchdownCatenary {
         let c = h / (self.weight * z0);
         let gamma = self.length / z0;
         let r = (1.0 + 2.0 * c).sqrt();
-        let lambda = if c > 0.0 { c * (r / c).asinh() - r + gamma } else { gamma - 1.0 };
+        let lambda = if c > 0.0 {
+            c * (r / c).asinh() - r + gamma
+        } else {
+            gamma - 1.0
+        };
         lambda * z0
     }
 
@@ -161,7 +166,10 @@ impl TouchdownCatenary {
 
     /// The range of scopes (exclusive, inclusive) over which the line touches down.
     pub fn scope_range(&self) -> (f64, f64) {
-        (self.length - self.height, self.scope(self.max_horizontal_force()))
+        (
+            self.length - self.height,
+            self.scope(self.max_horizontal_force()),
+        )
     }
 
     /// The horizontal force H (N) at scope `d` (m), by bisection on the
@@ -268,15 +276,31 @@ impl MooringCatenary {
     /// Never fails: where no catenary applies the line is straight.
     pub fn shape(&self, span: f64, height: f64) -> LineShape {
         let span = span.max(0.0);
-        let make = |kind, horizontal, vertical| LineShape { kind, horizontal, vertical, line: *self, span, height };
+        let make = |kind, horizontal, vertical| LineShape {
+            kind,
+            horizontal,
+            vertical,
+            line: *self,
+            span,
+            height,
+        };
         let chord = span.hypot(height);
         let (w, l, ea) = (self.weight, self.length, self.ea);
         let straight = || {
             let t = ea * (chord / l - 1.0).max(0.0);
-            let (c, s) = if chord > 0.0 { (span / chord, height / chord) } else { (0.0, 1.0) };
+            let (c, s) = if chord > 0.0 {
+                (span / chord, height / chord)
+            } else {
+                (0.0, 1.0)
+            };
             make(ShapeKind::Straight, t * c, t * s + 0.5 * w * l)
         };
-        if chord.is_nan() || chord <= 0.0 || ea.is_nan() || ea <= 0.0 || w.abs() * l < 1e-9 * ea.min(1e12) {
+        if chord.is_nan()
+            || chord <= 0.0
+            || ea.is_nan()
+            || ea <= 0.0
+            || w.abs() * l < 1e-9 * ea.min(1e12)
+        {
             return straight();
         }
         if self.seabed && w > 0.0 && height > 0.0 {
@@ -285,7 +309,11 @@ impl MooringCatenary {
             }
         }
         if span > 1e-9 * l {
-            let irvine = ElasticCatenary { length: l, weight: w, ea };
+            let irvine = ElasticCatenary {
+                length: l,
+                weight: w,
+                ea,
+            };
             if let Ok((h, v)) = irvine.solve_end_forces(span, height) {
                 return make(ShapeKind::Suspended, h, v);
             }
@@ -323,7 +351,11 @@ impl MooringCatenary {
             }
             let slope = v / (w * self.ea) + v / ((h * h + v * v).sqrt() * w);
             let next = v - r / slope;
-            v = if slope > 0.0 && next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+            v = if slope > 0.0 && next > lo && next < hi {
+                next
+            } else {
+                0.5 * (lo + hi)
+            };
         }
         v
     }
@@ -332,7 +364,11 @@ impl MooringCatenary {
     /// the grounded part stretched by H/EA plus the suspended span.
     fn reach(&self, h: f64, v: f64) -> f64 {
         let (w, l, ea) = (self.weight, self.length, self.ea);
-        let suspended = if h > 0.0 { h / w * (v / h).asinh() } else { 0.0 };
+        let suspended = if h > 0.0 {
+            h / w * (v / h).asinh()
+        } else {
+            0.0
+        };
         l - v / w + l * h / ea + suspended
     }
 
@@ -358,7 +394,11 @@ impl MooringCatenary {
             }
         }
         for _ in 0..200 {
-            let mid = if lo > 0.0 && hi > 1e3 * lo { (lo * hi).sqrt() } else { 0.5 * (lo + hi) };
+            let mid = if lo > 0.0 && hi > 1e3 * lo {
+                (lo * hi).sqrt()
+            } else {
+                0.5 * (lo + hi)
+            };
             if self.rise(mid, full) > height {
                 lo = mid;
             } else {
@@ -374,7 +414,11 @@ impl MooringCatenary {
         }
         let (mut lo, mut hi) = (0.0, h_max);
         for _ in 0..200 {
-            let mid = if lo > 0.0 && hi > 1e3 * lo { (lo * hi).sqrt() } else { 0.5 * (lo + hi) };
+            let mid = if lo > 0.0 && hi > 1e3 * lo {
+                (lo * hi).sqrt()
+            } else {
+                0.5 * (lo + hi)
+            };
             if self.reach(mid, self.vertical_for(mid, height)) < span {
                 lo = mid;
             } else {
@@ -386,7 +430,13 @@ impl MooringCatenary {
         }
         let h = 0.5 * (lo + hi);
         let v = self.vertical_for(h, height);
-        Some((ShapeKind::Touchdown { grounded: l - v / w }, h, v))
+        Some((
+            ShapeKind::Touchdown {
+                grounded: l - v / w,
+            },
+            h,
+            v,
+        ))
     }
 }
 
@@ -399,10 +449,20 @@ impl LineShape {
     /// Position `(x, z)` relative to the anchor of the point at unstretched
     /// arc length `s` from the anchor (x along the span).
     pub fn point(&self, s: f64) -> (f64, f64) {
-        let MooringCatenary { length: l, weight: w, ea, .. } = self.line;
+        let MooringCatenary {
+            length: l,
+            weight: w,
+            ea,
+            ..
+        } = self.line;
         let (h, v) = (self.horizontal, self.vertical);
         match self.kind {
-            ShapeKind::Suspended => ElasticCatenary { length: l, weight: w, ea }.position(h, v, s),
+            ShapeKind::Suspended => ElasticCatenary {
+                length: l,
+                weight: w,
+                ea,
+            }
+            .position(h, v, s),
             ShapeKind::Straight => (self.span * s / l, self.height * s / l),
             ShapeKind::Touchdown { grounded } => {
                 if s <= grounded {
@@ -410,7 +470,8 @@ impl LineShape {
                 } else {
                     let sp = s - grounded;
                     let x = grounded * (1.0 + h / ea) + h * sp / ea + h / w * (w * sp / h).asinh();
-                    let z = w * sp * sp / (2.0 * ea) + h / w * ((1.0 + (w * sp / h).powi(2)).sqrt() - 1.0);
+                    let z = w * sp * sp / (2.0 * ea)
+                        + h / w * ((1.0 + (w * sp / h).powi(2)).sqrt() - 1.0);
                     (x, z)
                 }
             }

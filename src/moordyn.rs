@@ -41,7 +41,10 @@ pub enum MoorDynError {
 }
 
 fn at(line: usize, message: impl Into<String>) -> MoorDynError {
-    MoorDynError::At { line, message: message.into() }
+    MoorDynError::At {
+        line,
+        message: message.into(),
+    }
 }
 
 /// A line type's name for line `i`.
@@ -55,52 +58,134 @@ fn type_name(i: usize) -> String {
 pub fn export(s: &Scenario, pose: [f64; 3]) -> String {
     let depth = s.environment.depth;
     let mut out = String::new();
-    let _ = writeln!(out, "--------------------- MoorDyn Input File ------------------------------------");
-    let _ = writeln!(out, "Exported by Moorlab from scenario {:?} (2D: every point in the plane y = 0)", s.name);
-    let _ = writeln!(out, "----------------------- LINE TYPES ------------------------------------------");
-    let _ = writeln!(out, "TypeName   Diam    Mass/m     EA        BA/-zeta   EI    Cd    Ca    CdAx   CaAx");
-    let _ = writeln!(out, "(name)     (m)     (kg/m)     (N)       (N-s/-)    (-)   (-)   (-)   (-)    (-)");
+    let _ = writeln!(
+        out,
+        "--------------------- MoorDyn Input File ------------------------------------"
+    );
+    let _ = writeln!(
+        out,
+        "Exported by Moorlab from scenario {:?} (2D: every point in the plane y = 0)",
+        s.name
+    );
+    let _ = writeln!(
+        out,
+        "----------------------- LINE TYPES ------------------------------------------"
+    );
+    let _ = writeln!(
+        out,
+        "TypeName   Diam    Mass/m     EA        BA/-zeta   EI    Cd    Ca    CdAx   CaAx"
+    );
+    let _ = writeln!(
+        out,
+        "(name)     (m)     (kg/m)     (N)       (N-s/-)    (-)   (-)   (-)   (-)    (-)"
+    );
     for (i, l) in s.lines.iter().enumerate() {
         let seg = l.length / (l.masses as f64 + 1.0);
         let ba = match l.damping.kind {
             DampingKind::Ratio => -l.damping.value,
             DampingKind::Coefficient => l.damping.value * seg,
         };
-        let _ = writeln!(out, "{}  {}  {}  {}  {}  0.0  {}  {}  {}  {}", type_name(i), l.diameter, l.mass_per_length, l.axial_stiffness(), ba, l.cdn, l.can, l.cdt, l.cat);
+        let _ = writeln!(
+            out,
+            "{}  {}  {}  {}  {}  0.0  {}  {}  {}  {}",
+            type_name(i),
+            l.diameter,
+            l.mass_per_length,
+            l.axial_stiffness(),
+            ba,
+            l.cdn,
+            l.can,
+            l.cdt,
+            l.cat
+        );
     }
-    let _ = writeln!(out, "---------------------- POINTS --------------------------------");
+    let _ = writeln!(
+        out,
+        "---------------------- POINTS --------------------------------"
+    );
     let _ = writeln!(out, "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca");
     let _ = writeln!(out, "(#)   (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)");
     let (sn, cs) = pose[2].sin_cos();
     for (i, l) in s.lines.iter().enumerate() {
         let (ax, az) = (l.attachment[0], l.attachment[1]);
         let (px, pz) = (pose[0] + ax * cs - az * sn, pose[1] + ax * sn + az * cs);
-        let _ = writeln!(out, "{}  Fixed  {}  0.0  {}  0  0  0  0", 2 * i + 1, l.anchor[0], l.anchor[1] - depth);
-        let _ = writeln!(out, "{}  Coupled  {}  0.0  {}  0  0  0  0", 2 * i + 2, px, pz - depth);
+        let _ = writeln!(
+            out,
+            "{}  Fixed  {}  0.0  {}  0  0  0  0",
+            2 * i + 1,
+            l.anchor[0],
+            l.anchor[1] - depth
+        );
+        let _ = writeln!(
+            out,
+            "{}  Coupled  {}  0.0  {}  0  0  0  0",
+            2 * i + 2,
+            px,
+            pz - depth
+        );
     }
-    let _ = writeln!(out, "---------------------- LINES --------------------------------------");
-    let _ = writeln!(out, "ID   LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs");
-    let _ = writeln!(out, "(#)   (name)    (#)      (#)       (m)       (-)     (-)");
+    let _ = writeln!(
+        out,
+        "---------------------- LINES --------------------------------------"
+    );
+    let _ = writeln!(
+        out,
+        "ID   LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs"
+    );
+    let _ = writeln!(
+        out,
+        "(#)   (name)    (#)      (#)       (m)       (-)     (-)"
+    );
     for (i, l) in s.lines.iter().enumerate() {
         // End A the anchor, end B the fairlead, as MoorDyn's FairTen expects.
-        let _ = writeln!(out, "{}  {}  {}  {}  {}  {}  -", i + 1, type_name(i), 2 * i + 1, 2 * i + 2, l.length, l.masses + 1);
+        let _ = writeln!(
+            out,
+            "{}  {}  {}  {}  {}  {}  -",
+            i + 1,
+            type_name(i),
+            2 * i + 1,
+            2 * i + 2,
+            l.length,
+            l.masses + 1
+        );
     }
     let first = &s.lines[0];
     let area_per_node = first.diameter * first.length / (first.masses as f64 + 1.0);
-    let _ = writeln!(out, "---------------------- OPTIONS -----------------------------------------");
+    let _ = writeln!(
+        out,
+        "---------------------- OPTIONS -----------------------------------------"
+    );
     let _ = writeln!(out, "0.0005  dtM      - time step (s)");
-    let _ = writeln!(out, "{}  rho      - water density (kg/m^3)", s.environment.water_density);
+    let _ = writeln!(
+        out,
+        "{}  rho      - water density (kg/m^3)",
+        s.environment.water_density
+    );
     let _ = writeln!(out, "{}  g        - gravity (m/s^2)", s.environment.gravity);
     let _ = writeln!(out, "{depth}  WtrDpth  - water depth (m)");
-    let _ = writeln!(out, "{}  kbot     - seabed stiffness (Pa/m)", s.environment.seabed.stiffness / area_per_node);
-    let _ = writeln!(out, "{}  cbot     - seabed damping (Pa-s/m)", s.environment.seabed.damping / area_per_node);
+    let _ = writeln!(
+        out,
+        "{}  kbot     - seabed stiffness (Pa/m)",
+        s.environment.seabed.stiffness / area_per_node
+    );
+    let _ = writeln!(
+        out,
+        "{}  cbot     - seabed damping (Pa-s/m)",
+        s.environment.seabed.damping / area_per_node
+    );
     let _ = writeln!(out, "60  TmaxIC   - initial-condition relaxation time (s)");
-    let _ = writeln!(out, "----------------------- OUTPUTS -----------------------------------------");
+    let _ = writeln!(
+        out,
+        "----------------------- OUTPUTS -----------------------------------------"
+    );
     for i in 0..s.lines.len() {
         let _ = writeln!(out, "FairTen{}", i + 1);
     }
     let _ = writeln!(out, "END");
-    let _ = writeln!(out, "------------------------- need this line -------------------------------------");
+    let _ = writeln!(
+        out,
+        "------------------------- need this line -------------------------------------"
+    );
     out
 }
 
@@ -124,7 +209,11 @@ struct LineRows {
 
 /// The file's line behind a validation problem at `path`, if the file
 /// gave that value.
-fn source_row(path: &str, rows: &[LineRows], options: &HashMap<String, (usize, f64)>) -> Option<usize> {
+fn source_row(
+    path: &str,
+    rows: &[LineRows],
+    options: &HashMap<String, (usize, f64)>,
+) -> Option<usize> {
     let option = |names: &[&str]| names.iter().find_map(|k| options.get(*k).map(|o| o.0));
     if let Some(rest) = path.strip_prefix("lines[") {
         let (index, field) = rest.split_once("].")?;
@@ -188,9 +277,16 @@ struct LineType {
 /// where the buoy's G is (x, z) when the coupled points are where the file
 /// puts them, so that attachments are relative to it. Returns the scenario
 /// (validated) and warnings for what was read but ignored.
-pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scenario, Vec<String>), MoorDynError> {
+pub fn import(
+    text: &str,
+    base: &Scenario,
+    base_pose: [f64; 2],
+) -> Result<(Scenario, Vec<String>), MoorDynError> {
     if text.len() > MAX_FILE_BYTES {
-        return Err(MoorDynError::File(format!("the file is larger than the limit of {} KiB", MAX_FILE_BYTES / 1024)));
+        return Err(MoorDynError::File(format!(
+            "the file is larger than the limit of {} KiB",
+            MAX_FILE_BYTES / 1024
+        )));
     }
     let mut section = Section::None;
     let mut types: HashMap<String, LineType> = HashMap::new();
@@ -231,12 +327,20 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
         }
         let words: Vec<&str> = row.split_whitespace().collect();
         let number = |i: usize, what: &str| -> Result<f64, MoorDynError> {
-            let w = words.get(i).ok_or_else(|| at(n, format!("missing {what}")))?;
-            w.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| at(n, format!("{what} {w:?} is not a number")))
+            let w = words
+                .get(i)
+                .ok_or_else(|| at(n, format!("missing {what}")))?;
+            w.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| at(n, format!("{what} {w:?} is not a number")))
         };
         let index = |i: usize, what: &str| -> Result<usize, MoorDynError> {
-            let w = words.get(i).ok_or_else(|| at(n, format!("missing {what}")))?;
-            w.parse::<usize>().map_err(|_| at(n, format!("{what} {w:?} is not a whole number")))
+            let w = words
+                .get(i)
+                .ok_or_else(|| at(n, format!("missing {what}")))?;
+            w.parse::<usize>()
+                .map_err(|_| at(n, format!("{what} {w:?} is not a whole number")))
         };
         match section {
             Section::Types | Section::Points | Section::Lines if header_rows < 2 => {
@@ -265,7 +369,13 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
             }
             Section::Points => {
                 if words.len() < 5 {
-                    return Err(at(n, format!("a point needs at least ID Attachment X Y Z, found {} columns", words.len())));
+                    return Err(at(
+                        n,
+                        format!(
+                            "a point needs at least ID Attachment X Y Z, found {} columns",
+                            words.len()
+                        ),
+                    ));
                 }
                 let id = index(0, "point ID")?;
                 let kind = match words[1].to_ascii_lowercase().as_str() {
@@ -279,7 +389,9 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
                     return Err(at(n, format!("point {id} has Y = {y} m: Moorlab is two-dimensional, every point must lie in the plane y = 0")));
                 }
                 if words.len() >= 6 && number(5, "Mass")? != 0.0 {
-                    warnings.push(format!("line {n}: point {id}'s own mass is not modelled; ignored"));
+                    warnings.push(format!(
+                        "line {n}: point {id}'s own mass is not modelled; ignored"
+                    ));
                 }
                 points.insert(id, Point { kind, x, z, row: n });
             }
@@ -297,19 +409,27 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
             }
             Section::Options => {
                 let value = words[0].parse::<f64>();
-                let name = words.get(1).map(|w| w.to_ascii_lowercase()).unwrap_or_default();
+                let name = words
+                    .get(1)
+                    .map(|w| w.to_ascii_lowercase())
+                    .unwrap_or_default();
                 match value {
                     Ok(v) if v.is_finite() => {
                         options.insert(name, (n, v));
                     }
-                    _ => warnings.push(format!("line {n}: option {:?} = {:?} not read", name, words[0])),
+                    _ => warnings.push(format!(
+                        "line {n}: option {:?} = {:?} not read",
+                        name, words[0]
+                    )),
                 }
             }
             Section::Outputs | Section::None => {}
         }
     }
     if lines.is_empty() {
-        return Err(MoorDynError::File("the file has no LINES section with a line in it".into()));
+        return Err(MoorDynError::File(
+            "the file has no LINES section with a line in it".into(),
+        ));
     }
     let option = |names: &[&str]| names.iter().find_map(|k| options.get(*k).copied());
     let mut s = base.clone();
@@ -322,10 +442,24 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
     if let Some((_, g)) = option(&["g", "gravity"]) {
         s.environment.gravity = g;
     }
-    let mut unused: Vec<(&String, &usize)> = options.iter().map(|(name, (n, _))| (name, n)).collect();
+    let mut unused: Vec<(&String, &usize)> =
+        options.iter().map(|(name, (n, _))| (name, n)).collect();
     unused.sort_by_key(|(_, n)| **n);
     for (name, n) in unused {
-        if !["wtrdpth", "depth", "waterdepth", "rho", "wtrdnsty", "g", "gravity", "kbot", "cbot", "frictioncoefficient"].contains(&name.as_str()) {
+        if ![
+            "wtrdpth",
+            "depth",
+            "waterdepth",
+            "rho",
+            "wtrdnsty",
+            "g",
+            "gravity",
+            "kbot",
+            "cbot",
+            "frictioncoefficient",
+        ]
+        .contains(&name.as_str())
+        {
             warnings.push(format!("line {n}: option {name:?} has no Moorlab equivalent (Moorlab chooses its own steps and start); ignored"));
         }
     }
@@ -341,12 +475,21 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
     let mut rows = Vec::new();
     for (n, ty, a, b, length, segs) in lines {
         let t = &types[&ty];
-        let point = |id: usize| points.get(&id).copied().ok_or_else(|| at(n, format!("point {id} is not in the POINTS section")));
+        let point = |id: usize| {
+            points
+                .get(&id)
+                .copied()
+                .ok_or_else(|| at(n, format!("point {id} is not in the POINTS section")))
+        };
         let (pa, pb) = (point(a)?, point(b)?);
-        let (anchor, fairlead) = match (pa.kind == PointKind::Anchor, pb.kind == PointKind::Anchor) {
+        let (anchor, fairlead) = match (pa.kind == PointKind::Anchor, pb.kind == PointKind::Anchor)
+        {
             (true, false) => (pa, pb),
             (false, true) => (pb, pa),
-            _ => return Err(at(n, "a line must join one fixed point (its anchor) to one coupled point (on the buoy)")),
+            _ => return Err(at(
+                n,
+                "a line must join one fixed point (its anchor) to one coupled point (on the buoy)",
+            )),
         };
         let attachment = match fairlead.kind {
             PointKind::Vessel => {
@@ -362,13 +505,31 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
             return Err(at(v.max(c), "the file mixes Vessel points (relative to the vessel) and Coupled points (global): use one kind for all fairleads"));
         }
         if segs < 2 {
-            return Err(at(n, format!("NumSegs = {segs}: Moorlab needs at least 2 segments (1 lumped mass)")));
+            return Err(at(
+                n,
+                format!("NumSegs = {segs}: Moorlab needs at least 2 segments (1 lumped mass)"),
+            ));
         }
         let masses = segs - 1;
         let seg = length / segs as f64;
         let area = std::f64::consts::PI * t.d * t.d / 4.0;
-        let damping = if t.ba < 0.0 { StructuralDamping { kind: DampingKind::Ratio, value: -t.ba } } else { StructuralDamping { kind: DampingKind::Coefficient, value: t.ba / seg } };
-        rows.push(LineRows { line: n, kind: t.row, anchor: anchor.row, fairlead: fairlead.row });
+        let damping = if t.ba < 0.0 {
+            StructuralDamping {
+                kind: DampingKind::Ratio,
+                value: -t.ba,
+            }
+        } else {
+            StructuralDamping {
+                kind: DampingKind::Coefficient,
+                value: t.ba / seg,
+            }
+        };
+        rows.push(LineRows {
+            line: n,
+            kind: t.row,
+            anchor: anchor.row,
+            fairlead: fairlead.row,
+        });
         out.push(Line {
             name: format!("line {}", out.len() + 1),
             attachment,
@@ -404,11 +565,17 @@ pub fn import(text: &str, base: &Scenario, base_pose: [f64; 2]) -> Result<(Scena
         s.environment.seabed.friction = mu;
     }
     s.validate().map_err(|p| {
-        let located: Vec<String> = p.0.iter().map(|problem| match source_row(&problem.path, &rows, &options) {
-            Some(row) => format!("line {row}: {problem}"),
-            None => format!("(the base scenario) {problem}"),
-        }).collect();
-        MoorDynError::File(format!("the imported scenario has problems:\n{}", located.join("\n")))
+        let located: Vec<String> =
+            p.0.iter()
+                .map(|problem| match source_row(&problem.path, &rows, &options) {
+                    Some(row) => format!("line {row}: {problem}"),
+                    None => format!("(the base scenario) {problem}"),
+                })
+                .collect();
+        MoorDynError::File(format!(
+            "the imported scenario has problems:\n{}",
+            located.join("\n")
+        ))
     })?;
     Ok((s, warnings))
 }

@@ -42,7 +42,11 @@ fn held_at(s: &Scenario, x: f64, z: f64) -> Scenario {
     let mut h = s.clone();
     h.buoy.motion.kind = MotionKind::Prescribed;
     h.buoy.motion.amplitude = [0.0; 3];
-    h.buoy.position = Pose { x, z: Some(z), theta: 0.0 };
+    h.buoy.position = Pose {
+        x,
+        z: Some(z),
+        theta: 0.0,
+    };
     h
 }
 
@@ -50,24 +54,39 @@ fn check_points(steps: usize) -> Result<(), String> {
     if (2..=MAX_POINTS).contains(&steps) {
         Ok(())
     } else {
-        Err(format!("steps = {steps}: must be between 2 and {MAX_POINTS}"))
+        Err(format!(
+            "steps = {steps}: must be between 2 and {MAX_POINTS}"
+        ))
     }
 }
 
 /// The restoring-force curve over offsets `from`..`to` m (`steps` points),
 /// the buoy held at its equilibrium height.
-pub fn restoring_curve(s: &Scenario, from: f64, to: f64, steps: usize) -> Result<Vec<RestoringPoint>, String> {
+pub fn restoring_curve(
+    s: &Scenario,
+    from: f64,
+    to: f64,
+    steps: usize,
+) -> Result<Vec<RestoringPoint>, String> {
     check_points(steps)?;
     if !(from.is_finite() && to.is_finite() && from.abs() <= 1e4 && to.abs() <= 1e4) {
-        return Err(format!("offsets {from} to {to} m: must be finite, within ±10 000 m"));
+        return Err(format!(
+            "offsets {from} to {to} m: must be finite, within ±10 000 m"
+        ));
     }
     let eq = static_report(s).map_err(|e| e.to_string())?;
     (0..steps)
         .map(|i| {
             let offset = from + (to - from) * i as f64 / (steps - 1) as f64;
-            let r = static_report(&held_at(s, eq.body.x + offset, eq.body.z)).map_err(|e| format!("at offset {offset:.3} m: {e}"))?;
+            let r = static_report(&held_at(s, eq.body.x + offset, eq.body.z))
+                .map_err(|e| format!("at offset {offset:.3} m: {e}"))?;
             let line_fx: Vec<f64> = r.lines.iter().map(|l| l.fairlead_force[0]).collect();
-            Ok(RestoringPoint { offset, fx: line_fx.iter().sum(), fz: r.lines.iter().map(|l| l.fairlead_force[1]).sum(), line_fx })
+            Ok(RestoringPoint {
+                offset,
+                fx: line_fx.iter().sum(),
+                fz: r.lines.iter().map(|l| l.fairlead_force[1]).sum(),
+                line_fx,
+            })
         })
         .collect()
 }
@@ -75,18 +94,35 @@ pub fn restoring_curve(s: &Scenario, from: f64, to: f64, steps: usize) -> Result
 /// Line `line`'s load–excursion curve in still water: `steps` scopes across
 /// the range where it touches down (Appendix A), its fairlead at its
 /// equilibrium height above its anchor.
-pub fn load_excursion(s: &Scenario, line: usize, steps: usize) -> Result<Vec<ExcursionPoint>, String> {
+pub fn load_excursion(
+    s: &Scenario,
+    line: usize,
+    steps: usize,
+) -> Result<Vec<ExcursionPoint>, String> {
     check_points(steps)?;
-    let l = s.lines.get(line).ok_or_else(|| format!("line {} does not exist (the scenario has {})", line + 1, s.lines.len()))?;
+    let l = s.lines.get(line).ok_or_else(|| {
+        format!(
+            "line {} does not exist (the scenario has {})",
+            line + 1,
+            s.lines.len()
+        )
+    })?;
     let eq = static_report(s).map_err(|e| e.to_string())?;
     let fairlead = eq.lines[line].nodes[0];
     let height = fairlead[1] - l.anchor[1];
     let env = &s.environment;
     let weight = (l.mass_per_length - env.water_density * l.area()) * env.gravity;
     if weight <= 0.0 || height <= 0.0 {
-        return Err(format!("line {}: a touchdown curve needs a line heavier than water below its fairlead", line + 1));
+        return Err(format!(
+            "line {}: a touchdown curve needs a line heavier than water below its fairlead",
+            line + 1
+        ));
     }
-    let cat = TouchdownCatenary { length: l.length, weight, height };
+    let cat = TouchdownCatenary {
+        length: l.length,
+        weight,
+        height,
+    };
     let (lo, hi) = cat.scope_range();
     if !(lo > 0.0) {
         return Err(format!("line {}: at {:.1} m it is no longer than its fairlead is high ({height:.1} m), so it never touches down", line + 1, l.length));
@@ -98,7 +134,11 @@ pub fn load_excursion(s: &Scenario, line: usize, steps: usize) -> Result<Vec<Exc
     alone.current.speed = 0.0;
     alone.current.profile.clear();
     alone.waves = Default::default();
-    let side = if fairlead[0] >= l.anchor[0] { 1.0 } else { -1.0 };
+    let side = if fairlead[0] >= l.anchor[0] {
+        1.0
+    } else {
+        -1.0
+    };
     (0..steps)
         .map(|i| {
             // Inside the touchdown range, short of its ends: near the slack
@@ -108,8 +148,13 @@ pub fn load_excursion(s: &Scenario, line: usize, steps: usize) -> Result<Vec<Exc
             let closed_form = cat.horizontal_force(scope).map_err(|e| e.to_string())?;
             let x = l.anchor[0] + side * scope - l.attachment[0];
             let z = l.anchor[1] + height - l.attachment[1];
-            let r = static_report(&held_at(&alone, x, z)).map_err(|e| format!("at scope {scope:.2} m: {e}"))?;
-            Ok(ExcursionPoint { scope, closed_form, lumped: (r.lines[0].fairlead_force[0]).abs() })
+            let r = static_report(&held_at(&alone, x, z))
+                .map_err(|e| format!("at scope {scope:.2} m: {e}"))?;
+            Ok(ExcursionPoint {
+                scope,
+                closed_form,
+                lumped: (r.lines[0].fairlead_force[0]).abs(),
+            })
         })
         .collect()
 }

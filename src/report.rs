@@ -6,8 +6,8 @@ use serde::Serialize;
 
 use crate::physics::System;
 use crate::scenario::Scenario;
-use crate::solve::{initial_guess, solve_static, StaticOptions};
 use crate::simulation::SimError;
+use crate::solve::{initial_guess, solve_static, StaticOptions};
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BodyPose {
@@ -44,8 +44,18 @@ pub struct StaticReport {
 pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
     scenario.validate().map_err(SimError::Invalid)?;
     let system = System::new(scenario);
-    let sol = solve_static(&system, &initial_guess(&system, system.nominal_pose()), false, StaticOptions::default())?;
-    Ok(describe(system.still_water(), &sol.state, sol.iterations, sol.residual))
+    let sol = solve_static(
+        &system,
+        &initial_guess(&system, system.nominal_pose()),
+        false,
+        StaticOptions::default(),
+    )?;
+    Ok(describe(
+        system.still_water(),
+        &sol.state,
+        sol.iterations,
+        sol.residual,
+    ))
 }
 
 /// Summary of a static state `x` of `system`.
@@ -68,5 +78,14 @@ pub fn describe(mut system: System, x: &[f64], iterations: usize, residual: f64)
             }
         })
         .collect();
-    StaticReport { body: BodyPose { x: pose.x, z: pose.y, theta: pose.z }, lines, iterations, residual }
+    StaticReport {
+        body: BodyPose {
+            x: pose.x,
+            z: pose.y,
+            theta: pose.z,
+        },
+        lines,
+        iterations,
+        residual,
+    }
 }

@@ -102,7 +102,11 @@ impl Stats {
             return None;
         }
         let n = values.len() as f64;
-        let (min, max, sum) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |(a, b, s), &v| (a.min(v), b.max(v), s + v));
+        let (min, max, sum) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY, 0.0), |(a, b, s), &v| {
+                (a.min(v), b.max(v), s + v)
+            });
         let mean = sum / n;
         let std = (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
         // Peaks between up-crossings of the mean.
@@ -126,7 +130,14 @@ impl Stats {
             let top = &peaks[..cycles / 3];
             top.iter().sum::<f64>() / top.len() as f64
         };
-        Some(Stats { min, max, mean, std, peak_third, cycles })
+        Some(Stats {
+            min,
+            max,
+            mean,
+            std,
+            peak_third,
+            cycles,
+        })
     }
 }
 
@@ -162,10 +173,18 @@ impl Results {
             let fair = loads.force[0];
             let anchor = loads.force[n + 1];
             series.top_tension.push(loads.top_tension);
-            for (s, v) in series.fairlead.iter_mut().zip([fair.x, fair.y, fair.norm()]) {
+            for (s, v) in series
+                .fairlead
+                .iter_mut()
+                .zip([fair.x, fair.y, fair.norm()])
+            {
                 s.push(v);
             }
-            for (s, v) in series.anchor.iter_mut().zip([anchor.x, anchor.y, anchor.norm()]) {
+            for (s, v) in series
+                .anchor
+                .iter_mut()
+                .zip([anchor.x, anchor.y, anchor.norm()])
+            {
                 s.push(v);
             }
             series.seabed_nodes.push(loads.seabed_nodes as f64);
@@ -174,7 +193,8 @@ impl Results {
                 self.frames.push(p.x as f32);
                 self.frames.push(p.y as f32);
             }
-            self.tensions.extend(loads.tension.iter().map(|&v| v as f32));
+            self.tensions
+                .extend(loads.tension.iter().map(|&v| v as f32));
         }
     }
 
@@ -200,13 +220,18 @@ impl Results {
 
     /// The segment of line `line` broken by time `t`, if any.
     pub fn broken_segment(&self, line: usize, t: f64) -> Option<usize> {
-        self.breaks.iter().find(|b| b.line == line && b.time <= t).map(|b| b.segment)
+        self.breaks
+            .iter()
+            .find(|b| b.line == line && b.time <= t)
+            .map(|b| b.segment)
     }
 
     /// The largest axial force any segment of line `line` carried at the
     /// outputs (N).
     pub fn max_segment_tension(&self, line: usize) -> f64 {
-        (0..self.len()).flat_map(|i| self.segment_tensions(i, line).iter().map(|&v| f64::from(v))).fold(0.0, f64::max)
+        (0..self.len())
+            .flat_map(|i| self.segment_tensions(i, line).iter().map(|&v| f64::from(v)))
+            .fold(0.0, f64::max)
     }
 
     /// Positions (x, z) of line `line`'s points at output `index`.
@@ -220,17 +245,37 @@ impl Results {
     pub fn segment_tensions(&self, index: usize, line: usize) -> &[f32] {
         let segments = |n: usize| n - 1;
         let stride: usize = self.points_per_line.iter().map(|&n| segments(n)).sum();
-        let start = index * stride + self.points_per_line[..line].iter().map(|&n| segments(n)).sum::<usize>();
+        let start = index * stride
+            + self.points_per_line[..line]
+                .iter()
+                .map(|&n| segments(n))
+                .sum::<usize>();
         &self.tensions[start..start + segments(self.points_per_line[line])]
     }
 
     /// Every recorded scalar series, named, in CSV order.
     pub fn columns(&self) -> Vec<Column<'_>> {
         let mut cols = vec![
-            Column { name: "t".into(), unit: "s", values: &self.time },
-            Column { name: "x".into(), unit: "m", values: &self.body[0] },
-            Column { name: "z".into(), unit: "m", values: &self.body[1] },
-            Column { name: "theta".into(), unit: "rad", values: &self.body[2] },
+            Column {
+                name: "t".into(),
+                unit: "s",
+                values: &self.time,
+            },
+            Column {
+                name: "x".into(),
+                unit: "m",
+                values: &self.body[0],
+            },
+            Column {
+                name: "z".into(),
+                unit: "m",
+                values: &self.body[1],
+            },
+            Column {
+                name: "theta".into(),
+                unit: "rad",
+                values: &self.body[2],
+            },
         ];
         for (i, l) in self.lines.iter().enumerate() {
             let p = format!("line{}_", i + 1);
@@ -246,7 +291,11 @@ impl Results {
                 ("slack_segments", "count", &l.slack_segments),
             ];
             for (name, unit, values) in named {
-                cols.push(Column { name: format!("{p}{name}"), unit, values });
+                cols.push(Column {
+                    name: format!("{p}{name}"),
+                    unit,
+                    values,
+                });
             }
         }
         cols
@@ -267,13 +316,18 @@ impl Results {
 
     pub fn to_csv(&self) -> String {
         let mut buf = Vec::new();
-        self.write_csv(&mut buf).expect("writing CSV to memory cannot fail");
+        self.write_csv(&mut buf)
+            .expect("writing CSV to memory cannot fail");
         String::from_utf8(buf).expect("CSV of numbers is UTF-8")
     }
 
     /// Min, max and mean of every column but time, keyed by CSV header.
     pub fn statistics(&self) -> Vec<(String, Stats)> {
-        self.columns().iter().skip(1).filter_map(|c| Stats::of(c.values).map(|s| (c.header(), s))).collect()
+        self.columns()
+            .iter()
+            .skip(1)
+            .filter_map(|c| Stats::of(c.values).map(|s| (c.header(), s)))
+            .collect()
     }
 }
 
@@ -284,13 +338,24 @@ mod tests {
     #[test]
     fn statistics_of_a_sine_and_of_mixed_cycles() {
         // 10 + 3 sin(2π t/5) sampled finely over 100 s: σ = 3/√2, every peak 13.
-        let sine: Vec<f64> = (0..10_000).map(|i| 10.0 + 3.0 * (std::f64::consts::TAU * i as f64 * 0.01 / 5.0).sin()).collect();
+        let sine: Vec<f64> = (0..10_000)
+            .map(|i| 10.0 + 3.0 * (std::f64::consts::TAU * i as f64 * 0.01 / 5.0).sin())
+            .collect();
         let s = Stats::of(&sine).unwrap();
-        assert!((s.mean - 10.0).abs() < 1e-3 && (s.std - 3.0 / 2f64.sqrt()).abs() < 1e-3, "{s:?}");
-        assert!((s.peak_third - 13.0).abs() < 1e-3 && s.cycles == 19, "{s:?}");
+        assert!(
+            (s.mean - 10.0).abs() < 1e-3 && (s.std - 3.0 / 2f64.sqrt()).abs() < 1e-3,
+            "{s:?}"
+        );
+        assert!(
+            (s.peak_third - 13.0).abs() < 1e-3 && s.cycles == 19,
+            "{s:?}"
+        );
         // Cycles peaking at 1, 2, …, 9 around a mean near 0 (the last closed
         // by a final up-crossing): the highest third is 7, 8, 9.
-        let mixed: Vec<f64> = (1..=9).flat_map(|p| [-p as f64, p as f64]).chain([-1.0, 0.5]).collect();
+        let mixed: Vec<f64> = (1..=9)
+            .flat_map(|p| [-p as f64, p as f64])
+            .chain([-1.0, 0.5])
+            .collect();
         let m = Stats::of(&mixed).unwrap();
         assert_eq!(m.cycles, 9, "{m:?}");
         assert!((m.peak_third - 8.0).abs() < 1e-12 && m.max == 9.0, "{m:?}");

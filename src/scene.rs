@@ -37,7 +37,12 @@ impl View {
         let visible = height / pixels_per_metre;
         let spare = visible - span[1];
         let centre_z = min[1] - 0.3 * spare + visible / 2.0;
-        View { centre: [(min[0] + max[0]) / 2.0, centre_z], pixels_per_metre, width, height }
+        View {
+            centre: [(min[0] + max[0]) / 2.0, centre_z],
+            pixels_per_metre,
+            width,
+            height,
+        }
     }
 
     /// Clip-space position of a world point.
@@ -51,7 +56,10 @@ impl View {
     /// Screen pixel (from the top left) of a world point.
     pub fn pixel(&self, x: f64, z: f64) -> [f64; 2] {
         let c = self.clip(x, z);
-        [(f64::from(c[0]) + 1.0) * self.width / 2.0, (1.0 - f64::from(c[1])) * self.height / 2.0]
+        [
+            (f64::from(c[0]) + 1.0) * self.width / 2.0,
+            (1.0 - f64::from(c[1])) * self.height / 2.0,
+        ]
     }
 
     /// World point under a screen pixel.
@@ -64,8 +72,14 @@ impl View {
 
     /// Visible world rectangle: (min, max).
     pub fn bounds(&self) -> ([f64; 2], [f64; 2]) {
-        let (hw, hh) = (self.width / 2.0 / self.pixels_per_metre, self.height / 2.0 / self.pixels_per_metre);
-        ([self.centre[0] - hw, self.centre[1] - hh], [self.centre[0] + hw, self.centre[1] + hh])
+        let (hw, hh) = (
+            self.width / 2.0 / self.pixels_per_metre,
+            self.height / 2.0 / self.pixels_per_metre,
+        );
+        (
+            [self.centre[0] - hw, self.centre[1] - hh],
+            [self.centre[0] + hw, self.centre[1] + hh],
+        )
     }
 
     /// Zooms by `factor` keeping the world point under pixel (px, py) fixed.
@@ -99,12 +113,21 @@ const VIRIDIS: [[f32; 3]; 9] = [
 
 /// The colour of `v` in 0..1 (clamped) on the tension map.
 pub fn tension_colour(v: f64) -> [f32; 4] {
-    let v = if v.is_finite() { v.clamp(0.0, 1.0) } else { 0.0 };
+    let v = if v.is_finite() {
+        v.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let f = v * (VIRIDIS.len() - 1) as f64;
     let i = (f.floor() as usize).min(VIRIDIS.len() - 2);
     let a = (f - i as f64) as f32;
     let (c0, c1) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    [c0[0] + a * (c1[0] - c0[0]), c0[1] + a * (c1[1] - c0[1]), c0[2] + a * (c1[2] - c0[2]), 1.0]
+    [
+        c0[0] + a * (c1[0] - c0[0]),
+        c0[1] + a * (c1[1] - c0[1]),
+        c0[2] + a * (c1[2] - c0[2]),
+        1.0,
+    ]
 }
 
 const SKY_TOP: [f32; 4] = [0.62, 0.80, 0.95, 1.0];
@@ -148,7 +171,10 @@ struct Mesh<'v> {
 impl Mesh<'_> {
     fn tri(&mut self, p: [[f64; 2]; 3], c: [[f32; 4]; 3]) {
         for k in 0..3 {
-            self.out.push(Vertex { position: self.view.clip(p[k][0], p[k][1]), color: c[k] });
+            self.out.push(Vertex {
+                position: self.view.clip(p[k][0], p[k][1]),
+                color: c[k],
+            });
         }
     }
 
@@ -166,7 +192,15 @@ impl Mesh<'_> {
             return;
         }
         let (nx, ny) = (-dy / len * w / 2.0, dx / len * w / 2.0);
-        self.quad([[a[0] + nx, a[1] + ny], [b[0] + nx, b[1] + ny], [b[0] - nx, b[1] - ny], [a[0] - nx, a[1] - ny]], [c; 4]);
+        self.quad(
+            [
+                [a[0] + nx, a[1] + ny],
+                [b[0] + nx, b[1] + ny],
+                [b[0] - nx, b[1] - ny],
+                [a[0] - nx, a[1] - ny],
+            ],
+            [c; 4],
+        );
     }
 
     /// A filled regular octagon of radius r (m).
@@ -194,7 +228,15 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     let top = hi[1].max(sea.depth + 1.0);
 
     // Sky, down to below the deepest trough.
-    mesh.quad([[lo[0], sea.depth - 20.0], [hi[0], sea.depth - 20.0], [hi[0], top], [lo[0], top]], [SKY_HORIZON, SKY_HORIZON, SKY_TOP, SKY_TOP]);
+    mesh.quad(
+        [
+            [lo[0], sea.depth - 20.0],
+            [hi[0], sea.depth - 20.0],
+            [hi[0], top],
+            [lo[0], top],
+        ],
+        [SKY_HORIZON, SKY_HORIZON, SKY_TOP, SKY_TOP],
+    );
 
     // Water column under the instantaneous surface, in vertical strips.
     let strips = 240;
@@ -207,11 +249,22 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     for i in 1..=strips {
         let x = lo[0] + (hi[0] - lo[0]) * i as f64 / strips as f64;
         let z = sea.surface(x, t);
-        mesh.quad([[prev.0, 0.0], [x, 0.0], [x, z], [prev.0, prev.1]], [shade(0.0), shade(0.0), shade(z), shade(prev.1)]);
+        mesh.quad(
+            [[prev.0, 0.0], [x, 0.0], [x, z], [prev.0, prev.1]],
+            [shade(0.0), shade(0.0), shade(z), shade(prev.1)],
+        );
         prev = (x, z);
     }
     // The seabed.
-    mesh.quad([[lo[0], bottom - 1.0], [hi[0], bottom - 1.0], [hi[0], 0.0], [lo[0], 0.0]], [SEABED_DEEP, SEABED_DEEP, SEABED, SEABED]);
+    mesh.quad(
+        [
+            [lo[0], bottom - 1.0],
+            [hi[0], bottom - 1.0],
+            [hi[0], 0.0],
+            [lo[0], 0.0],
+        ],
+        [SEABED_DEEP, SEABED_DEEP, SEABED, SEABED],
+    );
 
     // Current arrows at three heights, where there is a current.
     if !sea.current.is_zero() {
@@ -225,7 +278,14 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
                 let tip = [x + length, z];
                 mesh.segment([x, z], tip, 2.0 * px, ARROW);
                 let back = -length.signum() * 8.0 * px;
-                mesh.tri([tip, [tip[0] + back, z + 4.0 * px], [tip[0] + back, z - 4.0 * px]], [ARROW; 3]);
+                mesh.tri(
+                    [
+                        tip,
+                        [tip[0] + back, z + 4.0 * px],
+                        [tip[0] + back, z - 4.0 * px],
+                    ],
+                    [ARROW; 3],
+                );
             }
         }
     }
@@ -242,15 +302,28 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
         let [gx, gz, theta] = g.body;
         let (s, c) = theta.sin_cos();
         let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
-        let (r, base, lid) = (input.buoy_diameter / 2.0, -input.buoy_gk, input.buoy_height - input.buoy_gk);
-        let outline = [corner(-r, base), corner(r, base), corner(r, lid), corner(-r, lid)];
+        let (r, base, lid) = (
+            input.buoy_diameter / 2.0,
+            -input.buoy_gk,
+            input.buoy_height - input.buoy_gk,
+        );
+        let outline = [
+            corner(-r, base),
+            corner(r, base),
+            corner(r, lid),
+            corner(-r, lid),
+        ];
         for k in 0..4 {
             mesh.segment(outline[k], outline[(k + 1) % 4], 2.0 * px, GHOST);
         }
     }
 
     // Lines: thick strokes coloured by segment tension, then masses, then anchors.
-    let scale = if input.tension_scale > 0.0 { input.tension_scale } else { 1.0 };
+    let scale = if input.tension_scale > 0.0 {
+        input.tension_scale
+    } else {
+        1.0
+    };
     for line in &input.frame.lines {
         for (j, w) in line.points.windows(2).enumerate() {
             if line.broken == Some(j + 1) {
@@ -270,7 +343,14 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
         }
         if let Some(a) = line.points.last() {
             let s = 7.0 * px;
-            mesh.tri([[a[0] - s, a[1] - s * 0.6], [a[0] + s, a[1] - s * 0.6], [a[0], a[1] + s]], [ANCHOR; 3]);
+            mesh.tri(
+                [
+                    [a[0] - s, a[1] - s * 0.6],
+                    [a[0] + s, a[1] - s * 0.6],
+                    [a[0], a[1] + s],
+                ],
+                [ANCHOR; 3],
+            );
         }
     }
 
@@ -278,10 +358,30 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     let [gx, gz, theta] = input.frame.body;
     let (s, c) = theta.sin_cos();
     let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
-    let (r, base, lid) = (input.buoy_diameter / 2.0, -input.buoy_gk, input.buoy_height - input.buoy_gk);
+    let (r, base, lid) = (
+        input.buoy_diameter / 2.0,
+        -input.buoy_gk,
+        input.buoy_height - input.buoy_gk,
+    );
     let e = 1.5 * px;
-    mesh.quad([corner(-r - e, base - e), corner(r + e, base - e), corner(r + e, lid + e), corner(-r - e, lid + e)], [BUOY_EDGE; 4]);
-    mesh.quad([corner(-r, base), corner(r, base), corner(r, lid), corner(-r, lid)], [BUOY; 4]);
+    mesh.quad(
+        [
+            corner(-r - e, base - e),
+            corner(r + e, base - e),
+            corner(r + e, lid + e),
+            corner(-r - e, lid + e),
+        ],
+        [BUOY_EDGE; 4],
+    );
+    mesh.quad(
+        [
+            corner(-r, base),
+            corner(r, base),
+            corner(r, lid),
+            corner(-r, lid),
+        ],
+        [BUOY; 4],
+    );
     // The waterline: where the horizontal surface at G, world height z_s,
     // crosses each side bx = ±r of the hull: gz + bx sin θ + bz cos θ = z_s.
     let zw = sea.surface(gx, t) - gz;
@@ -307,12 +407,18 @@ mod tests {
             assert!((w[0] - x).abs() < 1e-4 && (w[1] - z).abs() < 1e-4);
         }
         let (lo, hi) = v.bounds();
-        assert!(lo[0] <= -10.0 && lo[1] <= -5.0 && hi[0] >= 90.0 && hi[1] >= 60.0, "the fitted box is visible");
+        assert!(
+            lo[0] <= -10.0 && lo[1] <= -5.0 && hi[0] >= 90.0 && hi[1] >= 60.0,
+            "the fitted box is visible"
+        );
         // A wide box on a tall canvas: the spare height is above it.
         let tall = View::fit([0.0, 0.0], [100.0, 20.0], 400.0, 800.0);
         let (lo, hi) = tall.bounds();
         let (below, above) = (0.0 - lo[1], hi[1] - 20.0);
-        assert!(below > 0.0 && (above / below - 7.0 / 3.0).abs() < 1e-9, "more room above than below: {lo:?} {hi:?}");
+        assert!(
+            below > 0.0 && (above / below - 7.0 / 3.0).abs() < 1e-9,
+            "more room above than below: {lo:?} {hi:?}"
+        );
     }
 
     #[test]
@@ -332,6 +438,8 @@ mod tests {
         assert_eq!(tension_colour(7.0), tension_colour(1.0));
         // Lightness rises along the map.
         let lum = |c: [f32; 4]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
-        assert!((1..=20).all(|i| lum(tension_colour(i as f64 / 20.0)) > lum(tension_colour((i - 1) as f64 / 20.0))));
+        assert!((1..=20)
+            .all(|i| lum(tension_colour(i as f64 / 20.0))
+                > lum(tension_colour((i - 1) as f64 / 20.0))));
     }
 }

@@ -10,7 +10,10 @@ use nalgebra::Vector3;
 use crate::physics::System;
 use crate::results::{BreakCause, LineBreak, Results};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
-use crate::solve::{initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW, StaticError, StaticOptions};
+use crate::solve::{
+    initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW,
+    StaticError, StaticOptions,
+};
 
 /// Why a simulation could not start or go on.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -20,7 +23,11 @@ pub enum SimError {
     #[error(transparent)]
     Static(#[from] StaticError),
     #[error("the simulation diverged at t = {t:.3} s: {reason}. {hint}")]
-    Diverged { t: f64, reason: String, hint: String },
+    Diverged {
+        t: f64,
+        reason: String,
+        hint: String,
+    },
     #[error("the start state is not physical: {reason}. {hint}")]
     BadStart { reason: String, hint: String },
 }
@@ -109,12 +116,26 @@ impl Simulation {
         };
         let sv = &scenario.solver;
         let integrator: Box<dyn Integrator> = match sv.integrator {
-            IntegratorKind::Dopri5 => Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(sv.output_interval))),
+            IntegratorKind::Dopri5 => Box::new(DormandPrince::new(
+                2 * m,
+                sv.rtol,
+                sv.atol,
+                sv.max_step.min(sv.output_interval),
+            )),
             IntegratorKind::Rosenbrock => {
                 // Steps of more than a few radians of the slowest axial mode
                 // fool the error estimate (see RosenbrockW::AXIAL_STEP).
-                let omega = system.lines.iter().map(|l| l.lowest_axial_frequency(system.sea.density)).fold(0.0, f64::max);
-                Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)))
+                let omega = system
+                    .lines
+                    .iter()
+                    .map(|l| l.lowest_axial_frequency(system.sea.density))
+                    .fold(0.0, f64::max);
+                Box::new(RosenbrockW::new(
+                    2 * m,
+                    sv.rtol,
+                    sv.atol,
+                    sv.max_step.min(RosenbrockW::AXIAL_STEP / omega),
+                ))
             }
         };
         let mut sim = Simulation {
@@ -138,7 +159,8 @@ impl Simulation {
         if let Err((reason, hint)) = sim.check_state() {
             return Err(SimError::BadStart { reason, hint });
         }
-        sim.results.record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
+        sim.results
+            .record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
         Ok(sim)
     }
 
@@ -181,9 +203,16 @@ impl Simulation {
         if i < 3 {
             return "the buoy".into();
         }
-        let line = (0..self.system.lines.len()).rev().find(|&l| self.system.line_offset(l) <= i).unwrap_or(0);
+        let line = (0..self.system.lines.len())
+            .rev()
+            .find(|&l| self.system.line_offset(l) <= i)
+            .unwrap_or(0);
         let k = (i - self.system.line_offset(line)) / 2 + 1;
-        format!("mass {k} of line {} (\"{}\")", line + 1, self.scenario.lines[line].name)
+        format!(
+            "mass {k} of line {} (\"{}\")",
+            line + 1,
+            self.scenario.lines[line].name
+        )
     }
 
     /// Stops a run whose state has left physics: a runaway position or
@@ -219,12 +248,19 @@ impl Simulation {
             let node = |k: usize| nalgebra::Vector2::new(q[off + 2 * k], q[off + 2 * k + 1]);
             if let Some(k) = (0..line.n).find(|&k| node(k).y < -0.1 * depth) {
                 return Err((
-                    format!("{} sank {:.1} m into the seabed", self.coordinate_owner(off + 2 * k), -node(k).y),
-                    "The seabed is too soft for the line: raise environment.seabed.stiffness.".into(),
+                    format!(
+                        "{} sank {:.1} m into the seabed",
+                        self.coordinate_owner(off + 2 * k),
+                        -node(k).y
+                    ),
+                    "The seabed is too soft for the line: raise environment.seabed.stiffness."
+                        .into(),
                 ));
             }
             // Masses k − 1 and k (0-based) bound segment S(k+1); a broken one may part.
-            if let Some(k) = (1..line.n).find(|&k| line.broken != Some(k + 1) && (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length) {
+            if let Some(k) = (1..line.n).find(|&k| {
+                line.broken != Some(k + 1) && (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length
+            }) {
                 return Err((
                     format!("line {} (\"{}\") stretched to more than twice its length between masses {k} and {}", l + 1, self.scenario.lines[l].name, k + 1),
                     "It is too short for the distance it must span, or far too soft: lengthen it, move its anchor closer, or raise its modulus.".into(),
@@ -247,9 +283,16 @@ impl Simulation {
         }
         let end = self.scenario.solver.duration;
         let strides = self.integrator.strides_outputs();
-        let t_stop = if strides { end } else { self.output_time(self.next_output) };
+        let t_stop = if strides {
+            end
+        } else {
+            self.output_time(self.next_output)
+        };
         // Never past a line's break time.
-        let t_stop = self.next_break_time().filter(|&b| b > self.t).map_or(t_stop, |b| t_stop.min(b));
+        let t_stop = self
+            .next_break_time()
+            .filter(|&b| b > self.t)
+            .map_or(t_stop, |b| t_stop.min(b));
         self.last_good.copy_from_slice(&self.x);
         let t_before = self.t;
         let failure = match self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop) {
@@ -267,13 +310,18 @@ impl Simulation {
         if let Some((reason, hint)) = failure {
             self.x.copy_from_slice(&self.last_good);
             self.t = t_before;
-            self.status = Status::Failed(SimError::Diverged { t: t_before, reason, hint });
+            self.status = Status::Failed(SimError::Diverged {
+                t: t_before,
+                reason,
+                hint,
+            });
             return &self.status;
         }
         if strides {
             self.record_within(t_before);
         } else if self.t >= self.output_time(self.next_output) {
-            self.results.record(&mut self.system, self.t, &self.x, &mut self.scratch);
+            self.results
+                .record(&mut self.system, self.t, &self.x, &mut self.scratch);
             self.next_output += 1;
         }
         self.break_lines();
@@ -285,7 +333,13 @@ impl Simulation {
 
     /// The earliest break time of a line still whole.
     fn next_break_time(&self) -> Option<f64> {
-        self.scenario.lines.iter().zip(&self.system.lines).filter(|(_, m)| m.broken.is_none()).filter_map(|(l, _)| l.break_time).reduce(f64::min)
+        self.scenario
+            .lines
+            .iter()
+            .zip(&self.system.lines)
+            .filter(|(_, m)| m.broken.is_none())
+            .filter_map(|(l, _)| l.break_time)
+            .reduce(f64::min)
     }
 
     /// Breaks every whole line whose break time has come (at its top
@@ -293,14 +347,21 @@ impl Simulation {
     /// load (there), at the state just reached; records each break.
     fn break_lines(&mut self) {
         let whole = |sim: &Self, i: usize| sim.system.lines[i].broken.is_none();
-        let by_load = (0..self.scenario.lines.len()).any(|i| whole(self, i) && self.scenario.lines[i].breaking_load.is_some());
-        let by_time = (0..self.scenario.lines.len()).any(|i| whole(self, i) && self.scenario.lines[i].break_time.is_some_and(|b| self.t >= b));
+        let by_load = (0..self.scenario.lines.len())
+            .any(|i| whole(self, i) && self.scenario.lines[i].breaking_load.is_some());
+        let by_time = (0..self.scenario.lines.len()).any(|i| {
+            whole(self, i)
+                && self.scenario.lines[i]
+                    .break_time
+                    .is_some_and(|b| self.t >= b)
+        });
         if !by_load && !by_time {
             return;
         }
         let m = self.system.dof();
         self.scratch.resize(m, 0.0);
-        self.system.generalized_forces(self.t, &self.x, &mut self.scratch);
+        self.system
+            .generalized_forces(self.t, &self.x, &mut self.scratch);
         let mut any = false;
         for i in 0..self.scenario.lines.len() {
             if !whole(self, i) {
@@ -311,12 +372,21 @@ impl Simulation {
             let event = if line.break_time.is_some_and(|b| self.t >= b) {
                 Some((1, tensions[0], BreakCause::Time))
             } else if let Some(mbl) = line.breaking_load {
-                tensions.iter().position(|&f| f > mbl).map(|k| (k + 1, tensions[k], BreakCause::Overload))
+                tensions
+                    .iter()
+                    .position(|&f| f > mbl)
+                    .map(|k| (k + 1, tensions[k], BreakCause::Overload))
             } else {
                 None
             };
             if let Some((segment, tension, cause)) = event {
-                self.results.breaks.push(LineBreak { line: i, time: self.t, segment, tension, cause });
+                self.results.breaks.push(LineBreak {
+                    line: i,
+                    time: self.t,
+                    segment,
+                    tension,
+                    cause,
+                });
                 self.system.break_line(i, segment);
                 any = true;
             }
@@ -337,27 +407,40 @@ impl Simulation {
         while self.next_output_due(t1) {
             let tk = self.output_time(self.next_output);
             if tk >= t1 || h <= 0.0 {
-                self.results.record(&mut self.system, t1, &self.x, &mut self.scratch);
+                self.results
+                    .record(&mut self.system, t1, &self.x, &mut self.scratch);
             } else {
                 if !slopes {
-                    self.system.derivatives(t0, &self.last_good, &mut self.slope_before);
+                    self.system
+                        .derivatives(t0, &self.last_good, &mut self.slope_before);
                     self.system.derivatives(t1, &self.x, &mut self.slope_after);
                     slopes = true;
                 }
                 let s = (tk - t0) / h;
-                let (h00, h10, h01, h11) = (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
+                let (h00, h10, h01, h11) = (
+                    2.0 * s * s * s - 3.0 * s * s + 1.0,
+                    s * s * s - 2.0 * s * s + s,
+                    -2.0 * s * s * s + 3.0 * s * s,
+                    s * s * s - s * s,
+                );
                 for i in 0..self.x.len() {
-                    self.between[i] = h00 * self.last_good[i] + h10 * h * self.slope_before[i] + h01 * self.x[i] + h11 * h * self.slope_after[i];
+                    self.between[i] = h00 * self.last_good[i]
+                        + h10 * h * self.slope_before[i]
+                        + h01 * self.x[i]
+                        + h11 * h * self.slope_after[i];
                 }
-                self.results.record(&mut self.system, tk, &self.between, &mut self.scratch);
+                self.results
+                    .record(&mut self.system, tk, &self.between, &mut self.scratch);
             }
             self.next_output += 1;
         }
     }
 
     fn next_output_due(&self, t: f64) -> bool {
-        let last = (self.scenario.solver.duration / self.scenario.solver.output_interval).ceil() as usize;
-        self.next_output <= last && self.output_time(self.next_output) <= t + 1e-9 * t.abs().max(1.0)
+        let last =
+            (self.scenario.solver.duration / self.scenario.solver.output_interval).ceil() as usize;
+        self.next_output <= last
+            && self.output_time(self.next_output) <= t + 1e-9 * t.abs().max(1.0)
     }
 
     /// Advances until simulated time `t_target` (capped at the duration),
@@ -374,28 +457,50 @@ impl Simulation {
     /// current state, for drawing.
     pub fn live_frame(&mut self) -> Frame {
         self.scratch.resize(self.system.dof(), 0.0);
-        self.system.generalized_forces(self.t, &self.x, &mut self.scratch);
+        self.system
+            .generalized_forces(self.t, &self.x, &mut self.scratch);
         let pose = self.system.body_pose(self.t, &self.x);
         let lines = (0..self.system.lines.len())
             .map(|i| LineFrame {
-                points: self.system.line_points(i).iter().map(|p| [p.x, p.y]).collect(),
+                points: self
+                    .system
+                    .line_points(i)
+                    .iter()
+                    .map(|p| [p.x, p.y])
+                    .collect(),
                 tension: self.system.line_loads(i).tension.clone(),
                 broken: self.system.lines[i].broken,
             })
             .collect();
-        Frame { t: self.t, body: [pose.x, pose.y, pose.z], lines }
+        Frame {
+            t: self.t,
+            body: [pose.x, pose.y, pose.z],
+            lines,
+        }
     }
 
     /// The recorded frame at output `index` of `results`.
     pub fn recorded_frame(r: &Results, index: usize) -> Frame {
         let lines = (0..r.lines.len())
             .map(|l| LineFrame {
-                points: r.frame(index, l).chunks(2).map(|p| [f64::from(p[0]), f64::from(p[1])]).collect(),
-                tension: r.segment_tensions(index, l).iter().map(|&v| f64::from(v)).collect(),
+                points: r
+                    .frame(index, l)
+                    .chunks(2)
+                    .map(|p| [f64::from(p[0]), f64::from(p[1])])
+                    .collect(),
+                tension: r
+                    .segment_tensions(index, l)
+                    .iter()
+                    .map(|&v| f64::from(v))
+                    .collect(),
                 broken: r.broken_segment(l, r.time[index]),
             })
             .collect();
-        Frame { t: r.time[index], body: [r.body[0][index], r.body[1][index], r.body[2][index]], lines }
+        Frame {
+            t: r.time[index],
+            body: [r.body[0][index], r.body[1][index], r.body[2][index]],
+            lines,
+        }
     }
 
     /// Runs to the end of the scenario's duration.

@@ -35,7 +35,11 @@ pub enum SweepError {
     #[error("sweep: {0}")]
     Spec(String),
     #[error("sweep: at {path} = {value}: {message}")]
-    Case { path: String, value: f64, message: String },
+    Case {
+        path: String,
+        value: f64,
+        message: String,
+    },
 }
 
 impl Sweep {
@@ -43,13 +47,22 @@ impl Sweep {
     pub fn validate(&self, base: &Scenario) -> Result<(), SweepError> {
         // The span too: -1e308 to 1e308 would step by infinity.
         if !self.from.is_finite() || !self.to.is_finite() || !(self.to - self.from).is_finite() {
-            return Err(SweepError::Spec(format!("the range {:?} to {:?} must be finite numbers a finite distance apart", self.from, self.to)));
+            return Err(SweepError::Spec(format!(
+                "the range {:?} to {:?} must be finite numbers a finite distance apart",
+                self.from, self.to
+            )));
         }
         if !(self.after >= 0.0 && self.after < base.solver.duration) {
-            return Err(SweepError::Spec(format!("after = {}: must be from 0 to less than the duration, {} s", self.after, base.solver.duration)));
+            return Err(SweepError::Spec(format!(
+                "after = {}: must be from 0 to less than the duration, {} s",
+                self.after, base.solver.duration
+            )));
         }
         if self.steps < 1 || self.steps > MAX_CASES {
-            return Err(SweepError::Spec(format!("steps = {}: must be between 1 and {MAX_CASES}", self.steps)));
+            return Err(SweepError::Spec(format!(
+                "steps = {}: must be between 1 and {MAX_CASES}",
+                self.steps
+            )));
         }
         let mut probe = serde_json::to_value(base).expect("a scenario serialises");
         set_path(&mut probe, &self.path, self.from).map_err(SweepError::Spec)
@@ -60,7 +73,9 @@ impl Sweep {
         if self.steps <= 1 {
             return vec![self.from];
         }
-        (0..self.steps).map(|i| self.from + (self.to - self.from) * i as f64 / (self.steps - 1) as f64).collect()
+        (0..self.steps)
+            .map(|i| self.from + (self.to - self.from) * i as f64 / (self.steps - 1) as f64)
+            .collect()
     }
 
     /// The scenario of one case: `base` with the field set to `value`,
@@ -68,9 +83,14 @@ impl Sweep {
     pub fn case(&self, base: &Scenario, value: f64) -> Result<Scenario, SweepError> {
         let mut json = serde_json::to_value(base).expect("a scenario serialises");
         set_path(&mut json, &self.path, value).map_err(SweepError::Spec)?;
-        let case_err = |message: String| SweepError::Case { path: self.path.clone(), value, message };
+        let case_err = |message: String| SweepError::Case {
+            path: self.path.clone(),
+            value,
+            message,
+        };
         let s: Scenario = serde_json::from_value(json).map_err(|e| case_err(e.to_string()))?;
-        s.validate().map_err(|p| case_err(ScenarioError::Invalid(p).to_string()))?;
+        s.validate()
+            .map_err(|p| case_err(ScenarioError::Invalid(p).to_string()))?;
         Ok(s)
     }
 }
@@ -82,21 +102,33 @@ fn set_path(v: &mut Value, path: &str, value: f64) -> Result<(), String> {
     for piece in path.split('.') {
         let (name, rest) = piece.split_once('[').map_or((piece, ""), |(n, r)| (n, r));
         if name.is_empty() && rest.is_empty() {
-            return Err(format!("{path:?} is not a field path (e.g. lines[0].length)"));
+            return Err(format!(
+                "{path:?} is not a field path (e.g. lines[0].length)"
+            ));
         }
         if !name.is_empty() {
             parts.push(Part::Field(name.to_string()));
         }
         for idx in rest.split('[').filter(|s| !s.is_empty()) {
-            let idx = idx.strip_suffix(']').ok_or_else(|| format!("{path:?}: unclosed ["))?;
-            parts.push(if idx == "*" { Part::Every } else { Part::Index(idx.parse().map_err(|_| format!("{path:?}: {idx:?} is not an index"))?) });
+            let idx = idx
+                .strip_suffix(']')
+                .ok_or_else(|| format!("{path:?}: unclosed ["))?;
+            parts.push(if idx == "*" {
+                Part::Every
+            } else {
+                Part::Index(
+                    idx.parse()
+                        .map_err(|_| format!("{path:?}: {idx:?} is not an index"))?,
+                )
+            });
         }
     }
     // Whole values as integers, so that counts (masses, components) take them.
     let number = if value.fract() == 0.0 && value.abs() < 9.0e15 {
         serde_json::Number::from(value as i64)
     } else {
-        serde_json::Number::from_f64(value).ok_or_else(|| format!("{value} is not a finite number"))?
+        serde_json::Number::from_f64(value)
+            .ok_or_else(|| format!("{value} is not a finite number"))?
     };
     set_parts(v, &parts, &Value::Number(number), path)
 }
@@ -119,15 +151,21 @@ fn set_parts(v: &mut Value, parts: &[Part], value: &Value, path: &str) -> Result
     };
     match (first, v) {
         (Part::Field(name), Value::Object(map)) => {
-            let child = map.get_mut(name).ok_or_else(|| format!("{path}: the scenario has no field {name:?}"))?;
+            let child = map
+                .get_mut(name)
+                .ok_or_else(|| format!("{path}: the scenario has no field {name:?}"))?;
             set_parts(child, rest, value, path)
         }
         (Part::Index(i), Value::Array(items)) => {
             let n = items.len();
-            let child = items.get_mut(*i).ok_or_else(|| format!("{path}: index {i} is past the end ({n} items)"))?;
+            let child = items
+                .get_mut(*i)
+                .ok_or_else(|| format!("{path}: index {i} is past the end ({n} items)"))?;
             set_parts(child, rest, value, path)
         }
-        (Part::Every, Value::Array(items)) => items.iter_mut().try_for_each(|child| set_parts(child, rest, value, path)),
+        (Part::Every, Value::Array(items)) => items
+            .iter_mut()
+            .try_for_each(|child| set_parts(child, rest, value, path)),
         _ => Err(format!("{path} does not name a number in the scenario")),
     }
 }
@@ -156,13 +194,23 @@ impl CaseResult {
         let pick = |v: &[f64]| keep.iter().map(|&i| v[i]).collect::<Vec<f64>>();
         let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
-        let mean = |v: &[f64]| if v.is_empty() { f64::NAN } else { v.iter().sum::<f64>() / v.len() as f64 };
+        let mean = |v: &[f64]| {
+            if v.is_empty() {
+                f64::NAN
+            } else {
+                v.iter().sum::<f64>() / v.len() as f64
+            }
+        };
         let x0 = r.body[0].first().copied().unwrap_or(0.0);
         let (x, z) = (pick(&r.body[0]), pick(&r.body[1]));
         CaseResult {
             value,
             max_tension: r.lines.iter().map(|l| max(&pick(&l.top_tension))).collect(),
-            mean_tension: r.lines.iter().map(|l| mean(&pick(&l.top_tension))).collect(),
+            mean_tension: r
+                .lines
+                .iter()
+                .map(|l| mean(&pick(&l.top_tension)))
+                .collect(),
             max_offset: x.iter().fold(0.0, |a, &v| f64::max(a, (v - x0).abs())),
             heave_range: max(&z) - min(&z),
             broken_lines: r.breaks.len(),
@@ -172,7 +220,15 @@ impl CaseResult {
 
     /// A case that could not start.
     pub fn failed(value: f64, lines: usize, error: String) -> CaseResult {
-        CaseResult { value, max_tension: vec![f64::NAN; lines], mean_tension: vec![f64::NAN; lines], max_offset: f64::NAN, heave_range: f64::NAN, broken_lines: 0, error }
+        CaseResult {
+            value,
+            max_tension: vec![f64::NAN; lines],
+            mean_tension: vec![f64::NAN; lines],
+            max_offset: f64::NAN,
+            heave_range: f64::NAN,
+            broken_lines: 0,
+            error,
+        }
     }
 }
 
@@ -186,7 +242,11 @@ pub fn run_case(sweep: &Sweep, base: &Scenario, value: f64) -> CaseResult {
     match Simulation::new(&scenario) {
         Err(e) => CaseResult::failed(value, lines, e.to_string()),
         Ok(mut sim) => {
-            let error = sim.run().err().map(|e: SimError| e.to_string()).unwrap_or_default();
+            let error = sim
+                .run()
+                .err()
+                .map(|e: SimError| e.to_string())
+                .unwrap_or_default();
             CaseResult::of(value, sim.results(), error, sweep.after)
         }
     }
@@ -200,20 +260,43 @@ pub fn to_csv(sweep: &Sweep, lines: &[String], cases: &[CaseResult]) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut header = vec![sweep.path.clone()];
     for (i, name) in lines.iter().enumerate() {
-        let label = if name.is_empty() { format!("line{}", i + 1) } else { name.clone() };
+        let label = if name.is_empty() {
+            format!("line{}", i + 1)
+        } else {
+            name.clone()
+        };
         header.push(format!("{label} max top tension [N]"));
         header.push(format!("{label} mean top tension [N]"));
     }
-    header.extend(["max offset [m]", "heave range [m]", "broken lines [count]", "error"].map(String::from));
+    header.extend(
+        [
+            "max offset [m]",
+            "heave range [m]",
+            "broken lines [count]",
+            "error",
+        ]
+        .map(String::from),
+    );
     w.write_record(&header).expect("in memory");
-    let num = |v: f64| if v.is_finite() { format!("{v}") } else { String::new() };
+    let num = |v: f64| {
+        if v.is_finite() {
+            format!("{v}")
+        } else {
+            String::new()
+        }
+    };
     for c in cases {
         let mut row = vec![num(c.value)];
         for (max, mean) in c.max_tension.iter().zip(&c.mean_tension) {
             row.push(num(*max));
             row.push(num(*mean));
         }
-        row.extend([num(c.max_offset), num(c.heave_range), c.broken_lines.to_string(), c.error.clone()]);
+        row.extend([
+            num(c.max_offset),
+            num(c.heave_range),
+            c.broken_lines.to_string(),
+            c.error.clone(),
+        ]);
         w.write_record(&row).expect("in memory");
     }
     String::from_utf8(w.into_inner().expect("in memory")).expect("CSV of UTF-8 is UTF-8")

@@ -29,7 +29,15 @@ fn presets_are_listed_and_printed_as_valid_json() {
     let out = moorlab(&["presets"], None);
     assert!(out.status.success());
     let names: Vec<String> = text(&out.stdout).lines().map(String::from).collect();
-    assert_eq!(names, ["report-test", "report-appendix-b", "slack-chain", "jonswap-sea"]);
+    assert_eq!(
+        names,
+        [
+            "report-test",
+            "report-appendix-b",
+            "slack-chain",
+            "jonswap-sea"
+        ]
+    );
     for name in &names {
         let out = moorlab(&["preset", name], None);
         assert!(out.status.success());
@@ -42,10 +50,16 @@ fn presets_are_listed_and_printed_as_valid_json() {
 
 #[test]
 fn check_lists_every_problem_and_fails() {
-    let out = moorlab(&["check", "-"], Some(r#"{"lines": [{"length": -5, "masses": 0}], "buoy": {"mass": 0}}"#));
+    let out = moorlab(
+        &["check", "-"],
+        Some(r#"{"lines": [{"length": -5, "masses": 0}], "buoy": {"mass": 0}}"#),
+    );
     assert_eq!(out.status.code(), Some(1));
     let err = text(&out.stderr);
-    assert!(err.contains("lines[0].length = -5: must be >= 0.001 m"), "{err}");
+    assert!(
+        err.contains("lines[0].length = -5: must be >= 0.001 m"),
+        "{err}"
+    );
     assert!(err.contains("lines[0].masses = 0"), "{err}");
     assert!(err.contains("buoy.mass = 0: must be > 0 kg"), "{err}");
     let garbage = moorlab(&["check", "-"], Some("{not json"));
@@ -64,10 +78,21 @@ fn static_prints_the_equilibrium_as_json() {
     let x = v["body"]["x"].as_f64().unwrap();
     assert!((x - 28.8873).abs() < 0.6);
     let line = &v["lines"][0];
-    for key in ["fairlead_force", "fairlead_tension", "top_tension", "anchor_force", "anchor_tension", "nodes"] {
+    for key in [
+        "fairlead_force",
+        "fairlead_tension",
+        "top_tension",
+        "anchor_force",
+        "anchor_tension",
+        "nodes",
+    ] {
         assert!(!line[key].is_null(), "{key}");
     }
-    assert_eq!(line["nodes"].as_array().unwrap().len(), 12, "P0, 10 masses, anchor");
+    assert_eq!(
+        line["nodes"].as_array().unwrap().len(),
+        12,
+        "P0, 10 masses, anchor"
+    );
 }
 
 #[test]
@@ -78,31 +103,53 @@ fn run_writes_csv_with_units_and_a_summary() {
     let csv = text(&out.stdout);
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
-    assert!(header.starts_with("t [s],x [m],z [m],theta [rad],line1_top_tension [N],line1_fairlead_fx [N]"), "{header}");
+    assert!(
+        header.starts_with(
+            "t [s],x [m],z [m],theta [rad],line1_top_tension [N],line1_fairlead_fx [N]"
+        ),
+        "{header}"
+    );
     assert_eq!(lines.count(), 7, "t = 0, 0.5, …, 3");
 
     let dir = std::env::temp_dir().join(format!("moorlab-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let csv_path = dir.join("out.csv");
-    let out = moorlab(&["run", "-", "--out", csv_path.to_str().unwrap(), "--summary"], Some(scenario));
+    let out = moorlab(
+        &["run", "-", "--out", csv_path.to_str().unwrap(), "--summary"],
+        Some(scenario),
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in ["wall_seconds", "steps", "rhs_evaluations"] {
         assert!(summary[key].as_f64().unwrap() > 0.0, "{key}");
     }
     let t = &summary["line1_top_tension [N]"];
-    assert!(t["min"].as_f64().unwrap() <= t["mean"].as_f64().unwrap() && t["mean"].as_f64().unwrap() <= t["max"].as_f64().unwrap());
-    assert!(std::fs::read_to_string(&csv_path).unwrap().starts_with("t [s],"));
+    assert!(
+        t["min"].as_f64().unwrap() <= t["mean"].as_f64().unwrap()
+            && t["mean"].as_f64().unwrap() <= t["max"].as_f64().unwrap()
+    );
+    assert!(std::fs::read_to_string(&csv_path)
+        .unwrap()
+        .starts_with("t [s],"));
     std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn bad_usage_is_a_message_not_a_panic() {
-    for args in [&[][..], &["frobnicate"], &["run"], &["run", "-", "--out"], &["static"]] {
+    for args in [
+        &[][..],
+        &["frobnicate"],
+        &["run"],
+        &["run", "-", "--out"],
+        &["static"],
+    ] {
         let out = moorlab(args, Some("{}"));
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         let err = text(&out.stderr);
-        assert!(!err.contains("panicked") && !err.is_empty(), "{args:?}: {err}");
+        assert!(
+            !err.contains("panicked") && !err.is_empty(),
+            "{args:?}: {err}"
+        );
     }
 }
 
@@ -111,23 +158,84 @@ fn sweep_prints_one_row_per_case_the_same_on_any_number_of_threads() {
     let mut s = moorlab::scenario::preset("report-test").unwrap();
     s.solver.duration = 10.0;
     let json = s.to_json();
-    let args = |threads: &'static str| ["sweep", "-", "--param", "current.speed", "--from", "0", "--to", "1", "--steps", "3", "--threads", threads];
+    let args = |threads: &'static str| {
+        [
+            "sweep",
+            "-",
+            "--param",
+            "current.speed",
+            "--from",
+            "0",
+            "--to",
+            "1",
+            "--steps",
+            "3",
+            "--threads",
+            threads,
+        ]
+    };
     let one = moorlab(&args("1"), Some(&json));
     // --threads is capped at the cores: use two where there are two.
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let two = moorlab(&args(if cores >= 2 { "2" } else { "1" }), Some(&json));
     assert!(one.status.success(), "{}", text(&one.stderr));
-    assert_eq!(text(&one.stdout), text(&two.stdout), "the table does not depend on the threads");
+    assert_eq!(
+        text(&one.stdout),
+        text(&two.stdout),
+        "the table does not depend on the threads"
+    );
     let table = text(&one.stdout);
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 4, "{table}");
-    assert!(rows[0].starts_with("current.speed,line 1 max top tension [N],line 1 mean top tension [N],max offset [m]"), "{}", rows[0]);
+    assert!(
+        rows[0].starts_with(
+            "current.speed,line 1 max top tension [N],line 1 mean top tension [N],max offset [m]"
+        ),
+        "{}",
+        rows[0]
+    );
     assert!(rows[1].starts_with("0,") && rows[3].starts_with("1,"));
     // Errors name the option.
-    let bad = moorlab(&["sweep", "-", "--param", "current.sped", "--from", "0", "--to", "1", "--steps", "3"], Some(&json));
-    assert!(!bad.status.success() && text(&bad.stderr).contains("no field \"sped\""), "{}", text(&bad.stderr));
-    let bad = moorlab(&["sweep", "-", "--param", "current.speed", "--from", "x", "--to", "1", "--steps", "3"], Some(&json));
-    assert!(text(&bad.stderr).contains("--from \"x\" is not a finite number"), "{}", text(&bad.stderr));
+    let bad = moorlab(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "current.sped",
+            "--from",
+            "0",
+            "--to",
+            "1",
+            "--steps",
+            "3",
+        ],
+        Some(&json),
+    );
+    assert!(
+        !bad.status.success() && text(&bad.stderr).contains("no field \"sped\""),
+        "{}",
+        text(&bad.stderr)
+    );
+    let bad = moorlab(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "current.speed",
+            "--from",
+            "x",
+            "--to",
+            "1",
+            "--steps",
+            "3",
+        ],
+        Some(&json),
+    );
+    assert!(
+        text(&bad.stderr).contains("--from \"x\" is not a finite number"),
+        "{}",
+        text(&bad.stderr)
+    );
 }
 
 #[test]
@@ -145,15 +253,24 @@ fn compare_gives_both_runs_figures_and_their_difference() {
     assert!(same.status.success(), "{}", text(&same.stderr));
     let v: serde_json::Value = serde_json::from_str(&text(&same.stdout)).unwrap();
     assert_eq!(v["difference"]["max_offset"], 0.0);
-    assert!(v["difference"]["max_tension"].as_array().unwrap().iter().all(|d| d == 0.0));
+    assert!(v["difference"]["max_tension"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|d| d == 0.0));
     // Longer lines: less pretension, so line 1's mean tension falls.
     let out = moorlab(&["compare", a, b, "--after", "20"], None);
     let v: serde_json::Value = serde_json::from_str(&text(&out.stdout)).unwrap();
     let d = v["difference"]["mean_tension"][0].as_f64().unwrap();
-    let (ra, rb) = (v["reference"]["mean_tension"][0].as_f64().unwrap(), v["run"]["mean_tension"][0].as_f64().unwrap());
+    let (ra, rb) = (
+        v["reference"]["mean_tension"][0].as_f64().unwrap(),
+        v["run"]["mean_tension"][0].as_f64().unwrap(),
+    );
     assert!(d < 0.0 && (d - (rb - ra)).abs() < 1e-9, "{v}");
     let bad = moorlab(&["compare", a], None);
-    assert!(!bad.status.success() && text(&bad.stderr).contains("compare needs two scenario FILEs"));
+    assert!(
+        !bad.status.success() && text(&bad.stderr).contains("compare needs two scenario FILEs")
+    );
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -163,9 +280,17 @@ fn compare_gives_both_runs_figures_and_their_difference() {
 #[test]
 fn full_devices_and_closed_pipes_are_exit_1_never_a_panic() {
     for args in [vec!["presets"], vec!["preset", "report-test"], vec!["help"]] {
-        let out = Command::new(env!("CARGO_BIN_EXE_moorlab")).args(&args).stdout(std::fs::File::create("/dev/full").unwrap()).output().unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_moorlab"))
+            .args(&args)
+            .stdout(std::fs::File::create("/dev/full").unwrap())
+            .output()
+            .unwrap();
         assert_eq!(out.status.code(), Some(1), "{args:?}");
-        assert!(text(&out.stderr).contains("cannot write to standard output"), "{args:?}: {}", text(&out.stderr));
+        assert!(
+            text(&out.stderr).contains("cannot write to standard output"),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
     }
     // A reader that takes 100 bytes of a long CSV and goes away.
     let preset = moorlab(&["preset", "report-test"], None);
@@ -176,13 +301,22 @@ fn full_devices_and_closed_pipes_are_exit_1_never_a_panic() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(&preset.stdout).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(&preset.stdout)
+        .unwrap();
     let mut head = [0u8; 100];
     std::io::Read::read_exact(child.stdout.as_mut().unwrap(), &mut head).unwrap();
     drop(child.stdout.take());
     let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(1));
-    assert!(out.stderr.is_empty(), "quiet on a closed pipe: {}", text(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "quiet on a closed pipe: {}",
+        text(&out.stderr)
+    );
 }
 
 /// `--out` is checked before the run and written whole or not at all.
@@ -192,16 +326,33 @@ fn output_files_are_checked_first_and_appear_whole() {
     std::fs::create_dir_all(&dir).unwrap();
     let preset = text(&moorlab(&["preset", "report-test"], None).stdout);
     let missing = dir.join("no such folder").join("x.csv");
-    let bad = moorlab(&["run", "-", "--out", missing.to_str().unwrap()], Some(&preset));
+    let bad = moorlab(
+        &["run", "-", "--out", missing.to_str().unwrap()],
+        Some(&preset),
+    );
     assert_eq!(bad.status.code(), Some(1));
-    assert!(text(&bad.stderr).contains(&format!("cannot write {}", missing.display())), "{}", text(&bad.stderr));
+    assert!(
+        text(&bad.stderr).contains(&format!("cannot write {}", missing.display())),
+        "{}",
+        text(&bad.stderr)
+    );
     let target = dir.join("run.csv");
-    let good = moorlab(&["run", "-", "--out", target.to_str().unwrap()], Some(&preset));
+    let good = moorlab(
+        &["run", "-", "--out", target.to_str().unwrap()],
+        Some(&preset),
+    );
     assert!(good.status.success(), "{}", text(&good.stderr));
     let rows = std::fs::read_to_string(&target).unwrap().lines().count();
     assert_eq!(rows, 3002, "a header and 3001 output times");
-    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
-    assert_eq!(left, [std::ffi::OsString::from("run.csv")], "no temporary file left behind");
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        left,
+        [std::ffi::OsString::from("run.csv")],
+        "no temporary file left behind"
+    );
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -215,25 +366,94 @@ fn every_argument_is_checked() {
     let file = std::env::temp_dir().join(format!("moorlab-args-{}.json", std::process::id()));
     std::fs::write(&file, &json).unwrap();
     let sweep = |extra: &[&str]| {
-        let mut args = vec!["sweep", "-", "--param", "lines[0].length", "--from", "55", "--to", "60", "--steps", "2"];
+        let mut args = vec![
+            "sweep",
+            "-",
+            "--param",
+            "lines[0].length",
+            "--from",
+            "55",
+            "--to",
+            "60",
+            "--steps",
+            "2",
+        ];
         args.extend_from_slice(extra);
         moorlab(&args, Some(&json))
     };
     let cases: Vec<(Output, &str)> = vec![
-        (sweep(&["--thread", "4"]), "unknown option \"--thread\": sweep takes --param"),
+        (
+            sweep(&["--thread", "4"]),
+            "unknown option \"--thread\": sweep takes --param",
+        ),
         (sweep(&["--steps", "3"]), "--steps is given twice"),
-        (sweep(&["--threads", "1000"]), "--threads \"1000\": a whole number from 1 to"),
-        (moorlab(&["sweep", "-", "--param", "lines[0].length", "--from", "-1e308", "--to", "1e308", "--steps", "3"], Some(&json)), "a finite distance apart"),
-        (moorlab(&["sweep", "-", "--param", "lines[0].length", "--from", "-5", "--to", "-1", "--steps", "2"], Some(&json)), "every one of the 2 cases failed"),
-        (moorlab(&["run", "-", "--output", "x.csv"], Some(&json)), "unknown option \"--output\": run takes --out, --summary"),
-        (moorlab(&["run", "-", "extra"], Some(&json)), "unexpected argument \"extra\""),
-        (moorlab(&["presets", "extra"], None), "unexpected argument \"extra\""),
-        (moorlab(&["compare", "-", file.to_str().unwrap(), "--after", "1e6"], Some(&json)), "--after 1000000: must be from 0 to less than"),
+        (
+            sweep(&["--threads", "1000"]),
+            "--threads \"1000\": a whole number from 1 to",
+        ),
+        (
+            moorlab(
+                &[
+                    "sweep",
+                    "-",
+                    "--param",
+                    "lines[0].length",
+                    "--from",
+                    "-1e308",
+                    "--to",
+                    "1e308",
+                    "--steps",
+                    "3",
+                ],
+                Some(&json),
+            ),
+            "a finite distance apart",
+        ),
+        (
+            moorlab(
+                &[
+                    "sweep",
+                    "-",
+                    "--param",
+                    "lines[0].length",
+                    "--from",
+                    "-5",
+                    "--to",
+                    "-1",
+                    "--steps",
+                    "2",
+                ],
+                Some(&json),
+            ),
+            "every one of the 2 cases failed",
+        ),
+        (
+            moorlab(&["run", "-", "--output", "x.csv"], Some(&json)),
+            "unknown option \"--output\": run takes --out, --summary",
+        ),
+        (
+            moorlab(&["run", "-", "extra"], Some(&json)),
+            "unexpected argument \"extra\"",
+        ),
+        (
+            moorlab(&["presets", "extra"], None),
+            "unexpected argument \"extra\"",
+        ),
+        (
+            moorlab(
+                &["compare", "-", file.to_str().unwrap(), "--after", "1e6"],
+                Some(&json),
+            ),
+            "--after 1000000: must be from 0 to less than",
+        ),
     ];
     for (out, want) in cases {
         let err = text(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{want}: {err}");
-        assert!(err.contains(want) && !err.contains("panicked"), "wanted {want:?} in {err}");
+        assert!(
+            err.contains(want) && !err.contains("panicked"),
+            "wanted {want:?} in {err}"
+        );
     }
     std::fs::remove_file(file).unwrap();
 }

@@ -12,7 +12,11 @@ fn one_mass() -> Scenario {
     let mut s = preset("report-test").unwrap();
     s.current.speed = 0.0;
     s.buoy.motion.kind = MotionKind::Prescribed;
-    s.buoy.position = Pose { x: 0.0, z: Some(40.0), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 0.0,
+        z: Some(40.0),
+        theta: 0.0,
+    };
     s.lines[0].masses = 1;
     s.lines[0].length = 50.0;
     s.lines[0].anchor = [0.0, 0.0];
@@ -28,7 +32,13 @@ fn force_on_mass(s: &Scenario, x: f64, z: f64) -> (f64, f64, usize, usize, f64) 
     let mut f = vec![0.0; m];
     sys.generalized_forces(0.0, &state, &mut f);
     let loads = sys.line_loads(0);
-    (f[3], f[4], loads.slack_segments, loads.seabed_nodes, loads.top_tension)
+    (
+        f[3],
+        f[4],
+        loads.slack_segments,
+        loads.seabed_nodes,
+        loads.top_tension,
+    )
 }
 
 #[test]
@@ -41,7 +51,11 @@ fn slack_segments_carry_nothing() {
     let net_weight = (l.mass_per_length - 1025.0 * l.area()) * seg * 9.81;
     assert_eq!((slack, bed), (2, 0));
     assert_eq!(top, 0.0);
-    assert!(fx.abs() < 1e-12 && (fz + net_weight).abs() < 1e-9, "{fz} vs {}", -net_weight);
+    assert!(
+        fx.abs() < 1e-12 && (fz + net_weight).abs() < 1e-9,
+        "{fz} vs {}",
+        -net_weight
+    );
 }
 
 #[test]
@@ -69,5 +83,8 @@ fn a_mass_below_the_seabed_is_pushed_up_with_ke_times_its_depth() {
     assert!((above + net_weight).abs() < 1e-9);
     let (fx, below, slack, bed, _) = force_on_mass(&s, 3.0, -0.05);
     assert_eq!((slack, bed), (2, 1));
-    assert!(fx.abs() < 1e-12 && (below - (ke * 0.05 - net_weight)).abs() < 1e-6, "{below}");
+    assert!(
+        fx.abs() < 1e-12 && (below - (ke * 0.05 - net_weight)).abs() < 1e-6,
+        "{below}"
+    );
 }

@@ -11,13 +11,24 @@ use moorlab::{SimError, Simulation, Status};
 fn diverges(s: &Scenario) -> String {
     let mut sim = Simulation::new(s).expect("the start is found");
     let err = sim.run().expect_err("the run must stop");
-    assert!(matches!(sim.status(), Status::Failed(SimError::Diverged { .. })), "{:?}", sim.status());
+    assert!(
+        matches!(sim.status(), Status::Failed(SimError::Diverged { .. })),
+        "{:?}",
+        sim.status()
+    );
     let r = sim.results();
     assert!(r.time.last().copied().unwrap_or(0.0) < s.solver.duration);
     for c in r.columns() {
-        assert!(c.values.iter().all(|v| v.is_finite()), "{} holds a non-finite value", c.name);
+        assert!(
+            c.values.iter().all(|v| v.is_finite()),
+            "{} holds a non-finite value",
+            c.name
+        );
     }
-    assert!(sim.state().iter().all(|v| v.is_finite()), "the last good state is finite");
+    assert!(
+        sim.state().iter().all(|v| v.is_finite()),
+        "the last good state is finite"
+    );
     err.to_string()
 }
 
@@ -26,13 +37,24 @@ fn a_buoy_too_heavy_to_float_sinks_to_the_seabed_and_says_so() {
     let mut s = preset("report-test").unwrap();
     // Held at its nominal position for the start, then released: its
     // weight is twice what the whole hull displaces.
-    let hull = std::f64::consts::PI / 4.0 * s.buoy.diameter.powi(2) * s.buoy.height * s.environment.water_density;
+    let hull = std::f64::consts::PI / 4.0
+        * s.buoy.diameter.powi(2)
+        * s.buoy.height
+        * s.environment.water_density;
     s.buoy.mass = 2.0 * hull;
-    s.buoy.position = Pose { x: 30.0, z: Some(50.0), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 30.0,
+        z: Some(50.0),
+        theta: 0.0,
+    };
     s.solver.start = StartKind::Position;
     s.solver.duration = 120.0;
     let message = diverges(&s);
-    assert!(message.contains("the buoy's hull reached into the seabed") && message.contains("lower buoy.mass"), "{message}");
+    assert!(
+        message.contains("the buoy's hull reached into the seabed")
+            && message.contains("lower buoy.mass"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -45,5 +67,9 @@ fn a_line_dragged_far_beyond_its_length_stops_with_what_to_change() {
     s.buoy.motion.period = 60.0;
     s.solver.duration = 60.0;
     let message = diverges(&s);
-    assert!(message.contains("stretched to more than twice its length") && message.contains("lengthen it"), "{message}");
+    assert!(
+        message.contains("stretched to more than twice its length")
+            && message.contains("lengthen it"),
+        "{message}"
+    );
 }

@@ -36,15 +36,26 @@ fn conservative() -> Scenario {
 fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
     let x = sim.state();
     let m = sim.system().dof();
-    let (g, rho, dw) = (s.environment.gravity, s.environment.water_density, s.environment.depth);
+    let (g, rho, dw) = (
+        s.environment.gravity,
+        s.environment.water_density,
+        s.environment.depth,
+    );
     let b = &s.buoy;
     let area = std::f64::consts::PI * b.diameter * b.diameter / 4.0;
     let hk = b.height / 2.0;
     let inertia = b.mass * (b.diameter * b.diameter / 16.0 + b.height * b.height / 12.0);
-    let mut kinetic = 0.5 * b.mass * (x[m] * x[m] + x[m + 1] * x[m + 1]) + 0.5 * inertia * x[m + 2] * x[m + 2];
+    let mut kinetic =
+        0.5 * b.mass * (x[m] * x[m] + x[m + 1] * x[m + 1]) + 0.5 * inertia * x[m + 2] * x[m + 2];
     // Buoyancy potential: ρ g A ∫ clamp(dK) d(dK).
     let dk = dw - x[1] + hk;
-    let f = if dk < 0.0 { 0.0 } else if dk <= b.height { dk * dk / 2.0 } else { b.height * b.height / 2.0 + b.height * (dk - b.height) };
+    let f = if dk < 0.0 {
+        0.0
+    } else if dk <= b.height {
+        dk * dk / 2.0
+    } else {
+        b.height * b.height / 2.0 + b.height * (dk - b.height)
+    };
     let mut potential = b.mass * g * x[1] + rho * g * area * f;
     let mut off = 3;
     for l in &s.lines {
@@ -81,7 +92,8 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
             prev = (px, pz);
         }
         let len = ((l.anchor[0] - prev.0).powi(2) + (l.anchor[1] - prev.1).powi(2)).sqrt();
-        potential += 0.5 * k * (len - seg).max(0.0).powi(2) + buoyancy * wet_integral(prev.1, l.anchor[1]);
+        potential +=
+            0.5 * k * (len - seg).max(0.0).powi(2) + buoyancy * wet_integral(prev.1, l.anchor[1]);
         off += 2 * n;
     }
     (kinetic, kinetic + potential)
@@ -104,7 +116,10 @@ fn energy_is_conserved_without_dissipation() {
     }
     println!("max kinetic energy {max_kinetic:.1} J, largest energy drift {max_drift:.3e} J");
     assert!(max_kinetic > 1e4, "the buoy really moves");
-    assert!(max_drift < 1e-6 * max_kinetic, "drift {max_drift} J against {max_kinetic} J");
+    assert!(
+        max_drift < 1e-6 * max_kinetic,
+        "drift {max_drift} J against {max_kinetic} J"
+    );
 }
 
 #[test]
@@ -124,10 +139,16 @@ fn structural_damping_never_adds_energy() {
         t += 0.25;
         sim.advance(t);
         let (_, e) = energy(&s, &sim);
-        assert!(e <= last + 1e-3, "energy rose from {last} to {e} J at t = {t}");
+        assert!(
+            e <= last + 1e-3,
+            "energy rose from {last} to {e} J at t = {t}"
+        );
         last = e;
     }
-    assert!(last < first - 1.0, "and it does dissipate: {first} → {last} J");
+    assert!(
+        last < first - 1.0,
+        "and it does dissipate: {first} → {last} J"
+    );
 }
 
 #[test]
@@ -139,12 +160,21 @@ fn a_run_released_from_an_offset_settles_onto_the_static_equilibrium() {
     s.solver.output_interval = 1.0;
     let mut sim = Simulation::new(&s).unwrap();
     let eq = sim.equilibrium().to_vec();
-    assert!((sim.state()[0] - eq[0] - 5.0).abs() < 1e-9, "starts 5 m downstream");
+    assert!(
+        (sim.state()[0] - eq[0] - 5.0).abs() < 1e-9,
+        "starts 5 m downstream"
+    );
     sim.run().unwrap();
     let x = sim.state();
     let m = sim.system().dof();
-    println!("after 300 s: G = ({:.4}, {:.4}); static ({:.4}, {:.4})", x[0], x[1], eq[0], eq[1]);
-    assert!((x[0] - eq[0]).abs() < 0.01 && (x[1] - eq[1]).abs() < 0.01, "settled onto the equilibrium");
+    println!(
+        "after 300 s: G = ({:.4}, {:.4}); static ({:.4}, {:.4})",
+        x[0], x[1], eq[0], eq[1]
+    );
+    assert!(
+        (x[0] - eq[0]).abs() < 0.01 && (x[1] - eq[1]).abs() < 0.01,
+        "settled onto the equilibrium"
+    );
     assert!(x[m].abs() < 1e-3 && x[m + 1].abs() < 1e-3, "at rest");
 }
 
@@ -165,6 +195,11 @@ fn a_prescribed_buoy_follows_its_motion_exactly() {
         assert!((r.body[1][i] - z).abs() < 1e-9 && (r.body[0][i] - 28.8873).abs() < 1e-12);
     }
     let top = &r.lines[0].top_tension;
-    let (lo, hi) = top.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
-    assert!(hi > 1.2 * lo, "heaving the fairlead varies the tension: {lo} .. {hi} N");
+    let (lo, hi) = top
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+    assert!(
+        hi > 1.2 * lo,
+        "heaving the fairlead varies the tension: {lo} .. {hi} N"
+    );
 }

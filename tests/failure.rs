@@ -22,12 +22,20 @@ fn a_line_cut_at_a_time_lets_the_buoy_drift_with_the_current() {
     let (a, b) = (intact.results(), cut.results());
     assert_eq!(b.breaks.len(), 1);
     let e = b.breaks[0];
-    assert!((e.time - 10.0).abs() < 1e-12 && e.segment == 1 && e.cause == BreakCause::Time, "{e:?}");
+    assert!(
+        (e.time - 10.0).abs() < 1e-12 && e.segment == 1 && e.cause == BreakCause::Time,
+        "{e:?}"
+    );
     // Until the cut the runs agree; after it the line holds nothing.
     for i in 0..a.len() {
         let t = a.time[i];
         if t < 10.0 {
-            assert!((a.body[0][i] - b.body[0][i]).abs() < 1e-6 && (a.lines[0].top_tension[i] - b.lines[0].top_tension[i]).abs() < 1e-3 * a.lines[0].top_tension[i], "t = {t}");
+            assert!(
+                (a.body[0][i] - b.body[0][i]).abs() < 1e-6
+                    && (a.lines[0].top_tension[i] - b.lines[0].top_tension[i]).abs()
+                        < 1e-3 * a.lines[0].top_tension[i],
+                "t = {t}"
+            );
         } else if t > 10.0 {
             assert_eq!(b.lines[0].top_tension[i], 0.0, "t = {t}");
         }
@@ -44,8 +52,15 @@ fn a_line_cut_at_a_time_lets_the_buoy_drift_with_the_current() {
     let at = |t: f64| b.time.iter().position(|&x| (x - t).abs() < 1e-9).unwrap();
     let (x10, x70) = (b.body[0][at(10.0)], b.body[0][at(70.0)]);
     let want = drift(60.0);
-    println!("drift in 60 s after the cut: {:.2} m; closed form {want:.2} m", x70 - x10);
-    assert!(((x70 - x10) / want - 1.0).abs() < 0.1, "drift {} m vs {want} m", x70 - x10);
+    println!(
+        "drift in 60 s after the cut: {:.2} m; closed form {want:.2} m",
+        x70 - x10
+    );
+    assert!(
+        ((x70 - x10) / want - 1.0).abs() < 0.1,
+        "drift {} m vs {want} m",
+        x70 - x10
+    );
     // The intact buoy stays within a metre of where it was.
     assert!((a.body[0][at(70.0)] - a.body[0][at(10.0)]).abs() < 1.0);
 }
@@ -61,12 +76,20 @@ fn a_line_breaks_where_its_tension_first_exceeds_its_breaking_load() {
     let broken = run(&s);
     let (a, b) = (intact.results(), broken.results());
     // The first output at which any segment of line 1 carries more than the MBL.
-    let first = (0..a.len()).find(|&i| a.segment_tensions(i, 0).iter().any(|&f| f as f64 > mbl)).expect("the intact line exceeds 200 kN");
+    let first = (0..a.len())
+        .find(|&i| a.segment_tensions(i, 0).iter().any(|&f| f as f64 > mbl))
+        .expect("the intact line exceeds 200 kN");
     assert_eq!(b.breaks.len(), 1, "{:?}", b.breaks);
     let e = b.breaks[0];
     println!("line 1 broke at t = {:.3} s in segment {} at {:.0} N; the intact line first exceeds {mbl} N at output t = {:.2} s", e.time, e.segment, e.tension, a.time[first]);
-    assert!(e.cause == BreakCause::Overload && e.line == 0 && e.tension > mbl, "{e:?}");
-    assert!(e.time <= a.time[first] + 1e-9 && e.time > a.time[first] - 5.0, "{e:?}");
+    assert!(
+        e.cause == BreakCause::Overload && e.line == 0 && e.tension > mbl,
+        "{e:?}"
+    );
+    assert!(
+        e.time <= a.time[first] + 1e-9 && e.time > a.time[first] - 5.0,
+        "{e:?}"
+    );
     // Line 2 never had a breaking load and is whole; line 1 carries nothing
     // across its broken segment afterwards.
     for i in (0..b.len()).filter(|&i| b.time[i] > e.time) {
@@ -97,6 +120,9 @@ fn breaking_inputs_are_validated() {
     s.lines[0].breaking_load = Some(-1.0);
     s.lines[0].break_time = Some(f64::NAN);
     let text = s.validate().unwrap_err().to_string();
-    assert!(text.contains("lines[0].breaking_load = -1: must be > 0 N"), "{text}");
+    assert!(
+        text.contains("lines[0].breaking_load = -1: must be > 0 N"),
+        "{text}"
+    );
     assert!(text.contains("lines[0].break_time = NaN"), "{text}");
 }

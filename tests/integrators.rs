@@ -11,7 +11,11 @@ fn heave_line() -> Scenario {
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [0.0, 1.5, 0.0];
     s.buoy.motion.period = 7.0;
-    s.buoy.position = Pose { x: 28.8873, z: Some(50.3312), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 28.8873,
+        z: Some(50.3312),
+        theta: 0.0,
+    };
     s.solver.duration = 120.0;
     s.solver.output_interval = 0.02;
     s
@@ -25,8 +29,18 @@ fn steady_tension(mut s: Scenario, kind: IntegratorKind, tol: f64) -> (f64, f64,
     let mut sim = Simulation::new(&s).unwrap();
     sim.run().unwrap();
     let r = sim.results();
-    let t: Vec<f64> = r.time.iter().zip(&r.lines[0].top_tension).filter(|(t, _)| **t > 60.0).map(|(_, v)| *v).collect();
-    (t.iter().copied().fold(f64::NEG_INFINITY, f64::max), t.iter().copied().fold(f64::INFINITY, f64::min), sim.work().0)
+    let t: Vec<f64> = r
+        .time
+        .iter()
+        .zip(&r.lines[0].top_tension)
+        .filter(|(t, _)| **t > 60.0)
+        .map(|(_, v)| *v)
+        .collect();
+    (
+        t.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        t.iter().copied().fold(f64::INFINITY, f64::min),
+        sim.work().0,
+    )
 }
 
 #[test]
@@ -34,7 +48,10 @@ fn rosenbrock_tensions_match_tight_dormand_prince_under_forced_heave() {
     let (ref_max, ref_min, ref_steps) = steady_tension(heave_line(), IntegratorKind::Dopri5, 1e-9);
     for tol in [1e-3, 1e-4] {
         let (max, min, steps) = steady_tension(heave_line(), IntegratorKind::Rosenbrock, tol);
-        let (em, en) = ((max - ref_max).abs() / ref_max, (min - ref_min).abs() / ref_min);
+        let (em, en) = (
+            (max - ref_max).abs() / ref_max,
+            (min - ref_min).abs() / ref_min,
+        );
         println!("rtol {tol:e}: max {max:.0} N ({:+.3}%), min {min:.0} N ({:+.3}%), {steps} steps (reference {ref_steps})", 100.0 * em, 100.0 * en);
         assert!(em < 0.01 && en < 0.01, "within 1% of the reference");
     }
@@ -61,12 +78,28 @@ fn rosenbrock_release_from_an_offset_follows_dormand_prince() {
     let reference = run(IntegratorKind::Dopri5, 1e-9);
     let ros = run(IntegratorKind::Rosenbrock, 1e-4);
     assert_eq!(reference.len(), ros.len());
-    let worst = reference.body[0].iter().zip(&ros.body[0]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    let tmax = reference.lines[0].top_tension.iter().copied().fold(0.0, f64::max);
-    let worst_t = reference.lines[0].top_tension.iter().zip(&ros.lines[0].top_tension).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let worst = reference.body[0]
+        .iter()
+        .zip(&ros.body[0])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let tmax = reference.lines[0]
+        .top_tension
+        .iter()
+        .copied()
+        .fold(0.0, f64::max);
+    let worst_t = reference.lines[0]
+        .top_tension
+        .iter()
+        .zip(&ros.lines[0].top_tension)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     println!("largest difference: x {worst:.4} m, top tension {worst_t:.0} N of {tmax:.0} N");
     assert!(worst < 0.01, "buoy path within 1 cm: {worst} m");
-    assert!(worst_t < 0.01 * tmax, "tension within 1% of its peak: {worst_t} N");
+    assert!(
+        worst_t < 0.01 * tmax,
+        "tension within 1% of its peak: {worst_t} N"
+    );
 }
 
 /// The report's presets, as shipped: the steady (second half) max and min
@@ -88,8 +121,15 @@ fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
                 .lines
                 .iter()
                 .map(|l| {
-                    let steady = r.time.iter().zip(&l.top_tension).filter(|(t, _)| **t > half).map(|(_, v)| *v);
-                    steady.fold((f64::NEG_INFINITY, f64::INFINITY), |(hi, lo), v| (hi.max(v), lo.min(v)))
+                    let steady = r
+                        .time
+                        .iter()
+                        .zip(&l.top_tension)
+                        .filter(|(t, _)| **t > half)
+                        .map(|(_, v)| *v);
+                    steady.fold((f64::NEG_INFINITY, f64::INFINITY), |(hi, lo), v| {
+                        (hi.max(v), lo.min(v))
+                    })
                 })
                 .collect();
             (extremes, sim.work().0)
@@ -99,7 +139,10 @@ fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
         for (i, ((rmax, rmin), (max, min))) in reference.iter().zip(&ros).enumerate() {
             let (emax, emin) = ((max - rmax) / rmax, (min - rmin) / rmax);
             println!("{name} line {i}: max {max:.0} N ({:+.3}%), min {min:.0} N ({:+.3}% of max); {steps} steps against {ref_steps}", 100.0 * emax, 100.0 * emin);
-            assert!(emax.abs() < 0.01 && emin.abs() < 0.01, "{name} line {i}: max {max} vs {rmax}, min {min} vs {rmin}");
+            assert!(
+                emax.abs() < 0.01 && emin.abs() < 0.01,
+                "{name} line {i}: max {max} vs {rmax}, min {min} vs {rmin}"
+            );
         }
     }
 }

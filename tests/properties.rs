@@ -2,7 +2,10 @@
 //! either completes with finite results or stops with a message; the static
 //! solver either converges or says that it did not; nothing panics.
 
-use moorlab::scenario::{preset, Current, CurrentKind, DampingKind, Line, Pose, Scenario, StructuralDamping, WaveKind, Waves};
+use moorlab::scenario::{
+    preset, Current, CurrentKind, DampingKind, Line, Pose, Scenario, StructuralDamping, WaveKind,
+    Waves,
+};
 use moorlab::{SimError, Simulation, Status};
 use proptest::prelude::*;
 
@@ -12,53 +15,108 @@ use proptest::prelude::*;
 fn scenario() -> impl Strategy<Value = Scenario> {
     (
         (10.0f64..150.0, 2.0f64..20.0, 1.0f64..10.0, 0.2f64..0.8),
-        prop::collection::vec((0.3f64..3.0, prop::bool::ANY, 0.9f64..1.6, 2usize..12, 1.0e8f64..1.0e11, 0.02f64..0.2, 5.0f64..300.0, 0.0f64..1.5), 1..=3),
-        (0usize..3, 0.0f64..0.12, 4.0f64..14.0, -1.5f64..1.5, 1.0f64..7.0, 0u64..1000),
+        prop::collection::vec(
+            (
+                0.3f64..3.0,
+                prop::bool::ANY,
+                0.9f64..1.6,
+                2usize..12,
+                1.0e8f64..1.0e11,
+                0.02f64..0.2,
+                5.0f64..300.0,
+                0.0f64..1.5,
+            ),
+            1..=3,
+        ),
+        (
+            0usize..3,
+            0.0f64..0.12,
+            4.0f64..14.0,
+            -1.5f64..1.5,
+            1.0f64..7.0,
+            0u64..1000,
+        ),
     )
-        .prop_map(|((depth, diameter, height, draft), lines, (waves, steepness, period, current, gamma, seed))| {
-            let mut s = preset("report-test").unwrap();
-            s.environment.depth = depth;
-            s.buoy.diameter = diameter;
-            s.buoy.height = height;
-            s.buoy.mass = 1025.0 * std::f64::consts::PI * diameter * diameter / 4.0 * height * draft;
-            s.buoy.position = Pose { x: 0.0, z: None, theta: 0.0 };
-            s.lines = lines
-                .into_iter()
-                .map(|(reach, right, slack, masses, modulus, d, mu, ratio)| {
-                    let x = if right { reach * depth } else { -reach * depth };
-                    let chord = (x * x + depth * depth).sqrt();
-                    Line {
-                        anchor: [x, 0.0],
-                        length: chord * slack,
-                        masses,
-                        modulus,
-                        diameter: d,
-                        mass_per_length: mu,
-                        damping: StructuralDamping { kind: DampingKind::Ratio, value: ratio },
-                        ..Line::default()
+        .prop_map(
+            |(
+                (depth, diameter, height, draft),
+                lines,
+                (waves, steepness, period, current, gamma, seed),
+            )| {
+                let mut s = preset("report-test").unwrap();
+                s.environment.depth = depth;
+                s.buoy.diameter = diameter;
+                s.buoy.height = height;
+                s.buoy.mass =
+                    1025.0 * std::f64::consts::PI * diameter * diameter / 4.0 * height * draft;
+                s.buoy.position = Pose {
+                    x: 0.0,
+                    z: None,
+                    theta: 0.0,
+                };
+                s.lines = lines
+                    .into_iter()
+                    .map(|(reach, right, slack, masses, modulus, d, mu, ratio)| {
+                        let x = if right { reach * depth } else { -reach * depth };
+                        let chord = (x * x + depth * depth).sqrt();
+                        Line {
+                            anchor: [x, 0.0],
+                            length: chord * slack,
+                            masses,
+                            modulus,
+                            diameter: d,
+                            mass_per_length: mu,
+                            damping: StructuralDamping {
+                                kind: DampingKind::Ratio,
+                                value: ratio,
+                            },
+                            ..Line::default()
+                        }
+                    })
+                    .collect();
+                let lambda = 9.81 * period * period / std::f64::consts::TAU;
+                match waves {
+                    1 => {
+                        s.waves = Waves {
+                            kind: WaveKind::Stokes2,
+                            height: (steepness * lambda).max(0.01),
+                            period: Some(period),
+                            ..Waves::default()
+                        }
                     }
-                })
-                .collect();
-            let lambda = 9.81 * period * period / std::f64::consts::TAU;
-            match waves {
-                1 => s.waves = Waves { kind: WaveKind::Stokes2, height: (steepness * lambda).max(0.01), period: Some(period), ..Waves::default() },
-                2 => {
-                    // Hs up to 6% of the deep-water peak wavelength, any γ and seed.
-                    let hs = (0.5 * steepness * lambda).max(0.01);
-                    s.waves = Waves { kind: WaveKind::Jonswap, significant_height: hs, peak_period: period, gamma, seed, components: 16, ..Waves::default() };
+                    2 => {
+                        // Hs up to 6% of the deep-water peak wavelength, any γ and seed.
+                        let hs = (0.5 * steepness * lambda).max(0.01);
+                        s.waves = Waves {
+                            kind: WaveKind::Jonswap,
+                            significant_height: hs,
+                            peak_period: period,
+                            gamma,
+                            seed,
+                            components: 16,
+                            ..Waves::default()
+                        };
+                    }
+                    _ => {}
                 }
-                _ => {}
-            }
-            s.current = Current { kind: CurrentKind::Uniform, speed: current, profile: vec![] };
-            s.solver.duration = 4.0;
-            s.solver.output_interval = 0.1;
-            s
-        })
+                s.current = Current {
+                    kind: CurrentKind::Uniform,
+                    speed: current,
+                    profile: vec![],
+                };
+                s.solver.duration = 4.0;
+                s.solver.output_interval = 0.1;
+                s
+            },
+        )
 }
 
 fn all_finite(sim: &Simulation) -> bool {
     let r = sim.results();
-    r.columns().iter().all(|c| c.values.iter().all(|v| v.is_finite())) && r.frames.iter().all(|v| v.is_finite())
+    r.columns()
+        .iter()
+        .all(|c| c.values.iter().all(|v| v.is_finite()))
+        && r.frames.iter().all(|v| v.is_finite())
 }
 
 proptest! {
@@ -104,7 +162,12 @@ proptest! {
 #[test]
 fn regression_json_floats_round_trip_exactly() {
     let mut s = preset("report-test").unwrap();
-    s.waves = Waves { kind: WaveKind::Stokes2, height: 12.582714672173353, period: Some(8.942946714479517), ..Waves::default() };
+    s.waves = Waves {
+        kind: WaveKind::Stokes2,
+        height: 12.582714672173353,
+        period: Some(8.942946714479517),
+        ..Waves::default()
+    };
     let back = Scenario::from_json(&s.to_json()).unwrap();
     assert_eq!(back.waves.height.to_bits(), 12.582714672173353f64.to_bits());
 }

@@ -12,7 +12,11 @@ use moorlab::scenario::{preset, Line, MotionKind, Pose, Scenario};
 fn held_at(mut s: Scenario, x: f64, z: f64) -> Scenario {
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [0.0; 3];
-    s.buoy.position = Pose { x, z: Some(z), theta: 0.0 };
+    s.buoy.position = Pose {
+        x,
+        z: Some(z),
+        theta: 0.0,
+    };
     s
 }
 
@@ -36,9 +40,15 @@ fn lumped_line_between_fixed_ends_converges_to_the_irvine_catenary() {
         let (eh, ev) = ((-f[0] - h).abs() / h, (-f[1] - v).abs() / v);
         println!("{n:6}  {:10.1}  {:10.1}  {eh:8.5}  {ev:8.5}", -f[0], -f[1]);
         let error = eh.max(ev);
-        assert!(error < last_error, "the error falls as masses are added: {n} masses, {error} after {last_error}");
+        assert!(
+            error < last_error,
+            "the error falls as masses are added: {n} masses, {error} after {last_error}"
+        );
         if n == 10 {
-            assert!(eh < 0.015 && ev < 0.015, "at 10 masses H and V within 1.5%: {eh}, {ev}");
+            assert!(
+                eh < 0.015 && ev < 0.015,
+                "at 10 masses H and V within 1.5%: {eh}, {ev}"
+            );
         }
         last_error = error;
     }
@@ -71,14 +81,20 @@ fn report_exact() -> (f64, f64) {
     }
     let dk = 0.5 * (lo + hi);
     let (h, v) = forces(dk);
-    (common::irvine_end(h, v, 60.0, w, ea).0, 50.0 + h_buoy / 2.0 - dk)
+    (
+        common::irvine_end(h, v, 60.0, w, ea).0,
+        50.0 + h_buoy / 2.0 - dk,
+    )
 }
 
 #[test]
 fn report_test_problem_matches_the_report_at_ten_masses() {
     let r = static_report(&preset("report-test").unwrap()).unwrap();
     let (dx, dz) = (r.body.x - 28.8873, r.body.z - 50.3312);
-    println!("10 masses: G = ({:.4}, {:.4}); report (28.8873, 50.3312); off by ({dx:+.4}, {dz:+.4}) m", r.body.x, r.body.z);
+    println!(
+        "10 masses: G = ({:.4}, {:.4}); report (28.8873, 50.3312); off by ({dx:+.4}, {dz:+.4}) m",
+        r.body.x, r.body.z
+    );
     assert!(dx.abs() < 0.6, "horizontal {dx} m");
     assert!(dz.abs() < 0.01, "vertical {dz} m");
     assert!(r.body.theta.abs() < 1e-9, "attached at G: no roll");
@@ -105,11 +121,17 @@ fn report_test_problem_converges_to_the_exact_continuous_solution() {
         let r = static_report(&s).unwrap();
         let f = r.lines[0].fairlead_force;
         let (ex, ez) = ((r.body.x - x_exact).abs(), (r.body.z - z_exact).abs());
-        println!("{n:6}  {:9.4}  {:9.4}  {ex:8.4}  {ez:8.5}  {:8.1}  {:8.1}", r.body.x, r.body.z, -f[0], -f[1]);
+        println!(
+            "{n:6}  {:9.4}  {:9.4}  {ex:8.4}  {ez:8.5}  {:8.1}  {:8.1}",
+            r.body.x, r.body.z, -f[0], -f[1]
+        );
         assert!(ex < last, "the error falls with n");
         last = ex;
     }
-    assert!(last < 0.01, "160 masses within 1 cm of the exact solution: {last}");
+    assert!(
+        last < 0.01,
+        "160 masses within 1 cm of the exact solution: {last}"
+    );
 }
 
 #[test]
@@ -144,13 +166,17 @@ fn stiff_line_with_touchdown_follows_the_appendix_a_load_excursion_curve() {
         let err = (h - h_ref).abs() / h_ref;
         println!("{d:9.1}  {h_ref:17.1}  {h:12.1}  {err:.5}");
         assert!(err < 0.01, "scope {d} m: {h} N vs {h_ref} N");
-        assert!((r.lines[0].anchor_force[0] - h).abs() < 1e-6 * h + 1e-3, "no friction: the anchor feels H");
+        assert!(
+            (r.lines[0].anchor_force[0] - h).abs() < 1e-6 * h + 1e-3,
+            "no friction: the anchor feels H"
+        );
     }
 }
 
 /// H at scope d from eq. 92, λ = c asinh(√(1+2c)/c) − √(1+2c) + γ, by bisection.
 fn appendix_a_h(w: f64, length: f64, z0: f64, d: f64) -> f64 {
-    let lambda = |c: f64| c * ((1.0 + 2.0 * c).sqrt() / c).asinh() - (1.0 + 2.0 * c).sqrt() + length / z0;
+    let lambda =
+        |c: f64| c * ((1.0 + 2.0 * c).sqrt() / c).asinh() - (1.0 + 2.0 * c).sqrt() + length / z0;
     let (mut lo, mut hi) = (1e-9, 100.0);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);

@@ -18,7 +18,11 @@ use moorlab::scenario::{preset, MotionKind, Pose, Scenario};
 fn held_at(mut s: Scenario, x: f64, z: f64) -> Scenario {
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [0.0; 3];
-    s.buoy.position = Pose { x, z: Some(z), theta: 0.0 };
+    s.buoy.position = Pose {
+        x,
+        z: Some(z),
+        theta: 0.0,
+    };
     s
 }
 
@@ -43,9 +47,23 @@ fn solve(label: &str, s: &Scenario) -> StaticReport {
     // lumped mass's weight, or, for a near-inextensible line, at the
     // rounding noise of its segments' forces (stiffness EA/l times the
     // last bit of a coordinate of order 100 m).
-    let node_weight = s.lines.iter().map(|l| l.mass_per_length * l.length / (l.masses + 1) as f64 * 9.81).fold(f64::INFINITY, f64::min);
-    let noise = s.lines.iter().map(|l| l.axial_stiffness() * (l.masses + 1) as f64 / l.length * 100.0 * f64::EPSILON * 1e2).fold(0.0, f64::max);
-    assert!(r.residual < (1e-3 * node_weight.max(1.0)).max(noise), "{label}: residual {} N", r.residual);
+    let node_weight = s
+        .lines
+        .iter()
+        .map(|l| l.mass_per_length * l.length / (l.masses + 1) as f64 * 9.81)
+        .fold(f64::INFINITY, f64::min);
+    let noise = s
+        .lines
+        .iter()
+        .map(|l| {
+            l.axial_stiffness() * (l.masses + 1) as f64 / l.length * 100.0 * f64::EPSILON * 1e2
+        })
+        .fold(0.0, f64::max);
+    assert!(
+        r.residual < (1e-3 * node_weight.max(1.0)).max(noise),
+        "{label}: residual {} N",
+        r.residual
+    );
     r
 }
 
@@ -71,26 +89,44 @@ fn many_lines(count: usize, n: usize) -> Scenario {
 fn every_preset_converges_from_10_to_1000_masses_per_line() {
     println!("| case | x (m) | z (m) | H line 1 (N) | V line 1 (N) | iterations | residual (N) | time (s) |");
     println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
-    for name in ["report-test", "report-appendix-b", "slack-chain", "jonswap-sea"] {
+    for name in [
+        "report-test",
+        "report-appendix-b",
+        "slack-chain",
+        "jonswap-sea",
+    ] {
         let mut poses = Vec::new();
         for n in [10, 100, 400, 1000] {
-            let r = solve(&format!("{name}, {n} masses per line"), &with_masses(preset(name).unwrap(), n));
+            let r = solve(
+                &format!("{name}, {n} masses per line"),
+                &with_masses(preset(name).unwrap(), n),
+            );
             poses.push((r.body.x, r.body.z));
         }
         // Refinement converges: 400 and 1000 masses within a centimetre.
         let (a, b) = (poses[2], poses[3]);
-        assert!((a.0 - b.0).abs() < 0.01 && (a.1 - b.1).abs() < 0.01, "{name}: {a:?} against {b:?}");
+        assert!(
+            (a.0 - b.0).abs() < 0.01 && (a.1 - b.1).abs() < 0.01,
+            "{name}: {a:?} against {b:?}"
+        );
     }
 }
 
 #[test]
 fn many_lines_converge() {
     for (count, n) in [(16, 50), (8, 100), (4, 250), (16, 250), (8, 500), (4, 1000)] {
-        let r = solve(&format!("Appendix B lines ×{}, {count} × {n} masses", count / 2), &many_lines(count, n));
+        let r = solve(
+            &format!("Appendix B lines ×{}, {count} × {n} masses", count / 2),
+            &many_lines(count, n),
+        );
         // Identical lines sharing an anchor carry identical loads.
         if count >= 8 {
             let (a, b) = (r.lines[0].fairlead_force, r.lines[4].fairlead_force);
-            assert!((a[0] - b[0]).abs() < 1e-6 * a[0].abs() + 1e-3 && (a[1] - b[1]).abs() < 1e-6 * a[1].abs() + 1e-3, "{a:?} {b:?}");
+            assert!(
+                (a[0] - b[0]).abs() < 1e-6 * a[0].abs() + 1e-3
+                    && (a[1] - b[1]).abs() < 1e-6 * a[1].abs() + 1e-3,
+                "{a:?} {b:?}"
+            );
         }
     }
 }
@@ -102,11 +138,19 @@ fn check_against_irvine(label: &str, s: &Scenario, top: (f64, f64), tolerance: f
     let l = &s.lines[0];
     let w = common::submerged_weight(l.mass_per_length, l.diameter, 1025.0, 9.81);
     let (a, b) = (top.0 - l.anchor[0], top.1 - l.anchor[1]);
-    let guess = (w.abs() * l.length, 0.5 * w * l.length + w.abs() * l.length * b / a);
+    let guess = (
+        w.abs() * l.length,
+        0.5 * w * l.length + w.abs() * l.length * b / a,
+    );
     let (h, v) = common::irvine_forces(a, b, l.length, w, l.axial_stiffness(), guess);
     let f = r.lines[0].fairlead_force;
     let (eh, ev) = ((-f[0] - h).abs() / h, (-f[1] - v).abs() / v.abs().max(h));
-    assert!(eh < tolerance && ev < tolerance, "{label}: H {} vs {h}, V {} vs {v}", -f[0], -f[1]);
+    assert!(
+        eh < tolerance && ev < tolerance,
+        "{label}: H {} vs {h}, V {} vs {v}",
+        -f[0],
+        -f[1]
+    );
 }
 
 #[test]
@@ -127,7 +171,12 @@ fn held_lines_match_the_elastic_catenary_off_the_presets() {
             s.lines[0].mass_per_length = 1300.0;
             s.lines[0].modulus = ea / area;
             s.lines[0].masses = n;
-            check_against_irvine(&format!("anchor 5 m above the seabed, EA = {ea:.0e} N, {n} masses"), &held_at(s, top.0, top.1), top, 0.01);
+            check_against_irvine(
+                &format!("anchor 5 m above the seabed, EA = {ea:.0e} N, {n} masses"),
+                &held_at(s, top.0, top.1),
+                top,
+                0.01,
+            );
         }
     }
     // Near-taut: 1 cm longer and 1 cm shorter than the anchor–fairlead distance.
@@ -136,19 +185,32 @@ fn held_lines_match_the_elastic_catenary_off_the_presets() {
         let mut s = base.clone();
         s.lines[0].length = chord + extra;
         s.lines[0].masses = n;
-        check_against_irvine(&format!("near-taut, length {extra:+} m from the distance, {n} masses"), &held_at(s, top.0, top.1), top, 0.01);
+        check_against_irvine(
+            &format!("near-taut, length {extra:+} m from the distance, {n} masses"),
+            &held_at(s, top.0, top.1),
+            top,
+            0.01,
+        );
     }
     // A buoyant line (5 kg/m, lighter than the water it displaces) rises to the buoy.
     for n in [20, 100] {
         let mut s = base.clone();
         s.lines[0].mass_per_length = 5.0;
         s.lines[0].masses = n;
-        check_against_irvine(&format!("buoyant line, {n} masses"), &held_at(s.clone(), top.0, top.1), top, 0.01);
+        check_against_irvine(
+            &format!("buoyant line, {n} masses"),
+            &held_at(s.clone(), top.0, top.1),
+            top,
+            0.01,
+        );
         // Free, in the current, which holds the buoy off its anchor.
         let mut free = preset("report-test").unwrap();
         free.lines[0].mass_per_length = 5.0;
         free.lines[0].masses = n;
-        solve(&format!("buoyant line, buoy free in the current, {n} masses"), &free);
+        solve(
+            &format!("buoyant line, buoy free in the current, {n} masses"),
+            &free,
+        );
     }
 }
 
@@ -159,14 +221,26 @@ fn slack_chains_on_the_seabed_converge() {
     s.lines[0].length = 120.0;
     for n in [10, 100, 400] {
         s.lines[0].masses = n;
-        let free = solve(&format!("120 m chain, mostly on the seabed, buoy free, {n} masses"), &s);
+        let free = solve(
+            &format!("120 m chain, mostly on the seabed, buoy free, {n} masses"),
+            &s,
+        );
         // Nothing pulls sideways in still water with a slack chain: no horizontal force.
-        assert!(free.lines[0].fairlead_force[0].abs() < 1e-3 * free.lines[0].fairlead_force[1].abs());
-        let held = solve(&format!("120 m chain, buoy held 20 m from the anchor, {n} masses"), &held_at(s.clone(), 20.0, 48.0));
+        assert!(
+            free.lines[0].fairlead_force[0].abs() < 1e-3 * free.lines[0].fairlead_force[1].abs()
+        );
+        let held = solve(
+            &format!("120 m chain, buoy held 20 m from the anchor, {n} masses"),
+            &held_at(s.clone(), 20.0, 48.0),
+        );
         // The hanging part carries its own weight: V = w × (fairlead height), within a segment.
         let w = common::submerged_weight(150.0, 0.1, 1025.0, 9.81);
         let v = -held.lines[0].fairlead_force[1];
-        assert!((v - w * 48.0).abs() < w * 120.0 / (n + 1) as f64 + 1e-3 * v, "V {v} vs {}", w * 48.0);
+        assert!(
+            (v - w * 48.0).abs() < w * 120.0 / (n + 1) as f64 + 1e-3 * v,
+            "V {v} vs {}",
+            w * 48.0
+        );
     }
 }
 
@@ -186,7 +260,10 @@ fn impossible_equilibria_are_refused_with_their_physical_reason() {
         let message = refusal(&s);
         // Full buoyancy of the 12 m × 6 m cylinder, computed here: 6.8233 MN.
         let full = 1025.0 * 9.81 * std::f64::consts::PI * 36.0 * 6.0 / 1e6;
-        assert!(message.contains("cannot float") && message.contains(&format!("{full:.4} MN")), "{message}");
+        assert!(
+            message.contains("cannot float") && message.contains(&format!("{full:.4} MN")),
+            "{message}"
+        );
     }
     let mut s = base.clone();
     s.environment.depth = 2.0;
@@ -198,7 +275,10 @@ fn impossible_equilibria_are_refused_with_their_physical_reason() {
     s.lines[0].length = 10.0;
     s.lines[0].modulus = 1e5;
     let message = refusal(&s);
-    assert!(message.contains("line 1 would have to stretch"), "{message}");
+    assert!(
+        message.contains("line 1 would have to stretch"),
+        "{message}"
+    );
     // A buoy held with its base in the seabed.
     let message = refusal(&held_at(base.clone(), 30.0, 2.0));
     assert!(message.contains("into the seabed"), "{message}");
@@ -210,10 +290,16 @@ fn anchors_below_the_seabed_and_underflowing_inputs_are_refused_by_validation() 
     let mut s = base.clone();
     s.lines[0].anchor = [0.0, -150.0];
     let problems = s.validate().unwrap_err().to_string();
-    assert!(problems.contains("lines[0].anchor[1]") && problems.contains(">= 0 m"), "{problems}");
+    assert!(
+        problems.contains("lines[0].anchor[1]") && problems.contains(">= 0 m"),
+        "{problems}"
+    );
     let mut s = base.clone();
     s.lines[0].mass_per_length = 5e-324;
     s.lines[0].length = 1e-300;
     let problems = s.validate().unwrap_err().to_string();
-    assert!(problems.contains("lines[0].mass_per_length") && problems.contains("lines[0].length"), "{problems}");
+    assert!(
+        problems.contains("lines[0].mass_per_length") && problems.contains("lines[0].length"),
+        "{problems}"
+    );
 }

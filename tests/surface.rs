@@ -23,7 +23,11 @@ fn line_forces_are_continuous_as_a_mass_moves_through_the_surface() {
     line.damping.value = 0.0;
     s.buoy.motion.kind = MotionKind::Prescribed;
     s.buoy.motion.amplitude = [0.0; 3];
-    s.buoy.position = Pose { x: 20.0, z: Some(52.0), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 20.0,
+        z: Some(52.0),
+        theta: 0.0,
+    };
     let mut sys = System::new(&s).still_water();
     let mut x = initial_guess(&sys, sys.nominal_pose());
     let m = sys.dof();
@@ -49,7 +53,10 @@ fn line_forces_are_continuous_as_a_mass_moves_through_the_surface() {
     let seg = 60.0 / 21.0;
     let half_buoyancy = 0.5 * 1025.0 * 9.81 * std::f64::consts::PI * 0.01 / 4.0 * seg;
     println!("vertical force on the mass: {first:.2} N at z = {from} m, {last:.2} N at {to} m; largest change per 0.2 mm step {largest_jump:.4} N (a half segment's buoyancy: {half_buoyancy:.1} N)");
-    assert!(largest_jump < 1e-2 * half_buoyancy, "a jump of {largest_jump} N");
+    assert!(
+        largest_jump < 1e-2 * half_buoyancy,
+        "a jump of {largest_jump} N"
+    );
     // Rising out of the water it loses buoyancy: its net upward force falls.
     assert!(last < first - 0.05 * half_buoyancy, "{first} → {last}");
 }
@@ -70,20 +77,34 @@ fn ringing(centre: f64) -> (f64, f64) {
     s.buoy.motion.period = 30.0;
     // Starting at rest at the top of the motion: no start transient.
     s.buoy.motion.phase = std::f64::consts::FRAC_PI_2;
-    s.buoy.position = Pose { x: 40.0, z: Some(centre), theta: 0.0 };
+    s.buoy.position = Pose {
+        x: 40.0,
+        z: Some(centre),
+        theta: 0.0,
+    };
     s.solver.duration = 150.0;
     s.solver.output_interval = 0.01;
     let mut sim = moorlab::Simulation::new(&s).unwrap();
     sim.run().unwrap();
     let r = sim.results();
     let (t, tension) = (&r.time, &r.lines[0].top_tension);
-    let samples: Vec<(f64, f64)> = t.iter().zip(tension).filter(|(t, _)| **t >= 30.0 && **t < 150.0).map(|(t, v)| (*t, *v)).collect();
+    let samples: Vec<(f64, f64)> = t
+        .iter()
+        .zip(tension)
+        .filter(|(t, _)| **t >= 30.0 && **t < 150.0)
+        .map(|(t, v)| (*t, *v))
+        .collect();
     let mean = samples.iter().map(|s| s.1).sum::<f64>() / samples.len() as f64;
     let mut largest: f64 = 0.0;
     let mut f = 1.0;
     while f <= 5.0 {
         let w = std::f64::consts::TAU * f;
-        let (c, sn) = samples.iter().fold((0.0, 0.0), |(c, sn), (t, v)| (c + (v - mean) * (w * t).cos(), sn + (v - mean) * (w * t).sin()));
+        let (c, sn) = samples.iter().fold((0.0, 0.0), |(c, sn), (t, v)| {
+            (
+                c + (v - mean) * (w * t).cos(),
+                sn + (v - mean) * (w * t).sin(),
+            )
+        });
         largest = largest.max(2.0 * c.hypot(sn) / samples.len() as f64);
         f += 1.0 / 120.0;
     }
@@ -96,6 +117,9 @@ fn a_line_heaved_through_the_surface_hardly_rings() {
     let (submerged, _) = ringing(40.0);
     println!("largest 1–5 Hz amplitude of the top tension: {through:.2} N heaved through the surface, {submerged:.2} N heaved 10 m deeper (mean tension {mean:.0} N)");
     // Measured 2.5 N (0.05 N submerged); the node-by-node rule rang at 7.3 N.
-    assert!(through < 5e-5 * mean, "{through} N against a mean of {mean} N");
+    assert!(
+        through < 5e-5 * mean,
+        "{through} N against a mean of {mean} N"
+    );
     assert!(submerged < 5e-6 * mean, "{submerged} N");
 }

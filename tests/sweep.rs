@@ -5,7 +5,13 @@ use moorlab::scenario::preset;
 use moorlab::sweep::{run_case, to_csv, Sweep};
 
 fn sweep(path: &str, from: f64, to: f64, steps: usize) -> Sweep {
-    Sweep { path: path.into(), from, to, steps, after: 0.0 }
+    Sweep {
+        path: path.into(),
+        from,
+        to,
+        steps,
+        after: 0.0,
+    }
 }
 
 #[test]
@@ -15,9 +21,13 @@ fn paths_set_one_field_every_line_or_a_count_and_bad_ones_say_why() {
     assert_eq!(s.values(), vec![55.0, 60.0, 65.0, 70.0]);
     let case = s.case(&base, 60.0).unwrap();
     assert!(case.lines.iter().all(|l| l.length == 60.0));
-    let one = sweep("lines[1].masses", 4.0, 20.0, 2).case(&base, 20.0).unwrap();
+    let one = sweep("lines[1].masses", 4.0, 20.0, 2)
+        .case(&base, 20.0)
+        .unwrap();
     assert_eq!((one.lines[0].masses, one.lines[1].masses), (10, 20));
-    let optional = sweep("lines[0].breaking_load", 1e5, 2e5, 2).case(&base, 1.5e5).unwrap();
+    let optional = sweep("lines[0].breaking_load", 1e5, 2e5, 2)
+        .case(&base, 1.5e5)
+        .unwrap();
     assert_eq!(optional.lines[0].breaking_load, Some(1.5e5));
     for (path, why) in [
         ("lines[5].length", "index 5 is past the end (2 items)"),
@@ -26,15 +36,27 @@ fn paths_set_one_field_every_line_or_a_count_and_bad_ones_say_why() {
         ("waves", "not a number field"),
         ("lines[x].length", "\"x\" is not an index"),
     ] {
-        let e = sweep(path, 1.0, 2.0, 2).validate(&base).unwrap_err().to_string();
+        let e = sweep(path, 1.0, 2.0, 2)
+            .validate(&base)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains(why), "{path}: {e}");
     }
-    assert!(sweep("waves.height", 1.0, 2.0, 0).validate(&base).unwrap_err().to_string().contains("steps = 0"));
-    assert!(sweep("waves.height", f64::NAN, 2.0, 3).validate(&base).is_err());
+    assert!(sweep("waves.height", 1.0, 2.0, 0)
+        .validate(&base)
+        .unwrap_err()
+        .to_string()
+        .contains("steps = 0"));
+    assert!(sweep("waves.height", f64::NAN, 2.0, 3)
+        .validate(&base)
+        .is_err());
     // A value the scenario's own validation refuses is that case's error.
     let bad = sweep("lines[*].length", -5.0, 60.0, 2);
     let e = run_case(&bad, &base, -5.0);
-    assert!(e.error.contains("lines[0].length = -5: must be >= 0.001 m") && e.max_tension[0].is_nan(), "{e:?}");
+    assert!(
+        e.error.contains("lines[0].length = -5: must be >= 0.001 m") && e.max_tension[0].is_nan(),
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -45,12 +67,21 @@ fn longer_lines_lower_the_mean_tension_of_appendix_b() {
     base.solver.duration = 60.0;
     let mut s = sweep("lines[*].length", 55.0, 70.0, 6);
     s.after = 30.0;
-    let cases: Vec<_> = s.values().into_iter().map(|v| run_case(&s, &base, v)).collect();
+    let cases: Vec<_> = s
+        .values()
+        .into_iter()
+        .map(|v| run_case(&s, &base, v))
+        .collect();
     for c in &cases {
         assert!(c.error.is_empty(), "{c:?}");
-        println!("length {:.1} m: line 1 max {:.0} N, mean {:.0} N; offset {:.2} m, heave range {:.2} m", c.value, c.max_tension[0], c.mean_tension[0], c.max_offset, c.heave_range);
+        println!(
+            "length {:.1} m: line 1 max {:.0} N, mean {:.0} N; offset {:.2} m, heave range {:.2} m",
+            c.value, c.max_tension[0], c.mean_tension[0], c.max_offset, c.heave_range
+        );
     }
-    assert!(cases.windows(2).all(|w| w[1].mean_tension[0] < w[0].mean_tension[0]));
+    assert!(cases
+        .windows(2)
+        .all(|w| w[1].mean_tension[0] < w[0].mean_tension[0]));
     let csv = to_csv(&s, &["west".into(), "east".into()], &cases);
     let mut rows = csv.lines();
     assert_eq!(rows.next().unwrap(), "lines[*].length,west max top tension [N],west mean top tension [N],east max top tension [N],east mean top tension [N],max offset [m],heave range [m],broken lines [count],error");

@@ -3,8 +3,8 @@
 //! against finite differences along a particle path, and no fluid above the
 //! instantaneous surface.
 
-use moorlab::physics::fluid::{CurrentProfile, Sea};
 use moorlab::physics::fluid::WaveTrain;
+use moorlab::physics::fluid::{CurrentProfile, Sea};
 use moorlab::physics::spectrum::{IrregularSea, Spectrum};
 use moorlab::physics::waves::{wavenumber, StokesWave};
 
@@ -15,11 +15,15 @@ fn stokes_reference(h: f64, k: f64, omega: f64, d: f64, x: f64, z: f64, t: f64) 
     let psi = k * x - omega * t;
     let s = z;
     let kd = k * d;
-    let eta = h / 2.0 * psi.cos() + k * h * h / 16.0 * kd.cosh() * (2.0 + (2.0 * kd).cosh()) / kd.sinh().powi(3) * (2.0 * psi).cos();
+    let eta = h / 2.0 * psi.cos()
+        + k * h * h / 16.0 * kd.cosh() * (2.0 + (2.0 * kd).cosh()) / kd.sinh().powi(3)
+            * (2.0 * psi).cos();
     let u = h / 2.0 * omega * (k * s).cosh() / kd.sinh() * psi.cos()
-        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).cosh() / kd.sinh().powi(4) * (2.0 * psi).cos();
+        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).cosh() / kd.sinh().powi(4)
+            * (2.0 * psi).cos();
     let w = h / 2.0 * omega * (k * s).sinh() / kd.sinh() * psi.sin()
-        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).sinh() / kd.sinh().powi(4) * (2.0 * psi).sin();
+        + 3.0 / 16.0 * omega * k * h * h * (2.0 * k * s).sinh() / kd.sinh().powi(4)
+            * (2.0 * psi).sin();
     (eta, u, w)
 }
 
@@ -35,7 +39,14 @@ fn appendix_b_sea() -> Sea {
         depth: 50.0,
         density: 1025.0,
         gravity: G,
-        wave: Some(WaveTrain::Stokes(StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0))),
+        wave: Some(WaveTrain::Stokes(StokesWave::new(
+            3.0,
+            std::f64::consts::TAU / 7.0,
+            50.0,
+            G,
+            0.0,
+            1.0,
+        ))),
         current: CurrentProfile::default(),
     }
 }
@@ -47,7 +58,10 @@ fn dispersion_relation_holds_from_shallow_to_deep_water() {
         let k = wavenumber(omega, depth, G);
         let lhs = omega * omega;
         let rhs = G * k * (k * depth).tanh();
-        assert!((lhs - rhs).abs() < 1e-12 * lhs, "T = {period} s, d = {depth} m");
+        assert!(
+            (lhs - rhs).abs() < 1e-12 * lhs,
+            "T = {period} s, d = {depth} m"
+        );
     }
     // Appendix B: T = 7 s in 50 m of water is the report's 76 m wave.
     let lambda = std::f64::consts::TAU / wavenumber(std::f64::consts::TAU / 7.0, 50.0, G);
@@ -58,11 +72,19 @@ fn dispersion_relation_holds_from_shallow_to_deep_water() {
 fn elevation_and_velocity_match_the_stokes_formulas() {
     let sea = appendix_b_sea();
     let w = stokes(&sea);
-    for &(x, z, t) in &[(0.0, 45.0, 0.0), (13.0, 30.0, 1.7), (-40.0, 5.0, 3.3), (61.0, 49.0, 6.1)] {
+    for &(x, z, t) in &[
+        (0.0, 45.0, 0.0),
+        (13.0, 30.0, 1.7),
+        (-40.0, 5.0, 3.3),
+        (61.0, 49.0, 6.1),
+    ] {
         let (eta, u, wz) = stokes_reference(3.0, w.k, w.omega, 50.0, x, z, t);
         assert!((w.elevation(x, t) - eta).abs() < 1e-12, "η at ({x}, {t})");
         let f = w.field(x, z, t);
-        assert!((f.u - u).abs() < 1e-12 && (f.w - wz).abs() < 1e-12, "velocity at ({x}, {z}, {t})");
+        assert!(
+            (f.u - u).abs() < 1e-12 && (f.w - wz).abs() < 1e-12,
+            "velocity at ({x}, {z}, {t})"
+        );
     }
 }
 
@@ -87,14 +109,29 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
     if let Some(WaveTrain::Stokes(w)) = ramped.wave.as_mut() {
         w.ramp_time = 14.0;
     }
-    for (sea, &(x, z, t)) in [(&sea, &(3.0, 40.0, 0.5)), (&sea, &(20.0, 25.0, 2.0)), (&sea, &(-7.0, 46.0, 5.0)), (&ramped, &(4.0, 44.0, 6.0))] {
+    for (sea, &(x, z, t)) in [
+        (&sea, &(3.0, 40.0, 0.5)),
+        (&sea, &(20.0, 25.0, 2.0)),
+        (&sea, &(-7.0, 46.0, 5.0)),
+        (&ramped, &(4.0, 44.0, 6.0)),
+    ] {
         let k = sea.kinematics(x, z, t).unwrap();
         let v = k.velocity;
         // DU/Dt ≈ [U(x + U h, z + W h, t + h) − U(x − U h, z − W h, t − h)] / 2h
-        let fwd = sea.kinematics(x + v.x * h, z + v.y * h, t + h).unwrap().velocity;
-        let bwd = sea.kinematics(x - v.x * h, z - v.y * h, t - h).unwrap().velocity;
+        let fwd = sea
+            .kinematics(x + v.x * h, z + v.y * h, t + h)
+            .unwrap()
+            .velocity;
+        let bwd = sea
+            .kinematics(x - v.x * h, z - v.y * h, t - h)
+            .unwrap()
+            .velocity;
         let fd = (fwd - bwd) / (2.0 * h);
-        assert!((k.acceleration - fd).norm() < 1e-6 * (1.0 + fd.norm()), "at ({x}, {z}, {t}): {:?} vs {fd:?}", k.acceleration);
+        assert!(
+            (k.acceleration - fd).norm() < 1e-6 * (1.0 + fd.norm()),
+            "at ({x}, {z}, {t}): {:?} vs {fd:?}",
+            k.acceleration
+        );
     }
 }
 
@@ -129,17 +166,38 @@ fn validity_warnings_flag_steep_and_long_waves() {
     let ok = StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0);
     assert!(ok.validity_warnings().is_empty());
     let steep = StokesWave::new(12.0, std::f64::consts::TAU / 6.0, 50.0, G, 0.0, 1.0);
-    assert!(steep.validity_warnings().iter().any(|w| w.contains("steepness")));
+    assert!(steep
+        .validity_warnings()
+        .iter()
+        .any(|w| w.contains("steepness")));
     let long = StokesWave::new(1.0, std::f64::consts::TAU / 20.0, 8.0, G, 0.0, 1.0);
-    assert!(long.validity_warnings().iter().any(|w| w.contains("Ursell")));
+    assert!(long
+        .validity_warnings()
+        .iter()
+        .any(|w| w.contains("Ursell")));
 }
 
 // ---- Irregular seas -------------------------------------------------------
 
 fn jonswap_sea(seed: u64) -> Sea {
-    let mut irregular = IrregularSea::new(Spectrum::Jonswap { gamma: 3.3 }, 4.0, 9.0, 50.0, G, 1.0, seed, 128);
+    let mut irregular = IrregularSea::new(
+        Spectrum::Jonswap { gamma: 3.3 },
+        4.0,
+        9.0,
+        50.0,
+        G,
+        1.0,
+        seed,
+        128,
+    );
     irregular.ramp_time = 0.0;
-    Sea { depth: 50.0, density: 1025.0, gravity: G, wave: Some(WaveTrain::Irregular(irregular)), current: CurrentProfile::default() }
+    Sea {
+        depth: 50.0,
+        density: 1025.0,
+        gravity: G,
+        wave: Some(WaveTrain::Irregular(irregular)),
+        current: CurrentProfile::default(),
+    }
 }
 
 fn irregular(sea: &Sea) -> &IrregularSea {
@@ -153,12 +211,13 @@ fn irregular(sea: &Sea) -> &IrregularSea {
 fn spectral_moment(spectrum: Spectrum, hs: f64, wp: f64, lo: f64, hi: f64) -> f64 {
     let n = 200_000;
     let dw = (hi - lo) / n as f64;
-    (0..=n).map(|i| {
-        let w = lo + i as f64 * dw;
-        let weight = if i == 0 || i == n { 0.5 } else { 1.0 };
-        weight * spectrum.density(w, hs, wp) * dw
-    })
-    .sum()
+    (0..=n)
+        .map(|i| {
+            let w = lo + i as f64 * dw;
+            let weight = if i == 0 || i == n { 0.5 } else { 1.0 };
+            weight * spectrum.density(w, hs, wp) * dw
+        })
+        .sum()
 }
 
 #[test]
@@ -166,13 +225,23 @@ fn both_spectra_carry_the_energy_of_their_significant_height() {
     // m0 = Hs²/16 exactly for Pierson–Moskowitz; the JONSWAP normalisation
     // 1 − 0.287 ln γ holds it to within about 1% (DNV-RP-C205).
     let (hs, wp) = (4.0, std::f64::consts::TAU / 9.0);
-    for (spectrum, tol) in [(Spectrum::PiersonMoskowitz, 1e-4), (Spectrum::Jonswap { gamma: 3.3 }, 0.02), (Spectrum::Jonswap { gamma: 1.0 }, 1e-4)] {
+    for (spectrum, tol) in [
+        (Spectrum::PiersonMoskowitz, 1e-4),
+        (Spectrum::Jonswap { gamma: 3.3 }, 0.02),
+        (Spectrum::Jonswap { gamma: 1.0 }, 1e-4),
+    ] {
         let m0 = spectral_moment(spectrum, hs, wp, 1e-3, 40.0 * wp);
         let want = hs * hs / 16.0;
-        assert!((m0 / want - 1.0).abs() < tol, "{spectrum:?}: m0 = {m0}, Hs²/16 = {want}");
+        assert!(
+            (m0 / want - 1.0).abs() < tol,
+            "{spectrum:?}: m0 = {m0}, Hs²/16 = {want}"
+        );
     }
     // γ = 1 is Pierson–Moskowitz.
-    let (a, b) = (Spectrum::PiersonMoskowitz.density(0.8, hs, wp), Spectrum::Jonswap { gamma: 1.0 }.density(0.8, hs, wp));
+    let (a, b) = (
+        Spectrum::PiersonMoskowitz.density(0.8, hs, wp),
+        Spectrum::Jonswap { gamma: 1.0 }.density(0.8, hs, wp),
+    );
     assert!((a - b).abs() < 1e-12 * a);
 }
 
@@ -182,18 +251,42 @@ fn a_realised_sea_has_the_spectrum_variance_and_its_seed_fixes_it() {
     let w = irregular(&sea);
     let wp = std::f64::consts::TAU / 9.0;
     // The components carry the spectrum's energy between 0.5 ωp and 3 ωp.
-    let band = spectral_moment(Spectrum::Jonswap { gamma: 3.3 }, 4.0, wp, 0.5 * wp, 3.0 * wp);
-    assert!((w.variance() / band - 1.0).abs() < 0.03, "Σa²/2 = {} vs ∫S = {band}", w.variance());
-    assert!(band > 0.97 * 4.0 * 4.0 / 16.0, "the band holds nearly all of Hs²/16 = 1 m²: {band}");
+    let band = spectral_moment(
+        Spectrum::Jonswap { gamma: 3.3 },
+        4.0,
+        wp,
+        0.5 * wp,
+        3.0 * wp,
+    );
+    assert!(
+        (w.variance() / band - 1.0).abs() < 0.03,
+        "Σa²/2 = {} vs ∫S = {band}",
+        w.variance()
+    );
+    assert!(
+        band > 0.97 * 4.0 * 4.0 / 16.0,
+        "the band holds nearly all of Hs²/16 = 1 m²: {band}"
+    );
     // Three hours at one point: the sample variance of the elevation.
-    let samples: Vec<f64> = (0..43_200).map(|i| w.elevation(0.0, i as f64 * 0.25)).collect();
+    let samples: Vec<f64> = (0..43_200)
+        .map(|i| w.elevation(0.0, i as f64 * 0.25))
+        .collect();
     let mean = samples.iter().sum::<f64>() / samples.len() as f64;
     let var = samples.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / samples.len() as f64;
-    assert!(mean.abs() < 0.05 && (var / w.variance() - 1.0).abs() < 0.05, "mean {mean}, variance {var} vs {}", w.variance());
-    println!("Hs from 4σ of 3 h of elevation: {:.3} m (asked 4 m)", 4.0 * var.sqrt());
+    assert!(
+        mean.abs() < 0.05 && (var / w.variance() - 1.0).abs() < 0.05,
+        "mean {mean}, variance {var} vs {}",
+        w.variance()
+    );
+    println!(
+        "Hs from 4σ of 3 h of elevation: {:.3} m (asked 4 m)",
+        4.0 * var.sqrt()
+    );
     // Same seed, same sea; another seed, another sea.
     assert_eq!(jonswap_sea(7), sea);
-    assert!((irregular(&jonswap_sea(8)).elevation(3.0, 10.0) - w.elevation(3.0, 10.0)).abs() > 1e-6);
+    assert!(
+        (irregular(&jonswap_sea(8)).elevation(3.0, 10.0) - w.elevation(3.0, 10.0)).abs() > 1e-6
+    );
 }
 
 #[test]
@@ -205,7 +298,14 @@ fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_pat
     let (x, z, t) = (5.0, 10.0, 40.0);
     let surface = w.surface(x, t);
     let s = z * 50.0 / (50.0 + surface.0);
-    let u: f64 = w.components.iter().map(|c| c.amplitude * c.omega * (c.k * s).cosh() / (c.k * 50.0).sinh() * (c.k * x - c.omega * t + c.phase).cos()).sum();
+    let u: f64 = w
+        .components
+        .iter()
+        .map(|c| {
+            c.amplitude * c.omega * (c.k * s).cosh() / (c.k * 50.0).sinh()
+                * (c.k * x - c.omega * t + c.phase).cos()
+        })
+        .sum();
     let f = sea.kinematics(x, z, t).unwrap();
     assert!((f.velocity.x - u).abs() < 1e-10, "{} vs {u}", f.velocity.x);
     // Material derivative against central differences along the particle's
@@ -215,20 +315,56 @@ fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_pat
         let z = 50.0 + w.elevation(x, t) - 0.8;
         let k = sea.kinematics(x, z, t).unwrap();
         let v = k.velocity;
-        let fwd = sea.kinematics(x + v.x * h, z + v.y * h, t + h).unwrap().velocity;
-        let bwd = sea.kinematics(x - v.x * h, z - v.y * h, t - h).unwrap().velocity;
+        let fwd = sea
+            .kinematics(x + v.x * h, z + v.y * h, t + h)
+            .unwrap()
+            .velocity;
+        let bwd = sea
+            .kinematics(x - v.x * h, z - v.y * h, t - h)
+            .unwrap()
+            .velocity;
         let fd = (fwd - bwd) / (2.0 * h);
-        assert!((k.acceleration - fd).norm() < 1e-5 * (1.0 + fd.norm()), "at ({x}, {z}, {t}): {:?} vs {fd:?}", k.acceleration);
-        assert!(sea.kinematics(x, 50.0 + w.elevation(x, t) + 1e-6, t).is_none(), "no fluid above the surface");
+        assert!(
+            (k.acceleration - fd).norm() < 1e-5 * (1.0 + fd.norm()),
+            "at ({x}, {z}, {t}): {:?} vs {fd:?}",
+            k.acceleration
+        );
+        assert!(
+            sea.kinematics(x, 50.0 + w.elevation(x, t) + 1e-6, t)
+                .is_none(),
+            "no fluid above the surface"
+        );
     }
 }
 
 #[test]
 fn steep_or_depth_limited_irregular_seas_are_flagged() {
     let steep = IrregularSea::new(Spectrum::PiersonMoskowitz, 8.0, 6.0, 50.0, G, 1.0, 1, 32);
-    assert!(steep.validity_warnings(G).iter().any(|w| w.contains("exceeds 1/15")), "{:?}", steep.validity_warnings(G));
+    assert!(
+        steep
+            .validity_warnings(G)
+            .iter()
+            .any(|w| w.contains("exceeds 1/15")),
+        "{:?}",
+        steep.validity_warnings(G)
+    );
     let shallow = IrregularSea::new(Spectrum::PiersonMoskowitz, 3.0, 15.0, 3.5, G, 1.0, 1, 32);
     let warnings = shallow.validity_warnings(G);
-    assert!(warnings.iter().any(|w| w.contains("0.78 × depth")) && warnings.iter().any(|w| w.contains("shallow water")), "{warnings:?}");
-    assert!(IrregularSea::new(Spectrum::Jonswap { gamma: 3.3 }, 4.0, 9.0, 50.0, G, 1.0, 1, 32).validity_warnings(G).is_empty());
+    assert!(
+        warnings.iter().any(|w| w.contains("0.78 × depth"))
+            && warnings.iter().any(|w| w.contains("shallow water")),
+        "{warnings:?}"
+    );
+    assert!(IrregularSea::new(
+        Spectrum::Jonswap { gamma: 3.3 },
+        4.0,
+        9.0,
+        50.0,
+        G,
+        1.0,
+        1,
+        32
+    )
+    .validity_warnings(G)
+    .is_empty());
 }

@@ -84,7 +84,9 @@ fn csv_failure(what: &str, e: csv::Error) -> Failure {
 /// Writes `text` and a newline to standard output.
 fn out(text: impl Display) -> Result<(), Failure> {
     let mut stdout = std::io::stdout().lock();
-    writeln!(stdout, "{text}").and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))
+    writeln!(stdout, "{text}")
+        .and_then(|()| stdout.flush())
+        .map_err(|e| write_failure("to standard output", e))
 }
 
 /// Writes a line to standard error; if even that fails there is no one to
@@ -106,10 +108,21 @@ struct AtomicFile {
 impl AtomicFile {
     fn create(target: &str) -> Result<AtomicFile, Failure> {
         let target = PathBuf::from(target);
-        let name = target.file_name().ok_or_else(|| format!("cannot write {}: not a file name", target.display()))?;
-        let temporary = target.with_file_name(format!(".{}.moorlab-{}.tmp", name.to_string_lossy(), std::process::id()));
-        let file = std::fs::File::create(&temporary).map_err(|e| format!("cannot write {}: {e}", target.display()))?;
-        Ok(AtomicFile { target, temporary, file: Some(std::io::BufWriter::new(file)) })
+        let name = target
+            .file_name()
+            .ok_or_else(|| format!("cannot write {}: not a file name", target.display()))?;
+        let temporary = target.with_file_name(format!(
+            ".{}.moorlab-{}.tmp",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        let file = std::fs::File::create(&temporary)
+            .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+        Ok(AtomicFile {
+            target,
+            temporary,
+            file: Some(std::io::BufWriter::new(file)),
+        })
     }
 
     fn writer(&mut self) -> &mut std::io::BufWriter<std::fs::File> {
@@ -120,7 +133,9 @@ impl AtomicFile {
     fn commit(mut self) -> Result<(), Failure> {
         let what = self.target.display().to_string();
         let file = self.file.take().expect("committed once");
-        let file = file.into_inner().map_err(|e| write_failure(&what, e.into_error()))?;
+        let file = file
+            .into_inner()
+            .map_err(|e| write_failure(&what, e.into_error()))?;
         file.sync_all().map_err(|e| write_failure(&what, e))?;
         std::fs::rename(&self.temporary, &self.target).map_err(|e| write_failure(&what, e))
     }
@@ -146,13 +161,18 @@ const MAX_INPUT_BYTES: u64 = 1 << 20;
 fn read_input(path: &str) -> Result<String, String> {
     let mut text = String::new();
     let result = if path == "-" {
-        std::io::stdin().take(MAX_INPUT_BYTES + 1).read_to_string(&mut text)
+        std::io::stdin()
+            .take(MAX_INPUT_BYTES + 1)
+            .read_to_string(&mut text)
     } else {
-        std::fs::File::open(path).and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_string(&mut text))
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_INPUT_BYTES + 1).read_to_string(&mut text))
     };
     result.map_err(|e| format!("cannot read {path}: {e}"))?;
     if text.len() as u64 > MAX_INPUT_BYTES {
-        return Err(format!("{path} is larger than the limit of {MAX_INPUT_BYTES} bytes"));
+        return Err(format!(
+            "{path} is larger than the limit of {MAX_INPUT_BYTES} bytes"
+        ));
     }
     Ok(text)
 }
@@ -203,19 +223,29 @@ fn run(args: &[String]) -> Result<(), Failure> {
     let results = sim.results();
     if let Some(mut f) = target.take() {
         let what = shown(&f.target);
-        results.write_csv(f.writer()).map_err(|e| csv_failure(&what, e))?;
+        results
+            .write_csv(f.writer())
+            .map_err(|e| csv_failure(&what, e))?;
         f.commit()?;
     } else if !summary {
         let stdout = std::io::stdout();
-        results.write_csv(stdout.lock()).map_err(|e| csv_failure("the CSV", e))?;
+        results
+            .write_csv(stdout.lock())
+            .map_err(|e| csv_failure("the CSV", e))?;
     }
     if summary {
         let (steps, rhs) = sim.work();
         let mut map = serde_json::Map::new();
         for (name, stats) in results.statistics() {
-            map.insert(name, serde_json::to_value(stats).expect("numbers serialise"));
+            map.insert(
+                name,
+                serde_json::to_value(stats).expect("numbers serialise"),
+            );
         }
-        map.insert("lines".into(), results.line_summaries(&sim.scenario.lines).into());
+        map.insert(
+            "lines".into(),
+            results.line_summaries(&sim.scenario.lines).into(),
+        );
         map.insert("wall_seconds".into(), wall.into());
         map.insert("steps".into(), steps.into());
         map.insert("rhs_evaluations".into(), rhs.into());
@@ -235,12 +265,30 @@ struct Grammar {
 }
 
 fn grammar(command: &str) -> Option<Grammar> {
-    let g = |positional, options, flags| Some(Grammar { positional, options, flags });
+    let g = |positional, options, flags| {
+        Some(Grammar {
+            positional,
+            options,
+            flags,
+        })
+    };
     match command {
         "presets" | "help" | "--help" | "-h" => g(0, &[], &[]),
         "preset" | "check" | "static" | "export" => g(1, &[], &[]),
         "run" => g(1, &["--out"], &["--summary"]),
-        "sweep" => g(1, &["--param", "--from", "--to", "--steps", "--after", "--out", "--threads"], &[]),
+        "sweep" => g(
+            1,
+            &[
+                "--param",
+                "--from",
+                "--to",
+                "--steps",
+                "--after",
+                "--out",
+                "--threads",
+            ],
+            &[],
+        ),
         "compare" => g(2, &["--after"], &[]),
         "import" => g(1, &["--onto"], &[]),
         "restoring" => g(1, &["--from", "--to", "--steps"], &[]),
@@ -252,10 +300,16 @@ fn grammar(command: &str) -> Option<Grammar> {
 /// Refuses what `command` does not take: an unknown option, an option
 /// given twice, an option without its value, a positional argument too many.
 fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
-    let Some(g) = grammar(command) else { return Ok(()) };
+    let Some(g) = grammar(command) else {
+        return Ok(());
+    };
     let known = || {
         let all: Vec<&str> = g.options.iter().chain(g.flags).copied().collect();
-        if all.is_empty() { format!("{command} takes no options") } else { format!("{command} takes {}", all.join(", ")) }
+        if all.is_empty() {
+            format!("{command} takes no options")
+        } else {
+            format!("{command} takes {}", all.join(", "))
+        }
     };
     let mut seen: Vec<&str> = Vec::new();
     let mut positional = 0;
@@ -276,7 +330,11 @@ fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
         } else {
             positional += 1;
             if positional > g.positional {
-                return Err(format!("unexpected argument {a:?}: {command} takes {} file or name argument{}", g.positional, if g.positional == 1 { "" } else { "s" }));
+                return Err(format!(
+                    "unexpected argument {a:?}: {command} takes {} file or name argument{}",
+                    g.positional,
+                    if g.positional == 1 { "" } else { "s" }
+                ));
             }
         }
     }
@@ -287,34 +345,63 @@ fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
 fn option<'a>(args: &'a [String], name: &str) -> Result<Option<&'a str>, String> {
     match args.iter().position(|a| a == name) {
         None => Ok(None),
-        Some(i) => args.get(i + 1).map(|v| Some(v.as_str())).ok_or_else(|| format!("{name} needs a value")),
+        Some(i) => args
+            .get(i + 1)
+            .map(|v| Some(v.as_str()))
+            .ok_or_else(|| format!("{name} needs a value")),
     }
 }
 
 fn number(args: &[String], name: &str) -> Result<f64, String> {
     let text = option(args, name)?.ok_or_else(|| format!("{name} is required (a number)"))?;
-    text.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{name} {text:?} is not a finite number"))
+    text.parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| format!("{name} {text:?} is not a finite number"))
 }
 
 fn sweep(args: &[String]) -> Result<(), Failure> {
-    let file = args.first().ok_or_else(|| format!("sweep needs a scenario FILE\n\n{USAGE}"))?;
+    let file = args
+        .first()
+        .ok_or_else(|| format!("sweep needs a scenario FILE\n\n{USAGE}"))?;
     let base = load(file)?;
-    let path = option(args, "--param")?.ok_or("sweep needs --param PATH, e.g. lines[0].length")?.to_string();
+    let path = option(args, "--param")?
+        .ok_or("sweep needs --param PATH, e.g. lines[0].length")?
+        .to_string();
     let steps_text = option(args, "--steps")?.ok_or("sweep needs --steps N")?;
-    let steps = steps_text.parse().map_err(|_| format!("--steps {steps_text:?} is not a whole number"))?;
-    let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
-    let spec = moorlab::sweep::Sweep { path, from: number(args, "--from")?, to: number(args, "--to")?, steps, after };
+    let steps = steps_text
+        .parse()
+        .map_err(|_| format!("--steps {steps_text:?} is not a whole number"))?;
+    let after = if option(args, "--after")?.is_some() {
+        number(args, "--after")?
+    } else {
+        0.0
+    };
+    let spec = moorlab::sweep::Sweep {
+        path,
+        from: number(args, "--from")?,
+        to: number(args, "--to")?,
+        steps,
+        after,
+    };
     spec.validate(&base).map_err(|e| e.to_string())?;
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads = match option(args, "--threads")? {
-        Some(t) => t.parse::<usize>().ok().filter(|&n| (1..=cores).contains(&n)).ok_or_else(|| format!("--threads {t:?}: a whole number from 1 to {cores}, the cores here"))?,
+        Some(t) => t
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| (1..=cores).contains(&n))
+            .ok_or_else(|| {
+                format!("--threads {t:?}: a whole number from 1 to {cores}, the cores here")
+            })?,
         None => cores,
     };
     // The output file exists (under a temporary name) before any case runs.
     let target = option(args, "--out")?.map(AtomicFile::create).transpose()?;
     let values = spec.values();
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> = values.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> =
+        values.iter().map(|_| std::sync::Mutex::new(None)).collect();
     let start = Instant::now();
     std::thread::scope(|scope| {
         for _ in 0..threads.min(values.len()) {
@@ -322,29 +409,60 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let Some(&v) = values.get(i) else { break };
                 let result = moorlab::sweep::run_case(&spec, &base, v);
-                note(format!("case {}/{}: {} = {v} {}", i + 1, values.len(), spec.path, if result.error.is_empty() { "done".to_string() } else { result.error.clone() }));
+                note(format!(
+                    "case {}/{}: {} = {v} {}",
+                    i + 1,
+                    values.len(),
+                    spec.path,
+                    if result.error.is_empty() {
+                        "done".to_string()
+                    } else {
+                        result.error.clone()
+                    }
+                ));
                 *cases[i].lock().expect("no case panics") = Some(result);
             });
         }
     });
-    let cases: Vec<_> = cases.into_iter().map(|c| c.into_inner().expect("no case panics").expect("every case ran")).collect();
-    note(format!("{} cases in {:.2} s on {threads} threads", cases.len(), start.elapsed().as_secs_f64()));
+    let cases: Vec<_> = cases
+        .into_iter()
+        .map(|c| {
+            c.into_inner()
+                .expect("no case panics")
+                .expect("every case ran")
+        })
+        .collect();
+    note(format!(
+        "{} cases in {:.2} s on {threads} threads",
+        cases.len(),
+        start.elapsed().as_secs_f64()
+    ));
     let names: Vec<String> = base.lines.iter().map(|l| l.name.clone()).collect();
     let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
     match target {
         Some(mut f) => {
             let what = shown(&f.target);
-            f.writer().write_all(csv.as_bytes()).map_err(|e| write_failure(&what, e))?;
+            f.writer()
+                .write_all(csv.as_bytes())
+                .map_err(|e| write_failure(&what, e))?;
             f.commit()?;
         }
         None => {
             let mut stdout = std::io::stdout().lock();
-            stdout.write_all(csv.as_bytes()).and_then(|()| stdout.flush()).map_err(|e| write_failure("to standard output", e))?;
+            stdout
+                .write_all(csv.as_bytes())
+                .and_then(|()| stdout.flush())
+                .map_err(|e| write_failure("to standard output", e))?;
         }
     }
     // The table is written either way; a sweep with no answer is a failure.
     if cases.iter().all(|c| !c.error.is_empty()) {
-        return Err(format!("every one of the {} cases failed; the first: {}", cases.len(), cases[0].error).into());
+        return Err(format!(
+            "every one of the {} cases failed; the first: {}",
+            cases.len(),
+            cases[0].error
+        )
+        .into());
     }
     Ok(())
 }
@@ -352,7 +470,9 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
 fn whole(args: &[String], name: &str, default: usize) -> Result<usize, String> {
     match option(args, name)? {
         None => Ok(default),
-        Some(t) => t.parse().map_err(|_| format!("{name} {t:?} is not a whole number")),
+        Some(t) => t
+            .parse()
+            .map_err(|_| format!("{name} {t:?} is not a whole number")),
     }
 }
 
@@ -361,7 +481,8 @@ fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<
     let mut w = csv::Writer::from_writer(std::io::stdout().lock());
     w.write_record(header).map_err(|e| csv_failure(what, e))?;
     for row in rows {
-        w.write_record(row.iter().map(|v| v.to_string())).map_err(|e| csv_failure(what, e))?;
+        w.write_record(row.iter().map(|v| v.to_string()))
+            .map_err(|e| csv_failure(what, e))?;
     }
     w.flush().map_err(|e| write_failure(what, e))
 }
@@ -370,38 +491,74 @@ fn compare(args: &[String]) -> Result<(), Failure> {
     let (Some(a), Some(b)) = (args.first(), args.get(1)) else {
         return Err(format!("compare needs two scenario FILEs\n\n{USAGE}").into());
     };
-    let after = if option(args, "--after")?.is_some() { number(args, "--after")? } else { 0.0 };
+    let after = if option(args, "--after")?.is_some() {
+        number(args, "--after")?
+    } else {
+        0.0
+    };
     // Each file read once (either may be standard input), checked, then run.
     let (sa, sb) = (load(a)?, load(b)?);
     for (path, s) in [(a, &sa), (b, &sb)] {
         let duration = s.solver.duration;
         if !(after >= 0.0 && after < duration) {
-            return Err(format!("--after {after}: must be from 0 to less than {path}'s duration, {duration} s").into());
+            return Err(format!(
+                "--after {after}: must be from 0 to less than {path}'s duration, {duration} s"
+            )
+            .into());
         }
     }
     let figures = |path: &str, s: &Scenario| -> Result<moorlab::sweep::CaseResult, String> {
         let mut sim = Simulation::new(s).map_err(|e| format!("{path}: {e}"))?;
         let error = sim.run().err().map(|e| e.to_string()).unwrap_or_default();
-        Ok(moorlab::sweep::CaseResult::of(0.0, sim.results(), error, after))
+        Ok(moorlab::sweep::CaseResult::of(
+            0.0,
+            sim.results(),
+            error,
+            after,
+        ))
     };
     let (ra, rb) = (figures(a, &sa)?, figures(b, &sb)?);
     if ra.max_tension.len() != rb.max_tension.len() {
-        return Err(format!("{a} has {} lines and {b} {}: compare needs the same lines", ra.max_tension.len(), rb.max_tension.len()).into());
+        return Err(format!(
+            "{a} has {} lines and {b} {}: compare needs the same lines",
+            ra.max_tension.len(),
+            rb.max_tension.len()
+        )
+        .into());
     }
     out(to_json(&moorlab::sweep::compare(&ra, &rb)))
 }
 
 fn restoring(args: &[String]) -> Result<(), Failure> {
-    let file = args.first().ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
+    let file = args
+        .first()
+        .ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
     let s = load(file)?;
-    let curve = moorlab::quasistatic::restoring_curve(&s, number(args, "--from")?, number(args, "--to")?, whole(args, "--steps", 21)?)?;
-    let mut header: Vec<String> = ["offset [m]", "fx [N]", "fz [N]"].map(String::from).to_vec();
+    let curve = moorlab::quasistatic::restoring_curve(
+        &s,
+        number(args, "--from")?,
+        number(args, "--to")?,
+        whole(args, "--steps", 21)?,
+    )?;
+    let mut header: Vec<String> = ["offset [m]", "fx [N]", "fz [N]"]
+        .map(String::from)
+        .to_vec();
     header.extend((1..=s.lines.len()).map(|i| format!("line{i}_fx [N]")));
-    print_csv(&header, curve.into_iter().map(|p| [p.offset, p.fx, p.fz].into_iter().chain(p.line_fx).collect()))
+    print_csv(
+        &header,
+        curve.into_iter().map(|p| {
+            [p.offset, p.fx, p.fz]
+                .into_iter()
+                .chain(p.line_fx)
+                .collect()
+        }),
+    )
 }
 
 fn excursion(args: &[String]) -> Result<(), Failure> {
-    let file = args.first().ok_or_else(|| format!("excursion needs a scenario FILE\n\n{USAGE}"))?;
+    let file = args
+        .first()
+        .ok_or_else(|| format!("excursion needs a scenario FILE\n\n{USAGE}"))?;
     let s = load(file)?;
     let line = whole(args, "--line", 1)?;
     if line == 0 {
@@ -409,7 +566,12 @@ fn excursion(args: &[String]) -> Result<(), Failure> {
     }
     let curve = moorlab::quasistatic::load_excursion(&s, line - 1, whole(args, "--steps", 21)?)?;
     let header = ["scope [m]", "H closed form [N]", "H lumped [N]"].map(String::from);
-    print_csv(&header, curve.into_iter().map(|p| vec![p.scope, p.closed_form, p.lumped]))
+    print_csv(
+        &header,
+        curve
+            .into_iter()
+            .map(|p| vec![p.scope, p.closed_form, p.lumped]),
+    )
 }
 
 fn main_inner(args: &[String]) -> Result<(), Failure> {
@@ -417,22 +579,35 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
         check_arguments(command, &args[1..])?;
     }
     match args.first().map(String::as_str) {
-        Some("presets") => {
-            out(preset_names().join("\n"))
-        }
+        Some("presets") => out(preset_names().join("\n")),
         Some("preset") => {
-            let name = args.get(1).ok_or_else(|| format!("preset needs a NAME, one of: {}", preset_names().join(", ")))?;
-            let s = preset(name).ok_or_else(|| format!("no preset named {name:?}; the presets are: {}", preset_names().join(", ")))?;
+            let name = args.get(1).ok_or_else(|| {
+                format!("preset needs a NAME, one of: {}", preset_names().join(", "))
+            })?;
+            let s = preset(name).ok_or_else(|| {
+                format!(
+                    "no preset named {name:?}; the presets are: {}",
+                    preset_names().join(", ")
+                )
+            })?;
             out(s.to_json())
         }
         Some("check") => {
-            let file = args.get(1).ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
+            let file = args
+                .get(1)
+                .ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             warnings(&s);
-            out(format!("{file}: valid ({} lines, {} lumped masses)", s.lines.len(), s.total_masses()))
+            out(format!(
+                "{file}: valid ({} lines, {} lumped masses)",
+                s.lines.len(),
+                s.total_masses()
+            ))
         }
         Some("static") => {
-            let file = args.get(1).ok_or_else(|| format!("static needs a scenario FILE\n\n{USAGE}"))?;
+            let file = args
+                .get(1)
+                .ok_or_else(|| format!("static needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             let report = static_report(&s).map_err(|e| e.to_string())?;
             out(to_json(&report))
@@ -442,21 +617,31 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
         Some("restoring") => restoring(&args[1..]),
         Some("compare") => compare(&args[1..]),
         Some("export") => {
-            let file = args.get(1).ok_or_else(|| format!("export needs a scenario FILE\n\n{USAGE}"))?;
+            let file = args
+                .get(1)
+                .ok_or_else(|| format!("export needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             let r = static_report(&s).map_err(|e| e.to_string())?;
             let text = moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]);
             out(text.trim_end_matches('\n'))
         }
         Some("import") => {
-            let file = args.get(1).ok_or_else(|| format!("import needs a MoorDyn input file\n\n{USAGE}"))?;
+            let file = args
+                .get(1)
+                .ok_or_else(|| format!("import needs a MoorDyn input file\n\n{USAGE}"))?;
             let text = read_input(file)?;
             let base = match option(&args[1..], "--onto")? {
                 Some(onto) => load(onto)?,
                 None => preset("report-test").expect("preset exists"),
             };
-            let pose = static_report(&base).map(|r| [r.body.x, r.body.z]).unwrap_or([base.buoy.position.x, base.buoy.position.z.unwrap_or(base.environment.depth)]);
-            let (s, warnings) = moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
+            let pose = static_report(&base)
+                .map(|r| [r.body.x, r.body.z])
+                .unwrap_or([
+                    base.buoy.position.x,
+                    base.buoy.position.z.unwrap_or(base.environment.depth),
+                ]);
+            let (s, warnings) =
+                moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
             for w in warnings {
                 note(format!("warning: {file}: {w}"));
             }

@@ -24,7 +24,11 @@ impl PrescribedMotion {
     pub fn at(&self, t: f64) -> [Vector3<f64>; 3] {
         let (s, c) = (self.omega * t + self.phase).sin_cos();
         let a = self.amplitude;
-        [self.centre + a * s, a * (self.omega * c), a * (-self.omega * self.omega * s)]
+        [
+            self.centre + a * s,
+            a * (self.omega * c),
+            a * (-self.omega * self.omega * s),
+        ]
     }
 }
 
@@ -65,18 +69,21 @@ pub struct BodyLoads {
 
 impl BodyModel {
     pub fn new(b: &scenario::Buoy, centre: Vector3<f64>) -> Self {
-        let inertia = b.inertia.unwrap_or(b.mass * (b.diameter * b.diameter / 16.0 + b.height * b.height / 12.0));
+        let inertia = b
+            .inertia
+            .unwrap_or(b.mass * (b.diameter * b.diameter / 16.0 + b.height * b.height / 12.0));
         let a = b.added_mass;
         let added_mass = Matrix2::new(a[0][0], a[0][1], a[1][0], a[1][1]);
         let inverse_mass = (Matrix2::identity() * b.mass + added_mass)
             .try_inverse()
             .expect("validation ensures the mass block is positive definite");
-        let prescribed = (b.motion.kind == scenario::MotionKind::Prescribed).then(|| PrescribedMotion {
-            centre,
-            amplitude: Vector3::from(b.motion.amplitude),
-            omega: std::f64::consts::TAU / b.motion.period,
-            phase: b.motion.phase,
-        });
+        let prescribed =
+            (b.motion.kind == scenario::MotionKind::Prescribed).then(|| PrescribedMotion {
+                centre,
+                amplitude: Vector3::from(b.motion.amplitude),
+                omega: std::f64::consts::TAU / b.motion.period,
+                phase: b.motion.phase,
+            });
         BodyModel {
             diameter: b.diameter,
             height: b.height,
@@ -119,10 +126,15 @@ impl BodyModel {
     pub fn lowest_point(&self, pose: &Vector3<f64>) -> f64 {
         let half = self.diameter / 2.0;
         let top = self.height - self.gk;
-        [(-half, -self.gk), (half, -self.gk), (-half, top), (half, top)]
-            .iter()
-            .map(|&(a, b)| BodyModel::point(pose, &Vector2::new(a, b)).0.y)
-            .fold(f64::INFINITY, f64::min)
+        [
+            (-half, -self.gk),
+            (half, -self.gk),
+            (-half, top),
+            (half, top),
+        ]
+        .iter()
+        .map(|&(a, b)| BodyModel::point(pose, &Vector2::new(a, b)).0.y)
+        .fold(f64::INFINITY, f64::min)
     }
 
     /// Metacentric height GM at draft `dk` (m): `KB + BM − KG` (MODEL.md,
@@ -149,7 +161,11 @@ impl BodyModel {
         let dk = sea.surface(q.x, t) - q.y + self.gk;
         let wet_depth = dk.clamp(0.0, self.height);
         let vs = self.base_area() * wet_depth;
-        let mut f = Vector3::new(0.0, rho * vs * g - self.mass * g - self.heave_damping * u.y, -self.roll_damping * u.z);
+        let mut f = Vector3::new(
+            0.0,
+            rho * vs * g - self.mass * g - self.heave_damping * u.y,
+            -self.roll_damping * u.z,
+        );
         if vs > 0.0 {
             f.z -= self.metacentric_height(dk) * rho * vs * g * q.z.sin();
             // Force 11: fluid kinematics at the centre of the submerged draft.
@@ -167,7 +183,11 @@ impl BodyModel {
                 f.y += fi.y;
             }
         }
-        BodyLoads { force: f, draft: dk, submerged_volume: vs }
+        BodyLoads {
+            force: f,
+            draft: dk,
+            submerged_volume: vs,
+        }
     }
 }
 
@@ -182,7 +202,10 @@ mod tests {
         let b = BodyModel::new(&scenario::Buoy::default(), Vector3::zeros());
         let (h, gk, d) = (b.height, b.gk, b.diameter);
         for dk in [h, h + 0.1, 2.0 * h, 100.0] {
-            assert!((b.metacentric_height(dk) - (h / 2.0 - gk)).abs() < 1e-12, "dk = {dk}");
+            assert!(
+                (b.metacentric_height(dk) - (h / 2.0 - gk)).abs() < 1e-12,
+                "dk = {dk}"
+            );
         }
         // Floating well clear of full submergence: KB + BM − KG.
         let dk = 2.5;
@@ -194,7 +217,10 @@ mod tests {
         let mut dk = h - 0.5;
         while dk < h + 0.5 {
             let jump = (couple(dk + 1e-3) - couple(dk)).abs();
-            assert!(jump <= 1e-3 * (steepest + h), "a jump of {jump} at dk = {dk}");
+            assert!(
+                jump <= 1e-3 * (steepest + h),
+                "a jump of {jump} at dk = {dk}"
+            );
             dk += 1e-3;
         }
     }
@@ -211,9 +237,15 @@ mod tests {
             let (plus, _) = BodyModel::point(&Vector3::new(3.0, 40.0, theta + h), &p);
             let (minus, _) = BodyModel::point(&Vector3::new(3.0, 40.0, theta - h), &p);
             let fd = (plus - minus) / (2.0 * h);
-            assert!((analytic - fd).norm() < 1e-8, "θ = {theta}: {analytic:?} vs {fd:?}");
+            assert!(
+                (analytic - fd).norm() < 1e-8,
+                "θ = {theta}: {analytic:?} vs {fd:?}"
+            );
             // Independent closed form of ∂/∂θ (G + p1 b1 + p2 b2).
-            let expect = Vector2::new(-p.x * theta.sin() - p.y * theta.cos(), p.x * theta.cos() - p.y * theta.sin());
+            let expect = Vector2::new(
+                -p.x * theta.sin() - p.y * theta.cos(),
+                p.x * theta.cos() - p.y * theta.sin(),
+            );
             assert!((analytic - expect).norm() < 1e-14);
         }
     }

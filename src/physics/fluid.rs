@@ -20,7 +20,9 @@ pub struct CurrentProfile {
 
 impl CurrentProfile {
     pub fn uniform(speed: f64) -> Self {
-        CurrentProfile { points: vec![(0.0, speed)] }
+        CurrentProfile {
+            points: vec![(0.0, speed)],
+        }
     }
 
     /// Points must be sorted by height; the scenario validation ensures it.
@@ -140,7 +142,9 @@ impl Sea {
         let (uc, _) = self.current.speed_and_shear(z);
         match &self.wave {
             None => (z <= self.depth).then(|| Vector2::new(uc, 0.0)),
-            Some(w) => w.wet_field(x, z, self.depth, t).map(|f| Vector2::new(f.u + uc, f.w)),
+            Some(w) => w
+                .wet_field(x, z, self.depth, t)
+                .map(|f| Vector2::new(f.u + uc, f.w)),
         }
     }
 
@@ -165,7 +169,13 @@ impl Sea {
             // vanishes (it is horizontal and varies only with height).
             None => {
                 let velocity = Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0);
-                (Kinematics { velocity, acceleration: Vector2::zeros() }, self.depth)
+                (
+                    Kinematics {
+                        velocity,
+                        acceleration: Vector2::zeros(),
+                    },
+                    self.depth,
+                )
             }
             Some(w) => {
                 let (wf, top) = w.clamped_field(x, z, self.depth, t);
@@ -193,6 +203,9 @@ impl Sea {
         // aF = ∂U/∂t + (U·∇)U with U = (u_wave + Uc(z), w_wave).
         let ax = wf.du_dt + ux * wf.du_dx + uz * (wf.du_dz + duc_dz);
         let az = wf.dw_dt + ux * wf.dw_dx + uz * wf.dw_dz;
-        Kinematics { velocity: Vector2::new(ux, uz), acceleration: Vector2::new(ax, az) }
+        Kinematics {
+            velocity: Vector2::new(ux, uz),
+            acceleration: Vector2::new(ax, az),
+        }
     }
 }

@@ -72,7 +72,11 @@ pub fn ramp_slope(x: f64, width: f64) -> f64 {
         return if x > 0.0 { 1.0 } else { 0.0 };
     }
     let e = (-(x.abs() / width)).exp();
-    if x >= 0.0 { 1.0 / (1.0 + e) } else { e / (1.0 + e) }
+    if x >= 0.0 {
+        1.0 / (1.0 + e)
+    } else {
+        e / (1.0 + e)
+    }
 }
 
 impl LineModel {
@@ -93,7 +97,10 @@ impl LineModel {
             cat: line.cat,
             attachment: Vector2::new(line.attachment[0], line.attachment[1]),
             anchor: Vector2::new(line.anchor[0], line.anchor[1]),
-            anchor_amplitude: Vector2::new(line.anchor_motion.amplitude[0], line.anchor_motion.amplitude[1]),
+            anchor_amplitude: Vector2::new(
+                line.anchor_motion.amplitude[0],
+                line.anchor_motion.amplitude[1],
+            ),
             anchor_omega: std::f64::consts::TAU / line.anchor_motion.period,
             anchor_phase: line.anchor_motion.phase,
             broken: None,
@@ -107,7 +114,12 @@ impl LineModel {
         let length = self.seg_length * (self.n as f64 + 1.0);
         let ea = self.seg_stiffness * self.seg_length;
         let seg_length = length / (n as f64 + 1.0);
-        LineModel { n, seg_length, seg_stiffness: ea / seg_length, ..self.clone() }
+        LineModel {
+            n,
+            seg_length,
+            seg_stiffness: ea / seg_length,
+            ..self.clone()
+        }
     }
 
     /// Mass of one lumped mass, ½ μ (l + l) (kg).
@@ -131,7 +143,11 @@ impl LineModel {
         let ph = self.anchor_omega * t + self.anchor_phase;
         let (s, c) = ph.sin_cos();
         let a = self.anchor_amplitude;
-        (self.anchor + a * s, a * (self.anchor_omega * c), a * (-self.anchor_omega * self.anchor_omega * s))
+        (
+            self.anchor + a * s,
+            a * (self.anchor_omega * c),
+            a * (-self.anchor_omega * self.anchor_omega * s),
+        )
     }
 
     /// The axial spring and structural damper of a segment from `a` to `b`
@@ -140,7 +156,13 @@ impl LineModel {
     /// vector from `a` to `b` and `N = k (|b − a| − l) + c (v_b − v_a)·e`.
     /// By symmetry `∂F_a/∂a = −S` and `F_b = −F_a`. Zero when slack; the
     /// caller skips a broken segment.
-    pub fn segment_jacobian(&self, a: Vector2<f64>, b: Vector2<f64>, va: Vector2<f64>, vb: Vector2<f64>) -> (Matrix2<f64>, Matrix2<f64>, Vector2<f64>) {
+    pub fn segment_jacobian(
+        &self,
+        a: Vector2<f64>,
+        b: Vector2<f64>,
+        va: Vector2<f64>,
+        vb: Vector2<f64>,
+    ) -> (Matrix2<f64>, Matrix2<f64>, Vector2<f64>) {
         let d = b - a;
         let len = d.norm();
         let excess = len - self.seg_length;
@@ -152,19 +174,33 @@ impl LineModel {
         let dv = vb - va;
         // The rounded kink of the static solver's homotopy: its slope is
         // the logistic function of excess / width.
-        let slope = if rounded { ramp_slope(excess, self.kink_rounding) } else { 1.0 };
+        let slope = if rounded {
+            ramp_slope(excess, self.kink_rounding)
+        } else {
+            1.0
+        };
         let damping = if excess > 0.0 { self.damping } else { 0.0 };
         let axial = self.seg_stiffness * ramp(excess, self.kink_rounding) + damping * dv.dot(&e);
         // ∂e/∂b = (I − e eᵀ)/|b − a|.
         let transverse = (Matrix2::identity() - e * e.transpose()) / len;
         let along = e * e.transpose();
-        let stiffness = along * (self.seg_stiffness * slope) + e * (transverse * dv).transpose() * damping + transverse * axial;
+        let stiffness = along * (self.seg_stiffness * slope)
+            + e * (transverse * dv).transpose() * damping
+            + transverse * axial;
         (stiffness, along * damping, e * axial)
     }
 
     /// Adds every force of the line at time `t` into `loads`, from the
     /// positions and velocities of its points `P0..P(n+1)` (length n + 2).
-    pub fn evaluate(&self, sea: &Sea, seabed: &Seabed, t: f64, pos: &[Vector2<f64>], vel: &[Vector2<f64>], loads: &mut LineLoads) {
+    pub fn evaluate(
+        &self,
+        sea: &Sea,
+        seabed: &Seabed,
+        t: f64,
+        pos: &[Vector2<f64>],
+        vel: &[Vector2<f64>],
+        loads: &mut LineLoads,
+    ) {
         let n = self.n;
         debug_assert_eq!(pos.len(), n + 2);
         loads.reset(n);
@@ -190,11 +226,23 @@ impl LineModel {
             let len = d.norm();
             // A zero-length segment has no direction; it is slack unless l = 0,
             // which validation excludes.
-            let tangent = if len > 0.0 { d / len } else { Vector2::new(0.0, -1.0) };
+            let tangent = if len > 0.0 {
+                d / len
+            } else {
+                Vector2::new(0.0, -1.0)
+            };
             let broken = self.broken == Some(j);
-            let stretch = if broken { 0.0 } else { ramp(len - l, self.kink_rounding) };
+            let stretch = if broken {
+                0.0
+            } else {
+                ramp(len - l, self.kink_rounding)
+            };
             let tension = self.seg_stiffness * stretch;
-            let damping = if len > l && !broken { self.damping * (vb - va).dot(&tangent) } else { 0.0 };
+            let damping = if len > l && !broken {
+                self.damping * (vb - va).dot(&tangent)
+            } else {
+                0.0
+            };
             // A line cannot be pushed: the damper only slows the spring's
             // release, it never turns the segment's force compressive.
             let axial = (tension + damping).max(0.0);
@@ -221,7 +269,14 @@ impl LineModel {
                 let vr = uf - (va + vb) * 0.5;
                 let vt = tangent * vr.dot(&tangent);
                 let vn = vr - vt;
-                let drag = vt * (0.5 * rho * std::f64::consts::PI * self.diameter * len * self.cdt * vt.norm())
+                let drag = vt
+                    * (0.5
+                        * rho
+                        * std::f64::consts::PI
+                        * self.diameter
+                        * len
+                        * self.cdt
+                        * vt.norm())
                     + vn * (0.5 * rho * self.diameter * len * self.cdn * vn.norm());
                 on_a += drag * (0.5 * wet);
                 on_b += drag * (0.5 * wet);
@@ -230,7 +285,8 @@ impl LineModel {
                 // fluid inertia ES aF with ES = ρ VS I + AS, half to each end.
                 let normal = Vector2::new(-tangent.y, tangent.x);
                 let ma = wet * rho * self.area * len;
-                let added = normal * normal.transpose() * (ma * self.can) + tangent * tangent.transpose() * (ma * self.cat);
+                let added = normal * normal.transpose() * (ma * self.can)
+                    + tangent * tangent.transpose() * (ma * self.cat);
                 let inertia = Matrix2::identity() * (wet * rho * seg_volume) + added;
                 on_a += inertia * loads.fluid[j - 1].acceleration * 0.5;
                 on_b += inertia * loads.fluid[j].acceleration * 0.5;
@@ -244,7 +300,8 @@ impl LineModel {
 
             // Force 3: half the segment's weight per end, and the buoyancy of
             // its wetted part shared by the lever rule.
-            let (share_a, share_b) = buoyancy_shares(loads.submergence[j - 1], loads.submergence[j], wet);
+            let (share_a, share_b) =
+                buoyancy_shares(loads.submergence[j - 1], loads.submergence[j], wet);
             on_a.y += buoyancy * share_a - half_weight;
             on_b.y += buoyancy * share_b - half_weight;
             loads.force[j - 1] += on_a;

@@ -22,7 +22,12 @@ pub struct Seabed {
 
 impl From<&scenario::Seabed> for Seabed {
     fn from(s: &scenario::Seabed) -> Self {
-        Seabed { stiffness: s.stiffness, damping: s.damping, friction: s.friction, friction_speed: s.friction_speed }
+        Seabed {
+            stiffness: s.stiffness,
+            damping: s.damping,
+            friction: s.friction,
+            friction_speed: s.friction_speed,
+        }
     }
 }
 
@@ -39,7 +44,11 @@ impl Seabed {
             // Damping only resists, it never pulls the node into the bed.
             normal = (normal - self.damping * v.y).max(0.0);
         }
-        let tangential = if self.friction > 0.0 { -self.friction * normal * (v.x / self.friction_speed).tanh() } else { 0.0 };
+        let tangential = if self.friction > 0.0 {
+            -self.friction * normal * (v.x / self.friction_speed).tanh()
+        } else {
+            0.0
+        };
         Vector2::new(tangential, normal)
     }
 }
@@ -50,7 +59,12 @@ mod tests {
 
     #[test]
     fn pushes_only_below_the_seabed_and_linearly() {
-        let s = Seabed { stiffness: 2.0e5, damping: 0.0, friction: 0.0, friction_speed: 0.01 };
+        let s = Seabed {
+            stiffness: 2.0e5,
+            damping: 0.0,
+            friction: 0.0,
+            friction_speed: 0.01,
+        };
         assert_eq!(s.force(0.3, Vector2::zeros()), Vector2::zeros());
         assert_eq!(s.force(0.0, Vector2::zeros()), Vector2::zeros());
         let f = s.force(-0.01, Vector2::new(1.0, -1.0));
@@ -60,7 +74,12 @@ mod tests {
 
     #[test]
     fn friction_opposes_sliding_and_is_bounded_by_coulomb() {
-        let s = Seabed { stiffness: 1.0e5, damping: 0.0, friction: 0.5, friction_speed: 0.01 };
+        let s = Seabed {
+            stiffness: 1.0e5,
+            damping: 0.0,
+            friction: 0.5,
+            friction_speed: 0.01,
+        };
         let f = s.force(-0.02, Vector2::new(2.0, 0.0));
         let normal = 1.0e5 * 0.02;
         assert!(f.x < 0.0 && f.x.abs() <= 0.5 * normal + 1e-9);

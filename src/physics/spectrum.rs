@@ -25,7 +25,9 @@ pub const MAX_COMPONENTS: usize = 500;
 pub enum Spectrum {
     PiersonMoskowitz,
     /// JONSWAP with peak enhancement factor γ.
-    Jonswap { gamma: f64 },
+    Jonswap {
+        gamma: f64,
+    },
 }
 
 impl Spectrum {
@@ -38,7 +40,12 @@ impl Spectrum {
         if omega <= 0.0 {
             return 0.0;
         }
-        let pm = 5.0 / 16.0 * hs * hs * wp.powi(4) * omega.powi(-5) * (-1.25 * (wp / omega).powi(4)).exp();
+        let pm = 5.0 / 16.0
+            * hs
+            * hs
+            * wp.powi(4)
+            * omega.powi(-5)
+            * (-1.25 * (wp / omega).powi(4)).exp();
         match *self {
             Spectrum::PiersonMoskowitz => pm,
             Spectrum::Jonswap { gamma } => {
@@ -84,7 +91,16 @@ impl IrregularSea {
     /// The sea of `spectrum` with significant height `hs` (m) and peak
     /// period `tp` (s) as `n` components drawn from `seed`.
     #[allow(clippy::too_many_arguments)]
-    pub fn new(spectrum: Spectrum, hs: f64, tp: f64, depth: f64, gravity: f64, direction: f64, seed: u64, n: usize) -> Self {
+    pub fn new(
+        spectrum: Spectrum,
+        hs: f64,
+        tp: f64,
+        depth: f64,
+        gravity: f64,
+        direction: f64,
+        seed: u64,
+        n: usize,
+    ) -> Self {
         let wp = std::f64::consts::TAU / tp;
         let (lo, hi) = (0.5 * wp, 3.0 * wp);
         let dw = (hi - lo) / n as f64;
@@ -103,7 +119,15 @@ impl IrregularSea {
                 }
             })
             .collect();
-        IrregularSea { spectrum, significant_height: hs, peak_period: tp, depth, direction, ramp_time: 0.0, components }
+        IrregularSea {
+            spectrum,
+            significant_height: hs,
+            peak_period: tp,
+            depth,
+            direction,
+            ramp_time: 0.0,
+            components,
+        }
     }
 
     /// Free-surface elevation above mean sea level (m).
@@ -113,7 +137,12 @@ impl IrregularSea {
 
     /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
     pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
-        self.surface_from(t, self.components.iter().map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()))
+        self.surface_from(
+            t,
+            self.components
+                .iter()
+                .map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()),
+        )
     }
 
     fn surface_from(&self, t: f64, trig: impl Iterator<Item = (f64, f64)>) -> (f64, f64, f64) {
@@ -160,7 +189,13 @@ impl IrregularSea {
     /// components' (sin ψ, cos ψ) at the same (x, t). Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
-    fn field_with(&self, t: f64, z: f64, surface: (f64, f64, f64), trig: &[(f64, f64)]) -> WaveField {
+    fn field_with(
+        &self,
+        t: f64,
+        z: f64,
+        surface: (f64, f64, f64),
+        trig: &[(f64, f64)],
+    ) -> WaveField {
         let d = self.depth;
         let (eta, eta_t, eta_x) = surface;
         let z = z.max(0.0);
@@ -207,7 +242,10 @@ impl IrregularSea {
 
     /// Variance of the elevation the components carry, Σ a²/2 (m²).
     pub fn variance(&self) -> f64 {
-        self.components.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum()
+        self.components
+            .iter()
+            .map(|c| 0.5 * c.amplitude * c.amplitude)
+            .sum()
     }
 
     /// Reasons the sea lies outside linear wave theory, if any: the peak
@@ -222,11 +260,17 @@ impl IrregularSea {
             out.push(format!("peak steepness 2πHs/(gTp²) = {steep:.4} exceeds 1/15: such a sea breaks, and linear wave theory does not hold"));
         }
         if hs > 0.78 * d {
-            out.push(format!("Hs = {hs:.2} m exceeds 0.78 × depth = {:.2} m: the waves break on the depth", 0.78 * d));
+            out.push(format!(
+                "Hs = {hs:.2} m exceeds 0.78 × depth = {:.2} m: the waves break on the depth",
+                0.78 * d
+            ));
         }
         let kp = wavenumber(std::f64::consts::TAU / tp, d, gravity);
         if kp * d < std::f64::consts::PI / 10.0 {
-            out.push(format!("kp·d = {:.3} < π/10: shallow water, where linear (Airy) wave theory is poor", kp * d));
+            out.push(format!(
+                "kp·d = {:.3} < π/10: shallow water, where linear (Airy) wave theory is poor",
+                kp * d
+            ));
         }
         out
     }

@@ -13,9 +13,9 @@ use nalgebra::{Vector2, Vector3};
 
 use super::body::{BodyLoads, BodyModel};
 use super::fluid::{CurrentProfile, Sea, WaveTrain};
-use super::spectrum::{IrregularSea, Spectrum};
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
+use super::spectrum::{IrregularSea, Spectrum};
 use super::waves::{angular_frequency, StokesWave};
 use crate::scenario::{CurrentKind, Scenario, WaveKind};
 
@@ -28,25 +28,55 @@ pub fn sea_of(s: &Scenario) -> Sea {
         WaveKind::Stokes2 => {
             let omega = match (w.period, w.wavelength) {
                 (Some(period), _) => std::f64::consts::TAU / period,
-                (None, Some(lambda)) => angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity),
+                (None, Some(lambda)) => {
+                    angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity)
+                }
                 (None, None) => unreachable!("validation requires a period or a wavelength"),
             };
-            let mut wave = StokesWave::new(w.height, omega, env.depth, env.gravity, w.phase, w.direction.sign());
+            let mut wave = StokesWave::new(
+                w.height,
+                omega,
+                env.depth,
+                env.gravity,
+                w.phase,
+                w.direction.sign(),
+            );
             wave.ramp_time = w.ramp_time;
             Some(WaveTrain::Stokes(wave))
         }
         WaveKind::Jonswap | WaveKind::PiersonMoskowitz => {
-            let spectrum = if w.kind == WaveKind::Jonswap { Spectrum::Jonswap { gamma: w.gamma } } else { Spectrum::PiersonMoskowitz };
-            let mut sea = IrregularSea::new(spectrum, w.significant_height, w.peak_period, env.depth, env.gravity, w.direction.sign(), w.seed, w.components);
+            let spectrum = if w.kind == WaveKind::Jonswap {
+                Spectrum::Jonswap { gamma: w.gamma }
+            } else {
+                Spectrum::PiersonMoskowitz
+            };
+            let mut sea = IrregularSea::new(
+                spectrum,
+                w.significant_height,
+                w.peak_period,
+                env.depth,
+                env.gravity,
+                w.direction.sign(),
+                w.seed,
+                w.components,
+            );
             sea.ramp_time = w.ramp_time;
             Some(WaveTrain::Irregular(sea))
         }
     };
     let current = match s.current.kind {
         CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),
-        CurrentKind::Profile => CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect()),
+        CurrentKind::Profile => {
+            CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect())
+        }
     };
-    Sea { depth: env.depth, density: env.water_density, gravity: env.gravity, wave, current }
+    Sea {
+        depth: env.depth,
+        density: env.water_density,
+        gravity: env.gravity,
+        wave,
+        current,
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -75,7 +105,11 @@ impl System {
     pub fn new(s: &Scenario) -> Self {
         let sea = sea_of(s);
         let mut probe = BodyModel::new(&s.buoy, Vector3::zeros());
-        let z = s.buoy.position.z.unwrap_or_else(|| probe.free_floating_height(&sea));
+        let z = s
+            .buoy
+            .position
+            .z
+            .unwrap_or_else(|| probe.free_floating_height(&sea));
         let nominal = Vector3::new(s.buoy.position.x, z, s.buoy.position.theta);
         if let Some(m) = probe.prescribed.as_mut() {
             m.centre = nominal;
@@ -108,8 +142,16 @@ impl System {
             self.offsets.push(self.dof);
             self.dof += 2 * l.n;
         }
-        self.pos = self.lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect();
-        self.vel = self.lines.iter().map(|l| vec![Vector2::zeros(); l.n + 2]).collect();
+        self.pos = self
+            .lines
+            .iter()
+            .map(|l| vec![Vector2::zeros(); l.n + 2])
+            .collect();
+        self.vel = self
+            .lines
+            .iter()
+            .map(|l| vec![Vector2::zeros(); l.n + 2])
+            .collect();
         self.loads = self.lines.iter().map(|l| LineLoads::new(l.n)).collect();
     }
 
@@ -117,7 +159,12 @@ impl System {
     /// masses (the static solver's coarse levels).
     pub fn with_line_masses(&self, masses: &[usize]) -> System {
         let mut s = self.clone();
-        s.lines = self.lines.iter().zip(masses).map(|(l, &n)| l.with_masses(n)).collect();
+        s.lines = self
+            .lines
+            .iter()
+            .zip(masses)
+            .map(|(l, &n)| l.with_masses(n))
+            .collect();
         s.lay_out();
         s
     }
@@ -155,7 +202,11 @@ impl System {
             }
             None => {
                 let m = self.dof;
-                (Vector3::new(x[0], x[1], x[2]), Vector3::new(x[m], x[m + 1], x[m + 2]), None)
+                (
+                    Vector3::new(x[0], x[1], x[2]),
+                    Vector3::new(x[m], x[m + 1], x[m + 2]),
+                    None,
+                )
             }
         }
     }

@@ -96,7 +96,14 @@ pub struct StokesWave {
 
 impl StokesWave {
     /// A wave of height `height` (m) and angular frequency `omega` (rad/s).
-    pub fn new(height: f64, omega: f64, depth: f64, gravity: f64, phase: f64, direction: f64) -> Self {
+    pub fn new(
+        height: f64,
+        omega: f64,
+        depth: f64,
+        gravity: f64,
+        phase: f64,
+        direction: f64,
+    ) -> Self {
         let k = wavenumber(omega, depth, gravity);
         let kd = k * depth;
         let exp_m2kd = (-2.0 * kd).exp();
@@ -106,7 +113,18 @@ impl StokesWave {
         let e = exp_m2kd;
         let ratio = (1.0 + e) * inv_den * (8.0 * e + 2.0 * (1.0 + e * e)) * inv_den * inv_den;
         let eta2 = k * height * height / 16.0 * ratio;
-        StokesWave { height, omega, k, depth, phase, direction, eta2, exp_m2kd, inv_den, ramp_time: 0.0 }
+        StokesWave {
+            height,
+            omega,
+            k,
+            depth,
+            phase,
+            direction,
+            eta2,
+            exp_m2kd,
+            inv_den,
+            ramp_time: 0.0,
+        }
     }
 
     /// Wavelength (m).
@@ -124,7 +142,14 @@ impl StokesWave {
     pub fn phase_at(&self, x: f64, t: f64) -> Phase {
         let (s1, c1) = (self.direction * self.k * x - self.omega * t + self.phase).sin_cos();
         let (ramp, ramp_rate) = ramp(t, self.ramp_time);
-        Phase { s1, c1, s2: 2.0 * s1 * c1, c2: c1 * c1 - s1 * s1, ramp, ramp_rate }
+        Phase {
+            s1,
+            c1,
+            s2: 2.0 * s1 * c1,
+            c2: c1 * c1 - s1 * s1,
+            ramp,
+            ramp_rate,
+        }
     }
 
     /// Free-surface elevation above mean sea level (m).
@@ -148,7 +173,14 @@ impl StokesWave {
     pub fn field_at(&self, p: &Phase, z: f64) -> WaveField {
         let (k, d, h, om) = (self.k, self.depth, self.height, self.omega);
         let s = z.max(0.0);
-        let Phase { s1, c1, s2, c2, ramp, ramp_rate } = *p;
+        let Phase {
+            s1,
+            c1,
+            s2,
+            c2,
+            ramp,
+            ramp_rate,
+        } = *p;
         let a1 = 0.5 * h * om;
         let a2 = 3.0 / 16.0 * om * k * h * h;
         // cosh(ks)/sinh(kd) = (e⁺ + e⁻)/(1 − e^(−2kd)), e⁺ = e^(k(s−d)), e⁻ = e^(−k(s+d));
@@ -215,7 +247,11 @@ mod tests {
         let w = StokesWave::new(1.0, std::f64::consts::TAU / 4.0, 10_000.0, 9.81, 0.0, 1.0);
         let f = w.field(0.0, 10_000.0 - 2.0, 0.0);
         let expect = 0.5 * w.height * w.omega * (-w.k * 2.0).exp();
-        assert!(f.u.is_finite() && (f.u - expect).abs() < 1e-9, "{} vs {expect}", f.u);
+        assert!(
+            f.u.is_finite() && (f.u - expect).abs() < 1e-9,
+            "{} vs {expect}",
+            f.u
+        );
         // Deep water: the second-order elevation amplitude tends to k H²/8.
         assert!((w.eta2 - w.k / 8.0).abs() < 1e-12);
     }

@@ -43,7 +43,8 @@ impl Default for Scenario {
 impl Scenario {
     /// Parses JSON and validates it; every problem is reported.
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
-        let scenario: Scenario = serde_json::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        let scenario: Scenario =
+            serde_json::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         scenario.validate().map_err(ScenarioError::Invalid)?;
         Ok(scenario)
     }
@@ -85,7 +86,12 @@ pub struct Environment {
 
 impl Default for Environment {
     fn default() -> Self {
-        Environment { gravity: 9.81, water_density: 1025.0, depth: 50.0, seabed: Seabed::default() }
+        Environment {
+            gravity: 9.81,
+            water_density: 1025.0,
+            depth: 50.0,
+            seabed: Seabed::default(),
+        }
     }
 }
 
@@ -105,7 +111,12 @@ pub struct Seabed {
 
 impl Default for Seabed {
     fn default() -> Self {
-        Seabed { stiffness: 1.0e5, damping: 0.0, friction: 0.0, friction_speed: 0.01 }
+        Seabed {
+            stiffness: 1.0e5,
+            damping: 0.0,
+            friction: 0.0,
+            friction_speed: 0.01,
+        }
     }
 }
 
@@ -220,7 +231,11 @@ pub struct Current {
 
 impl Default for Current {
     fn default() -> Self {
-        Current { kind: CurrentKind::Uniform, speed: 0.0, profile: Vec::new() }
+        Current {
+            kind: CurrentKind::Uniform,
+            speed: 0.0,
+            profile: Vec::new(),
+        }
     }
 }
 
@@ -269,7 +284,12 @@ pub struct Motion {
 
 impl Default for Motion {
     fn default() -> Self {
-        Motion { kind: MotionKind::Free, amplitude: [0.0; 3], period: 10.0, phase: 0.0 }
+        Motion {
+            kind: MotionKind::Free,
+            amplitude: [0.0; 3],
+            period: 10.0,
+            phase: 0.0,
+        }
     }
 }
 
@@ -357,7 +377,11 @@ pub struct EndMotion {
 
 impl Default for EndMotion {
     fn default() -> Self {
-        EndMotion { amplitude: [0.0; 2], period: 10.0, phase: 0.0 }
+        EndMotion {
+            amplitude: [0.0; 2],
+            period: 10.0,
+            phase: 0.0,
+        }
     }
 }
 
@@ -407,7 +431,10 @@ impl Default for Line {
             mass_per_length: 150.0,
             modulus: 1.0e10,
             masses: 10,
-            damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
+            damping: StructuralDamping {
+                kind: DampingKind::Ratio,
+                value: 0.8,
+            },
             cdn: 1.2,
             cdt: 0.008,
             can: 1.0,
@@ -433,7 +460,9 @@ impl Line {
     pub fn damping_coefficient(&self) -> f64 {
         match self.damping.kind {
             DampingKind::Coefficient => self.damping.value,
-            DampingKind::Ratio => self.damping.value * (self.axial_stiffness() * self.mass_per_length).sqrt(),
+            DampingKind::Ratio => {
+                self.damping.value * (self.axial_stiffness() * self.mass_per_length).sqrt()
+            }
         }
     }
 }

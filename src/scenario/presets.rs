@@ -2,11 +2,19 @@
 //! a slack chain that lifts off and lands on the seabed in steep waves, and
 //! the Appendix B mooring in an irregular (JONSWAP) sea.
 
-use super::{Buoy, Current, DampingKind, Environment, Line, Pose, Scenario, Solver, StructuralDamping, WaveKind, Waves, FORMAT_VERSION};
+use super::{
+    Buoy, Current, DampingKind, Environment, Line, Pose, Scenario, Solver, StructuralDamping,
+    WaveKind, Waves, FORMAT_VERSION,
+};
 
 /// Names of the presets, in the order a picker shows them.
 pub fn preset_names() -> &'static [&'static str] {
-    &["report-test", "report-appendix-b", "slack-chain", "jonswap-sea"]
+    &[
+        "report-test",
+        "report-appendix-b",
+        "slack-chain",
+        "jonswap-sea",
+    ]
 }
 
 /// The preset called `name`, if there is one.
@@ -23,7 +31,10 @@ pub fn preset(name: &str) -> Option<Scenario> {
 /// The report's mooring line (§5): 60 m, 0.1 m, 150 kg/m, E = 10 GPa, 10
 /// masses (the line defaults), anchored on the seabed at `anchor_x`.
 fn report_line(anchor_x: f64) -> Line {
-    Line { anchor: [anchor_x, 0.0], ..Line::default() }
+    Line {
+        anchor: [anchor_x, 0.0],
+        ..Line::default()
+    }
 }
 
 pub(super) fn report_test() -> Scenario {
@@ -72,7 +83,10 @@ fn slack_chain() -> Scenario {
         mass_per_length: 115.0,
         modulus: 3.0e10,
         masses: 16,
-        damping: StructuralDamping { kind: DampingKind::Ratio, value: 0.8 },
+        damping: StructuralDamping {
+            kind: DampingKind::Ratio,
+            value: 0.8,
+        },
         cdn: 2.4,
         cdt: 1.15,
         can: 1.0,

@@ -50,10 +50,16 @@ pub fn decode_text(payload: &str) -> Result<String, ShareError> {
     if payload.is_empty() {
         return Err(ShareError::Empty);
     }
-    if let Some((i, c)) = payload.chars().enumerate().find(|(_, c)| !(c.is_ascii_alphanumeric() || *c == '-' || *c == '_')) {
+    if let Some((i, c)) = payload
+        .chars()
+        .enumerate()
+        .find(|(_, c)| !(c.is_ascii_alphanumeric() || *c == '-' || *c == '_'))
+    {
         return Err(ShareError::BadCharacter(c, i));
     }
-    let bytes = URL_SAFE_NO_PAD.decode(payload).map_err(|e| ShareError::Base64(e.to_string()))?;
+    let bytes = URL_SAFE_NO_PAD
+        .decode(payload)
+        .map_err(|e| ShareError::Base64(e.to_string()))?;
     String::from_utf8(bytes).map_err(|_| ShareError::NotText)
 }
 
@@ -67,7 +73,11 @@ mod tests {
         for name in crate::scenario::preset_names() {
             let s = preset(name).unwrap();
             let link = encode(&s);
-            assert!(link.len() < MAX_LINK_CHARS / 4, "{name}: {} characters", link.len());
+            assert!(
+                link.len() < MAX_LINK_CHARS / 4,
+                "{name}: {} characters",
+                link.len()
+            );
             assert_eq!(decode(&link).unwrap(), s, "{name}");
         }
     }

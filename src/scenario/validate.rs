@@ -73,15 +73,28 @@ fn show(v: f64) -> String {
 }
 
 impl Checker {
-    fn push(&mut self, path: impl Into<String>, value: impl Into<String>, message: impl Into<String>) {
-        self.problems.push(Problem { path: path.into(), value: value.into(), message: message.into() });
+    fn push(
+        &mut self,
+        path: impl Into<String>,
+        value: impl Into<String>,
+        message: impl Into<String>,
+    ) {
+        self.problems.push(Problem {
+            path: path.into(),
+            value: value.into(),
+            message: message.into(),
+        });
     }
 
     fn finite(&mut self, path: &str, v: f64, unit: &str) -> bool {
         if v.is_finite() {
             true
         } else {
-            self.push(path, show(v), format!("must be a finite number{}", unit_suffix(unit)));
+            self.push(
+                path,
+                show(v),
+                format!("must be a finite number{}", unit_suffix(unit)),
+            );
             false
         }
     }
@@ -119,19 +132,56 @@ fn unit_suffix(unit: &str) -> String {
 }
 
 pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
-    let mut c = Checker { problems: Vec::new() };
+    let mut c = Checker {
+        problems: Vec::new(),
+    };
     if s.version != FORMAT_VERSION {
-        c.push("version", s.version.to_string(), format!("this build reads format version {FORMAT_VERSION}"));
+        c.push(
+            "version",
+            s.version.to_string(),
+            format!("this build reads format version {FORMAT_VERSION}"),
+        );
     }
 
     let env = &s.environment;
-    c.range("environment.gravity", env.gravity, 0.1, false, 100.0, "m/s²");
-    c.range("environment.water_density", env.water_density, 1.0, false, 2000.0, "kg/m³");
+    c.range(
+        "environment.gravity",
+        env.gravity,
+        0.1,
+        false,
+        100.0,
+        "m/s²",
+    );
+    c.range(
+        "environment.water_density",
+        env.water_density,
+        1.0,
+        false,
+        2000.0,
+        "kg/m³",
+    );
     c.range("environment.depth", env.depth, 0.5, false, 10_000.0, "m");
-    c.positive("environment.seabed.stiffness", env.seabed.stiffness, 1e12, "N/m");
-    c.non_negative("environment.seabed.damping", env.seabed.damping, 1e9, "N·s/m");
+    c.positive(
+        "environment.seabed.stiffness",
+        env.seabed.stiffness,
+        1e12,
+        "N/m",
+    );
+    c.non_negative(
+        "environment.seabed.damping",
+        env.seabed.damping,
+        1e9,
+        "N·s/m",
+    );
     c.non_negative("environment.seabed.friction", env.seabed.friction, 10.0, "");
-    c.range("environment.seabed.friction_speed", env.seabed.friction_speed, 1e-6, false, 10.0, "m/s");
+    c.range(
+        "environment.seabed.friction_speed",
+        env.seabed.friction_speed,
+        1e-6,
+        false,
+        10.0,
+        "m/s",
+    );
 
     let w = &s.waves;
     if w.kind == WaveKind::Stokes2 {
@@ -139,8 +189,16 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         match (w.period, w.wavelength) {
             (Some(t), None) => c.range("waves.period", t, 0.5, false, 100.0, "s"),
             (None, Some(l)) => c.range("waves.wavelength", l, 0.5, false, 10_000.0, "m"),
-            (Some(_), Some(_)) => c.push("waves.wavelength", "given with waves.period", "give the period or the wavelength, not both"),
-            (None, None) => c.push("waves.period", "null", "a regular wave needs a period (s) or a wavelength (m)"),
+            (Some(_), Some(_)) => c.push(
+                "waves.wavelength",
+                "given with waves.period",
+                "give the period or the wavelength, not both",
+            ),
+            (None, None) => c.push(
+                "waves.period",
+                "null",
+                "a regular wave needs a period (s) or a wavelength (m)",
+            ),
         }
         c.finite("waves.phase", w.phase, "rad");
         c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
@@ -152,10 +210,18 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             c.range("waves.gamma", w.gamma, 1.0, false, 10.0, "");
         }
         if w.components < 1 || w.components > MAX_WAVE_COMPONENTS {
-            c.push("waves.components", w.components.to_string(), format!("must be between 1 and {MAX_WAVE_COMPONENTS}"));
+            c.push(
+                "waves.components",
+                w.components.to_string(),
+                format!("must be between 1 and {MAX_WAVE_COMPONENTS}"),
+            );
         }
         if w.seed > MAX_SEED {
-            c.push("waves.seed", w.seed.to_string(), format!("must be between 0 and {MAX_SEED} (2^53 − 1, exact in a web page)"));
+            c.push(
+                "waves.seed",
+                w.seed.to_string(),
+                format!("must be between 0 and {MAX_SEED} (2^53 − 1, exact in a web page)"),
+            );
         }
         c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
     }
@@ -165,14 +231,22 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         CurrentKind::Uniform => c.range("current.speed", cur.speed, -10.0, false, 10.0, "m/s"),
         CurrentKind::Profile => {
             if cur.profile.is_empty() {
-                c.push("current.profile", "[]", "a current profile needs at least one point");
+                c.push(
+                    "current.profile",
+                    "[]",
+                    "a current profile needs at least one point",
+                );
             }
             let mut last = f64::NEG_INFINITY;
             for (i, p) in cur.profile.iter().enumerate() {
                 let path = format!("current.profile[{i}]");
                 c.range(&format!("{path}.speed"), p.speed, -10.0, false, 10.0, "m/s");
                 if c.finite(&format!("{path}.z"), p.z, "m") && p.z <= last {
-                    c.push(format!("{path}.z"), show(p.z), format!("heights must increase: must be > {} m", show(last)));
+                    c.push(
+                        format!("{path}.z"),
+                        show(p.z),
+                        format!("heights must increase: must be > {} m", show(last)),
+                    );
                 }
                 last = last.max(p.z);
             }
@@ -198,14 +272,25 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     c.non_negative("buoy.drag_heave", b.drag_heave, 100.0, "");
     for (i, row) in b.added_mass.iter().enumerate() {
         for (j, &a) in row.iter().enumerate() {
-            c.range(&format!("buoy.added_mass[{i}][{j}]"), a, -1e10, false, 1e10, "kg");
+            c.range(
+                &format!("buoy.added_mass[{i}][{j}]"),
+                a,
+                -1e10,
+                false,
+                1e10,
+                "kg",
+            );
         }
     }
     let a = b.added_mass;
     if a.iter().flatten().all(|v| v.is_finite()) {
         let (m00, m11) = (b.mass + a[0][0], b.mass + a[1][1]);
         if m00 <= 0.0 || m11 <= 0.0 || m00 * m11 - a[0][1] * a[1][0] <= 0.0 {
-            c.push("buoy.added_mass", format!("{a:?}"), "mass plus added mass must be positive definite");
+            c.push(
+                "buoy.added_mass",
+                format!("{a:?}"),
+                "mass plus added mass must be positive definite",
+            );
         }
     }
     c.non_negative("buoy.added_inertia", b.added_inertia, 1e15, "kg·m²");
@@ -215,11 +300,39 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     if let Some(z) = b.position.z {
         c.range("buoy.position.z", z, -1e5, false, 1e5, "m");
     }
-    c.range("buoy.position.theta", b.position.theta, -std::f64::consts::PI, false, std::f64::consts::PI, "rad");
+    c.range(
+        "buoy.position.theta",
+        b.position.theta,
+        -std::f64::consts::PI,
+        false,
+        std::f64::consts::PI,
+        "rad",
+    );
     if b.motion.kind == MotionKind::Prescribed {
-        c.range("buoy.motion.amplitude[0]", b.motion.amplitude[0], -1000.0, false, 1000.0, "m");
-        c.range("buoy.motion.amplitude[1]", b.motion.amplitude[1], -1000.0, false, 1000.0, "m");
-        c.range("buoy.motion.amplitude[2]", b.motion.amplitude[2], -1.5, false, 1.5, "rad");
+        c.range(
+            "buoy.motion.amplitude[0]",
+            b.motion.amplitude[0],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
+        c.range(
+            "buoy.motion.amplitude[1]",
+            b.motion.amplitude[1],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
+        c.range(
+            "buoy.motion.amplitude[2]",
+            b.motion.amplitude[2],
+            -1.5,
+            false,
+            1.5,
+            "rad",
+        );
         c.range("buoy.motion.period", b.motion.period, 0.1, false, 1e5, "s");
         c.finite("buoy.motion.phase", b.motion.phase, "rad");
     }
@@ -228,16 +341,38 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         c.push("lines", "[]", "at least one mooring line is needed");
     }
     if s.lines.len() > MAX_LINES {
-        c.push("lines", format!("{} lines", s.lines.len()), format!("at most {MAX_LINES} lines"));
+        c.push(
+            "lines",
+            format!("{} lines", s.lines.len()),
+            format!("at most {MAX_LINES} lines"),
+        );
     }
     let total: usize = s.lines.iter().map(|l| l.masses).sum();
     if total > MAX_TOTAL_MASSES {
-        c.push("lines", format!("{total} lumped masses in all"), format!("at most {MAX_TOTAL_MASSES} lumped masses over all lines"));
+        c.push(
+            "lines",
+            format!("{total} lumped masses in all"),
+            format!("at most {MAX_TOTAL_MASSES} lumped masses over all lines"),
+        );
     }
     for (i, l) in s.lines.iter().enumerate() {
         let p = |f: &str| format!("lines[{i}].{f}");
-        c.range(&p("attachment[0]"), l.attachment[0], -1000.0, false, 1000.0, "m");
-        c.range(&p("attachment[1]"), l.attachment[1], -1000.0, false, 1000.0, "m");
+        c.range(
+            &p("attachment[0]"),
+            l.attachment[0],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
+        c.range(
+            &p("attachment[1]"),
+            l.attachment[1],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
         c.range(&p("anchor[0]"), l.anchor[0], -1e5, false, 1e5, "m");
         // The seabed is z = 0: an anchor (and every point of its motion) on or above it.
         c.range(&p("anchor[1]"), l.anchor[1], 0.0, false, 1e5, "m");
@@ -245,23 +380,59 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             c.push(
                 p("anchor_motion.amplitude[1]"),
                 l.anchor_motion.amplitude[1].to_string(),
-                format!("the far end would move {:.3} m below the seabed: at most anchor[1] = {} m", l.anchor_motion.amplitude[1].abs() - l.anchor[1], l.anchor[1]),
+                format!(
+                    "the far end would move {:.3} m below the seabed: at most anchor[1] = {} m",
+                    l.anchor_motion.amplitude[1].abs() - l.anchor[1],
+                    l.anchor[1]
+                ),
             );
         }
-        c.range(&p("anchor_motion.amplitude[0]"), l.anchor_motion.amplitude[0], -1000.0, false, 1000.0, "m");
-        c.range(&p("anchor_motion.amplitude[1]"), l.anchor_motion.amplitude[1], -1000.0, false, 1000.0, "m");
+        c.range(
+            &p("anchor_motion.amplitude[0]"),
+            l.anchor_motion.amplitude[0],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
+        c.range(
+            &p("anchor_motion.amplitude[1]"),
+            l.anchor_motion.amplitude[1],
+            -1000.0,
+            false,
+            1000.0,
+            "m",
+        );
         if l.anchor_motion.amplitude != [0.0, 0.0] {
-            c.range(&p("anchor_motion.period"), l.anchor_motion.period, 0.1, false, 1e5, "s");
+            c.range(
+                &p("anchor_motion.period"),
+                l.anchor_motion.period,
+                0.1,
+                false,
+                1e5,
+                "s",
+            );
             c.finite(&p("anchor_motion.phase"), l.anchor_motion.phase, "rad");
         }
         // Lower bounds well above underflow: the statics and the stiffness
         // scales multiply these together.
         c.range(&p("length"), l.length, 1e-3, false, 1e5, "m");
         c.range(&p("diameter"), l.diameter, 1e-6, false, 10.0, "m");
-        c.range(&p("mass_per_length"), l.mass_per_length, 1e-6, false, 1e6, "kg/m");
+        c.range(
+            &p("mass_per_length"),
+            l.mass_per_length,
+            1e-6,
+            false,
+            1e6,
+            "kg/m",
+        );
         c.range(&p("modulus"), l.modulus, 1e3, false, 1e13, "Pa");
         if l.masses < 1 || l.masses > MAX_MASSES_PER_LINE {
-            c.push(p("masses"), l.masses.to_string(), format!("must be between 1 and {MAX_MASSES_PER_LINE}"));
+            c.push(
+                p("masses"),
+                l.masses.to_string(),
+                format!("must be between 1 and {MAX_MASSES_PER_LINE}"),
+            );
         }
         let unit = match l.damping.kind {
             super::DampingKind::Coefficient => "N·s/m",
@@ -282,13 +453,28 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
 
     let sv = &s.solver;
     c.positive("solver.duration", sv.duration, MAX_DURATION, "s");
-    c.range("solver.output_interval", sv.output_interval, 1e-4, false, 3600.0, "s");
+    c.range(
+        "solver.output_interval",
+        sv.output_interval,
+        1e-4,
+        false,
+        3600.0,
+        "s",
+    );
     if sv.duration.is_finite() && sv.output_interval.is_finite() && sv.output_interval > 0.0 {
         let n = sv.duration / sv.output_interval;
-        let per_output: usize = 4 + s.lines.iter().map(|l| 3 * l.masses.min(MAX_MASSES_PER_LINE) + 5 + 24).sum::<usize>();
+        let per_output: usize = 4 + s
+            .lines
+            .iter()
+            .map(|l| 3 * l.masses.min(MAX_MASSES_PER_LINE) + 5 + 24)
+            .sum::<usize>();
         let recorded = (n + 1.0) * per_output as f64;
         if n > MAX_OUTPUTS {
-            c.push("solver.output_interval", show(sv.output_interval), format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"));
+            c.push(
+                "solver.output_interval",
+                show(sv.output_interval),
+                format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"),
+            );
         } else if recorded > MAX_RECORDED {
             c.push(
                 "solver.output_interval",
@@ -301,7 +487,14 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     c.range("solver.atol", sv.atol, 1e-13, false, 1.0, "");
     c.range("solver.max_step", sv.max_step, 1e-6, false, 100.0, "s");
     for (i, v) in sv.offset.iter().enumerate() {
-        c.range(&format!("solver.offset[{i}]"), *v, -1e4, false, 1e4, if i == 2 { "rad" } else { "m" });
+        c.range(
+            &format!("solver.offset[{i}]"),
+            *v,
+            -1e4,
+            false,
+            1e4,
+            if i == 2 { "rad" } else { "m" },
+        );
     }
 
     if c.problems.is_empty() {
@@ -324,10 +517,19 @@ mod tests {
         s.lines[1].masses = 0;
         let err = s.validate().unwrap_err();
         let text = err.to_string();
-        assert!(text.contains("lines[0].length = -5: must be >= 0.001 m"), "{text}");
+        assert!(
+            text.contains("lines[0].length = -5: must be >= 0.001 m"),
+            "{text}"
+        );
         assert!(text.contains("lines[1].length = -5"), "{text}");
-        assert!(text.contains("lines[1].masses = 0: must be between 1 and 1000"), "{text}");
-        assert!(text.contains("buoy.mass = NaN: must be a finite number kg"), "{text}");
+        assert!(
+            text.contains("lines[1].masses = 0: must be between 1 and 1000"),
+            "{text}"
+        );
+        assert!(
+            text.contains("buoy.mass = NaN: must be a finite number kg"),
+            "{text}"
+        );
         assert_eq!(err.0.len(), 4);
     }
 

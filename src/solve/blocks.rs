@@ -68,7 +68,15 @@ impl BlockMatrix {
     /// lines' first-mass columns are left zero too, which lets every line's
     /// first mass share a colour: 9 evaluations of `f` instead of 9 + 2 per
     /// line.
-    pub fn fill_finite_difference(&mut self, v: &[f64], f0: &[f64], rel: f64, skip_body: bool, to_body: bool, mut f: impl FnMut(&[f64], &mut Vec<f64>)) {
+    pub fn fill_finite_difference(
+        &mut self,
+        v: &[f64],
+        f0: &[f64],
+        rel: f64,
+        skip_body: bool,
+        to_body: bool,
+        mut f: impl FnMut(&[f64], &mut Vec<f64>),
+    ) {
         let jac = self;
         jac.body = Matrix3::zeros();
         for lb in &mut jac.lines {
@@ -79,7 +87,8 @@ impl BlockMatrix {
         let offs = jac.offsets.clone();
         let mut vp = v.to_vec();
         let mut f1 = Vec::new();
-        let row = |r: &[f64], off: usize, k: usize| Vector2::new(r[off + 2 * k], r[off + 2 * k + 1]);
+        let row =
+            |r: &[f64], off: usize, k: usize| Vector2::new(r[off + 2 * k], r[off + 2 * k + 1]);
         let step = |x: f64| rel * x.abs().max(1.0);
         if !skip_body {
             for j in 0..3 {
@@ -91,7 +100,8 @@ impl BlockMatrix {
                     jac.body[(i, j)] = (f1[i] - f0[i]) / h;
                 }
                 for (a, lb) in jac.lines.iter_mut().enumerate() {
-                    lb.from_body.set_column(j, &((row(&f1, offs[a], 0) - row(f0, offs[a], 0)) / h));
+                    lb.from_body
+                        .set_column(j, &((row(&f1, offs[a], 0) - row(f0, offs[a], 0)) / h));
                 }
             }
         }
@@ -108,7 +118,10 @@ impl BlockMatrix {
                 if ns[a] > 1 {
                     lb.lower[1].set_column(c, &((row(&f1, offs[a], 1) - row(f0, offs[a], 1)) / h));
                 }
-                lb.to_body.set_column(c, &(Vector3::new(f1[0] - f0[0], f1[1] - f0[1], f1[2] - f0[2]) / h));
+                lb.to_body.set_column(
+                    c,
+                    &(Vector3::new(f1[0] - f0[0], f1[1] - f0[1], f1[2] - f0[2]) / h),
+                );
             }
         }
         // The other masses in three colours: a mass moves only its neighbours' rows.
@@ -152,7 +165,13 @@ impl BlockMatrix {
     /// at the points of the system's last evaluation, which must be at state
     /// `x`, time `t`. Cheaper than one force evaluation; the implicit
     /// integrator refreshes its finite-difference Jacobian with it every step.
-    pub fn fill_spring_jacobian(&mut self, damping: &mut BlockMatrix, sys: &System, t: f64, x: &[f64]) {
+    pub fn fill_spring_jacobian(
+        &mut self,
+        damping: &mut BlockMatrix,
+        sys: &System,
+        t: f64,
+        x: &[f64],
+    ) {
         let pose = sys.body_pose(t, x);
         for m in [&mut *self, &mut *damping] {
             m.body = Matrix3::zeros();
@@ -162,13 +181,18 @@ impl BlockMatrix {
             let n = line.n;
             let (kb, cb) = (&mut self.lines[i], &mut damping.lines[i]);
             for lb in [&mut *kb, &mut *cb] {
-                lb.diag.iter_mut().chain(lb.lower.iter_mut()).chain(lb.upper.iter_mut()).for_each(|b| *b = Matrix2::zeros());
+                lb.diag
+                    .iter_mut()
+                    .chain(lb.lower.iter_mut())
+                    .chain(lb.upper.iter_mut())
+                    .for_each(|b| *b = Matrix2::zeros());
                 lb.from_body = SMatrix::zeros();
                 lb.to_body = SMatrix::zeros();
             }
             // Segment j joins P(j−1) to Pj; mass k (0-based) is P(k+1).
             for j in (1..=n + 1).filter(|&j| line.broken != Some(j)) {
-                let (s, d, axial_force) = line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j]);
+                let (s, d, axial_force) =
+                    line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j]);
                 for (lb, s) in [(&mut *kb, s), (&mut *cb, d)] {
                     if j >= 2 {
                         lb.diag[j - 2] -= s;
@@ -185,7 +209,10 @@ impl BlockMatrix {
                     // P0 moves with the body: ∂P0/∂(x, z, θ) = [I | ∂P0/∂θ].
                     let (p0, dp0) = BodyModel::point(&pose, &line.attachment);
                     let jp = SMatrix::<f64, 2, 3>::new(1.0, 0.0, dp0.x, 0.0, 1.0, dp0.y);
-                    for (m, lb, s) in [(&mut self.body, &mut *kb, s), (&mut damping.body, &mut *cb, d)] {
+                    for (m, lb, s) in [
+                        (&mut self.body, &mut *kb, s),
+                        (&mut damping.body, &mut *cb, d),
+                    ] {
                         if n >= 1 {
                             lb.from_body += s * jp;
                             lb.to_body += jp.transpose() * s;
@@ -200,7 +227,8 @@ impl BlockMatrix {
                     if n >= 1 {
                         kb.from_body.set_column(2, &(kb.from_body.column(2) + turn));
                     }
-                    self.body.set_column(2, &(self.body.column(2) - jp.transpose() * turn));
+                    self.body
+                        .set_column(2, &(self.body.column(2) - jp.transpose() * turn));
                 }
             }
         }
@@ -222,7 +250,13 @@ impl BlockMatrix {
     pub fn combine(&mut self, alpha: f64, other: &BlockMatrix, beta: f64) {
         self.body = self.body * alpha + other.body * beta;
         for (a, b) in self.lines.iter_mut().zip(&other.lines) {
-            for (x, y) in a.diag.iter_mut().zip(&b.diag).chain(a.lower.iter_mut().zip(&b.lower)).chain(a.upper.iter_mut().zip(&b.upper)) {
+            for (x, y) in a
+                .diag
+                .iter_mut()
+                .zip(&b.diag)
+                .chain(a.lower.iter_mut().zip(&b.lower))
+                .chain(a.upper.iter_mut().zip(&b.upper))
+            {
                 *x = *x * alpha + y * beta;
             }
             a.from_body = a.from_body * alpha + b.from_body * beta;
@@ -304,7 +338,13 @@ impl BlockMatrix {
     }
 
     /// [`BlockMatrix::solve`] with reusable workspace (no allocation once warm).
-    pub fn solve_with(&self, rhs: &[f64], hold_body: bool, x: &mut [f64], work: &mut SolveWork) -> Option<()> {
+    pub fn solve_with(
+        &self,
+        rhs: &[f64],
+        hold_body: bool,
+        x: &mut [f64],
+        work: &mut SolveWork,
+    ) -> Option<()> {
         // Per line: T [Y | Z] = [g | C], T the band, C the body coupling on
         // the first block row; then the body from its Schur complement.
         let mut schur = self.body;
@@ -341,7 +381,11 @@ impl BlockMatrix {
             schur -= lb.to_body * first.fixed_view::<2, 3>(0, 1);
             rhs_b -= lb.to_body * first.column(0);
         }
-        let xb = if hold_body { Vector3::zeros() } else { schur.try_inverse()? * rhs_b };
+        let xb = if hold_body {
+            Vector3::zeros()
+        } else {
+            schur.try_inverse()? * rhs_b
+        };
         x[0] = xb.x;
         x[1] = xb.y;
         x[2] = xb.z;
@@ -416,8 +460,14 @@ mod tests {
         let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
         xp[j] += h;
         xm[j] -= h;
-        let (fp, fm) = (forces(&xp, &mut sys, &mut body), forces(&xm, &mut sys, &mut body));
-        fp.iter().zip(&fm).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+        let (fp, fm) = (
+            forces(&xp, &mut sys, &mut body),
+            forces(&xm, &mut sys, &mut body),
+        );
+        fp.iter()
+            .zip(&fm)
+            .map(|(a, b)| (a - b) / (2.0 * h))
+            .collect()
     }
 
     #[test]
@@ -436,7 +486,13 @@ mod tests {
                 let mut got = vec![0.0; m];
                 jac.mul(&unit, &mut got);
                 for i in 0..m {
-                    assert!((got[i] - want[i]).abs() <= 1e-5 * scale, "d F{i}/d x{} = {} analytically, {} by differences", shift + j, got[i], want[i]);
+                    assert!(
+                        (got[i] - want[i]).abs() <= 1e-5 * scale,
+                        "d F{i}/d x{} = {} analytically, {} by differences",
+                        shift + j,
+                        got[i],
+                        want[i]
+                    );
                 }
             }
         }

@@ -45,7 +45,13 @@ pub struct StepCounts {
 /// One accepted step at a time.
 pub trait Integrator {
     /// Advances `x` from `*t` by one accepted step, never beyond `t_stop`.
-    fn step(&mut self, sys: &mut dyn OdeSystem, t: &mut f64, x: &mut [f64], t_stop: f64) -> Result<(), IntegratorError>;
+    fn step(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        t: &mut f64,
+        x: &mut [f64],
+        t_stop: f64,
+    ) -> Result<(), IntegratorError>;
     /// Forget any derivative cached from the last step (after the state was
     /// changed from outside).
     fn reset(&mut self);
@@ -63,7 +69,12 @@ pub trait Integrator {
 /// The step to try from `*t`: `h` capped by `max_step` and cut to land on
 /// `t_stop` (`last`). `None` when already at `t_stop` to rounding (then `*t`
 /// is set to it); an error when the step has collapsed.
-pub(crate) fn next_step(h: f64, max_step: f64, t: &mut f64, t_stop: f64) -> Result<Option<(f64, bool)>, IntegratorError> {
+pub(crate) fn next_step(
+    h: f64,
+    max_step: f64,
+    t: &mut f64,
+    t_stop: f64,
+) -> Result<Option<(f64, bool)>, IntegratorError> {
     let remaining = t_stop - *t;
     let h_try = h.min(max_step);
     let last = h_try >= remaining;
@@ -86,9 +97,30 @@ const A: [[f64; 6]; 7] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 /// Fifth-order minus embedded fourth-order weights.
 const E: [f64; 7] = [
@@ -132,7 +164,13 @@ impl DormandPrince {
 }
 
 impl Integrator for DormandPrince {
-    fn step(&mut self, sys: &mut dyn OdeSystem, t: &mut f64, x: &mut [f64], t_stop: f64) -> Result<(), IntegratorError> {
+    fn step(
+        &mut self,
+        sys: &mut dyn OdeSystem,
+        t: &mut f64,
+        x: &mut [f64],
+        t_stop: f64,
+    ) -> Result<(), IntegratorError> {
         let n = x.len();
         if !self.fsal_valid {
             let (k0, _) = self.k.split_at_mut(1);

@@ -45,10 +45,24 @@ const GAMMA_OFF: [[f64; 3]; 4] = [
     [0.0, 0.0, 0.0],
     [-8.717_330_430_169_180e-1, 0.0, 0.0],
     [-9.033_805_701_304_408e-1, 5.418_067_238_809_533e-2, 0.0],
-    [2.421_238_070_609_535e-1, -1.223_250_583_904_515, 5.452_602_553_351_021e-1],
+    [
+        2.421_238_070_609_535e-1,
+        -1.223_250_583_904_515,
+        5.452_602_553_351_021e-1,
+    ],
 ];
-const B: [f64; 4] = [2.421_238_070_609_535e-1, -1.223_250_583_904_515, 1.545_260_255_335_102, 4.358_665_215_084_590e-1];
-const B_HAT: [f64; 4] = [3.781_090_314_581_937e-1, -9.604_229_221_242_318e-2, 0.5, 2.179_332_607_542_295e-1];
+const B: [f64; 4] = [
+    2.421_238_070_609_535e-1,
+    -1.223_250_583_904_515,
+    1.545_260_255_335_102,
+    4.358_665_215_084_590e-1,
+];
+const B_HAT: [f64; 4] = [
+    3.781_090_314_581_937e-1,
+    -9.604_229_221_242_318e-2,
+    0.5,
+    2.179_332_607_542_295e-1,
+];
 /// Accepted steps between finite-difference rebuilds (the springs are analytic every step).
 const REFRESH: usize = 50;
 
@@ -106,12 +120,20 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
     for (i, line) in sys.lines.iter().enumerate() {
         let off = sys.line_offset(i);
         let (pos, tension) = (sys.line_points(i), &sys.line_loads(i).tension);
-        let weight = ((line.mass_per_length - sys.sea.density * line.area) * g * line.seg_length * (line.n + 1) as f64).abs().max(1.0);
+        let weight = ((line.mass_per_length - sys.sea.density * line.area)
+            * g
+            * line.seg_length
+            * (line.n + 1) as f64)
+            .abs()
+            .max(1.0);
         // Error of point p's position and velocity (P0 with the body's translation; the far end is exact).
         let at = |p: usize, shift: usize| -> nalgebra::Vector2<f64> {
             match p {
                 0 => nalgebra::Vector2::new(e[shift], e[shift + 1]),
-                p if p <= line.n => nalgebra::Vector2::new(e[shift + off + 2 * (p - 1)], e[shift + off + 2 * (p - 1) + 1]),
+                p if p <= line.n => nalgebra::Vector2::new(
+                    e[shift + off + 2 * (p - 1)],
+                    e[shift + off + 2 * (p - 1) + 1],
+                ),
                 _ => nalgebra::Vector2::zeros(),
             }
         };
@@ -123,7 +145,8 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
                 continue;
             }
             let t = d / len;
-            let dn = line.seg_stiffness * t.dot(&(at(j, 0) - at(j - 1, 0))) + line.damping * t.dot(&(at(j, m) - at(j - 1, m)));
+            let dn = line.seg_stiffness * t.dot(&(at(j, 0) - at(j - 1, 0)))
+                + line.damping * t.dot(&(at(j, m) - at(j - 1, m)));
             sum += (dn / (rtol * (tension[j - 1].abs() + weight))).powi(2);
             count += 1;
         }
@@ -182,7 +205,9 @@ impl RosenbrockW {
     /// date. Slack and taut segments need nothing: the springs' part is
     /// analytic and recomputed every step.
     fn topology(sys: &System) -> usize {
-        (0..sys.lines.len()).map(|i| sys.line_loads(i).seabed_nodes).fold(0usize, |a, v| a.wrapping_mul(31).wrapping_add(v))
+        (0..sys.lines.len())
+            .map(|i| sys.line_loads(i).seabed_nodes)
+            .fold(0usize, |a, v| a.wrapping_mul(31).wrapping_add(v))
     }
 
     /// Rebuilds K = ∂F/∂q, C = ∂F/∂u and M at (t, x).
@@ -211,14 +236,20 @@ impl RosenbrockW {
         }
         let scratch = &mut self.scratch;
         scratch.copy_from_slice(x);
-        let mut k = self.stiffness.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut k = self
+            .stiffness
+            .take()
+            .unwrap_or_else(|| BlockMatrix::zeros(sys));
         k.fill_finite_difference(&x[..m], &base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
-        let mut c = self.damping.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut c = self
+            .damping
+            .take()
+            .unwrap_or_else(|| BlockMatrix::zeros(sys));
         c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
@@ -226,8 +257,14 @@ impl RosenbrockW {
         });
         // The springs' share, analytic, at the same state.
         sys.generalized_forces(t, x, &mut base);
-        let mut sk = self.spring_k.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
-        let mut sc = self.spring_c.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut sk = self
+            .spring_k
+            .take()
+            .unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut sc = self
+            .spring_c
+            .take()
+            .unwrap_or_else(|| BlockMatrix::zeros(sys));
         sk.fill_spring_jacobian(&mut sc, sys, t, x);
         k.combine(1.0, &sk, -1.0);
         c.combine(1.0, &sc, -1.0);
@@ -255,7 +292,12 @@ impl RosenbrockW {
         c.copy_from(self.rest_c.as_ref()?);
         c.combine(1.0, sc, 1.0);
         let (mass, inverse) = (self.mass.as_mut()?, self.mass_inverse.as_mut()?);
-        for (i, (lb, ib)) in mass.lines.iter_mut().zip(inverse.lines.iter_mut()).enumerate() {
+        for (i, (lb, ib)) in mass
+            .lines
+            .iter_mut()
+            .zip(inverse.lines.iter_mut())
+            .enumerate()
+        {
             lb.diag.copy_from_slice(&sys.line_loads(i).mass);
             for (b, inv) in lb.diag.iter().zip(ib.diag.iter_mut()) {
                 *inv = b.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
@@ -277,7 +319,11 @@ impl RosenbrockW {
     fn stage_solve(&mut self, h: f64, r: &[f64], out: &mut [f64], prescribed: bool) -> Option<()> {
         let m = r.len() / 2;
         let (r1, r2) = r.split_at(m);
-        let (k, mass, a) = (self.stiffness.as_ref()?, self.mass.as_ref()?, self.stage.as_ref()?);
+        let (k, mass, a) = (
+            self.stiffness.as_ref()?,
+            self.mass.as_ref()?,
+            self.stage.as_ref()?,
+        );
         // rhs = M r2 + γh K r1
         mass.mul(r2, &mut self.rhs[..m]);
         k.mul(r1, &mut self.tmp[..m]);
@@ -305,7 +351,11 @@ impl RosenbrockW {
     /// `self.jg = J · self.g`: `[g_u; M⁻¹(K g_q + C g_u)]`.
     fn jacobian_times_g(&mut self, prescribed: bool) -> Option<()> {
         let m = self.g.len() / 2;
-        let (k, c, inverse) = (self.stiffness.as_ref()?, self.damping.as_ref()?, self.mass_inverse.as_ref()?);
+        let (k, c, inverse) = (
+            self.stiffness.as_ref()?,
+            self.damping.as_ref()?,
+            self.mass_inverse.as_ref()?,
+        );
         k.mul(&self.g[..m], &mut self.rhs[..m]);
         c.mul(&self.g[m..], &mut self.tmp[..m]);
         for i in 0..m {
@@ -316,15 +366,26 @@ impl RosenbrockW {
         jq.copy_from_slice(&self.g[m..]);
         ju.copy_from_slice(&self.sol[..m]);
         if prescribed {
-            jq[..3].iter_mut().chain(ju[..3].iter_mut()).for_each(|v| *v = 0.0);
+            jq[..3]
+                .iter_mut()
+                .chain(ju[..3].iter_mut())
+                .for_each(|v| *v = 0.0);
         }
         Some(())
     }
 }
 
 impl Integrator for RosenbrockW {
-    fn step(&mut self, ode: &mut dyn OdeSystem, t: &mut f64, x: &mut [f64], t_stop: f64) -> Result<(), IntegratorError> {
-        let sys = ode.as_system().expect("the Rosenbrock–W integrator needs the coupled system's structure");
+    fn step(
+        &mut self,
+        ode: &mut dyn OdeSystem,
+        t: &mut f64,
+        x: &mut [f64],
+        t_stop: f64,
+    ) -> Result<(), IntegratorError> {
+        let sys = ode
+            .as_system()
+            .expect("the Rosenbrock–W integrator needs the coupled system's structure");
         let n = x.len();
         let prescribed = sys.body_is_prescribed();
         loop {
@@ -335,11 +396,15 @@ impl Integrator for RosenbrockW {
             if !self.f0.iter().all(|v| v.is_finite()) {
                 return Err(IntegratorError::NonFinite { t: *t });
             }
-            if self.since_jacobian >= REFRESH || self.rejected_in_a_row >= 2 || Self::topology(sys) != self.topology {
+            if self.since_jacobian >= REFRESH
+                || self.rejected_in_a_row >= 2
+                || Self::topology(sys) != self.topology
+            {
                 self.rebuild(sys, *t, x);
                 sys.derivatives(*t, x, &mut self.f0);
             }
-            self.update_linearisation(sys, *t, x).expect("built by rebuild");
+            self.update_linearisation(sys, *t, x)
+                .expect("built by rebuild");
             // ∂f/∂t by a forward difference.
             let dt = 1e-7 * t.abs().max(1.0);
             sys.derivatives(*t + dt, x, &mut self.ft);
@@ -348,7 +413,11 @@ impl Integrator for RosenbrockW {
             }
             // A = M − γh C − γ²h² K
             {
-                let (mass, c, k) = (self.mass.as_ref().expect("built"), self.damping.as_ref().expect("built"), self.stiffness.as_ref().expect("built"));
+                let (mass, c, k) = (
+                    self.mass.as_ref().expect("built"),
+                    self.damping.as_ref().expect("built"),
+                    self.stiffness.as_ref().expect("built"),
+                );
                 let a = self.stage.as_mut().expect("built");
                 a.copy_from(mass);
                 a.combine(1.0, c, -GAMMA * h);
@@ -384,7 +453,9 @@ impl Integrator for RosenbrockW {
                     break;
                 }
                 for v in 0..n {
-                    self.fstage[v] = h * self.fstage[v] + gamma_i * h * h * self.ft[v] + if i > 0 { h * self.jg[v] } else { 0.0 };
+                    self.fstage[v] = h * self.fstage[v]
+                        + gamma_i * h * h * self.ft[v]
+                        + if i > 0 { h * self.jg[v] } else { 0.0 };
                 }
                 let rhs = std::mem::take(&mut self.fstage);
                 let mut ki = std::mem::take(&mut self.k[i]);
@@ -428,7 +499,11 @@ impl Integrator for RosenbrockW {
             }
             self.counts.rejected += 1;
             self.rejected_in_a_row += 1;
-            let fac = if err.is_finite() { (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9) } else { 0.1 };
+            let fac = if err.is_finite() {
+                (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+            } else {
+                0.1
+            };
             self.h = h * fac;
         }
     }

@@ -45,7 +45,11 @@ pub enum StaticError {
     #[error(
         "the static solver did not converge after {iterations} iterations: the largest out-of-balance force is {residual:.3e} N at {worst}"
     )]
-    NotConverged { iterations: usize, residual: f64, worst: String },
+    NotConverged {
+        iterations: usize,
+        residual: f64,
+        worst: String,
+    },
     #[error(
         "the buoy cannot float: it weighs {:.4} MN but displaces only {:.4} MN fully submerged. Lower buoy.mass, or enlarge the buoy (diameter, height)",
         weight / 1e6, buoyancy / 1e6
@@ -55,7 +59,11 @@ pub enum StaticError {
         "the lines drag the buoy under: fully submerged they pull it down with {:.4} MN, more than its reserve buoyancy of {:.4} MN (full buoyancy {:.4} MN less its weight {:.4} MN), so it would sink to the seabed. Lighten or lengthen the lines, or enlarge the buoy",
         pull / 1e6, (buoyancy - weight) / 1e6, buoyancy / 1e6, weight / 1e6
     )]
-    PulledUnder { pull: f64, buoyancy: f64, weight: f64 },
+    PulledUnder {
+        pull: f64,
+        buoyancy: f64,
+        weight: f64,
+    },
     #[error(
         "the buoy's hull would reach {:.3} m into the seabed (its lowest point at z = {:.3} m): the water ({depth} m) is too shallow for it. Deepen environment.depth or raise buoy.position.z",
         -lowest, lowest
@@ -69,7 +77,11 @@ pub enum StaticError {
         "line {line} would have to stretch {:.0}% to reach its anchor from the buoy ({where_}): it is far too short or too soft for the distance. Lengthen it, move its anchor closer, or raise its modulus",
         100.0 * (stretch - 1.0)
     )]
-    Overstretched { line: usize, stretch: f64, where_: String },
+    Overstretched {
+        line: usize,
+        stretch: f64,
+        where_: String,
+    },
 }
 
 /// A converged equilibrium.
@@ -95,7 +107,10 @@ pub struct StaticOptions {
 
 impl Default for StaticOptions {
     fn default() -> Self {
-        StaticOptions { max_iterations: 25, tolerance: 1e-7 }
+        StaticOptions {
+            max_iterations: 25,
+            tolerance: 1e-7,
+        }
     }
 }
 
@@ -152,7 +167,11 @@ impl Solver<'_> {
     }
 
     fn merit(&self, r: &[f64]) -> f64 {
-        r.iter().zip(&self.scale).map(|(v, s)| (v / s).powi(2)).sum::<f64>().sqrt()
+        r.iter()
+            .zip(&self.scale)
+            .map(|(v, s)| (v / s).powi(2))
+            .sum::<f64>()
+            .sqrt()
     }
 
     fn worst(&self, r: &[f64]) -> (f64, usize) {
@@ -170,14 +189,25 @@ impl Solver<'_> {
     fn jacobian(&mut self, q: &[f64], parts: &mut JacobianParts, refresh_rest: bool) {
         let mut r0 = Vec::new();
         self.residual(q, &mut r0);
-        parts.springs.fill_spring_jacobian(&mut parts.unused, self.sys, 0.0, &self.x);
+        parts
+            .springs
+            .fill_spring_jacobian(&mut parts.unused, self.sys, 0.0, &self.x);
         if refresh_rest {
             let stiffness: Vec<f64> = self.sys.lines.iter().map(|l| l.seg_stiffness).collect();
-            self.sys.lines.iter_mut().for_each(|l| l.seg_stiffness = 0.0);
+            self.sys
+                .lines
+                .iter_mut()
+                .for_each(|l| l.seg_stiffness = 0.0);
             self.residual(q, &mut r0);
             let hold = self.hold_body;
-            parts.rest.fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
-            self.sys.lines.iter_mut().zip(&stiffness).for_each(|(l, k)| l.seg_stiffness = *k);
+            parts
+                .rest
+                .fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
+            self.sys
+                .lines
+                .iter_mut()
+                .zip(&stiffness)
+                .for_each(|(l, k)| l.seg_stiffness = *k);
         }
         parts.total.copy_from(&parts.rest);
         parts.total.combine(1.0, &parts.springs, 1.0);
@@ -187,7 +217,9 @@ impl Solver<'_> {
     /// contact force that the finite-difference part of the Jacobian holds.
     fn contacts(&self, q: &[f64]) -> Vec<bool> {
         let sys = &*self.sys;
-        (0..sys.lines.len()).flat_map(|i| (0..sys.lines[i].n).map(move |k| q[sys.line_offset(i) + 2 * k + 1] < 0.0)).collect()
+        (0..sys.lines.len())
+            .flat_map(|i| (0..sys.lines[i].n).map(move |k| q[sys.line_offset(i) + 2 * k + 1] < 0.0))
+            .collect()
     }
 
     /// Solves (−J + μ D) δ = r, D = diag(scale_i / 1 m): damping isotropic in
@@ -222,9 +254,18 @@ fn line_shape(system: &System, i: usize, pose: &Vector3<f64>) -> (LineShape, Vec
     let length = line.seg_length * (line.n as f64 + 1.0);
     let weight = (line.mass_per_length - system.sea.density * line.area) * system.sea.gravity;
     let ea = line.seg_stiffness * line.seg_length;
-    let catenary = MooringCatenary { length, weight, ea, seabed: anchor.y <= 1e-9 * length };
+    let catenary = MooringCatenary {
+        length,
+        weight,
+        ea,
+        seabed: anchor.y <= 1e-9 * length,
+    };
     let sign = if top.x >= anchor.x { 1.0 } else { -1.0 };
-    (catenary.shape((top.x - anchor.x).abs(), top.y - anchor.y), anchor, sign)
+    (
+        catenary.shape((top.x - anchor.x).abs(), top.y - anchor.y),
+        anchor,
+        sign,
+    )
 }
 
 /// A first guess for the static solver: the buoy at `pose`, at rest, and each
@@ -253,7 +294,11 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
         let off = system.line_offset(i);
         for k in 0..line.n {
             let (x, z) = shape.point(length - (k + 1) as f64 * line.seg_length);
-            let z = if z <= 0.0 && anchor.y <= 0.0 { z - sink } else { z };
+            let z = if z <= 0.0 && anchor.y <= 0.0 {
+                z - sink
+            } else {
+                z
+            };
             q[off + 2 * k] = anchor.x + sign * x;
             q[off + 2 * k + 1] = anchor.y + z;
         }
@@ -263,7 +308,10 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
 /// The generalised force on the buoy at `pose` with every line replaced by
 /// its catenary, and the vertical pull of the lines alone.
 fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
-    let mut f = system.body.loads(&system.sea, 0.0, pose, &Vector3::zeros()).force;
+    let mut f = system
+        .body
+        .loads(&system.sea, 0.0, pose, &Vector3::zeros())
+        .force;
     let mut pull = 0.0;
     for (i, line) in system.lines.iter().enumerate() {
         let (shape, _, sign) = line_shape(system, i, pose);
@@ -296,19 +344,34 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
         iterations += 1;
         let mut jac = Matrix3::zeros();
         for j in 0..3 {
-            let h = if j == 2 { 1e-7 } else { 1e-7 * q[j].abs().max(1.0) };
+            let h = if j == 2 {
+                1e-7
+            } else {
+                1e-7 * q[j].abs().max(1.0)
+            };
             let mut qp = q;
             qp[j] += h;
             jac.set_column(j, &((residual(&qp) - r) / h));
         }
         let mut accepted = false;
         while !accepted && mu <= 1e12 {
-            let damped = -jac + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| mu * jac[(i, i)].abs().max(scale[i] * 1e-3)));
-            let Some(delta) = damped.lu().solve(&r).filter(|d| d.iter().all(|v| v.is_finite())) else {
+            let damped = -jac
+                + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| {
+                    mu * jac[(i, i)].abs().max(scale[i] * 1e-3)
+                }));
+            let Some(delta) = damped
+                .lu()
+                .solve(&r)
+                .filter(|d| d.iter().all(|v| v.is_finite()))
+            else {
                 mu = (mu * 10.0).max(1e-6);
                 continue;
             };
-            let limit = Vector3::new(0.25 * body.diameter.max(1.0), 0.25 * body.height.max(1.0), 0.2);
+            let limit = Vector3::new(
+                0.25 * body.diameter.max(1.0),
+                0.25 * body.height.max(1.0),
+                0.2,
+            );
             let biggest = delta.component_div(&limit).abs().max();
             let mut alpha = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
             let full = alpha;
@@ -342,29 +405,46 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
             // Resting on the seabed before it is even fully submerged.
             let (_, pull) = body_on_catenaries(system, &q);
             let needed = ((weight + pull) / (rho * g * body.base_area())).min(body.height);
-            return Err(StaticError::Aground { needed, depth: system.sea.depth });
+            return Err(StaticError::Aground {
+                needed,
+                depth: system.sea.depth,
+            });
         }
         let mut submerged = q;
         submerged.y = system.sea.depth + body.gk - body.height;
         let (_, pull) = body_on_catenaries(system, &submerged);
-        return Err(StaticError::PulledUnder { pull, buoyancy, weight });
+        return Err(StaticError::PulledUnder {
+            pull,
+            buoyancy,
+            weight,
+        });
     }
     Ok((q, iterations))
 }
-
 
 impl Solver<'_> {
     /// Newton with backtracking line search and Levenberg–Marquardt damping,
     /// at most `max_iter` iterations. `Ok` with the iterations used once
     /// converged; `Err` with them when it stalls or runs out of iterations.
-    fn newton(&mut self, q: &mut Vec<f64>, max_iter: usize, tol: &[f64], max_move: &[f64]) -> Result<usize, usize> {
+    fn newton(
+        &mut self,
+        q: &mut Vec<f64>,
+        max_iter: usize,
+        tol: &[f64],
+        max_move: &[f64],
+    ) -> Result<usize, usize> {
         let mut r = Vec::new();
         self.residual(q, &mut r);
         let mut merit = self.merit(&r);
         let mut mu = MU_FLOOR;
         let mut trial_r = Vec::new();
         let zero = BlockMatrix::zeros(self.sys);
-        let mut parts = JacobianParts { springs: zero.clone(), unused: zero.clone(), rest: zero.clone(), total: zero };
+        let mut parts = JacobianParts {
+            springs: zero.clone(),
+            unused: zero.clone(),
+            rest: zero.clone(),
+            total: zero,
+        };
         let (mut since_refresh, mut contacts, mut refused) = (usize::MAX, Vec::new(), false);
         // Non-monotone line search (Grippo et al.): a step is measured
         // against the worst of the last few merits, so that a kink crossed
@@ -380,7 +460,10 @@ impl Solver<'_> {
             // already out of balance by less than STALL_FRACTION of each
             // row's scale (a mass's weight): that is the answer.
             history.push(merit);
-            let small = r.iter().zip(&self.scale).all(|(v, s)| v.abs() <= STALL_FRACTION * s);
+            let small = r
+                .iter()
+                .zip(&self.scale)
+                .all(|(v, s)| v.abs() <= STALL_FRACTION * s);
             if iter >= STALL_WINDOW && merit > 0.5 * history[iter - STALL_WINDOW] && small {
                 return Ok(iter);
             }
@@ -398,11 +481,16 @@ impl Solver<'_> {
                     continue;
                 };
                 // Trust region: no coordinate moves more than its `max_move`.
-                let biggest = delta.iter().zip(max_move).map(|(d, c)| d.abs() / c).fold(0.0f64, f64::max);
+                let biggest = delta
+                    .iter()
+                    .zip(max_move)
+                    .map(|(d, c)| d.abs() / c)
+                    .fold(0.0f64, f64::max);
                 let full = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
                 let mut alpha = full;
                 for _ in 0..12 {
-                    let trial: Vec<f64> = q.iter().zip(&delta).map(|(a, d)| a + alpha * d).collect();
+                    let trial: Vec<f64> =
+                        q.iter().zip(&delta).map(|(a, d)| a + alpha * d).collect();
                     self.residual(&trial, &mut trial_r);
                     let tm = self.merit(&trial_r);
                     let reference = recent.iter().copied().fold(merit, f64::max);
@@ -442,11 +530,20 @@ impl Solver<'_> {
 /// used: each line starts on its catenary). With `hold_body`, or a body in
 /// prescribed motion, the body stays where it is (its pose at t = 0) and
 /// only the lines are solved.
-pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: StaticOptions) -> Result<StaticSolution, StaticError> {
+pub fn solve_static(
+    system: &System,
+    guess: &[f64],
+    hold_body: bool,
+    opts: StaticOptions,
+) -> Result<StaticSolution, StaticError> {
     let sys = system.still_water();
     let m = sys.dof();
     let hold_body = hold_body || sys.body_is_prescribed();
-    let pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * m]) } else { Vector3::new(guess[0], guess[1], guess[2]) };
+    let pose = if sys.body_is_prescribed() {
+        sys.body_pose(0.0, &vec![0.0; 2 * m])
+    } else {
+        Vector3::new(guess[0], guess[1], guess[2])
+    };
     if !hold_body {
         check_floats(&sys)?;
     }
@@ -461,10 +558,20 @@ pub fn solve_static(system: &System, guess: &[f64], hold_body: bool, opts: Stati
     let mut r = Vec::new();
     let (scale, _) = scales(&sys);
     let mut sys = sys;
-    Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] }.residual(&q, &mut r);
+    Solver {
+        sys: &mut sys,
+        hold_body,
+        scale,
+        x: vec![0.0; 2 * m],
+    }
+    .residual(&q, &mut r);
     let residual = r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     q.resize(2 * m, 0.0);
-    Ok(StaticSolution { state: q, iterations, residual })
+    Ok(StaticSolution {
+        state: q,
+        iterations,
+        residual,
+    })
 }
 
 /// Lines with more masses than this are first solved on a coarser level.
@@ -485,10 +592,25 @@ const COARSENING: usize = 4;
 /// or on the seabed, and what the current does to them, which no closed
 /// form does; what is left is a correction of a segment's size. When that
 /// fails, or on the coarsest level, the full start from the catenaries.
-fn equilibrium(sys: &System, pose: Vector3<f64>, hold_body: bool, opts: StaticOptions) -> Result<(Vec<f64>, usize), StaticError> {
+fn equilibrium(
+    sys: &System,
+    pose: Vector3<f64>,
+    hold_body: bool,
+    opts: StaticOptions,
+) -> Result<(Vec<f64>, usize), StaticError> {
     let mut iterations = 0;
     if sys.lines.iter().any(|l| l.n > COARSEST) {
-        let counts: Vec<usize> = sys.lines.iter().map(|l| if l.n > COARSEST { l.n.div_ceil(COARSENING).max(COARSEST / 2) } else { l.n }).collect();
+        let counts: Vec<usize> = sys
+            .lines
+            .iter()
+            .map(|l| {
+                if l.n > COARSEST {
+                    l.n.div_ceil(COARSENING).max(COARSEST / 2)
+                } else {
+                    l.n
+                }
+            })
+            .collect();
         let coarse = sys.with_line_masses(&counts);
         if let Ok((qc, it)) = equilibrium(&coarse, pose, hold_body, opts) {
             iterations += it;
@@ -506,25 +628,43 @@ fn equilibrium(sys: &System, pose: Vector3<f64>, hold_body: bool, opts: StaticOp
 /// The equilibrium of `fine` by Newton's method from the solution `qc` of
 /// its coarser level, interpolated; when that fails, through a level
 /// halfway (twice the coarse masses) first. `None` when no route works.
-fn refine_to(coarse: &System, qc: &[f64], fine: &System, hold_body: bool, opts: StaticOptions) -> (Option<Vec<f64>>, usize) {
+fn refine_to(
+    coarse: &System,
+    qc: &[f64],
+    fine: &System,
+    hold_body: bool,
+    opts: StaticOptions,
+) -> (Option<Vec<f64>>, usize) {
     let mut q = refine(coarse, qc, fine);
     let mut sys = fine.clone();
     let (scale, max_move) = scales(&sys);
-    let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * fine.dof()] };
+    let mut solver = Solver {
+        sys: &mut sys,
+        hold_body,
+        scale,
+        x: vec![0.0; 2 * fine.dof()],
+    };
     let tol = tolerances(&solver, &q, opts.tolerance);
     let result = solver.newton(&mut q, REFINE_ITERATIONS, &tol, &max_move);
     let mut iterations = match result {
         Ok(it) => return (Some(q), it),
         Err(it) => it,
     };
-    let halfway: Vec<usize> = coarse.lines.iter().zip(&fine.lines).map(|(c, f)| (2 * c.n).min(f.n)).collect();
+    let halfway: Vec<usize> = coarse
+        .lines
+        .iter()
+        .zip(&fine.lines)
+        .map(|(c, f)| (2 * c.n).min(f.n))
+        .collect();
     if halfway.iter().zip(&fine.lines).all(|(h, f)| *h == f.n) {
         return (None, iterations);
     }
     let middle = coarse.with_line_masses(&halfway);
     let (qm, it) = refine_to(coarse, qc, &middle, hold_body, opts);
     iterations += it;
-    let Some(qm) = qm else { return (None, iterations) };
+    let Some(qm) = qm else {
+        return (None, iterations);
+    };
     let (q, it) = refine_to(&middle, &qm, fine, hold_body, opts);
     (q, iterations + it)
 }
@@ -536,7 +676,11 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
     let mut q = vec![0.0; fine.dof()];
     q[..3].copy_from_slice(&qc[..3]);
     let pose = Vector3::new(qc[0], qc[1], qc[2]);
-    let pose = if coarse.body_is_prescribed() { coarse.body_pose(0.0, &vec![0.0; 2 * coarse.dof()]) } else { pose };
+    let pose = if coarse.body_is_prescribed() {
+        coarse.body_pose(0.0, &vec![0.0; 2 * coarse.dof()])
+    } else {
+        pose
+    };
     for (i, (cl, fl)) in coarse.lines.iter().zip(&fine.lines).enumerate() {
         let (off_c, off_f) = (coarse.line_offset(i), fine.line_offset(i));
         let point = |j: usize| -> Vector2<f64> {
@@ -562,11 +706,19 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
             let j = (u.floor() as usize).min(cl.n) as isize;
             let t = u - j as f64;
             let [p0, p1, p2, p3] = [ghost(j - 1), ghost(j), ghost(j + 1), ghost(j + 2)];
-            let p = (p1 * 2.0 + (p2 - p0) * t + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3) * (t * t) + (p1 * 3.0 - p0 - p2 * 3.0 + p3) * (t * t * t)) * 0.5;
+            let p = (p1 * 2.0
+                + (p2 - p0) * t
+                + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3) * (t * t)
+                + (p1 * 3.0 - p0 - p2 * 3.0 + p3) * (t * t * t))
+                * 0.5;
             q[off_f + 2 * k] = p.x;
             // A mass resting on the seabed sinks in by its weight over the
             // per-mass stiffness: a finer mass sinks in proportionally less.
-            q[off_f + 2 * k + 1] = if p.y < 0.0 { p.y * fl.seg_length / cl.seg_length } else { p.y };
+            q[off_f + 2 * k + 1] = if p.y < 0.0 {
+                p.y * fl.seg_length / cl.seg_length
+            } else {
+                p.y
+            };
         }
     }
     q
@@ -574,7 +726,12 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
 
 /// The full start: the buoy settled on the lines' catenaries, the masses
 /// placed on them, Newton, and the homotopy when Newton stalls.
-fn from_catenaries(sys: &System, mut pose: Vector3<f64>, hold_body: bool, opts: StaticOptions) -> Result<(Vec<f64>, usize), StaticError> {
+fn from_catenaries(
+    sys: &System,
+    mut pose: Vector3<f64>,
+    hold_body: bool,
+    opts: StaticOptions,
+) -> Result<(Vec<f64>, usize), StaticError> {
     let mut sys = sys.clone();
     let m = sys.dof();
     let mut iterations = 0;
@@ -586,12 +743,21 @@ fn from_catenaries(sys: &System, mut pose: Vector3<f64>, hold_body: bool, opts: 
     let (scale, max_move) = scales(&sys);
     let real: Vec<f64> = sys.lines.iter().map(|l| l.seg_stiffness).collect();
     let soft = soft_floors(&sys);
-    let mut solver = Solver { sys: &mut sys, hold_body, scale, x: vec![0.0; 2 * m] };
+    let mut solver = Solver {
+        sys: &mut sys,
+        hold_body,
+        scale,
+        x: vec![0.0; 2 * m],
+    };
     let mut q = vec![0.0; m];
     q[..3].copy_from_slice(pose.as_slice());
     // Straight to the real stiffness from the catenaries; the homotopy when
     // that stalls.
-    let path = Homotopy { real: &real, soft: &soft, floor: soft.iter().copied().fold(1.0f64, f64::min) };
+    let path = Homotopy {
+        real: &real,
+        soft: &soft,
+        floor: soft.iter().copied().fold(1.0f64, f64::min),
+    };
     let direct = attempt(&mut solver, &mut q, &path, 1.0, true, &max_move, opts);
     iterations += match direct {
         Ok(it) | Err(it) => it,
@@ -610,7 +776,11 @@ fn from_catenaries(sys: &System, mut pose: Vector3<f64>, hold_body: bool, opts: 
     let mut r = Vec::new();
     solver.residual(&q, &mut r);
     let (worst, wi) = solver.worst(&r);
-    Err(StaticError::NotConverged { iterations, residual: worst * solver.scale[wi], worst: coordinate_name(solver.sys, wi) })
+    Err(StaticError::NotConverged {
+        iterations,
+        residual: worst * solver.scale[wi],
+        worst: coordinate_name(solver.sys, wi),
+    })
 }
 
 /// A point on the homotopy from a soft, rounded mooring (λ = 0) to the
@@ -631,8 +801,16 @@ const ROUNDING_END: f64 = 1e-12;
 
 impl Homotopy<'_> {
     fn apply(&self, solver: &mut Solver, lambda: f64) {
-        let factor = if lambda >= 1.0 { 1.0 } else { self.floor.powf(1.0 - lambda) };
-        let rounding = if lambda >= 1.0 { 0.0 } else { ROUNDING * (ROUNDING_END / ROUNDING).powf(lambda) };
+        let factor = if lambda >= 1.0 {
+            1.0
+        } else {
+            self.floor.powf(1.0 - lambda)
+        };
+        let rounding = if lambda >= 1.0 {
+            0.0
+        } else {
+            ROUNDING * (ROUNDING_END / ROUNDING).powf(lambda)
+        };
         solver.set_stiffness(self.real, self.soft, factor);
         for l in solver.sys.lines.iter_mut() {
             l.kink_rounding = rounding * l.seg_length;
@@ -643,15 +821,31 @@ impl Homotopy<'_> {
 /// One Newton solve at the homotopy's `lambda`, from `q` (or, with `place`,
 /// from the lines put on their catenaries there). `q` keeps the result
 /// only when it converges.
-fn attempt(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, lambda: f64, place: bool, max_move: &[f64], opts: StaticOptions) -> Result<usize, usize> {
+fn attempt(
+    solver: &mut Solver,
+    q: &mut Vec<f64>,
+    path: &Homotopy,
+    lambda: f64,
+    place: bool,
+    max_move: &[f64],
+    opts: StaticOptions,
+) -> Result<usize, usize> {
     path.apply(solver, lambda);
     let mut trial = q.clone();
     if place {
         let pose = Vector3::new(q[0], q[1], q[2]);
         place_lines(solver.sys, &pose, &mut trial);
     }
-    let tol = tolerances(solver, &trial, if lambda >= 1.0 { opts.tolerance } else { 1e-6 });
-    let budget = if place { 4 * opts.max_iterations } else { opts.max_iterations };
+    let tol = tolerances(
+        solver,
+        &trial,
+        if lambda >= 1.0 { opts.tolerance } else { 1e-6 },
+    );
+    let budget = if place {
+        4 * opts.max_iterations
+    } else {
+        opts.max_iterations
+    };
     let result = solver.newton(&mut trial, budget, &tol, max_move);
     if result.is_ok() {
         *q = trial;
@@ -663,7 +857,14 @@ fn attempt(solver: &mut Solver, q: &mut Vec<f64>, path: &Homotopy, lambda: f64, 
 /// to 1, each stage from the last, a failed stage halved (at most
 /// `MAX_STAGES` stages). Returns whether it reached λ = 1, and the
 /// iterations.
-fn continuation(solver: &mut Solver, q: &mut Vec<f64>, pose: Vector3<f64>, path: &Homotopy, max_move: &[f64], opts: StaticOptions) -> (bool, usize) {
+fn continuation(
+    solver: &mut Solver,
+    q: &mut Vec<f64>,
+    pose: Vector3<f64>,
+    path: &Homotopy,
+    max_move: &[f64],
+    opts: StaticOptions,
+) -> (bool, usize) {
     const MAX_STAGES: usize = 200;
     const LARGEST_STEP: f64 = 1.0 / 6.0;
     q[..3].copy_from_slice(pose.as_slice());
@@ -673,7 +874,11 @@ fn continuation(solver: &mut Solver, q: &mut Vec<f64>, pose: Vector3<f64>, path:
     };
     let (mut done, mut step) = (0.0f64, LARGEST_STEP / 2.0);
     for _ in 0..MAX_STAGES {
-        let next = if done + step > 1.0 - 1e-9 { 1.0 } else { done + step };
+        let next = if done + step > 1.0 - 1e-9 {
+            1.0
+        } else {
+            done + step
+        };
         match attempt(solver, q, path, next, false, max_move, opts) {
             Ok(it) => {
                 iterations += it;
@@ -700,7 +905,9 @@ fn check_floats(sys: &System) -> Result<(), StaticError> {
     let weight = body.mass * g;
     // Buoyant lines or anchors above the buoy could hold it up; otherwise
     // the lines only add to its load.
-    let can_be_lifted = sys.lines.iter().any(|l| l.mass_per_length < sys.sea.density * l.area || l.anchor.y > sys.sea.depth - body.height);
+    let can_be_lifted = sys.lines.iter().any(|l| {
+        l.mass_per_length < sys.sea.density * l.area || l.anchor.y > sys.sea.depth - body.height
+    });
     if weight > buoyancy && !can_be_lifted {
         return Err(StaticError::Sinks { weight, buoyancy });
     }
@@ -711,7 +918,11 @@ fn check_floats(sys: &System) -> Result<(), StaticError> {
 /// line stretched beyond [`MAX_STRETCH`].
 fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
     let pose = Vector3::new(q[0], q[1], q[2]);
-    let pose = if sys.body_is_prescribed() { sys.body_pose(0.0, &vec![0.0; 2 * sys.dof()]) } else { pose };
+    let pose = if sys.body_is_prescribed() {
+        sys.body_pose(0.0, &vec![0.0; 2 * sys.dof()])
+    } else {
+        pose
+    };
     check_hull(sys, &pose)?;
     for (i, line) in sys.lines.iter().enumerate() {
         let off = sys.line_offset(i);
@@ -719,9 +930,17 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
         let mut points = vec![top];
         points.extend((0..line.n).map(|k| Vector2::new(q[off + 2 * k], q[off + 2 * k + 1])));
         points.push(line.far_end(0.0).0);
-        if let Some((j, pair)) = points.windows(2).enumerate().find(|(_, p)| (p[1] - p[0]).norm() > MAX_STRETCH * line.seg_length) {
+        if let Some((j, pair)) = points
+            .windows(2)
+            .enumerate()
+            .find(|(_, p)| (p[1] - p[0]).norm() > MAX_STRETCH * line.seg_length)
+        {
             let stretch = (pair[1] - pair[0]).norm() / line.seg_length;
-            return Err(StaticError::Overstretched { line: i + 1, stretch, where_: format!("segment {} at the equilibrium", j + 1) });
+            return Err(StaticError::Overstretched {
+                line: i + 1,
+                stretch,
+                where_: format!("segment {} at the equilibrium", j + 1),
+            });
         }
     }
     Ok(())
@@ -731,7 +950,10 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
 fn check_hull(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
     let lowest = sys.body.lowest_point(pose);
     if lowest < 0.0 {
-        return Err(StaticError::HullInSeabed { lowest, depth: sys.sea.depth });
+        return Err(StaticError::HullInSeabed {
+            lowest,
+            depth: sys.sea.depth,
+        });
     }
     Ok(())
 }
@@ -743,7 +965,11 @@ fn check_reach(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
         let length = line.seg_length * (line.n as f64 + 1.0);
         let chord = (BodyModel::point(pose, &line.attachment).0 - line.far_end(0.0).0).norm();
         if chord > MAX_STRETCH * length {
-            return Err(StaticError::Overstretched { line: i + 1, stretch: chord / length, where_: format!("{chord:.3} m from its anchor, held") });
+            return Err(StaticError::Overstretched {
+                line: i + 1,
+                stretch: chord / length,
+                where_: format!("{chord:.3} m from its anchor, held"),
+            });
         }
     }
     Ok(())
@@ -754,22 +980,37 @@ fn coordinate_name(sys: &System, i: usize) -> String {
     if i < 3 {
         return ["the buoy (x)", "the buoy (z)", "the buoy (roll)"][i].to_string();
     }
-    let line = (0..sys.lines.len()).rev().find(|&a| sys.line_offset(a) <= i).unwrap_or(0);
-    format!("line {} mass {}", line + 1, (i - sys.line_offset(line)) / 2 + 1)
+    let line = (0..sys.lines.len())
+        .rev()
+        .find(|&a| sys.line_offset(a) <= i)
+        .unwrap_or(0);
+    format!(
+        "line {} mass {}",
+        line + 1,
+        (i - sys.line_offset(line)) / 2 + 1
+    )
 }
 
 /// Each row's force scale (a lumped mass's weight, the buoy's) and the
 /// largest move of its coordinate in one Newton step.
 fn scales(sys: &System) -> (Vec<f64>, Vec<f64>) {
     let g = sys.sea.gravity;
-    let body_weight = (sys.body.mass * g).max(sys.sea.density * g * sys.body.base_area() * sys.body.height * 1e-3);
-    let mut scale = vec![body_weight, body_weight, body_weight * sys.body.diameter.max(1.0)];
+    let body_weight = (sys.body.mass * g)
+        .max(sys.sea.density * g * sys.body.base_area() * sys.body.height * 1e-3);
+    let mut scale = vec![
+        body_weight,
+        body_weight,
+        body_weight * sys.body.diameter.max(1.0),
+    ];
     let mut max_move = vec![1.0, 1.0, 0.1];
     for l in &sys.lines {
         let w = (l.node_mass() * g).max(1e-3);
         scale.extend(std::iter::repeat_n(w, 2 * l.n));
         let length = l.seg_length * (l.n + 1) as f64;
-        max_move.extend(std::iter::repeat_n((0.05 * length).max(0.5 * l.seg_length), 2 * l.n));
+        max_move.extend(std::iter::repeat_n(
+            (0.05 * length).max(0.5 * l.seg_length),
+            2 * l.n,
+        ));
     }
     (scale, max_move)
 }
@@ -795,11 +1036,20 @@ fn tolerances(solver: &Solver, q: &[f64], tolerance: f64) -> Vec<f64> {
     let mut stiffness = vec![0.0; 3];
     for l in &sys.lines {
         stiffness.extend(std::iter::repeat_n(2.0 * l.seg_stiffness, 2 * l.n));
-        let k = if solver.hold_body { 0.0 } else { l.seg_stiffness };
+        let k = if solver.hold_body {
+            0.0
+        } else {
+            l.seg_stiffness
+        };
         stiffness[..3].iter_mut().for_each(|v| *v += k);
     }
     let extent = q.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-    solver.scale.iter().zip(&stiffness).map(|(s, k)| (tolerance * s).max(1e2 * f64::EPSILON * k * extent)).collect()
+    solver
+        .scale
+        .iter()
+        .zip(&stiffness)
+        .map(|(s, k)| (tolerance * s).max(1e2 * f64::EPSILON * k * extent))
+        .collect()
 }
 
 #[cfg(test)]
@@ -821,12 +1071,22 @@ mod tests {
         let mut sys = system.still_water();
         let m = sys.dof();
         let guess = initial_guess(&sys, Vector3::new(60.0, 48.0, 0.05));
-        let mut solver = Solver { sys: &mut sys, hold_body: false, scale: vec![1.0; m], x: vec![0.0; 2 * m] };
+        let mut solver = Solver {
+            sys: &mut sys,
+            hold_body: false,
+            scale: vec![1.0; m],
+            x: vec![0.0; 2 * m],
+        };
         let q = guess[..m].to_vec();
         let mut r = Vec::new();
         solver.residual(&q, &mut r);
         let zero = BlockMatrix::zeros(solver.sys);
-        let mut parts = JacobianParts { springs: zero.clone(), unused: zero.clone(), rest: zero.clone(), total: zero };
+        let mut parts = JacobianParts {
+            springs: zero.clone(),
+            unused: zero.clone(),
+            rest: zero.clone(),
+            total: zero,
+        };
         solver.jacobian(&q, &mut parts, true);
         let delta = solver.solve(&parts.total, &r, 0.0).unwrap();
         // Dense J by one column at a time.
@@ -834,7 +1094,11 @@ mod tests {
         let mut r1 = Vec::new();
         for j in 0..m {
             let mut qp = q.clone();
-            let h = if j == 2 { 1e-9 } else { 1e-9 * q[j].abs().max(1.0) };
+            let h = if j == 2 {
+                1e-9
+            } else {
+                1e-9 * q[j].abs().max(1.0)
+            };
             qp[j] += h;
             solver.residual(&qp, &mut r1);
             for i in 0..m {
@@ -843,8 +1107,13 @@ mod tests {
         }
         for i in 0..m {
             let jdelta: f64 = (0..m).map(|j| jd[i][j] * delta[j]).sum();
-            let scale = r[i].abs().max(1.0) + (0..m).map(|j| (jd[i][j] * delta[j]).abs()).sum::<f64>();
-            assert!((jdelta + r[i]).abs() < 1e-6 * scale, "row {i}: J δ = {jdelta}, −r = {}", -r[i]);
+            let scale =
+                r[i].abs().max(1.0) + (0..m).map(|j| (jd[i][j] * delta[j]).abs()).sum::<f64>();
+            assert!(
+                (jdelta + r[i]).abs() < 1e-6 * scale,
+                "row {i}: J δ = {jdelta}, −r = {}",
+                -r[i]
+            );
         }
     }
 }

@@ -13,10 +13,10 @@ use web_sys::HtmlCanvasElement;
 
 use crate::physics::system::sea_of;
 use crate::results::Stats;
-use crate::sweep::CaseResult;
 use crate::scenario::{self, share, Scenario, ScenarioError};
 use crate::scene::{self, SceneInput, View};
 use crate::simulation::{Frame, Simulation, Status};
+use crate::sweep::CaseResult;
 
 /// Largest scenario text accepted from the page (bytes).
 pub const MAX_SCENARIO_BYTES: usize = 256 * 1024;
@@ -29,13 +29,18 @@ pub fn start() {
 /// The preset names.
 #[wasm_bindgen]
 pub fn presets() -> Vec<String> {
-    scenario::preset_names().iter().map(|s| s.to_string()).collect()
+    scenario::preset_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
 }
 
 /// A preset's scenario JSON, or an empty string for an unknown name.
 #[wasm_bindgen]
 pub fn preset(name: &str) -> String {
-    scenario::preset(name).map(|s| s.to_json()).unwrap_or_default()
+    scenario::preset(name)
+        .map(|s| s.to_json())
+        .unwrap_or_default()
 }
 
 /// Size of the module's linear memory (bytes); it grows, never shrinks.
@@ -46,8 +51,12 @@ pub fn memory_bytes() -> f64 {
 
 /// The answer of [`check`] and [`share_decode`] for a failed parse or validation.
 fn refusal(error: Option<String>, problems: &[scenario::Problem]) -> String {
-    let problems: Vec<_> = problems.iter().map(|p| serde_json::json!({"path": p.path, "value": p.value, "message": p.message})).collect();
-    serde_json::json!({"ok": false, "error": error, "problems": problems, "warnings": []}).to_string()
+    let problems: Vec<_> = problems
+        .iter()
+        .map(|p| serde_json::json!({"path": p.path, "value": p.value, "message": p.message}))
+        .collect();
+    serde_json::json!({"ok": false, "error": error, "problems": problems, "warnings": []})
+        .to_string()
 }
 
 /// Checks a scenario: `{"ok": bool, "error": text or null, "problems":
@@ -55,13 +64,22 @@ fn refusal(error: Option<String>, problems: &[scenario::Problem]) -> String {
 #[wasm_bindgen]
 pub fn check(json: &str) -> String {
     if json.len() > MAX_SCENARIO_BYTES {
-        return refusal(Some(format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes")), &[]);
+        return refusal(
+            Some(format!(
+                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
+            )),
+            &[],
+        );
     }
     match Scenario::from_json(json) {
         Ok(s) => {
             let sea = sea_of(&s);
-            let warnings: Vec<String> = sea.wave.map(|w| w.validity_warnings(sea.gravity)).unwrap_or_default();
-            serde_json::json!({"ok": true, "error": null, "problems": [], "warnings": warnings}).to_string()
+            let warnings: Vec<String> = sea
+                .wave
+                .map(|w| w.validity_warnings(sea.gravity))
+                .unwrap_or_default();
+            serde_json::json!({"ok": true, "error": null, "problems": [], "warnings": warnings})
+                .to_string()
         }
         Err(ScenarioError::Parse(e)) => refusal(Some(e), &[]),
         Err(ScenarioError::Invalid(p)) => refusal(None, &p.0),
@@ -73,10 +91,14 @@ pub fn check(json: &str) -> String {
 /// `{"ok", "json", "warnings", "error"}`.
 #[wasm_bindgen]
 pub fn moordyn_import(text: &str, base_json: &str) -> String {
-    let result = Scenario::from_json(base_json).map_err(|e| e.to_string()).and_then(|base| {
-        let pose = crate::report::static_report(&base).map(|r| [r.body.x, r.body.z]).map_err(|e| e.to_string())?;
-        crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
-    });
+    let result = Scenario::from_json(base_json)
+        .map_err(|e| e.to_string())
+        .and_then(|base| {
+            let pose = crate::report::static_report(&base)
+                .map(|r| [r.body.x, r.body.z])
+                .map_err(|e| e.to_string())?;
+            crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
+        });
     match result {
         Ok((s, warnings)) => serde_json::json!({"ok": true, "json": s.to_json(), "warnings": warnings, "error": null}).to_string(),
         Err(e) => serde_json::json!({"ok": false, "json": null, "warnings": [], "error": e}).to_string(),
@@ -86,7 +108,9 @@ pub fn moordyn_import(text: &str, base_json: &str) -> String {
 /// The share-link payload of a (valid) scenario JSON; empty if it is not one.
 #[wasm_bindgen]
 pub fn share_encode(json: &str) -> String {
-    Scenario::from_json(json).map(|s| share::encode(&s)).unwrap_or_default()
+    Scenario::from_json(json)
+        .map(|s| share::encode(&s))
+        .unwrap_or_default()
 }
 
 /// Decodes a share-link payload: as [`check`], plus `"json"`, the
@@ -101,7 +125,10 @@ pub fn share_decode(payload: &str) -> String {
 }
 
 fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map(|p| p.now()).unwrap_or(0.0)
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map(|p| p.now())
+        .unwrap_or(0.0)
 }
 
 /// A running simulation.
@@ -139,11 +166,19 @@ impl Lab {
     #[wasm_bindgen(constructor)]
     pub fn new(json: &str) -> Result<Lab, String> {
         if json.len() > MAX_SCENARIO_BYTES {
-            return Err(format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes"));
+            return Err(format!(
+                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
+            ));
         }
         let scenario = Scenario::from_json(json).map_err(|e| e.to_string())?;
         let sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
-        let mut lab = Lab { sim, tension_scale: 0.0, wall_ms: 0.0, clock: 0.0, reference: None };
+        let mut lab = Lab {
+            sim,
+            tension_scale: 0.0,
+            wall_ms: 0.0,
+            clock: 0.0,
+            reference: None,
+        };
         lab.update_scale();
         Ok(lab)
     }
@@ -155,10 +190,17 @@ impl Lab {
         let r = self.sim.results();
         let window = (30.0 / self.sim.scenario.solver.output_interval).ceil() as usize;
         let from = r.len().saturating_sub(window.max(1));
-        let peak = r.lines.iter().flat_map(|l| l.top_tension[from..].iter()).fold(0.0f64, |a, &v| a.max(v));
+        let peak = r
+            .lines
+            .iter()
+            .flat_map(|l| l.top_tension[from..].iter())
+            .fold(0.0f64, |a, &v| a.max(v));
         if peak > 0.0 && peak.is_finite() {
             let e = 10f64.powf(peak.log10().floor());
-            let m = [1.0, 2.0, 5.0, 10.0].into_iter().find(|m| m * e >= peak).unwrap_or(10.0);
+            let m = [1.0, 2.0, 5.0, 10.0]
+                .into_iter()
+                .find(|m| m * e >= peak)
+                .unwrap_or(10.0);
             self.tension_scale = m * e;
         }
     }
@@ -242,28 +284,35 @@ impl Lab {
     /// heave range, most masses on the seabed — as JSON.
     pub fn summary(&self) -> String {
         let r = self.sim.results();
-        let stats = |v: &[f64]| Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean, "std": s.std, "peak_third": s.peak_third}));
+        let stats = |v: &[f64]| {
+            Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean, "std": s.std, "peak_third": s.peak_third}))
+        };
         let x0 = r.body[0].first().copied().unwrap_or(0.0);
         let safety = r.line_summaries(&self.sim.scenario.lines);
         let lines: Vec<_> = r
             .lines
             .iter()
             .zip(safety)
-            .map(|(l, safety)| serde_json::json!({
-                "top_tension": stats(&l.top_tension),
-                "fairlead_force": stats(&l.fairlead[2]),
-                "seabed_nodes_max": l.seabed_nodes.iter().fold(0.0f64, |a, &v| a.max(v)),
-                "slack_segments_max": l.slack_segments.iter().fold(0.0f64, |a, &v| a.max(v)),
-                "max_tension": safety["max_tension"],
-                "safety_factor": safety["safety_factor"],
-                "broke": safety["broke"],
-            }))
+            .map(|(l, safety)| {
+                serde_json::json!({
+                    "top_tension": stats(&l.top_tension),
+                    "fairlead_force": stats(&l.fairlead[2]),
+                    "seabed_nodes_max": l.seabed_nodes.iter().fold(0.0f64, |a, &v| a.max(v)),
+                    "slack_segments_max": l.slack_segments.iter().fold(0.0f64, |a, &v| a.max(v)),
+                    "max_tension": safety["max_tension"],
+                    "safety_factor": safety["safety_factor"],
+                    "broke": safety["broke"],
+                })
+            })
             .collect();
         let offset = r.body[0].iter().fold(0.0f64, |a, &v| a.max((v - x0).abs()));
         let z = Stats::of(&r.body[1]);
         // Against a pinned run: both runs' figures and this one's minus the reference's.
         let comparison = self.reference.as_ref().map(|f| {
-            let mut c = crate::sweep::compare(&CaseResult::of(0.0, &f.results, String::new(), 0.0), &CaseResult::of(0.0, r, String::new(), 0.0));
+            let mut c = crate::sweep::compare(
+                &CaseResult::of(0.0, &f.results, String::new(), 0.0),
+                &CaseResult::of(0.0, r, String::new(), 0.0),
+            );
             c["name"] = f.name.clone().into();
             c
         });
@@ -296,10 +345,20 @@ impl Lab {
     /// Draws the buoy's x, z and θ on three canvases and each line's
     /// fairlead tension on a fourth. Returns the time-axis geometry of each
     /// as JSON `[{"left", "right", "t0", "t1"}, …]` for the hover readout.
-    pub fn draw_plots(&self, x: HtmlCanvasElement, z: HtmlCanvasElement, theta: HtmlCanvasElement, tension: HtmlCanvasElement) -> Result<String, String> {
+    pub fn draw_plots(
+        &self,
+        x: HtmlCanvasElement,
+        z: HtmlCanvasElement,
+        theta: HtmlCanvasElement,
+        tension: HtmlCanvasElement,
+    ) -> Result<String, String> {
         let r = self.sim.results();
         let reference = self.reference.as_ref().map(|f| &f.results);
-        let d = self.duration().max(reference.and_then(|f| f.time.last().copied()).unwrap_or(0.0));
+        let d = self.duration().max(
+            reference
+                .and_then(|f| f.time.last().copied())
+                .unwrap_or(0.0),
+        );
         const REF: plots::RGBColor = plots::RGBColor(150, 150, 150);
         // A curve of this run and, under it, the same one of the reference.
         let body = |k: usize, label: &str, c: usize| {
@@ -307,20 +366,49 @@ impl Lab {
             if let Some(f) = reference {
                 v.push((format!("{label} (ref)"), f.body[k].clone(), REF, true));
             }
-            v.push((label.to_string(), r.body[k].clone(), plots::PALETTE[c], false));
+            v.push((
+                label.to_string(),
+                r.body[k].clone(),
+                plots::PALETTE[c],
+                false,
+            ));
             v
         };
         let mut tensions = vec![];
         if let Some(f) = reference {
             for (i, l) in f.lines.iter().enumerate() {
-                tensions.push((format!("line {} (ref)", i + 1), l.fairlead[2].iter().map(|v| v / 1000.0).collect::<Vec<f64>>(), REF, true));
+                tensions.push((
+                    format!("line {} (ref)", i + 1),
+                    l.fairlead[2]
+                        .iter()
+                        .map(|v| v / 1000.0)
+                        .collect::<Vec<f64>>(),
+                    REF,
+                    true,
+                ));
             }
         }
         for (i, l) in r.lines.iter().enumerate() {
-            tensions.push((format!("line {}", i + 1), l.fairlead[2].iter().map(|v| v / 1000.0).collect(), plots::PALETTE[i % plots::PALETTE.len()], false));
+            tensions.push((
+                format!("line {}", i + 1),
+                l.fairlead[2].iter().map(|v| v / 1000.0).collect(),
+                plots::PALETTE[i % plots::PALETTE.len()],
+                false,
+            ));
         }
-        let draw = |canvas: HtmlCanvasElement, title: &str, unit: &str, series: &[(String, Vec<f64>, plots::RGBColor, bool)]| {
-            let curves: Vec<plots::Curve> = series.iter().map(|(label, v, colour, is_ref)| plots::Curve { label: label.clone(), values: v, colour: *colour, times: is_ref.then(|| &reference.expect("a reference").time[..]) }).collect();
+        let draw = |canvas: HtmlCanvasElement,
+                    title: &str,
+                    unit: &str,
+                    series: &[(String, Vec<f64>, plots::RGBColor, bool)]| {
+            let curves: Vec<plots::Curve> = series
+                .iter()
+                .map(|(label, v, colour, is_ref)| plots::Curve {
+                    label: label.clone(),
+                    values: v,
+                    colour: *colour,
+                    times: is_ref.then(|| &reference.expect("a reference").time[..]),
+                })
+                .collect();
             plots::draw(canvas, title, unit, &r.time, &curves, d)
         };
         let g = [
@@ -351,13 +439,19 @@ impl Lab {
 
     /// This run, as it stands, to pin as the reference of later runs.
     pub fn snapshot(&self) -> Reference {
-        Reference { name: self.sim.scenario.name.clone(), results: self.sim.results().clone() }
+        Reference {
+            name: self.sim.scenario.name.clone(),
+            results: self.sim.results().clone(),
+        }
     }
 
     /// Compare with `reference` from now on: plots overlay it, the summary
     /// gives the differences, the scene draws its mooring as a ghost.
     pub fn set_reference(&mut self, reference: &Reference) {
-        self.reference = Some(Reference { name: reference.name.clone(), results: reference.results.clone() });
+        self.reference = Some(Reference {
+            name: reference.name.clone(),
+            results: reference.results.clone(),
+        });
     }
 
     pub fn clear_reference(&mut self) {
@@ -366,7 +460,12 @@ impl Lab {
 
     /// The live points of line `line`, flattened `[x0, z0, x1, z1, …]` (m).
     pub fn points(&mut self, line: usize) -> Vec<f64> {
-        self.sim.live_frame().lines.get(line).map(|l| l.points.iter().flatten().copied().collect()).unwrap_or_default()
+        self.sim
+            .live_frame()
+            .lines
+            .get(line)
+            .map(|l| l.points.iter().flatten().copied().collect())
+            .unwrap_or_default()
     }
 
     /// The buoy's live pose `[x m, z m, θ rad]`.
@@ -387,7 +486,12 @@ impl Lab {
         }
         let b = &self.sim.system().body;
         let pad = b.diameter.max(0.1 * (hi[0] - lo[0]));
-        vec![lo[0] - pad, -0.08 * depth, hi[0] + pad, depth + b.height.max(0.15 * depth)]
+        vec![
+            lo[0] - pad,
+            -0.08 * depth,
+            hi[0] + pad,
+            depth + b.height.max(0.15 * depth),
+        ]
     }
 }
 
@@ -405,7 +509,12 @@ impl Scene {
     /// Opens WebGPU, or WebGL2 if the browser offers no WebGPU adapter.
     pub async fn create(canvas: HtmlCanvasElement) -> Result<Scene, String> {
         let renderer = render::Renderer::new(canvas).await?;
-        Ok(Scene { renderer, view: None, vertices: Vec::new(), pixel_ratio: 1.0 })
+        Ok(Scene {
+            renderer,
+            view: None,
+            vertices: Vec::new(),
+            pixel_ratio: 1.0,
+        })
     }
 
     /// "WebGPU" or "WebGL2".
@@ -427,7 +536,12 @@ impl Scene {
     pub fn fit(&mut self, extent: &[f64]) {
         let (w, h) = self.renderer.size();
         if extent.len() == 4 && extent.iter().all(|v| v.is_finite()) {
-            self.view = Some(View::fit([extent[0], extent[1]], [extent[2], extent[3]], f64::from(w), f64::from(h)));
+            self.view = Some(View::fit(
+                [extent[0], extent[1]],
+                [extent[2], extent[3]],
+                f64::from(w),
+                f64::from(h),
+            ));
         }
     }
 
@@ -451,7 +565,9 @@ impl Scene {
 
     /// Device pixel of a world point, `[px, py]` (for labels and tests).
     pub fn pixel(&self, x: f64, z: f64) -> Vec<f64> {
-        self.view.map(|v| v.pixel(x, z).to_vec()).unwrap_or_default()
+        self.view
+            .map(|v| v.pixel(x, z).to_vec())
+            .unwrap_or_default()
     }
 
     /// Pixels per metre of the current view.
@@ -467,10 +583,18 @@ impl Scene {
             self.fit(&e);
         }
         let frame = lab.frame(index);
-        let ghost = lab.reference.as_ref().filter(|r| !r.results.is_empty()).map(|r| {
-            let i = r.results.time.partition_point(|&v| v < frame.t).min(r.results.len() - 1);
-            Simulation::recorded_frame(&r.results, i)
-        });
+        let ghost = lab
+            .reference
+            .as_ref()
+            .filter(|r| !r.results.is_empty())
+            .map(|r| {
+                let i = r
+                    .results
+                    .time
+                    .partition_point(|&v| v < frame.t)
+                    .min(r.results.len() - 1);
+                Simulation::recorded_frame(&r.results, i)
+            });
         let view = self.view.expect("fitted above");
         let sys = lab.sim.system();
         let input = SceneInput {

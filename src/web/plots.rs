@@ -63,16 +63,32 @@ fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
 
 /// Draws `curves` against `time` (s) on `canvas`, y in `unit`, the time
 /// axis spanning the whole run.
-pub fn draw(canvas: HtmlCanvasElement, title: &str, unit: &str, time: &[f64], curves: &[Curve], duration: f64) -> Result<Geometry, String> {
+pub fn draw(
+    canvas: HtmlCanvasElement,
+    title: &str,
+    unit: &str,
+    time: &[f64],
+    curves: &[Curve],
+    duration: f64,
+) -> Result<Geometry, String> {
     let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
     draw_xy(canvas, title, "t [s]", unit, time, (0.0, t1), curves)
 }
 
 /// Draws `curves` against `xs` over `x_range` on `canvas`, x labelled
 /// `x_label`, y in `unit`.
-pub fn draw_xy(canvas: HtmlCanvasElement, title: &str, x_label: &str, unit: &str, xs: &[f64], x_range: (f64, f64), curves: &[Curve]) -> Result<Geometry, String> {
+pub fn draw_xy(
+    canvas: HtmlCanvasElement,
+    title: &str,
+    x_label: &str,
+    unit: &str,
+    xs: &[f64],
+    x_range: (f64, f64),
+    curves: &[Curve],
+) -> Result<Geometry, String> {
     let time = xs;
-    let backend = CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
+    let backend =
+        CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -112,15 +128,24 @@ pub fn draw_xy(canvas: HtmlCanvasElement, title: &str, x_label: &str, unit: &str
         let idx = thin(c.values, 700);
         let colour = c.colour;
         let xs = c.times.unwrap_or(time);
-        let points = || idx.iter().filter(|&&i| i < xs.len()).map(|&i| (xs[i], c.values[i])).filter(|p| p.1.is_finite());
+        let points = || {
+            idx.iter()
+                .filter(|&&i| i < xs.len())
+                .map(|&i| (xs[i], c.values[i]))
+                .filter(|p| p.1.is_finite())
+        };
         chart
             .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
             .map_err(|e| e.to_string())?
             .label(c.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
+            });
         if time.len() <= 200 {
             // Few points (a sweep): mark each.
-            chart.draw_series(points().map(|p| Circle::new(p, 3, colour.filled()))).map_err(|e| e.to_string())?;
+            chart
+                .draw_series(points().map(|p| Circle::new(p, 3, colour.filled())))
+                .map_err(|e| e.to_string())?;
         }
     }
     if curves.len() > 1 {
@@ -135,5 +160,10 @@ pub fn draw_xy(canvas: HtmlCanvasElement, title: &str, x_label: &str, unit: &str
     }
     root.present().map_err(|e| e.to_string())?;
     let (xr, _) = chart.plotting_area().get_pixel_range();
-    Ok(Geometry { left: f64::from(xr.start), right: f64::from(xr.end), t0, t1 })
+    Ok(Geometry {
+        left: f64::from(xr.start),
+        right: f64::from(xr.end),
+        t0,
+        t1,
+    })
 }

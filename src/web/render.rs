@@ -49,9 +49,14 @@ impl Renderer {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL;
         let instance = wgpu::util::new_instance_with_webgpu_detection(desc).await;
-        let surface = instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas)).map_err(|e| format!("cannot draw on the canvas: {e}"))?;
+        let surface = instance
+            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
+            .map_err(|e| format!("cannot draw on the canvas: {e}"))?;
         let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                compatible_surface: Some(&surface),
+                ..Default::default()
+            })
             .await
             .map_err(|e| format!("no graphics adapter: {e}"))?;
         let backend = match adapter.get_info().backend {
@@ -60,12 +65,21 @@ impl Renderer {
         };
         let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
         let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor { label: Some("moorlab"), required_limits: limits, ..Default::default() })
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("moorlab"),
+                required_limits: limits,
+                ..Default::default()
+            })
             .await
             .map_err(|e| format!("cannot open the graphics device: {e}"))?;
         let caps = surface.get_capabilities(&adapter);
         // A non-sRGB format, so colours are the same on both backends.
-        let format = caps.formats.iter().copied().find(|f| !f.is_srgb()).unwrap_or(caps.formats[0]);
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| !f.is_srgb())
+            .unwrap_or(caps.formats[0]);
         let config = wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
@@ -78,8 +92,14 @@ impl Renderer {
             color_space: wgpu::SurfaceColorSpace::Auto,
         };
         surface.configure(&device, &config);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some("scene"), source: wgpu::ShaderSource::Wgsl(SHADER.into()) });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor { label: Some("scene"), ..Default::default() });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene"),
+            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            ..Default::default()
+        });
         let attributes = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("scene"),
@@ -98,7 +118,11 @@ impl Renderer {
                 module: &module,
                 entry_point: Some("fs_main"),
                 compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState { format, blend: Some(wgpu::BlendState::ALPHA_BLENDING), write_mask: wgpu::ColorWrites::ALL })],
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
             }),
             primitive: wgpu::PrimitiveState::default(),
             depth_stencil: None,
@@ -108,7 +132,16 @@ impl Renderer {
         });
         let capacity = 1 << 16;
         let buffer = Self::make_buffer(&device, capacity);
-        Ok(Renderer { surface, device, queue, config, pipeline, buffer, capacity, backend })
+        Ok(Renderer {
+            surface,
+            device,
+            queue,
+            config,
+            pipeline,
+            buffer,
+            capacity,
+            backend,
+        })
     }
 
     fn make_buffer(device: &wgpu::Device, vertices: u64) -> wgpu::Buffer {
@@ -141,16 +174,24 @@ impl Renderer {
             self.capacity = needed.next_power_of_two();
             self.buffer = Self::make_buffer(&self.device, self.capacity);
         }
-        self.queue.write_buffer(&self.buffer, 0, vertex_bytes(vertices));
+        self.queue
+            .write_buffer(&self.buffer, 0, vertex_bytes(vertices));
         let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            wgpu::CurrentSurfaceTexture::Success(f)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
             _ => {
                 self.surface.configure(&self.device, &self.config);
                 return Ok(());
             }
         };
-        let target = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
-        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("scene") });
+        let target = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("scene"),
+            });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
@@ -158,12 +199,24 @@ impl Renderer {
                     view: &target,
                     depth_slice: None,
                     resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color { r: 0.9, g: 0.95, b: 0.99, a: 1.0 }), store: wgpu::StoreOp::Store },
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: 0.9,
+                            g: 0.95,
+                            b: 0.99,
+                            a: 1.0,
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
                 })],
                 ..Default::default()
             });
             pass.set_pipeline(&self.pipeline);
-            pass.set_vertex_buffer(0, self.buffer.slice(..needed.max(1) * std::mem::size_of::<Vertex>() as u64));
+            pass.set_vertex_buffer(
+                0,
+                self.buffer
+                    .slice(..needed.max(1) * std::mem::size_of::<Vertex>() as u64),
+            );
             pass.draw(0..needed as u32, 0..1);
         }
         self.queue.submit([encoder.finish()]);

@@ -26,14 +26,35 @@ impl SweepRun {
     /// A sweep of `path` from `from` to `to` in `steps` cases on the
     /// scenario `json`, figures over t ≥ `after`; the error is a message.
     #[wasm_bindgen(constructor)]
-    pub fn new(json: &str, path: &str, from: f64, to: f64, steps: usize, after: f64) -> Result<SweepRun, String> {
+    pub fn new(
+        json: &str,
+        path: &str,
+        from: f64,
+        to: f64,
+        steps: usize,
+        after: f64,
+    ) -> Result<SweepRun, String> {
         if json.len() > MAX_SCENARIO_BYTES {
-            return Err(format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes"));
+            return Err(format!(
+                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
+            ));
         }
         let base = Scenario::from_json(json).map_err(|e| e.to_string())?;
-        let spec = Sweep { path: path.to_string(), from, to, steps, after };
+        let spec = Sweep {
+            path: path.to_string(),
+            from,
+            to,
+            steps,
+            after,
+        };
         spec.validate(&base).map_err(|e| e.to_string())?;
-        Ok(SweepRun { values: spec.values(), base, spec, cases: Vec::new(), current: None })
+        Ok(SweepRun {
+            values: spec.values(),
+            base,
+            spec,
+            cases: Vec::new(),
+            current: None,
+        })
     }
 
     /// Runs for at most `budget_ms` of wall time; returns the fraction done.
@@ -43,9 +64,16 @@ impl SweepRun {
             let value = self.values[self.cases.len()];
             let Some(sim) = self.current.as_mut() else {
                 // Start the next case (its static solve), or record why it cannot.
-                match self.spec.case(&self.base, value).map_err(|e| e.to_string()).and_then(|s| Simulation::new(&s).map_err(|e| e.to_string())) {
+                match self
+                    .spec
+                    .case(&self.base, value)
+                    .map_err(|e| e.to_string())
+                    .and_then(|s| Simulation::new(&s).map_err(|e| e.to_string()))
+                {
                     Ok(sim) => self.current = Some(sim),
-                    Err(e) => self.cases.push(CaseResult::failed(value, self.base.lines.len(), e)),
+                    Err(e) => self
+                        .cases
+                        .push(CaseResult::failed(value, self.base.lines.len(), e)),
                 }
                 continue;
             };
@@ -60,7 +88,8 @@ impl SweepRun {
                 Status::Finished => String::new(),
                 Status::Failed(e) => e.to_string(),
             };
-            self.cases.push(CaseResult::of(value, sim.results(), error, self.spec.after));
+            self.cases
+                .push(CaseResult::of(value, sim.results(), error, self.spec.after));
             self.current = None;
         }
         self.progress()
@@ -68,7 +97,10 @@ impl SweepRun {
 
     /// Fraction of the cases done, counting the one under way by its time.
     pub fn progress(&self) -> f64 {
-        let partial = self.current.as_ref().map_or(0.0, |s| s.time() / self.base.solver.duration);
+        let partial = self
+            .current
+            .as_ref()
+            .map_or(0.0, |s| s.time() / self.base.solver.duration);
         (self.cases.len() as f64 + partial) / self.values.len() as f64
     }
 
@@ -105,13 +137,37 @@ impl SweepRun {
                     n => n.to_string(),
                 };
                 [
-                    (format!("{name} max"), self.cases.iter().map(|c| c.max_tension[i] / 1e3).collect()),
-                    (format!("{name} mean"), self.cases.iter().map(|c| c.mean_tension[i] / 1e3).collect()),
+                    (
+                        format!("{name} max"),
+                        self.cases.iter().map(|c| c.max_tension[i] / 1e3).collect(),
+                    ),
+                    (
+                        format!("{name} mean"),
+                        self.cases.iter().map(|c| c.mean_tension[i] / 1e3).collect(),
+                    ),
                 ]
             })
             .collect();
-        let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()], times: None }).collect();
-        plots::draw_xy(canvas, "Top tension against the swept value", &self.spec.path, "kN", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
+        let curves: Vec<Curve> = series
+            .iter()
+            .enumerate()
+            .map(|(k, (label, v))| Curve {
+                label: label.clone(),
+                values: v,
+                colour: PALETTE[k % PALETTE.len()],
+                times: None,
+            })
+            .collect();
+        plots::draw_xy(
+            canvas,
+            "Top tension against the swept value",
+            &self.spec.path,
+            "kN",
+            &xs,
+            (self.spec.from, self.spec.to),
+            &curves,
+        )
+        .map(|_| ())
     }
 
     /// Plots the largest offset and the heave range (m) against the swept value.
@@ -120,10 +176,29 @@ impl SweepRun {
         let offset: Vec<f64> = self.cases.iter().map(|c| c.max_offset).collect();
         let heave: Vec<f64> = self.cases.iter().map(|c| c.heave_range).collect();
         let curves = [
-            Curve { label: "largest offset".into(), values: &offset, colour: PALETTE[0], times: None },
-            Curve { label: "heave range".into(), values: &heave, colour: PALETTE[1], times: None },
+            Curve {
+                label: "largest offset".into(),
+                values: &offset,
+                colour: PALETTE[0],
+                times: None,
+            },
+            Curve {
+                label: "heave range".into(),
+                values: &heave,
+                colour: PALETTE[1],
+                times: None,
+            },
         ];
-        plots::draw_xy(canvas, "Buoy motion against the swept value", &self.spec.path, "m", &xs, (self.spec.from, self.spec.to), &curves).map(|_| ())
+        plots::draw_xy(
+            canvas,
+            "Buoy motion against the swept value",
+            &self.spec.path,
+            "m",
+            &xs,
+            (self.spec.from, self.spec.to),
+            &curves,
+        )
+        .map(|_| ())
     }
 }
 
@@ -131,18 +206,47 @@ impl SweepRun {
 /// offsets `from`..`to` m in `steps` points and draws it (kN against m) on
 /// `canvas`; returns the points as JSON, or a message.
 #[wasm_bindgen]
-pub fn draw_restoring(canvas: HtmlCanvasElement, json: &str, from: f64, to: f64, steps: usize) -> Result<String, String> {
+pub fn draw_restoring(
+    canvas: HtmlCanvasElement,
+    json: &str,
+    from: f64,
+    to: f64,
+    steps: usize,
+) -> Result<String, String> {
     let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
     let curve = crate::quasistatic::restoring_curve(&s, from, to, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.offset).collect();
-    let mut series = vec![("all lines".to_string(), curve.iter().map(|p| p.fx / 1e3).collect::<Vec<f64>>())];
+    let mut series = vec![(
+        "all lines".to_string(),
+        curve.iter().map(|p| p.fx / 1e3).collect::<Vec<f64>>(),
+    )];
     if s.lines.len() > 1 {
         for i in 0..s.lines.len() {
-            series.push((format!("line {}", i + 1), curve.iter().map(|p| p.line_fx[i] / 1e3).collect()));
+            series.push((
+                format!("line {}", i + 1),
+                curve.iter().map(|p| p.line_fx[i] / 1e3).collect(),
+            ));
         }
     }
-    let curves: Vec<Curve> = series.iter().enumerate().map(|(k, (label, v))| Curve { label: label.clone(), values: v, colour: PALETTE[k % PALETTE.len()], times: None }).collect();
-    plots::draw_xy(canvas, "Horizontal force of the mooring on the buoy", "offset from equilibrium [m]", "kN", &xs, (from, to), &curves)?;
+    let curves: Vec<Curve> = series
+        .iter()
+        .enumerate()
+        .map(|(k, (label, v))| Curve {
+            label: label.clone(),
+            values: v,
+            colour: PALETTE[k % PALETTE.len()],
+            times: None,
+        })
+        .collect();
+    plots::draw_xy(
+        canvas,
+        "Horizontal force of the mooring on the buoy",
+        "offset from equilibrium [m]",
+        "kN",
+        &xs,
+        (from, to),
+        &curves,
+    )?;
     serde_json::to_string(&curve).map_err(|e| e.to_string())
 }
 
@@ -150,17 +254,43 @@ pub fn draw_restoring(canvas: HtmlCanvasElement, json: &str, from: f64, to: f64,
 /// and draws the closed form and the lumped line's statics (kN against m);
 /// returns the points as JSON, or a message.
 #[wasm_bindgen]
-pub fn draw_excursion(canvas: HtmlCanvasElement, json: &str, line: usize, steps: usize) -> Result<String, String> {
+pub fn draw_excursion(
+    canvas: HtmlCanvasElement,
+    json: &str,
+    line: usize,
+    steps: usize,
+) -> Result<String, String> {
     let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
     let curve = crate::quasistatic::load_excursion(&s, line, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
     let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
     let lumped: Vec<f64> = curve.iter().map(|p| p.lumped / 1e3).collect();
     let curves = [
-        Curve { label: "Appendix A (inextensible)".into(), values: &closed, colour: PALETTE[0], times: None },
-        Curve { label: "lumped-mass statics".into(), values: &lumped, colour: PALETTE[1], times: None },
+        Curve {
+            label: "Appendix A (inextensible)".into(),
+            values: &closed,
+            colour: PALETTE[0],
+            times: None,
+        },
+        Curve {
+            label: "lumped-mass statics".into(),
+            values: &lumped,
+            colour: PALETTE[1],
+            times: None,
+        },
     ];
-    let range = (xs.first().copied().unwrap_or(0.0), xs.last().copied().unwrap_or(1.0));
-    plots::draw_xy(canvas, &format!("Load–excursion of line {}", line + 1), "scope, anchor to fairlead [m]", "kN", &xs, range, &curves)?;
+    let range = (
+        xs.first().copied().unwrap_or(0.0),
+        xs.last().copied().unwrap_or(1.0),
+    );
+    plots::draw_xy(
+        canvas,
+        &format!("Load–excursion of line {}", line + 1),
+        "scope, anchor to fairlead [m]",
+        "kN",
+        &xs,
+        range,
+        &curves,
+    )?;
     serde_json::to_string(&curve).map_err(|e| e.to_string())
 }

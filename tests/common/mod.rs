@@ -6,7 +6,8 @@
 /// (h, v), line length l, submerged weight w per length, stiffness ea.
 pub fn irvine_end(h: f64, v: f64, l: f64, w: f64, ea: f64) -> (f64, f64) {
     let a = h * l / ea + h / w * ((v / h).asinh() - ((v - w * l) / h).asinh());
-    let b = l / ea * (v - 0.5 * w * l) + h / w * ((1.0 + (v / h).powi(2)).sqrt() - (1.0 + ((v - w * l) / h).powi(2)).sqrt());
+    let b = l / ea * (v - 0.5 * w * l)
+        + h / w * ((1.0 + (v / h).powi(2)).sqrt() - (1.0 + ((v - w * l) / h).powi(2)).sqrt());
     (a, b)
 }
 
@@ -26,7 +27,10 @@ pub fn irvine_forces(a: f64, b: f64, l: f64, w: f64, ea: f64, guess: (f64, f64))
         let (dh, dv) = (1e-6 * h, 1e-6 * v.abs().max(1.0));
         let (fa_h, fb_h) = f(h + dh, v);
         let (fa_v, fb_v) = f(h, v + dv);
-        let j = [[(fa_h - fa) / dh, (fa_v - fa) / dv], [(fb_h - fb) / dh, (fb_v - fb) / dv]];
+        let j = [
+            [(fa_h - fa) / dh, (fa_v - fa) / dv],
+            [(fb_h - fb) / dh, (fb_v - fb) / dv],
+        ];
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         let sh = -(j[1][1] * fa - j[0][1] * fb) / det;
         let sv = -(-j[1][0] * fa + j[0][0] * fb) / det;
