@@ -4,6 +4,15 @@
 # Installs what a fresh machine lacks first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+for tool in rustfmt clippy; do
+  if ! cargo "${tool/rustfmt/fmt}" --version >/dev/null 2>&1; then
+    echo "==> adding the Rust component $tool"
+    rustup component add "$tool"
+  fi
+done
+echo "==> cargo fmt --check; cargo clippy -D warnings (native, all targets)"
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
 . scripts/moordyn-venv.sh
 ensure_moordyn
 echo "==> cargo test (native validation tests; MoorDyn from bench/.venv for the interoperability test)"
@@ -12,6 +21,8 @@ MOORLAB_MOORDYN_PYTHON="$PWD/bench/.venv/bin/python" cargo test --release
 . scripts/web-tools.sh
 ensure_web_tools
 ensure_chromium
+say "cargo clippy -D warnings (wasm32, the page's library)"
+cargo clippy --release --target wasm32-unknown-unknown --no-default-features --lib -- -D warnings
 say "building the page (trunk build)"
 rm -rf dist
 trunk build --release

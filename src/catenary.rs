@@ -68,7 +68,7 @@ impl ElasticCatenary {
     /// eqs. 69–70 with the analytic Jacobian and a backtracking step.
     pub fn solve_end_forces(&self, a: f64, b: f64) -> Result<(f64, f64), CatenaryError> {
         let fail = CatenaryError::Unreachable { a, b };
-        if !(a > 0.0) || !b.is_finite() {
+        if a.is_nan() || a <= 0.0 || !b.is_finite() {
             return Err(fail);
         }
         let w = self.weight;

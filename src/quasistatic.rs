@@ -124,7 +124,7 @@ pub fn load_excursion(
         height,
     };
     let (lo, hi) = cat.scope_range();
-    if !(lo > 0.0) {
+    if lo.is_nan() || lo <= 0.0 {
         return Err(format!("line {}: at {:.1} m it is no longer than its fairlead is high ({height:.1} m), so it never touches down", line + 1, l.length));
     }
     // The line alone, in still water, its fairlead moved along the line

@@ -266,8 +266,8 @@ impl BlockMatrix {
 
     /// Adds `d[i]` to each diagonal entry.
     pub fn add_diagonal(&mut self, d: &[f64]) {
-        for i in 0..3 {
-            self.body[(i, i)] += d[i];
+        for (i, di) in d.iter().take(3).enumerate() {
+            self.body[(i, i)] += di;
         }
         for (a, lb) in self.lines.iter_mut().enumerate() {
             for (k, b) in lb.diag.iter_mut().enumerate() {
@@ -281,8 +281,8 @@ impl BlockMatrix {
     /// The diagonal entries.
     pub fn diagonal(&self) -> Vec<f64> {
         let mut d = vec![0.0; self.dof];
-        for i in 0..3 {
-            d[i] = self.body[(i, i)];
+        for (i, di) in d.iter_mut().take(3).enumerate() {
+            *di = self.body[(i, i)];
         }
         for (a, lb) in self.lines.iter().enumerate() {
             for (k, b) in lb.diag.iter().enumerate() {

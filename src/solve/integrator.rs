@@ -188,24 +188,24 @@ impl Integrator for DormandPrince {
                 return Ok(());
             };
             for s in 1..7 {
-                for i in 0..n {
+                for (i, (stage, xi)) in self.stage.iter_mut().zip(x.iter()).enumerate() {
                     let mut acc = 0.0;
-                    for (j, a) in A[s][..s].iter().enumerate() {
-                        acc += a * self.k[j][i];
+                    for (a, k) in A[s][..s].iter().zip(&self.k) {
+                        acc += a * k[i];
                     }
-                    self.stage[i] = x[i] + h * acc;
+                    *stage = xi + h * acc;
                 }
                 let (_, rest) = self.k.split_at_mut(s);
                 sys.derivatives(*t + C[s] * h, &self.stage, &mut rest[0]);
             }
             // stage now holds the fifth-order solution; estimate its error.
             let mut sum = 0.0;
-            for i in 0..n {
+            for (i, (xi, stage)) in x.iter().zip(&self.stage).enumerate() {
                 let mut e = 0.0;
-                for (j, ej) in E.iter().enumerate() {
-                    e += ej * self.k[j][i];
+                for (ej, k) in E.iter().zip(&self.k) {
+                    e += ej * k[i];
                 }
-                let sc = self.atol + self.rtol * x[i].abs().max(self.stage[i].abs());
+                let sc = self.atol + self.rtol * xi.abs().max(stage.abs());
                 let r = h * e / sc;
                 sum += r * r;
             }

@@ -33,14 +33,18 @@ use super::blocks::{BlockMatrix, SolveWork};
 use super::integrator::{next_step, Integrator, IntegratorError, OdeSystem, StepCounts};
 use crate::physics::System;
 
-// The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2).
+// The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2), with the
+// digits as published.
+#[allow(clippy::excessive_precision)]
 const GAMMA: f64 = 4.358_665_215_084_590e-1;
+#[allow(clippy::excessive_precision)]
 const ALPHA: [[f64; 3]; 4] = [
     [0.0, 0.0, 0.0],
     [8.717_330_430_169_180e-1, 0.0, 0.0],
     [8.445_706_001_536_942e-1, -1.129_906_423_648_419e-1, 0.0],
     [0.0, 0.0, 1.0],
 ];
+#[allow(clippy::excessive_precision)]
 const GAMMA_OFF: [[f64; 3]; 4] = [
     [0.0, 0.0, 0.0],
     [-8.717_330_430_169_180e-1, 0.0, 0.0],
@@ -51,12 +55,14 @@ const GAMMA_OFF: [[f64; 3]; 4] = [
         5.452_602_553_351_021e-1,
     ],
 ];
+#[allow(clippy::excessive_precision)]
 const B: [f64; 4] = [
     2.421_238_070_609_535e-1,
     -1.223_250_583_904_515,
     1.545_260_255_335_102,
     4.358_665_215_084_590e-1,
 ];
+#[allow(clippy::excessive_precision)]
 const B_HAT: [f64; 4] = [
     3.781_090_314_581_937e-1,
     -9.604_229_221_242_318e-2,
@@ -431,10 +437,10 @@ impl Integrator for RosenbrockW {
                 } else {
                     let c: f64 = ALPHA[i].iter().sum();
                     self.ystage.copy_from_slice(x);
-                    for j in 0..i {
-                        if ALPHA[i][j] != 0.0 {
-                            for (y, kj) in self.ystage.iter_mut().zip(&self.k[j]) {
-                                *y += ALPHA[i][j] * kj;
+                    for (&a, kj) in ALPHA[i].iter().zip(&self.k[..i]) {
+                        if a != 0.0 {
+                            for (y, kj) in self.ystage.iter_mut().zip(kj) {
+                                *y += a * kj;
                             }
                         }
                     }
@@ -443,19 +449,18 @@ impl Integrator for RosenbrockW {
                 // rhs = h f_i + hJ Σ γ_ij k_j + γ_i h² f_t, γ_i = γ + Σ_j γ_ij.
                 let gamma_i = GAMMA + GAMMA_OFF[i].iter().sum::<f64>();
                 self.g.iter_mut().for_each(|v| *v = 0.0);
-                for j in 0..i {
-                    for (g, kj) in self.g.iter_mut().zip(&self.k[j]) {
-                        *g += GAMMA_OFF[i][j] * kj;
+                for (&go, kj) in GAMMA_OFF[i].iter().zip(&self.k[..i]) {
+                    for (g, kj) in self.g.iter_mut().zip(kj) {
+                        *g += go * kj;
                     }
                 }
                 if i > 0 && self.jacobian_times_g(prescribed).is_none() {
                     ok = false;
                     break;
                 }
-                for v in 0..n {
-                    self.fstage[v] = h * self.fstage[v]
-                        + gamma_i * h * h * self.ft[v]
-                        + if i > 0 { h * self.jg[v] } else { 0.0 };
+                let jg_weight = if i > 0 { h } else { 0.0 };
+                for ((f, ft), jg) in self.fstage.iter_mut().zip(&self.ft).zip(&self.jg) {
+                    *f = h * *f + gamma_i * h * h * ft + jg_weight * jg;
                 }
                 let rhs = std::mem::take(&mut self.fstage);
                 let mut ki = std::mem::take(&mut self.k[i]);
@@ -470,15 +475,15 @@ impl Integrator for RosenbrockW {
             let mut err = f64::INFINITY;
             if ok {
                 let mut sum = 0.0;
-                for v in 0..n {
+                for (v, &xv) in x.iter().enumerate() {
                     let mut dy = 0.0;
                     let mut e = 0.0;
-                    for i in 0..4 {
-                        dy += B[i] * self.k[i][v];
-                        e += (B[i] - B_HAT[i]) * self.k[i][v];
+                    for ((b, b_hat), k) in B.iter().zip(&B_HAT).zip(&self.k) {
+                        dy += b * k[v];
+                        e += (b - b_hat) * k[v];
                     }
-                    let ynew = x[v] + dy;
-                    let sc = self.atol + self.rtol * x[v].abs().max(ynew.abs());
+                    let ynew = xv + dy;
+                    let sc = self.atol + self.rtol * xv.abs().max(ynew.abs());
                     sum += (e / sc).powi(2);
                     self.ynew[v] = ynew;
                     self.error[v] = e;

@@ -476,7 +476,7 @@ impl Solver<'_> {
             let mut accepted = false;
             let mu_before = mu;
             while !accepted && mu <= 1e12 {
-                let Some(delta) = self.solve(&jac, &r, mu) else {
+                let Some(delta) = self.solve(jac, &r, mu) else {
                     mu = (mu * 10.0).max(1e-6);
                     continue;
                 };
