@@ -159,10 +159,34 @@ impl Results {
     }
 
     /// Records the state `x` at time `t`, evaluating the system there.
-    pub fn record(&mut self, system: &mut System, t: f64, x: &[f64], scratch: &mut Vec<f64>) {
+    /// Records the outputs at state `x`, or names the first that is not a
+    /// finite number (and records nothing): no row of NaN or infinity, and
+    /// no tension beyond what the frames' `f32` holds.
+    pub fn record(
+        &mut self,
+        system: &mut System,
+        t: f64,
+        x: &[f64],
+        scratch: &mut Vec<f64>,
+    ) -> Result<(), String> {
         scratch.resize(system.dof(), 0.0);
         system.generalized_forces(t, x, scratch);
         let pose = system.body_pose(t, x);
+        if !(pose.x.is_finite() && pose.y.is_finite() && pose.z.is_finite()) {
+            return Err("the buoy's pose is not finite".into());
+        }
+        for i in 0..self.lines.len() {
+            let loads = system.line_loads(i);
+            let finite = loads.top_tension.is_finite()
+                && loads.tension.iter().all(|v| v.abs() <= f32::MAX as f64)
+                && loads
+                    .force
+                    .iter()
+                    .all(|f| f.x.is_finite() && f.y.is_finite());
+            if !finite {
+                return Err(format!("line {}'s tensions are not finite", i + 1));
+            }
+        }
         self.time.push(t);
         self.body[0].push(pose.x);
         self.body[1].push(pose.y);
@@ -196,6 +220,7 @@ impl Results {
             self.tensions
                 .extend(loads.tension.iter().map(|&v| v as f32));
         }
+        Ok(())
     }
 
     /// Per line, as JSON: `name`, the largest segment force `max_tension`

@@ -72,13 +72,57 @@ pub struct Simulation {
     scratch: Vec<f64>,
     /// The state before the step under way, restored if it diverges.
     last_good: Vec<f64>,
-    /// Slopes at both ends of a step and an interpolated state, for outputs
-    /// that fall inside a step.
-    slope_before: Vec<f64>,
-    slope_after: Vec<f64>,
+    /// An interpolated state, for outputs that fall inside a step.
     between: Vec<f64>,
     /// Static solution the run started from (the state before any offset).
     equilibrium: Vec<f64>,
+}
+
+/// What a recorded output is taken from.
+#[derive(Clone, Copy, PartialEq)]
+enum Recorded {
+    StepEnd,
+    Between,
+}
+
+const NON_FINITE_HINT: &str =
+    "A force became infinite: check for extreme values (stiffness, drag, wave height).";
+
+/// What to change when the integrator itself gives up.
+fn integrator_hint(e: &IntegratorError) -> &'static str {
+    match e {
+        IntegratorError::NonFinite { .. } => NON_FINITE_HINT,
+        IntegratorError::StepUnderflow { .. } => {
+            "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses."
+        }
+    }
+}
+
+/// The state at fraction `s` of a step of length `h` from `x0` to `x1`
+/// (each `[q, u]`, u = dq/dt): q by the cubic Hermite interpolant of the
+/// end positions and velocities, u as that cubic's derivative. Exact for
+/// cubic motion; built from states only, so it is bounded by them.
+pub fn kinematic_hermite(x0: &[f64], x1: &[f64], h: f64, s: f64, out: &mut [f64]) {
+    let m = x0.len() / 2;
+    let (q0, u0) = x0.split_at(m);
+    let (q1, u1) = x1.split_at(m);
+    let (s2, s3) = (s * s, s * s * s);
+    let (h00, h10, h01, h11) = (
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        -2.0 * s3 + 3.0 * s2,
+        s3 - s2,
+    );
+    let (d00, d10, d11) = (
+        6.0 * s2 - 6.0 * s,
+        3.0 * s2 - 4.0 * s + 1.0,
+        3.0 * s2 - 2.0 * s,
+    );
+    let (q, u) = out.split_at_mut(m);
+    for i in 0..m {
+        q[i] = h00 * q0[i] + h10 * h * u0[i] + h01 * q1[i] + h11 * h * u1[i];
+        u[i] = d00 * (q0[i] - q1[i]) / h + d10 * u0[i] + d11 * u1[i];
+    }
 }
 
 /// Largest plausible coordinate (m) and speed (m/s): beyond these a state is
@@ -149,18 +193,23 @@ impl Simulation {
             status: Status::Running,
             scratch: Vec::new(),
             last_good: vec![0.0; 2 * m],
-            slope_before: vec![0.0; 2 * m],
-            slope_after: vec![0.0; 2 * m],
             between: vec![0.0; 2 * m],
             equilibrium,
         };
         // The static solution may exist and still not be physics: a buoy too
         // heavy to float hangs from its lines below the seabed.
-        if let Err((reason, hint)) = sim.check_state() {
+        if let Err((reason, hint)) = sim.check_state(&sim.x) {
             return Err(SimError::BadStart { reason, hint });
         }
-        sim.results
-            .record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch);
+        if let Err(reason) = sim
+            .results
+            .record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch)
+        {
+            return Err(SimError::BadStart {
+                reason,
+                hint: NON_FINITE_HINT.into(),
+            });
+        }
         Ok(sim)
     }
 
@@ -219,9 +268,9 @@ impl Simulation {
     /// speed, a buoy below the seabed, a mass far into it, or a line
     /// stretched to twice its length. Each names the likely cause and what
     /// to change.
-    fn check_state(&self) -> Result<(), (String, String)> {
+    fn check_state(&self, x: &[f64]) -> Result<(), (String, String)> {
         let m = self.system.dof();
-        let (q, u) = self.x.split_at(m);
+        let (q, u) = x.split_at(m);
         let depth = self.system.sea.depth;
         if let Some(i) = q.iter().position(|v| v.abs() > RUNAWAY_POSITION) {
             return Err((
@@ -295,34 +344,31 @@ impl Simulation {
             .map_or(t_stop, |b| t_stop.min(b));
         self.last_good.copy_from_slice(&self.x);
         let t_before = self.t;
-        let failure = match self.integrator.step(&mut self.system, &mut self.t, &mut self.x, t_stop) {
-            Err(e) => Some((
-                e.to_string(),
-                match e {
-                    IntegratorError::NonFinite { .. } => "A force became infinite: check for extreme values (stiffness, drag, wave height).".to_string(),
-                    IntegratorError::StepUnderflow { .. } => {
-                        "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses.".to_string()
-                    }
-                },
-            )),
-            Ok(()) => self.check_state().err(),
+        let stepped = self
+            .integrator
+            .step(&mut self.system, &mut self.t, &mut self.x, t_stop);
+        let failure = match stepped {
+            Err(e) => Some((t_before, e.to_string(), integrator_hint(&e).to_string())),
+            Ok(()) => self
+                .check_state(&self.x)
+                .err()
+                .map(|(r, h)| (t_before, r, h)),
         };
-        if let Some((reason, hint)) = failure {
+        let failure = failure.or_else(|| {
+            let recorded = if strides {
+                self.record_within(t_before)
+            } else if self.t >= self.output_time(self.next_output) {
+                self.record_output(self.t, Recorded::StepEnd)
+            } else {
+                Ok(())
+            };
+            recorded.err()
+        });
+        if let Some((t, reason, hint)) = failure {
             self.x.copy_from_slice(&self.last_good);
             self.t = t_before;
-            self.status = Status::Failed(SimError::Diverged {
-                t: t_before,
-                reason,
-                hint,
-            });
+            self.status = Status::Failed(SimError::Diverged { t, reason, hint });
             return &self.status;
-        }
-        if strides {
-            self.record_within(t_before);
-        } else if self.t >= self.output_time(self.next_output) {
-            self.results
-                .record(&mut self.system, self.t, &self.x, &mut self.scratch);
-            self.next_output += 1;
         }
         self.break_lines();
         if self.t >= end {
@@ -397,43 +443,47 @@ impl Simulation {
         }
     }
 
-    /// Records every output time in the step just taken from `t0`, by cubic
-    /// Hermite interpolation between its ends (fourth-order accurate in the
-    /// step, like the solution it interpolates).
-    fn record_within(&mut self, t0: f64) {
+    /// Records every output time in the step just taken from `t0`. Inside
+    /// the step the state is interpolated from the step's two end states
+    /// alone (see `kinematic_hermite`): no derivative evaluation, so a stiff
+    /// mode the step has damped cannot come back through a slope. Each
+    /// interpolated state passes the same checks as a step's end.
+    fn record_within(&mut self, t0: f64) -> Result<(), (f64, String, String)> {
         let t1 = self.t;
         let h = t1 - t0;
-        let mut slopes = false;
         while self.next_output_due(t1) {
             let tk = self.output_time(self.next_output);
             if tk >= t1 || h <= 0.0 {
-                self.results
-                    .record(&mut self.system, t1, &self.x, &mut self.scratch);
+                self.record_output(t1, Recorded::StepEnd)?;
             } else {
-                if !slopes {
-                    self.system
-                        .derivatives(t0, &self.last_good, &mut self.slope_before);
-                    self.system.derivatives(t1, &self.x, &mut self.slope_after);
-                    slopes = true;
-                }
-                let s = (tk - t0) / h;
-                let (h00, h10, h01, h11) = (
-                    2.0 * s * s * s - 3.0 * s * s + 1.0,
-                    s * s * s - 2.0 * s * s + s,
-                    -2.0 * s * s * s + 3.0 * s * s,
-                    s * s * s - s * s,
+                kinematic_hermite(
+                    &self.last_good,
+                    &self.x,
+                    h,
+                    (tk - t0) / h,
+                    &mut self.between,
                 );
-                for i in 0..self.x.len() {
-                    self.between[i] = h00 * self.last_good[i]
-                        + h10 * h * self.slope_before[i]
-                        + h01 * self.x[i]
-                        + h11 * h * self.slope_after[i];
-                }
-                self.results
-                    .record(&mut self.system, tk, &self.between, &mut self.scratch);
+                self.record_output(tk, Recorded::Between)?;
             }
-            self.next_output += 1;
         }
+        Ok(())
+    }
+
+    /// Records output `next_output` at time `t` from the step's end state or
+    /// the interpolated one, after checking it; a failure carries its time.
+    fn record_output(&mut self, t: f64, which: Recorded) -> Result<(), (f64, String, String)> {
+        let x = match which {
+            Recorded::StepEnd => &self.x,
+            Recorded::Between => &self.between,
+        };
+        if which == Recorded::Between {
+            self.check_state(x).map_err(|(r, h)| (t, r, h))?;
+        }
+        self.results
+            .record(&mut self.system, t, x, &mut self.scratch)
+            .map_err(|r| (t, r, NON_FINITE_HINT.into()))?;
+        self.next_output += 1;
+        Ok(())
     }
 
     fn next_output_due(&self, t: f64) -> bool {
@@ -508,6 +558,42 @@ impl Simulation {
         match self.advance(f64::INFINITY).clone() {
             Status::Failed(e) => Err(e),
             _ => Ok(()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::kinematic_hermite;
+
+    /// Cubic motion q(t) = a + bt + ct² + dt³ (u = q') is reproduced exactly
+    /// inside a step from its two ends.
+    #[test]
+    fn the_interpolant_is_exact_for_cubic_motion() {
+        let motion = |t: f64| {
+            let (a, b, c, d) = (1.5, -2.0, 0.75, 3.0);
+            (
+                a + b * t + c * t * t + d * t * t * t,
+                b + 2.0 * c * t + 3.0 * d * t * t,
+            )
+        };
+        let (t0, h) = (0.3, 0.4);
+        let (q0, u0) = motion(t0);
+        let (q1, u1) = motion(t0 + h);
+        let mut out = [0.0; 2];
+        for s in [0.0, 0.1, 0.5, 0.77, 1.0] {
+            kinematic_hermite(&[q0, u0], &[q1, u1], h, s, &mut out);
+            let (q, u) = motion(t0 + s * h);
+            assert!(
+                (out[0] - q).abs() < 1e-13,
+                "q at s = {s}: {} vs {q}",
+                out[0]
+            );
+            assert!(
+                (out[1] - u).abs() < 1e-12,
+                "u at s = {s}: {} vs {u}",
+                out[1]
+            );
         }
     }
 }

@@ -73,3 +73,36 @@ fn a_line_dragged_far_beyond_its_length_stops_with_what_to_change() {
         "{message}"
     );
 }
+
+/// A buoy of (almost) no mass in still water stays at rest on its lines:
+/// its heave is far faster than any step, and the outputs interpolated
+/// inside the Rosenbrock method's long steps must not bring that mode back
+/// (they once swung the top tension by ±7.6e7 N about 7.3e4 N).
+#[test]
+fn a_massless_buoy_stays_at_rest_with_either_integrator_or_stops() {
+    for mass in [1e-10, 1e-100] {
+        let mut s = Scenario::default();
+        s.buoy.mass = mass;
+        s.solver.integrator = moorlab::scenario::IntegratorKind::Rosenbrock;
+        s.solver.rtol = 1e-4;
+        s.solver.atol = 1e-4;
+        s.solver.duration = 20.0;
+        let mut sim = Simulation::new(&s).expect("the start is found");
+        sim.run().expect("the run ends");
+        let r = sim.results();
+        let top = &r.lines[0].top_tension;
+        let at_rest = top[0];
+        let worst = top.iter().map(|t| (t - at_rest).abs()).fold(0.0, f64::max);
+        assert!(
+            worst < 1e-6 * at_rest,
+            "mass {mass}: top tension strays {worst} N from {at_rest} N"
+        );
+        // Dormand–Prince cannot step this stiffly and says so.
+        s.solver.integrator = moorlab::scenario::IntegratorKind::Dopri5;
+        let message = diverges(&s);
+        assert!(
+            message.contains("step size fell") || message.contains("non-finite"),
+            "{message}"
+        );
+    }
+}
