@@ -598,10 +598,13 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
                 .ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
             let s = load(file)?;
             warnings(&s);
+            let plural = |n: usize, one: &str, many: &str| {
+                format!("{n} {}", if n == 1 { one } else { many })
+            };
             out(format!(
-                "{file}: valid ({} lines, {} lumped masses)",
-                s.lines.len(),
-                s.total_masses()
+                "{file}: valid ({}, {})",
+                plural(s.lines.len(), "line", "lines"),
+                plural(s.total_masses(), "lumped mass", "lumped masses")
             ))
         }
         Some("static") => {

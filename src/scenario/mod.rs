@@ -6,6 +6,7 @@
 //! [`Scenario::validate`] reports every problem at once with its field path.
 //! The field-by-field reference is in the README.
 
+mod parse;
 mod presets;
 pub mod share;
 mod validate;
@@ -41,10 +42,10 @@ impl Default for Scenario {
 }
 
 impl Scenario {
-    /// Parses JSON and validates it; every problem is reported.
+    /// Parses JSON strictly (objects where the format has fields, errors
+    /// named by field path) and validates it; every problem is reported.
     pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
-        let scenario: Scenario =
-            serde_json::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        let scenario = parse::parse(text).map_err(ScenarioError::Parse)?;
         scenario.validate().map_err(ScenarioError::Invalid)?;
         Ok(scenario)
     }

@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use super::{CurrentKind, MotionKind, Scenario, WaveKind, FORMAT_VERSION};
+use super::{Buoy, CurrentKind, MotionKind, Scenario, WaveKind, FORMAT_VERSION};
 
 /// Largest number of mooring lines.
 pub const MAX_LINES: usize = 16;
@@ -282,17 +282,7 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             );
         }
     }
-    let a = b.added_mass;
-    if a.iter().flatten().all(|v| v.is_finite()) {
-        let (m00, m11) = (b.mass + a[0][0], b.mass + a[1][1]);
-        if m00 <= 0.0 || m11 <= 0.0 || m00 * m11 - a[0][1] * a[1][0] <= 0.0 {
-            c.push(
-                "buoy.added_mass",
-                format!("{a:?}"),
-                "mass plus added mass must be positive definite",
-            );
-        }
-    }
+    added_mass_is_physical(&mut c, b);
     c.non_negative("buoy.added_inertia", b.added_inertia, 1e15, "kg·m²");
     c.non_negative("buoy.heave_damping", b.heave_damping, 1e10, "N·s/m");
     c.non_negative("buoy.roll_damping", b.roll_damping, 1e12, "N·m·s/rad");
@@ -501,6 +491,41 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         Ok(())
     } else {
         Err(Problems(c.problems))
+    }
+}
+
+/// The buoy's translational mass matrix M0·I + [A] must be symmetric
+/// positive definite: a kinetic energy ½ vᵀ(M0·I + [A])v > 0 for every
+/// velocity v. Checked by its smaller eigenvalue, which neither overflows
+/// nor underflows for any valid mass.
+fn added_mass_is_physical(c: &mut Checker, b: &Buoy) {
+    let a = b.added_mass;
+    if !a.iter().flatten().all(|v| v.is_finite()) || !b.mass.is_finite() {
+        return;
+    }
+    let off = 0.5 * (a[0][1] + a[1][0]);
+    let scale = a.iter().flatten().fold(b.mass.abs(), |s, v| s.max(v.abs()));
+    if (a[0][1] - a[1][0]).abs() > 1e-9 * scale {
+        c.push(
+            "buoy.added_mass",
+            format!("{a:?}"),
+            format!(
+                "must be symmetric: [0][1] = {} kg and [1][0] = {} kg differ",
+                a[0][1], a[1][0]
+            ),
+        );
+        return;
+    }
+    let (m00, m11) = (b.mass + a[0][0], b.mass + a[1][1]);
+    let smallest = 0.5 * (m00 + m11) - (0.5 * (m00 - m11)).hypot(off);
+    if smallest.is_nan() || smallest <= 0.0 {
+        c.push(
+            "buoy.added_mass",
+            format!("{a:?}"),
+            format!(
+                "buoy.mass·I + added_mass must be positive definite: its smaller eigenvalue is {smallest:.4e} kg"
+            ),
+        );
     }
 }
 
