@@ -68,6 +68,17 @@ pub fn restoring_curve(
     to: f64,
     steps: usize,
 ) -> Result<Vec<RestoringPoint>, String> {
+    restoring_curve_with(s, from, to, steps, &mut |_| {})
+}
+
+/// [`restoring_curve`], telling `done` the number of points solved so far.
+pub fn restoring_curve_with(
+    s: &Scenario,
+    from: f64,
+    to: f64,
+    steps: usize,
+    done: &mut dyn FnMut(usize),
+) -> Result<Vec<RestoringPoint>, String> {
     check_points(steps)?;
     if !(from.is_finite() && to.is_finite() && from.abs() <= 1e4 && to.abs() <= 1e4) {
         return Err(format!(
@@ -81,6 +92,7 @@ pub fn restoring_curve(
             let r = static_report(&held_at(s, eq.body.x + offset, eq.body.z))
                 .map_err(|e| format!("at offset {offset:.3} m: {e}"))?;
             let line_fx: Vec<f64> = r.lines.iter().map(|l| l.fairlead_force[0]).collect();
+            done(i + 1);
             Ok(RestoringPoint {
                 offset,
                 fx: line_fx.iter().sum(),
@@ -98,6 +110,16 @@ pub fn load_excursion(
     s: &Scenario,
     line: usize,
     steps: usize,
+) -> Result<Vec<ExcursionPoint>, String> {
+    load_excursion_with(s, line, steps, &mut |_| {})
+}
+
+/// [`load_excursion`], telling `done` the number of points solved so far.
+pub fn load_excursion_with(
+    s: &Scenario,
+    line: usize,
+    steps: usize,
+    done: &mut dyn FnMut(usize),
 ) -> Result<Vec<ExcursionPoint>, String> {
     check_points(steps)?;
     let l = s.lines.get(line).ok_or_else(|| {
@@ -150,6 +172,7 @@ pub fn load_excursion(
             let z = l.anchor[1] + height - l.attachment[1];
             let r = static_report(&held_at(&alone, x, z))
                 .map_err(|e| format!("at scope {scope:.2} m: {e}"))?;
+            done(i + 1);
             Ok(ExcursionPoint {
                 scope,
                 closed_form,

@@ -10,6 +10,7 @@
 use serde::Serialize;
 
 use crate::physics::System;
+use crate::Scenario;
 
 /// One line's recorded series.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -23,6 +24,9 @@ pub struct LineSeries {
     pub seabed_nodes: Vec<f64>,
     pub slack_segments: Vec<f64>,
 }
+
+/// The series a [`LineSeries`] records per output.
+const LINE_COLUMNS: usize = 9;
 
 /// Why a line broke.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -63,6 +67,9 @@ pub struct Results {
     pub frames: Vec<f32>,
     /// Axial force of every line's segments (N), one frame per output.
     pub tensions: Vec<f32>,
+    /// When set, `frames` and `tensions` stay empty: only the time series
+    /// are kept (a sweep's cases need no drawing).
+    pub without_frames: bool,
 }
 
 /// One named column of the results.
@@ -154,11 +161,29 @@ impl Results {
         self.time.len()
     }
 
+    /// The bytes a run of `s` records over its duration: the time series
+    /// (f64), and the frames (f32) unless `without_frames`.
+    pub fn bytes_recorded(s: &Scenario, without_frames: bool) -> f64 {
+        let outputs = (s.solver.duration / s.solver.output_interval).ceil() + 1.0;
+        let per_output: usize = 4 * 8
+            + s.lines
+                .iter()
+                .map(|l| {
+                    let frame = if without_frames {
+                        0
+                    } else {
+                        4 * (2 * (l.masses + 2) + l.masses + 1)
+                    };
+                    LINE_COLUMNS * 8 + frame
+                })
+                .sum::<usize>();
+        outputs * per_output as f64
+    }
+
     pub fn is_empty(&self) -> bool {
         self.time.is_empty()
     }
 
-    /// Records the state `x` at time `t`, evaluating the system there.
     /// Records the outputs at state `x`, or names the first that is not a
     /// finite number (and records nothing): no row of NaN or infinity, and
     /// no tension beyond what the frames' `f32` holds.
@@ -213,6 +238,9 @@ impl Results {
             }
             series.seabed_nodes.push(loads.seabed_nodes as f64);
             series.slack_segments.push(loads.slack_segments as f64);
+            if self.without_frames {
+                continue;
+            }
             for p in system.line_points(i) {
                 self.frames.push(p.x as f32);
                 self.frames.push(p.y as f32);

@@ -226,6 +226,13 @@ impl Simulation {
         &self.equilibrium
     }
 
+    /// Keeps only the time series from now on, no frames for drawing.
+    pub fn record_without_frames(&mut self) {
+        self.results.without_frames = true;
+        self.results.frames.clear();
+        self.results.tensions.clear();
+    }
+
     pub fn results(&self) -> &Results {
         &self.results
     }

@@ -242,6 +242,7 @@ pub fn run_case(sweep: &Sweep, base: &Scenario, value: f64) -> CaseResult {
     match Simulation::new(&scenario) {
         Err(e) => CaseResult::failed(value, lines, e.to_string()),
         Ok(mut sim) => {
+            sim.record_without_frames();
             let error = sim
                 .run()
                 .err()

@@ -95,6 +95,127 @@ fn note(text: impl Display) {
     let _ = writeln!(std::io::stderr(), "{text}");
 }
 
+/// A one-line progress report on standard error, rewritten in place: shown
+/// only when standard error is a terminal, the command was not given
+/// `--quiet`, and the work has taken more than a second; at most four
+/// updates a second; erased when the work ends.
+struct Progress {
+    shown: bool,
+    enabled: bool,
+    start: Instant,
+    last: Option<Instant>,
+}
+
+impl Progress {
+    fn new(args: &[String]) -> Progress {
+        use std::io::IsTerminal;
+        Progress {
+            shown: false,
+            enabled: !args.iter().any(|a| a == "--quiet") && std::io::stderr().is_terminal(),
+            start: Instant::now(),
+            last: None,
+        }
+    }
+
+    /// Reports `done` of `total` (in any unit), with `what` describing
+    /// where the work stands, and an estimate of the time left.
+    fn update(&mut self, done: f64, total: f64, what: impl FnOnce(f64) -> String) {
+        if !self.enabled {
+            return;
+        }
+        let now = Instant::now();
+        let elapsed = now.duration_since(self.start).as_secs_f64();
+        let early = elapsed < 1.0 && !self.shown;
+        if early
+            || self
+                .last
+                .is_some_and(|l| now.duration_since(l).as_secs_f64() < 0.25)
+        {
+            return;
+        }
+        self.last = Some(now);
+        let left = if done > 0.0 {
+            format!(
+                "about {} left",
+                duration_words(elapsed * (total - done).max(0.0) / done)
+            )
+        } else {
+            "estimating the time left".into()
+        };
+        let _ = write!(std::io::stderr(), "\r\x1b[K{}, {left}", what(elapsed));
+        self.shown = true;
+    }
+
+    /// Times the next piece of work from now.
+    fn restart(&mut self) {
+        self.start = Instant::now();
+    }
+
+    /// Writes a line to standard error above the progress line.
+    fn note(&mut self, text: impl Display) {
+        self.finish();
+        note(text);
+    }
+
+    /// Erases the progress line, if one was shown.
+    fn finish(&mut self) {
+        if self.shown {
+            let _ = write!(std::io::stderr(), "\r\x1b[K");
+            self.shown = false;
+        }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.finish();
+    }
+}
+
+/// A duration in words: "42 s", "3 min 5 s", "2 h 10 min".
+fn duration_words(seconds: f64) -> String {
+    let s = seconds.round() as u64;
+    match s {
+        0..=59 => format!("{s} s"),
+        60..=3599 => format!("{} min {} s", s / 60, s % 60),
+        _ => format!("{} h {} min", s / 3600, (s % 3600) / 60),
+    }
+}
+
+/// Runs `sim` to its end, reporting simulated time, the speed against
+/// real time and the time left on `progress`.
+fn run_reporting(
+    sim: &mut Simulation,
+    label: &str,
+    progress: &mut Progress,
+) -> Result<(), moorlab::SimError> {
+    let duration = sim.scenario.solver.duration;
+    let chunk = duration / 1000.0;
+    progress.restart();
+    while *sim.status() == moorlab::Status::Running {
+        sim.advance(sim.time() + chunk);
+        let t = sim.time();
+        progress.update(t, duration, |wall| {
+            format!(
+                "{label}t = {t:.1} of {duration} s simulated ({:.2}× real time)",
+                t / wall
+            )
+        });
+    }
+    progress.finish();
+    match sim.status() {
+        moorlab::Status::Failed(e) => Err(e.clone()),
+        _ => Ok(()),
+    }
+}
+
+/// Progress of a curve of static solutions.
+fn points_done(progress: &mut Progress, done: usize, steps: usize) {
+    progress.update(done as f64, steps as f64, |_| {
+        format!("{done} of {steps} static solutions")
+    });
+}
+
 /// An output file written under a temporary name beside its target and
 /// renamed onto it once complete: a full disk or a failed run never leaves
 /// a partial file. Created before the work starts, so that a bad path is
@@ -198,27 +319,17 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string_pretty(value).expect("plain data always serialises")
 }
 
-fn run(args: &[String]) -> Result<(), Failure> {
-    let mut file = None;
-    let mut out_path = None;
-    let mut summary = false;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--out" => out_path = Some(it.next().ok_or("--out needs a file name")?.clone()),
-            "--summary" => summary = true,
-            f if file.is_none() && (f == "-" || !f.starts_with('-')) => file = Some(f.to_string()),
-            other => return Err(format!("unexpected argument {other:?}\n\n{USAGE}").into()),
-        }
-    }
-    let file = file.ok_or_else(|| format!("run needs a scenario FILE\n\n{USAGE}"))?;
-    let scenario = load(&file)?;
+fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "run needs a scenario FILE")?;
+    let out_path = option(args, "--out")?;
+    let summary = args.iter().any(|a| a == "--summary");
+    let scenario = load(file)?;
     warnings(&scenario);
     // The output file exists (under a temporary name) before the run starts.
-    let mut target = out_path.as_deref().map(AtomicFile::create).transpose()?;
+    let mut target = out_path.map(AtomicFile::create).transpose()?;
     let start = Instant::now();
     let mut sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
-    let outcome = sim.run();
+    let outcome = run_reporting(&mut sim, "", &mut Progress::new(args));
     let wall = start.elapsed().as_secs_f64();
     let results = sim.results();
     if let Some(mut f) = target.take() {
@@ -275,7 +386,7 @@ fn grammar(command: &str) -> Option<Grammar> {
     match command {
         "presets" | "help" | "--help" | "-h" => g(0, &[], &[]),
         "preset" | "check" | "static" | "export" => g(1, &[], &[]),
-        "run" => g(1, &["--out"], &["--summary"]),
+        "run" => g(1, &["--out"], &["--summary", "--quiet"]),
         "sweep" => g(
             1,
             &[
@@ -287,21 +398,21 @@ fn grammar(command: &str) -> Option<Grammar> {
                 "--out",
                 "--threads",
             ],
-            &[],
+            &["--quiet"],
         ),
-        "compare" => g(2, &["--after"], &[]),
+        "compare" => g(2, &["--after"], &["--quiet"]),
         "import" => g(1, &["--onto"], &[]),
-        "restoring" => g(1, &["--from", "--to", "--steps"], &[]),
-        "excursion" => g(1, &["--line", "--steps"], &[]),
+        "restoring" => g(1, &["--from", "--to", "--steps"], &["--quiet"]),
+        "excursion" => g(1, &["--line", "--steps"], &["--quiet"]),
         _ => None,
     }
 }
 
 /// Refuses what `command` does not take: an unknown option, an option
 /// given twice, an option without its value, a positional argument too many.
-fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
+fn check_arguments<'a>(command: &str, args: &'a [String]) -> Result<Vec<&'a str>, String> {
     let Some(g) = grammar(command) else {
-        return Ok(());
+        return Ok(Vec::new());
     };
     let known = || {
         let all: Vec<&str> = g.options.iter().chain(g.flags).copied().collect();
@@ -312,7 +423,7 @@ fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
         }
     };
     let mut seen: Vec<&str> = Vec::new();
-    let mut positional = 0;
+    let mut positional = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let a = a.as_str();
@@ -328,8 +439,8 @@ fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
                 return Err(format!("{a} needs a value"));
             }
         } else {
-            positional += 1;
-            if positional > g.positional {
+            positional.push(a);
+            if positional.len() > g.positional {
                 return Err(format!(
                     "unexpected argument {a:?}: {command} takes {} file or name argument{}",
                     g.positional,
@@ -338,7 +449,7 @@ fn check_arguments(command: &str, args: &[String]) -> Result<(), String> {
             }
         }
     }
-    Ok(())
+    Ok(positional)
 }
 
 /// The value after `--name`, if given.
@@ -360,10 +471,8 @@ fn number(args: &[String], name: &str) -> Result<f64, String> {
         .ok_or_else(|| format!("{name} {text:?} is not a finite number"))
 }
 
-fn sweep(args: &[String]) -> Result<(), Failure> {
-    let file = args
-        .first()
-        .ok_or_else(|| format!("sweep needs a scenario FILE\n\n{USAGE}"))?;
+fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "sweep needs a scenario FILE")?;
     let base = load(file)?;
     let path = option(args, "--param")?
         .ok_or("sweep needs --param PATH, e.g. lines[0].length")?
@@ -385,17 +494,7 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
         after,
     };
     spec.validate(&base).map_err(|e| e.to_string())?;
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let threads = match option(args, "--threads")? {
-        Some(t) => t
-            .parse::<usize>()
-            .ok()
-            .filter(|&n| (1..=cores).contains(&n))
-            .ok_or_else(|| {
-                format!("--threads {t:?}: a whole number from 1 to {cores}, the cores here")
-            })?,
-        None => cores,
-    };
+    let threads = sweep_threads(args, &spec, &base)?;
     // The output file exists (under a temporary name) before any case runs.
     let target = option(args, "--out")?.map(AtomicFile::create).transpose()?;
     let values = spec.values();
@@ -403,27 +502,36 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
     let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> =
         values.iter().map(|_| std::sync::Mutex::new(None)).collect();
     let start = Instant::now();
+    let progress = std::sync::Mutex::new((Progress::new(args), 0usize, 0usize));
+    let total = values.len();
     std::thread::scope(|scope| {
-        for _ in 0..threads.min(values.len()) {
+        for _ in 0..threads.min(total) {
             scope.spawn(|| loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let Some(&v) = values.get(i) else { break };
                 let result = moorlab::sweep::run_case(&spec, &base, v);
-                note(format!(
-                    "case {}/{}: {} = {v} {}",
-                    i + 1,
-                    values.len(),
-                    spec.path,
-                    if result.error.is_empty() {
-                        "done".to_string()
-                    } else {
-                        result.error.clone()
-                    }
-                ));
+                let mut guard = progress.lock().expect("no case panics");
+                let (bar, done, failed) = &mut *guard;
+                *done += 1;
+                if !result.error.is_empty() {
+                    *failed += 1;
+                    bar.note(format!(
+                        "case {}/{total}: {} = {v}: {}",
+                        i + 1,
+                        spec.path,
+                        result.error
+                    ));
+                }
+                let (done, failed) = (*done, *failed);
+                bar.update(done as f64, total as f64, |_| {
+                    format!("{done} of {total} cases done ({failed} failed)")
+                });
+                drop(guard);
                 *cases[i].lock().expect("no case panics") = Some(result);
             });
         }
     });
+    progress.into_inner().expect("no case panics").0.finish();
     let cases: Vec<_> = cases
         .into_iter()
         .map(|c| {
@@ -432,11 +540,14 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
                 .expect("every case ran")
         })
         .collect();
-    note(format!(
-        "{} cases in {:.2} s on {threads} threads",
-        cases.len(),
-        start.elapsed().as_secs_f64()
-    ));
+    if !args.iter().any(|a| a == "--quiet") {
+        note(format!(
+            "{} cases in {:.2} s on {threads} thread{}",
+            cases.len(),
+            start.elapsed().as_secs_f64(),
+            if threads == 1 { "" } else { "s" }
+        ));
+    }
     let names: Vec<String> = base.lines.iter().map(|l| l.name.clone()).collect();
     let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
     match target {
@@ -467,6 +578,47 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
     Ok(())
 }
 
+/// What a sweep's cases may record at once, in all (bytes): the threads are
+/// as many as fit.
+const SWEEP_MEMORY: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// The sweep's threads: `--threads` (at most the cores here) or the cores,
+/// and no more than fit in [`SWEEP_MEMORY`] with what each case records.
+fn sweep_threads(
+    args: &[String],
+    spec: &moorlab::sweep::Sweep,
+    base: &Scenario,
+) -> Result<usize, String> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let asked = match option(args, "--threads")? {
+        Some(t) => t
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| (1..=cores).contains(&n))
+            .ok_or_else(|| {
+                format!("--threads {t:?}: a whole number from 1 to {cores}, the cores here")
+            })?,
+        None => cores,
+    };
+    // The largest case: the sweep may change what a case records.
+    let case = spec
+        .values()
+        .iter()
+        .filter_map(|&v| spec.case(base, v).ok())
+        .map(|s| moorlab::results::Results::bytes_recorded(&s, true))
+        .fold(0.0, f64::max);
+    let fit = ((SWEEP_MEMORY / case.max(1.0)).floor() as usize).max(1);
+    if fit < asked {
+        note(format!(
+            "sweep: {fit} thread{} instead of {asked}: a case records up to {:.0} MB, and the sweep keeps to {:.0} MB at once",
+            if fit == 1 { "" } else { "s" },
+            case / 1e6,
+            SWEEP_MEMORY / 1e6
+        ));
+    }
+    Ok(asked.min(fit))
+}
+
 fn whole(args: &[String], name: &str, default: usize) -> Result<usize, String> {
     match option(args, name)? {
         None => Ok(default),
@@ -487,10 +639,11 @@ fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<
     w.flush().map_err(|e| write_failure(what, e))
 }
 
-fn compare(args: &[String]) -> Result<(), Failure> {
-    let (Some(a), Some(b)) = (args.first(), args.get(1)) else {
-        return Err(format!("compare needs two scenario FILEs\n\n{USAGE}").into());
-    };
+fn compare(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let (a, b) = (
+        needed(pos, 0, "compare needs two scenario FILEs")?,
+        needed(pos, 1, "compare needs two scenario FILEs")?,
+    );
     let after = if option(args, "--after")?.is_some() {
         number(args, "--after")?
     } else {
@@ -507,9 +660,14 @@ fn compare(args: &[String]) -> Result<(), Failure> {
             .into());
         }
     }
-    let figures = |path: &str, s: &Scenario| -> Result<moorlab::sweep::CaseResult, String> {
+    let mut progress = Progress::new(args);
+    let mut figures = |path: &str, s: &Scenario| -> Result<moorlab::sweep::CaseResult, String> {
         let mut sim = Simulation::new(s).map_err(|e| format!("{path}: {e}"))?;
-        let error = sim.run().err().map(|e| e.to_string()).unwrap_or_default();
+        sim.record_without_frames();
+        let error = run_reporting(&mut sim, &format!("{path}: "), &mut progress)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
         Ok(moorlab::sweep::CaseResult::of(
             0.0,
             sim.results(),
@@ -529,17 +687,19 @@ fn compare(args: &[String]) -> Result<(), Failure> {
     out(to_json(&moorlab::sweep::compare(&ra, &rb)))
 }
 
-fn restoring(args: &[String]) -> Result<(), Failure> {
-    let file = args
-        .first()
-        .ok_or_else(|| format!("restoring needs a scenario FILE\n\n{USAGE}"))?;
+fn restoring(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "restoring needs a scenario FILE")?;
     let s = load(file)?;
-    let curve = moorlab::quasistatic::restoring_curve(
+    let steps = whole(args, "--steps", 21)?;
+    let mut progress = Progress::new(args);
+    let curve = moorlab::quasistatic::restoring_curve_with(
         &s,
         number(args, "--from")?,
         number(args, "--to")?,
-        whole(args, "--steps", 21)?,
+        steps,
+        &mut |done| points_done(&mut progress, done, steps),
     )?;
+    progress.finish();
     let mut header: Vec<String> = ["offset [m]", "fx [N]", "fz [N]"]
         .map(String::from)
         .to_vec();
@@ -555,16 +715,19 @@ fn restoring(args: &[String]) -> Result<(), Failure> {
     )
 }
 
-fn excursion(args: &[String]) -> Result<(), Failure> {
-    let file = args
-        .first()
-        .ok_or_else(|| format!("excursion needs a scenario FILE\n\n{USAGE}"))?;
+fn excursion(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "excursion needs a scenario FILE")?;
     let s = load(file)?;
     let line = whole(args, "--line", 1)?;
     if line == 0 {
         return Err("--line counts from 1".into());
     }
-    let curve = moorlab::quasistatic::load_excursion(&s, line - 1, whole(args, "--steps", 21)?)?;
+    let steps = whole(args, "--steps", 21)?;
+    let mut progress = Progress::new(args);
+    let curve = moorlab::quasistatic::load_excursion_with(&s, line - 1, steps, &mut |done| {
+        points_done(&mut progress, done, steps)
+    })?;
+    progress.finish();
     let header = ["scope [m]", "H closed form [N]", "H lumped [N]"].map(String::from);
     print_csv(
         &header,
@@ -574,28 +737,30 @@ fn excursion(args: &[String]) -> Result<(), Failure> {
     )
 }
 
+/// Positional argument `i`, or `missing` and the usage.
+fn needed<'a>(pos: &[&'a str], i: usize, missing: &str) -> Result<&'a str, String> {
+    pos.get(i)
+        .copied()
+        .ok_or_else(|| format!("{missing}\n\n{USAGE}"))
+}
+
 fn main_inner(args: &[String]) -> Result<(), Failure> {
-    if let Some(command) = args.first() {
-        check_arguments(command, &args[1..])?;
-    }
-    match args.first().map(String::as_str) {
-        Some("presets") => out(preset_names().join("\n")),
-        Some("preset") => {
-            let name = args.get(1).ok_or_else(|| {
-                format!("preset needs a NAME, one of: {}", preset_names().join(", "))
-            })?;
-            let s = preset(name).ok_or_else(|| {
-                format!(
-                    "no preset named {name:?}; the presets are: {}",
-                    preset_names().join(", ")
-                )
-            })?;
+    let Some(command) = args.first() else {
+        return Err(USAGE.into());
+    };
+    let rest = &args[1..];
+    let pos = check_arguments(command, rest)?;
+    match command.as_str() {
+        "presets" => out(preset_names().join("\n")),
+        "preset" => {
+            let names = preset_names().join(", ");
+            let name = needed(&pos, 0, &format!("preset needs a NAME, one of: {names}"))?;
+            let s = preset(name)
+                .ok_or_else(|| format!("no preset named {name:?}; the presets are: {names}"))?;
             out(s.to_json())
         }
-        Some("check") => {
-            let file = args
-                .get(1)
-                .ok_or_else(|| format!("check needs a scenario FILE\n\n{USAGE}"))?;
+        "check" => {
+            let file = needed(&pos, 0, "check needs a scenario FILE")?;
             let s = load(file)?;
             warnings(&s);
             let plural = |n: usize, one: &str, many: &str| {
@@ -607,54 +772,47 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
                 plural(s.total_masses(), "lumped mass", "lumped masses")
             ))
         }
-        Some("static") => {
-            let file = args
-                .get(1)
-                .ok_or_else(|| format!("static needs a scenario FILE\n\n{USAGE}"))?;
-            let s = load(file)?;
+        "static" => {
+            let s = load(needed(&pos, 0, "static needs a scenario FILE")?)?;
             let report = static_report(&s).map_err(|e| e.to_string())?;
             out(to_json(&report))
         }
-        Some("run") => run(&args[1..]),
-        Some("sweep") => sweep(&args[1..]),
-        Some("restoring") => restoring(&args[1..]),
-        Some("compare") => compare(&args[1..]),
-        Some("export") => {
-            let file = args
-                .get(1)
-                .ok_or_else(|| format!("export needs a scenario FILE\n\n{USAGE}"))?;
-            let s = load(file)?;
+        "run" => run(&pos, rest),
+        "sweep" => sweep(&pos, rest),
+        "restoring" => restoring(&pos, rest),
+        "compare" => compare(&pos, rest),
+        "export" => {
+            let s = load(needed(&pos, 0, "export needs a scenario FILE")?)?;
             let r = static_report(&s).map_err(|e| e.to_string())?;
             let text = moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]);
             out(text.trim_end_matches('\n'))
         }
-        Some("import") => {
-            let file = args
-                .get(1)
-                .ok_or_else(|| format!("import needs a MoorDyn input file\n\n{USAGE}"))?;
-            let text = read_input(file)?;
-            let base = match option(&args[1..], "--onto")? {
-                Some(onto) => load(onto)?,
-                None => preset("report-test").expect("preset exists"),
-            };
-            let pose = static_report(&base)
-                .map(|r| [r.body.x, r.body.z])
-                .unwrap_or([
-                    base.buoy.position.x,
-                    base.buoy.position.z.unwrap_or(base.environment.depth),
-                ]);
-            let (s, warnings) =
-                moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
-            for w in warnings {
-                note(format!("warning: {file}: {w}"));
-            }
-            out(s.to_json())
-        }
-        Some("excursion") => excursion(&args[1..]),
-        Some("help" | "--help" | "-h") => out(USAGE),
-        Some(other) => Err(format!("unknown command {other:?}\n\n{USAGE}").into()),
-        None => Err(USAGE.into()),
+        "import" => import(&pos, rest),
+        "excursion" => excursion(&pos, rest),
+        "help" | "--help" | "-h" => out(USAGE),
+        other => Err(format!("unknown command {other:?}\n\n{USAGE}").into()),
     }
+}
+
+fn import(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "import needs a MoorDyn input file")?;
+    let text = read_input(file)?;
+    let base = match option(args, "--onto")? {
+        Some(onto) => load(onto)?,
+        None => preset("report-test").expect("preset exists"),
+    };
+    let pose = static_report(&base)
+        .map(|r| [r.body.x, r.body.z])
+        .unwrap_or([
+            base.buoy.position.x,
+            base.buoy.position.z.unwrap_or(base.environment.depth),
+        ]);
+    let (s, warnings) =
+        moorlab::moordyn::import(&text, &base, pose).map_err(|e| format!("{file}: {e}"))?;
+    for w in warnings {
+        note(format!("warning: {file}: {w}"));
+    }
+    out(s.to_json())
 }
 
 fn main() -> ExitCode {
