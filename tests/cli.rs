@@ -61,7 +61,11 @@ fn check_lists_every_problem_and_fails() {
         "{err}"
     );
     assert!(err.contains("lines[0].masses = 0"), "{err}");
-    assert!(err.contains("buoy.mass = 0: must be > 0 kg"), "{err}");
+    assert!(err.contains("buoy.mass = 0: must be >= 1e-100 kg"), "{err}");
+    assert!(
+        !err.contains("added_mass"),
+        "a bad mass is not blamed on added mass: {err}"
+    );
     let garbage = moorlab(&["check", "-"], Some("{not json"));
     assert_eq!(garbage.status.code(), Some(1));
     assert!(text(&garbage.stderr).contains("not a valid scenario file"));

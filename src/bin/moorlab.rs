@@ -342,7 +342,7 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         let stdout = std::io::stdout();
         results
             .write_csv(stdout.lock())
-            .map_err(|e| csv_failure("the CSV", e))?;
+            .map_err(|e| csv_failure("to standard output", e))?;
     }
     if summary {
         let (steps, rhs) = sim.work();

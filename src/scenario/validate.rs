@@ -9,6 +9,11 @@ use super::{Buoy, CurrentKind, MotionKind, Scenario, WaveKind, FORMAT_VERSION};
 pub const MAX_LINES: usize = 16;
 /// Largest number of lumped masses on one line.
 pub const MAX_MASSES_PER_LINE: usize = 1000;
+/// The least buoy mass (kg) and moment of inertia (kg·m²): numbers, not
+/// physics, so that no inverse or determinant of them overflows.
+pub const MIN_BODY_INERTIA: f64 = 1e-100;
+/// The heaviest buoy (kg).
+pub const MAX_BUOY_MASS: f64 = 1e10;
 /// Largest number of lumped masses over all lines.
 pub const MAX_TOTAL_MASSES: usize = 4000;
 /// Largest simulated duration (s).
@@ -64,9 +69,13 @@ struct Checker {
     problems: Vec<Problem>,
 }
 
+/// A number as the user would write it: plain, or in exponent form when
+/// far from 1 (5e-324, not 324 digits).
 fn show(v: f64) -> String {
     if v.is_nan() {
         "NaN".into()
+    } else if v != 0.0 && v.is_finite() && !(1e-6..1e15).contains(&v.abs()) {
+        format!("{v:e}")
     } else {
         format!("{v}")
     }
@@ -256,9 +265,18 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     let b = &s.buoy;
     c.range("buoy.diameter", b.diameter, 0.01, false, 1000.0, "m");
     c.range("buoy.height", b.height, 0.01, false, 1000.0, "m");
-    c.positive("buoy.mass", b.mass, 1e10, "kg");
+    // The floors keep 1/mass and the mass block's determinant in range:
+    // any lighter buoy is as good as massless, and must say so.
+    c.range(
+        "buoy.mass",
+        b.mass,
+        MIN_BODY_INERTIA,
+        false,
+        MAX_BUOY_MASS,
+        "kg",
+    );
     if let Some(i) = b.inertia {
-        c.positive("buoy.inertia", i, 1e15, "kg·m²");
+        c.range("buoy.inertia", i, MIN_BODY_INERTIA, false, 1e15, "kg·m²");
     }
     if let Some(gk) = b.gk {
         if b.height.is_finite() {
@@ -500,7 +518,9 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
 /// nor underflows for any valid mass.
 fn added_mass_is_physical(c: &mut Checker, b: &Buoy) {
     let a = b.added_mass;
-    if !a.iter().flatten().all(|v| v.is_finite()) || !b.mass.is_finite() {
+    // An invalid mass is reported on its own.
+    let mass_valid = (MIN_BODY_INERTIA..=MAX_BUOY_MASS).contains(&b.mass);
+    if !a.iter().flatten().all(|v| v.is_finite()) || !mass_valid {
         return;
     }
     let off = 0.5 * (a[0][1] + a[1][0]);
