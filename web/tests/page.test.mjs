@@ -207,7 +207,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.equal(await page.getAttribute("#f-environment-depth", "aria-invalid"), "true");
       assert.ok(await page.isDisabled("#apply"));
       await page.fill("#f-buoy-mass", "-5");
-      assert.match(await page.textContent("#f-buoy-mass-err"), /must be > 0 kg/);
+      assert.match(await page.textContent("#f-buoy-mass-err"), /must be >= 1e-100 kg/);
       await page.waitForTimeout(500);
       assert.ok((await page.evaluate(() => moorlab.lab.time())) > t0, "the last good scenario keeps running");
       await page.fill("#f-environment-depth", "50");
@@ -345,7 +345,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.fill("#f-environment-depth", "55");
       await page.setInputFiles("#load", { name: "broken.json", mimeType: "application/json", buffer: Buffer.from('{"buoy": {"mass": -1}}') });
       await page.waitForFunction(() => !document.querySelector("#message").hidden);
-      assert.match(await page.textContent("#message"), /broken\.json was not loaded: buoy\.mass = -1: must be > 0 kg/);
+      assert.match(await page.textContent("#message"), /broken\.json was not loaded: buoy\.mass = -1: must be >= 1e-100 kg/);
       assert.equal(await page.inputValue("#f-environment-depth"), "55", "the bad file changed nothing");
       await page.goto(base);
       await page.waitForFunction(() => window.moorlab?.lab);
