@@ -67,6 +67,8 @@ pub struct Component {
     pub phase: f64,
     /// `1/(1 − e^(−2kd))`, as in the Stokes wave: finite in any depth.
     inv_den: f64,
+    /// `e^(−2kd)`.
+    exp_2kd: f64,
 }
 
 /// A realised irregular sea.
@@ -116,6 +118,7 @@ impl IrregularSea {
                     k,
                     phase,
                     inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
+                    exp_2kd: (-2.0 * k * depth).exp(),
                 }
             })
             .collect();
@@ -160,28 +163,38 @@ impl IrregularSea {
     /// The field at `(x, z)` and time `t`, `None` above the surface: the
     /// phases are evaluated once for both.
     pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
-        let (trig, n) = self.trig(x, t);
-        let surface = self.surface_from(t, trig[..n].iter().copied());
-        (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, &trig[..n]))
+        self.with_trig(x, t, |trig| {
+            let surface = self.surface_from(t, trig.iter().copied());
+            (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, trig))
+        })
     }
 
     /// The field at `(x, z)`, or at the surface above `x` where `z` lies above
     /// it, and the surface's height above the seabed.
     pub fn clamped_field(&self, x: f64, z: f64, t: f64) -> (WaveField, f64) {
-        let (trig, n) = self.trig(x, t);
-        let surface = self.surface_from(t, trig[..n].iter().copied());
-        let top = self.depth + surface.0;
-        (self.field_with(t, z.min(top), surface, &trig[..n]), top)
+        self.with_trig(x, t, |trig| {
+            let surface = self.surface_from(t, trig.iter().copied());
+            let top = self.depth + surface.0;
+            (self.field_with(t, z.min(top), surface, trig), top)
+        })
     }
 
-    /// Every component's (sin ψ, cos ψ) at `(x, t)`, and how many there are.
-    fn trig(&self, x: f64, t: f64) -> ([(f64, f64); MAX_COMPONENTS], usize) {
-        let mut trig = [(0.0, 0.0); MAX_COMPONENTS];
-        let n = self.components.len().min(MAX_COMPONENTS);
-        for (slot, c) in trig.iter_mut().zip(&self.components) {
-            *slot = (self.direction * c.k * x - c.omega * t + c.phase).sin_cos();
+    /// Calls `f` with every component's (sin ψ, cos ψ) at `(x, t)`, held in a
+    /// buffer of this thread's that is reused (not cleared) from call to call.
+    fn with_trig<R>(&self, x: f64, t: f64, f: impl FnOnce(&[(f64, f64)]) -> R) -> R {
+        thread_local! {
+            static TRIG: std::cell::RefCell<Vec<(f64, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
         }
-        (trig, n)
+        TRIG.with(|cell| {
+            let mut trig = cell.borrow_mut();
+            trig.clear();
+            trig.extend(
+                self.components
+                    .iter()
+                    .map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()),
+            );
+            f(&trig)
+        })
     }
 
     /// Velocity and its derivatives at height `z` above the seabed, where
@@ -210,9 +223,10 @@ impl IrregularSea {
         let (mut u_t, mut u_x, mut w_t, mut w_x) = (0.0, 0.0, 0.0, 0.0);
         for (c, &(sn, cs)) in self.components.iter().zip(trig) {
             let (k, om) = (c.k, c.omega);
-            // cosh(ks)/sinh(kd) and sinh(ks)/sinh(kd) from exponentials ≤ 1.
+            // cosh(ks)/sinh(kd) and sinh(ks)/sinh(kd) from exponentials ≤ 1;
+            // e^(−k(s+d)) = e^(−2kd) / e^(k(s−d)), one exponential fewer.
             let ep = (k * (s - d)).exp();
-            let em = (-k * (s + d)).exp();
+            let em = if ep > 0.0 { c.exp_2kd / ep } else { 0.0 };
             let ch = (ep + em) * c.inv_den;
             let sh = (ep - em) * c.inv_den;
             let aw = c.amplitude * om;
