@@ -6,9 +6,11 @@ each at its best honest setting, run by bench/compare.sh:
    against 0.25 ms), Moorlab with Dormand-Prince at 1e-9.
 2. MoorDyn's cheapest setting within 0.3% of its own converged steady max
    and min tension: every scheme it offers that suits (Euler, Heun, RK2,
-   RK4, AB3, AB4), each at its largest step that reaches that accuracy
-   (trying 10, 7.5, 5, 4, 2.5, 2, 1 ms), with coupling steps of 10 and 50
-   ms; its output file off; the fastest of these, timed once each here.
+   RK4, AB3, AB4), each at its largest time step dtM that reaches that
+   accuracy (from the coupling step down to 1 ms; accuracy is not monotone
+   in dtM: RK2 is within 0.1% at 7.5 ms and 0.45% off at 5 ms), with
+   coupling steps of 10, 20 and 50 ms; its output file off; the fastest of
+   these, timed once each here.
 3. Five rounds, interleaved: MoorDyn at that setting, then Moorlab's
    default (what a user gets), then Moorlab's Rosenbrock-W at 1e-4 and
    1e-3; each timed over its stepping loop only (initialisation apart).
@@ -55,16 +57,17 @@ def main():
     print(f"==> MoorDyn's cheapest setting within {100*TOLERANCE:.1f}% of its converged tensions", flush=True)
     found = []
     for scheme in ["Euler", "Heun", "RK2", "RK4", "AB3", "AB4"]:
-        for coupling in [0.01, 0.05]:
-            for dt in [0.01, 0.0075, 0.005, 0.004, 0.0025, 0.002, 0.001]:
+        for coupling in [0.01, 0.02, 0.05]:
+            for dt in [0.05, 0.025, 0.02, 0.01, 0.0075, 0.005, 0.004, 0.003, 0.0025, 0.002, 0.0015, 0.001]:
                 if dt > coupling:
                     continue
                 r = md.run(scheme, dt, coupling)
                 e = error(r, md_ref)
                 if e <= TOLERANCE:
+                    wall = statistics.median([r[0]] + [md.run(scheme, dt, coupling)[0] for _ in range(2)])
                     print(f"  {scheme:5} dtM {1e3*dt:5.2f} ms, coupling {1e3*coupling:3.0f} ms: "
-                          f"{r[0]:.3f} s, error {100*e:.3f}%")
-                    found.append((r[0], scheme, dt, coupling))
+                          f"{wall:.3f} s (median of 3), error {100*e:.3f}%")
+                    found.append((wall, scheme, dt, coupling))
                     break
             else:
                 print(f"  {scheme:5} coupling {1e3*coupling:3.0f} ms: none within {100*TOLERANCE:.1f}% down to 1 ms")

@@ -9,23 +9,45 @@ cd "$(dirname "$0")/.."
 VENV=bench/.venv
 . scripts/moordyn-venv.sh
 ensure_moordyn
-echo "==> building Moorlab's side (cargo build --release --example heave_line)"
-cargo build --release --quiet --example heave_line
+echo "==> building Moorlab's side (cargo build --release --example heave_line --bin moorlab)"
+cargo build --release --quiet --example heave_line --bin moorlab
 ML=target/release/examples/heave_line
 echo "==> MoorDyn and Moorlab, each at its best honest setting (bench/compare.py)"
 (cd bench && "../$VENV/bin/python" compare.py)
 echo
-echo "==> Moorlab's cost against the size of the mooring, 20 s simulated"
+echo "==> an irregular sea's cost: jonswap-sea (64 components) against the same mooring in a regular wave"
+"$VENV/bin/python" - target/release/moorlab <<'PY'
+import json, subprocess, sys
+ml = sys.argv[1]
+sea = json.loads(subprocess.run([ml, "preset", "jonswap-sea"], capture_output=True, text=True, check=True).stdout)
+sea["solver"]["duration"] = 30.0
+regular = json.loads(json.dumps(sea))
+regular["waves"].update(kind="stokes2", height=sea["waves"]["significant_height"], period=sea["waves"]["peak_period"])
+def per_rhs(s):
+    runs = []
+    for _ in range(5):
+        out = subprocess.run([ml, "run", "-", "--summary", "--quiet"], input=json.dumps(s), capture_output=True, text=True, check=True)
+        r = json.loads(out.stdout)
+        runs.append(1e6 * r["wall_seconds"] / r["rhs_evaluations"])
+    return sorted(runs)[2]
+a, b = per_rhs(sea), per_rhs(regular)
+print(f"µs per right-hand side (median of 5, 30 s simulated): irregular {a:.2f}, regular (Stokes, H = Hs, T = Tp) {b:.2f}: {a / b:.1f}x")
+PY
+echo
+echo "==> Moorlab's cost against the size of the mooring (default integrator, then Rosenbrock-W 1e-4)"
 scaling=()
-for n in 10 20 50 100 200 400; do scaling+=("$("$ML" 1 "$n" 1 20)"); done
-for nl in 1 2 4 8; do scaling+=("$("$ML" 1 100 "$nl" 20)"); done
-for n in 10 20 50 100 200 400; do scaling+=("$("$ML" 1 "$n" 1 20 rosenbrock 0.0001)"); done
-for nl in 1 2 4 8; do scaling+=("$("$ML" 1 100 "$nl" 20 rosenbrock 0.0001)"); done
+for integrator in "" "rosenbrock 0.0001"; do
+  for n in 10 20 50 100 200 400 1000; do
+    d=20; [ "$n" -ge 400 ] && d=5
+    scaling+=("$("$ML" 1 "$n" 1 "$d" $integrator)")
+  done
+  for nl in 1 2 4 8 16; do scaling+=("$("$ML" 1 100 "$nl" 20 $integrator)"); done
+done
 python3 - "${scaling[@]}" <<'PY'
 import json, sys
-print(f"{'integrator':>16}{'lines':>6}{'masses/line':>12}{'total':>7}{'steps':>9}{'wall (s)':>10}{'ms per sim s':>14}{'µs per sim s per mass':>23}")
+print(f"{'integrator':>16}{'lines':>6}{'masses/line':>12}{'total':>7}{'sim (s)':>8}{'steps':>9}{'wall (s)':>10}{'ms per sim s':>14}{'µs per sim s per mass':>23}")
 for row in map(json.loads, sys.argv[1:]):
     total = row['lines'] * row['masses_per_line']
     per_s = 1e3 * row['wall_seconds'] / row['simulated_seconds']
-    print(f"{row['integrator'] + ' ' + format(row['tolerance'], '.0e'):>16}{row['lines']:6}{row['masses_per_line']:12}{total:7}{row['steps']:9}{row['wall_seconds']:10.3f}{per_s:14.2f}{1e3*per_s/total:23.1f}")
+    print(f"{row['integrator'] + ' ' + format(row['tolerance'], '.0e'):>16}{row['lines']:6}{row['masses_per_line']:12}{total:7}{row['simulated_seconds']:8.0f}{row['steps']:9}{row['wall_seconds']:10.3f}{per_s:14.2f}{1e3*per_s/total:23.1f}")
 PY

@@ -72,14 +72,17 @@ def run(scheme, dt, coupling):
             t = 0.0
             tensions = []
             start = time.perf_counter()
-            for i in range(steps):
-                t_next = (i + 1) * coupling
-                z = z0 + AMPLITUDE * math.sin(omega * t_next)
-                vz = AMPLITUDE * omega * math.cos(omega * t_next)
-                moordyn.Step(system, [x, 0.0, z], [0.0, 0.0, vz], t, coupling)
-                t = t_next
-                if t > DURATION / 2 and (i + 1) % every == 0:
-                    tensions.append(moordyn.GetLineFairTen(line))
+            try:
+                for i in range(steps):
+                    t_next = (i + 1) * coupling
+                    z = z0 + AMPLITUDE * math.sin(omega * t_next)
+                    vz = AMPLITUDE * omega * math.cos(omega * t_next)
+                    moordyn.Step(system, [x, 0.0, z], [0.0, 0.0, vz], t, coupling)
+                    t = t_next
+                    if t > DURATION / 2 and (i + 1) % every == 0:
+                        tensions.append(moordyn.GetLineFairTen(line))
+            except RuntimeError:  # unstable at this step: NaN in the nodes
+                tensions = [math.nan]
             wall = time.perf_counter() - start
             moordyn.Close(system)
         finally:

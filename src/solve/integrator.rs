@@ -4,7 +4,9 @@
 //! accepted step, never past a given time. [`DormandPrince`] is the adaptive
 //! explicit Runge–Kutta 5(4) pair the report used through MATLAB's ode45,
 //! with the error per component scaled by `atol + rtol·|x|` and a PI step
-//! controller (Hairer, Nørsett & Wanner, "Solving ODEs I", §II.4).
+//! controller ([`StepController`], shared with the Rosenbrock–W method).
+
+use super::controller::StepController;
 
 /// A system of first-order ODEs.
 pub trait OdeSystem {
@@ -140,7 +142,7 @@ pub struct DormandPrince {
     pub atol: f64,
     pub max_step: f64,
     h: f64,
-    err_old: f64,
+    control: StepController,
     k: [Vec<f64>; 7],
     stage: Vec<f64>,
     fsal_valid: bool,
@@ -154,7 +156,7 @@ impl DormandPrince {
             atol,
             max_step,
             h: (1e-3f64).min(max_step),
-            err_old: 1e-4,
+            control: StepController::dormand_prince(),
             k: std::array::from_fn(|_| vec![0.0; dim]),
             stage: vec![0.0; dim],
             fsal_valid: false,
@@ -180,9 +182,6 @@ impl Integrator for DormandPrince {
                 return Err(IntegratorError::NonFinite { t: *t });
             }
         }
-        const SAFETY: f64 = 0.9;
-        const BETA: f64 = 0.04;
-        const EXPO: f64 = 0.2 - BETA * 0.75;
         loop {
             let Some((h, last)) = next_step(self.h, self.max_step, t, t_stop)? else {
                 return Ok(());
@@ -212,17 +211,14 @@ impl Integrator for DormandPrince {
             let err = (sum / n as f64).sqrt();
             if !err.is_finite() {
                 self.counts.rejected += 1;
-                self.h = h * 0.1;
+                self.h = self.control.rejected(h, err);
                 if self.h < 1e-12 * t.abs().max(1.0) {
                     return Err(IntegratorError::NonFinite { t: *t });
                 }
                 continue;
             }
-            let fac11 = err.powf(EXPO);
             if err <= 1.0 {
-                let fac = (fac11 / self.err_old.powf(BETA) / SAFETY).clamp(0.2, 10.0);
-                let h_new = (h / fac).min(self.max_step);
-                self.err_old = err.max(1e-4);
+                let h_new = self.control.accepted(h, err).min(self.max_step);
                 x.copy_from_slice(&self.stage);
                 self.k.swap(0, 6);
                 *t = if last { t_stop } else { *t + h };
@@ -232,7 +228,7 @@ impl Integrator for DormandPrince {
                 return Ok(());
             }
             self.counts.rejected += 1;
-            self.h = h / (fac11 / SAFETY).min(5.0);
+            self.h = self.control.rejected(h, err);
         }
     }
 

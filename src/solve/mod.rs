@@ -1,8 +1,10 @@
 //! Solvers: time integration ([`integrator`]: the interface and
-//! Dormand–Prince; [`rosenbrock`]: linearly implicit ROS2), static equilibrium
-//! ([`statics`]), and the structured Jacobians both use ([`blocks`]).
+//! Dormand–Prince; [`rosenbrock`]: linearly implicit ROS34PW2; their shared
+//! step-size control, [`controller`]), static equilibrium ([`statics`]), and
+//! the structured Jacobians both use ([`blocks`]).
 
 pub mod blocks;
+pub mod controller;
 pub mod integrator;
 pub mod rosenbrock;
 pub mod statics;

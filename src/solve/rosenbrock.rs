@@ -30,6 +30,7 @@
 use nalgebra::Matrix3;
 
 use super::blocks::{BlockMatrix, SolveWork};
+use super::controller::StepController;
 use super::integrator::{next_step, Integrator, IntegratorError, OdeSystem, StepCounts};
 use crate::physics::System;
 
@@ -77,6 +78,7 @@ pub struct RosenbrockW {
     pub atol: f64,
     pub max_step: f64,
     h: f64,
+    control: StepController,
     counts: StepCounts,
     /// What the springs and dampers leave of K and C at the last rebuild
     /// (drag, added mass, seabed, the body), and their own share now.
@@ -175,6 +177,7 @@ impl RosenbrockW {
             atol,
             max_step,
             h: (1e-3f64).min(max_step),
+            control: StepController::rosenbrock(),
             counts: StepCounts::default(),
             rest_k: None,
             rest_c: None,
@@ -497,19 +500,13 @@ impl Integrator for RosenbrockW {
                 self.counts.accepted += 1;
                 self.since_jacobian += 1;
                 self.rejected_in_a_row = 0;
-                let fac = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0);
-                let h_new = (h * fac).min(self.max_step);
+                let h_new = self.control.accepted(h, err).min(self.max_step);
                 self.h = if last { h_new.max(self.h) } else { h_new };
                 return Ok(());
             }
             self.counts.rejected += 1;
             self.rejected_in_a_row += 1;
-            let fac = if err.is_finite() {
-                (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
-            } else {
-                0.1
-            };
-            self.h = h * fac;
+            self.h = self.control.rejected(h, err);
         }
     }
 
