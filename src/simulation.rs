@@ -63,7 +63,7 @@ pub struct Frame {
 pub struct Simulation {
     pub scenario: Scenario,
     system: System,
-    integrator: Box<dyn Integrator>,
+    integrator: Box<dyn Integrator<System>>,
     t: f64,
     x: Vec<f64>,
     next_output: usize,
@@ -159,7 +159,7 @@ impl Simulation {
             }
         };
         let sv = &scenario.solver;
-        let integrator: Box<dyn Integrator> = match sv.integrator {
+        let integrator: Box<dyn Integrator<System>> = match sv.integrator {
             IntegratorKind::Dopri5 => Box::new(DormandPrince::new(
                 2 * m,
                 sv.rtol,

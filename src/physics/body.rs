@@ -5,7 +5,7 @@
 //! translational added mass [A] and the added rotational inertia join the
 //! body's mass block. A body may instead follow a prescribed motion.
 
-use nalgebra::{Matrix2, Vector2, Vector3};
+use nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
 
 use super::fluid::Sea;
 use crate::scenario;
@@ -54,6 +54,29 @@ pub struct BodyModel {
     /// Inverse of the translational mass block M0 I + [A].
     pub inverse_mass: Matrix2<f64>,
     pub prescribed: Option<PrescribedMotion>,
+}
+
+/// How a point P0 = G + R(θ) p fixed on the body moves with the body's
+/// coordinates (x, z, θ): the derivatives a Jacobian of the generalised
+/// forces needs (MODEL.md, "Kane's equations").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AttachmentJacobian {
+    /// ∂P0/∂(x, z, θ) = [I | ∂P0/∂θ]: P0's partial velocities, as a 2×3 matrix.
+    pub partial_velocities: SMatrix<f64, 2, 3>,
+    /// The lever arm P0 − G.
+    pub arm: Vector2<f64>,
+}
+
+impl AttachmentJacobian {
+    /// ∂²P0/∂θ² = −(P0 − G): how the partial velocity ∂P0/∂θ turns.
+    pub fn second_theta_derivative(&self) -> Vector2<f64> {
+        -self.arm
+    }
+
+    /// ∂v_P0/∂θ = −(P0 − G) θ̇: P0's velocity turning with the body.
+    pub fn velocity_theta_derivative(&self, theta_rate: f64) -> Vector2<f64> {
+        -self.arm * theta_rate
+    }
 }
 
 /// The body's own loads at one instant (lines excluded).
@@ -119,6 +142,16 @@ impl BodyModel {
         let pos = Vector2::new(q.x + p.x * c - p.y * s, q.y + p.x * s + p.y * c);
         let dtheta = Vector2::new(-p.x * s - p.y * c, p.x * c - p.y * s);
         (pos, dtheta)
+    }
+
+    /// The Kane terms of a body-frame point `p` that a Jacobian needs, with
+    /// G at `q`: see [`AttachmentJacobian`].
+    pub fn attachment_jacobian(q: &Vector3<f64>, p: &Vector2<f64>) -> AttachmentJacobian {
+        let (pos, dtheta) = Self::point(q, p);
+        AttachmentJacobian {
+            partial_velocities: SMatrix::<f64, 2, 3>::new(1.0, 0.0, dtheta.x, 0.0, 1.0, dtheta.y),
+            arm: pos - Vector2::new(q.x, q.y),
+        }
     }
 
     /// The lowest point of the hull (its four corners in the plane) with G

@@ -206,9 +206,9 @@ impl BlockMatrix {
                     }
                 }
                 if j == 1 {
-                    // P0 moves with the body: ∂P0/∂(x, z, θ) = [I | ∂P0/∂θ].
-                    let (p0, dp0) = BodyModel::point(&pose, &line.attachment);
-                    let jp = SMatrix::<f64, 2, 3>::new(1.0, 0.0, dp0.x, 0.0, 1.0, dp0.y);
+                    // P0 moves with the body (the Kane terms, from the physics).
+                    let p0 = BodyModel::attachment_jacobian(&pose, &line.attachment);
+                    let jp = p0.partial_velocities;
                     for (m, lb, s) in [
                         (&mut self.body, &mut *kb, s),
                         (&mut damping.body, &mut *cb, d),
@@ -219,11 +219,10 @@ impl BlockMatrix {
                         }
                         *m -= jp.transpose() * s * jp;
                     }
-                    // Q_θ = F·∂P0/∂θ with ∂²P0/∂θ² = −(P0 − G); and P0's
-                    // velocity turns with the body: ∂v_P0/∂θ = −(P0 − G) θ̇.
-                    let arm = p0 - Vector2::new(pose.x, pose.y);
-                    let turn = d * (-arm * sys.body_velocity(t, x).z);
-                    self.body[(2, 2)] -= axial_force.dot(&arm);
+                    // Q_θ = F·∂P0/∂θ, whose θ-derivative holds ∂²P0/∂θ²; and
+                    // P0's velocity turns with the body.
+                    let turn = d * p0.velocity_theta_derivative(sys.body_velocity(t, x).z);
+                    self.body[(2, 2)] += axial_force.dot(&p0.second_theta_derivative());
                     if n >= 1 {
                         kb.from_body.set_column(2, &(kb.from_body.column(2) + turn));
                     }

@@ -12,19 +12,11 @@ use super::controller::StepController;
 pub trait OdeSystem {
     /// `dx = f(t, x)`.
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
-    /// The coupled system behind `f`, for integrators that use its structure.
-    fn as_system(&mut self) -> Option<&mut crate::physics::System> {
-        None
-    }
 }
 
 impl OdeSystem for crate::physics::System {
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         crate::physics::System::derivatives(self, t, x, dx)
-    }
-
-    fn as_system(&mut self) -> Option<&mut crate::physics::System> {
-        Some(self)
     }
 }
 
@@ -44,16 +36,8 @@ pub struct StepCounts {
     pub rejected: u64,
 }
 
-/// One accepted step at a time.
-pub trait Integrator {
-    /// Advances `x` from `*t` by one accepted step, never beyond `t_stop`.
-    fn step(
-        &mut self,
-        sys: &mut dyn OdeSystem,
-        t: &mut f64,
-        x: &mut [f64],
-        t_stop: f64,
-    ) -> Result<(), IntegratorError>;
+/// What every integrator keeps and reports, whatever system it steps.
+pub trait Stepper {
     /// Forget any derivative cached from the last step (after the state was
     /// changed from outside).
     fn reset(&mut self);
@@ -66,6 +50,21 @@ pub trait Integrator {
     fn strides_outputs(&self) -> bool {
         false
     }
+}
+
+/// One accepted step at a time, of a system of type `S`: an explicit
+/// scheme takes any [`OdeSystem`]; the implicit one needs the coupled
+/// [`crate::physics::System`] itself, for its mass matrix and Jacobian
+/// blocks, and says so in its type.
+pub trait Integrator<S: ?Sized>: Stepper {
+    /// Advances `x` from `*t` by one accepted step, never beyond `t_stop`.
+    fn step(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        x: &mut [f64],
+        t_stop: f64,
+    ) -> Result<(), IntegratorError>;
 }
 
 /// The step to try from `*t`: `h` capped by `max_step` and cut to land on
@@ -165,10 +164,10 @@ impl DormandPrince {
     }
 }
 
-impl Integrator for DormandPrince {
+impl<S: OdeSystem + ?Sized> Integrator<S> for DormandPrince {
     fn step(
         &mut self,
-        sys: &mut dyn OdeSystem,
+        sys: &mut S,
         t: &mut f64,
         x: &mut [f64],
         t_stop: f64,
@@ -231,7 +230,9 @@ impl Integrator for DormandPrince {
             self.h = self.control.rejected(h, err);
         }
     }
+}
 
+impl Stepper for DormandPrince {
     fn reset(&mut self) {
         self.fsal_valid = false;
     }

@@ -9,6 +9,6 @@ pub mod integrator;
 pub mod rosenbrock;
 pub mod statics;
 
-pub use integrator::{DormandPrince, Integrator, IntegratorError, OdeSystem, StepCounts};
+pub use integrator::{DormandPrince, Integrator, IntegratorError, OdeSystem, StepCounts, Stepper};
 pub use rosenbrock::RosenbrockW;
 pub use statics::{initial_guess, solve_static, StaticError, StaticOptions, StaticSolution};

@@ -31,7 +31,7 @@ use nalgebra::Matrix3;
 
 use super::blocks::{BlockMatrix, SolveWork};
 use super::controller::StepController;
-use super::integrator::{next_step, Integrator, IntegratorError, OdeSystem, StepCounts};
+use super::integrator::{next_step, Integrator, IntegratorError, StepCounts, Stepper};
 use crate::physics::System;
 
 // The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2), with the
@@ -384,17 +384,14 @@ impl RosenbrockW {
     }
 }
 
-impl Integrator for RosenbrockW {
+impl Integrator<System> for RosenbrockW {
     fn step(
         &mut self,
-        ode: &mut dyn OdeSystem,
+        sys: &mut System,
         t: &mut f64,
         x: &mut [f64],
         t_stop: f64,
     ) -> Result<(), IntegratorError> {
-        let sys = ode
-            .as_system()
-            .expect("the Rosenbrock–W integrator needs the coupled system's structure");
         let n = x.len();
         let prescribed = sys.body_is_prescribed();
         loop {
@@ -509,7 +506,9 @@ impl Integrator for RosenbrockW {
             self.h = self.control.rejected(h, err);
         }
     }
+}
 
+impl Stepper for RosenbrockW {
     fn reset(&mut self) {
         self.since_jacobian = usize::MAX;
     }
