@@ -88,7 +88,7 @@ impl Sweep {
             value,
             message,
         };
-        let s: Scenario = serde_json::from_value(json).map_err(|e| case_err(e.to_string()))?;
+        let s = crate::scenario::parse::from_value(json).map_err(case_err)?;
         s.validate()
             .map_err(|p| case_err(ScenarioError::Invalid(p).to_string()))?;
         Ok(s)

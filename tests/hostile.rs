@@ -245,7 +245,7 @@ fn json_that_is_not_the_format_is_refused_by_field() {
         ),
         (
             r#"{"buoy":{"added_mass":[[0,0],[-1e10,0]]}}"#,
-            "buoy.added_mass = [[0.0, 0.0], [-10000000000.0, 0.0]]: must be symmetric",
+            "buoy.added_mass[1][0] = -10000000000: must equal buoy.added_mass[0][1] = 0 kg: the added-mass matrix is symmetric",
         ),
         (
             r#"{"buoy":{"added_mass":[[-1e10,0],[0,0]]}}"#,

@@ -6,7 +6,7 @@
 //! [`Scenario::validate`] reports every problem at once with its field path.
 //! The field-by-field reference is in the README.
 
-mod parse;
+pub(crate) mod parse;
 mod presets;
 pub mod share;
 mod validate;

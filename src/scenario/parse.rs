@@ -11,40 +11,41 @@ use super::{CurrentPoint, Scenario};
 /// as some editors write, is skipped.
 pub fn parse(text: &str) -> Result<Scenario, String> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let value: Value = serde_json::from_str(text).map_err(|e| {
-        // A number out of range, say: the typed reading knows its field.
-        match typed(text) {
-            Err(TypedError {
-                path: Some(path),
-                what,
-            }) => format!("{path}: {what}"),
-            _ => syntax_error(&e),
+    // The JSON first, its errors (a number out of range, say) named by path.
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value: Value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        match named(&path) {
+            Some(path) if !inner.is_eof() => format!("{path}: {}", plain_words(&inner)),
+            _ => syntax_error(&inner),
         }
     })?;
+    de.end().map_err(|e| syntax_error(&e))?;
+    from_value(value)
+}
+
+/// A scenario from parsed JSON: its shape checked (objects where the format
+/// has fields), then its types, each error named by its field path. The
+/// one typed reading of a scenario (the sweep's cases use it too), so that
+/// the page's module holds one copy of it.
+pub fn from_value(value: Value) -> Result<Scenario, String> {
     if let Some(problem) = shape_problem(&value, &reference(), "") {
         return Err(problem);
     }
-    typed(text).map_err(|e| match e.path {
-        Some(path) => format!("{path}: {}", e.what),
-        None => e.what,
-    })
-}
-
-/// An error of the typed reading, and the field it is in (None: the top).
-struct TypedError {
-    path: Option<String>,
-    what: String,
-}
-
-fn typed(text: &str) -> Result<Scenario, TypedError> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
-        TypedError {
-            path: (!path.is_empty() && path != ".").then_some(path),
-            what: plain_words(e.inner()),
+        let what = plain_words(e.inner());
+        match named(&path) {
+            Some(path) => format!("{path}: {what}"),
+            None => what,
         }
     })
+}
+
+/// A field path, or None at the top.
+fn named(path: &str) -> Option<&str> {
+    (!path.is_empty() && path != ".").then_some(path)
 }
 
 /// A JSON syntax error, with where it is.

@@ -526,14 +526,17 @@ fn added_mass_is_physical(c: &mut Checker, b: &Buoy) {
     let off = 0.5 * (a[0][1] + a[1][0]);
     let scale = a.iter().flatten().fold(b.mass.abs(), |s, v| s.max(v.abs()));
     if (a[0][1] - a[1][0]).abs() > 1e-9 * scale {
-        c.push(
-            "buoy.added_mass",
-            format!("{a:?}"),
-            format!(
-                "must be symmetric: [0][1] = {} kg and [1][0] = {} kg differ",
-                a[0][1], a[1][0]
-            ),
-        );
+        // Beside each of the two entries, naming the other.
+        for ((i, j), (k, l)) in [((0, 1), (1, 0)), ((1, 0), (0, 1))] {
+            c.push(
+                format!("buoy.added_mass[{i}][{j}]"),
+                show(a[i][j]),
+                format!(
+                    "must equal buoy.added_mass[{k}][{l}] = {} kg: the added-mass matrix is symmetric",
+                    show(a[k][l])
+                ),
+            );
+        }
         return;
     }
     let (m00, m11) = (b.mass + a[0][0], b.mass + a[1][1]);
