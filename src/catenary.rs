@@ -1,4 +1,4 @@
-//! Closed-form catenaries (MODEL.md, "The report's figures"; report §5 and
+//! Closed-form catenaries (docs/model.md, "Closed forms the tests compare with"; report §5 and
 //! Appendix A).
 //!
 //! - [`ElasticCatenary`]: Irvine's elastic catenary of a fully suspended line,

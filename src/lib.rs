@@ -2,7 +2,7 @@
 //!
 //! The two-dimensional coupled dynamics of a floating cylindrical buoy (sway,
 //! heave, roll) and any number of lumped-mass mooring lines, after NRC report
-//! TR-2012-04 (Raman-Nair and Boileau, 2012), as specified in `MODEL.md`.
+//! TR-2012-04 (Raman-Nair and Boileau, 2012), as restated in `docs/model.md`.
 //! Priorities, in order: right (every force traced to the model, validated
 //! against closed forms), robust (bad input and divergence give messages,
 //! never garbage), fast (O(masses) per step), and portable (no browser types

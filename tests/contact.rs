@@ -1,4 +1,4 @@
-//! Tension-only segments and seabed contact behave as MODEL.md specifies
+//! Tension-only segments and seabed contact behave as docs/model.md specifies
 //! (forces 1 and 4): a slack segment carries nothing, a taut one pulls with
 //! EA/l times its elongation, and a mass below the seabed is pushed up with
 //! kE times its depth.

@@ -1,6 +1,6 @@
 //! A run that leaves physics stops at its last good state with a message
 //! naming the likely cause and what to change, and its results hold only
-//! finite numbers (MODEL.md is silent here; the brief: "a simulation that
+//! finite numbers (docs/model.md is silent here; the brief: "a simulation that
 //! diverges stops with a message, never with garbage").
 
 use moorlab::scenario::{preset, MotionKind, Pose, Scenario, StartKind};

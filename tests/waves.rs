@@ -1,4 +1,4 @@
-//! Stokes second-order kinematics against the textbook formulas (MODEL.md,
+//! Stokes second-order kinematics against the textbook formulas (docs/model.md,
 //! "Waves and current"), the dispersion relation, the material derivative
 //! against finite differences along a particle path, and no fluid above the
 //! instantaneous surface.
@@ -10,7 +10,7 @@ use moorlab::physics::waves::{wavenumber, StokesWave};
 
 const G: f64 = 9.81;
 
-/// The MODEL.md formulas, written out directly with cosh/sinh.
+/// The docs/model.md formulas, written out directly with cosh/sinh.
 fn stokes_reference(h: f64, k: f64, omega: f64, d: f64, x: f64, z: f64, t: f64) -> (f64, f64, f64) {
     let psi = k * x - omega * t;
     let s = z;

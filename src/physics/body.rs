@@ -1,4 +1,4 @@
-//! The floating cylinder B (MODEL.md, forces 8–11; report §3.1.1, 3.3.1, 3.4.1).
+//! The floating cylinder B (docs/model.md, "Body forces", 8–11; report §3.1.1, 3.3.1, 3.4.1).
 //!
 //! Gravity, buoyancy at the instantaneous draft, the restoring couple, heave
 //! and roll damping, Morison drag and fluid inertia, all acting at G; the
@@ -58,7 +58,7 @@ pub struct BodyModel {
 
 /// How a point P0 = G + R(θ) p fixed on the body moves with the body's
 /// coordinates (x, z, θ): the derivatives a Jacobian of the generalised
-/// forces needs (MODEL.md, "Kane's equations").
+/// forces needs (docs/model.md, "Kinematics").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AttachmentJacobian {
     /// ∂P0/∂(x, z, θ) = [I | ∂P0/∂θ]: P0's partial velocities, as a 2×3 matrix.
@@ -170,8 +170,8 @@ impl BodyModel {
         .fold(f64::INFINITY, f64::min)
     }
 
-    /// Metacentric height GM at draft `dk` (m): `KB + BM − KG` (MODEL.md,
-    /// force 8, option), with KB the middle of the wetted height and
+    /// Metacentric height GM at draft `dk` (m): `KB + BM − KG` (docs/model.md,
+    /// "Body forces", 8), with KB the middle of the wetted height and
     /// `BM = I_wp / V = D²/(16 · wetted height)` while the waterplane cuts
     /// the hull. Fully submerged there is no waterplane and GM = KB − KG
     /// (issue #10); BM fades out linearly over the last
@@ -259,7 +259,7 @@ mod tests {
     }
 
     /// Kinematics: the partial velocity v^P0_3 is the θ-derivative of P0's
-    /// position (the report's eq. 10 has a sign slip; MODEL.md).
+    /// position (the report's eq. 10 has a sign slip; docs/model.md).
     #[test]
     fn attachment_partial_velocity_matches_finite_difference() {
         let p = Vector2::new(1.7, -2.3);

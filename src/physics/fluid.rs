@@ -1,5 +1,5 @@
 //! The undisturbed fluid field: Stokes waves or an irregular sea, plus
-//! current (MODEL.md, "Waves and current"; report §3.4, eq. 44).
+//! current (docs/model.md, "Waves and current"; report §3.4, eq. 44).
 //!
 //! [`Sea::kinematics`] gives the fluid velocity and the material acceleration
 //! `aF = ∂U/∂t + (U·∇)U` at a point, current included in `U`, or `None`

@@ -1,4 +1,4 @@
-//! One lumped-mass mooring line (MODEL.md, forces 1–7; report §3.1.2–3.4.2).
+//! One lumped-mass mooring line (docs/model.md, "Line forces", 1–7; report §3.1.2–3.4.2).
 //!
 //! Points `P0..P(n+1)`: P0 on the body, P1..Pn the lumped masses, P(n+1) the
 //! far end. Segment `Sj` joins `P(j−1)` to `Pj`. [`LineModel::evaluate`] adds
@@ -7,7 +7,7 @@
 //! half of S1 that belongs to P0) and on the far end, and each mass block
 //! `mk I + ½(AS_k + AS_(k+1))`.
 //!
-//! Beyond MODEL.md (issue #10, as MoorDyn does): a segment that crosses the
+//! Beyond the report (docs/model.md, "Line forces"; issue #10, as MoorDyn does): a segment that crosses the
 //! instantaneous surface carries its fluid loads (forces 3, 5, 6) in
 //! proportion to its wetted fraction, its buoyancy shared between its ends
 //! by the lever rule ([`buoyancy_shares`]); and a segment's axial force

@@ -1,4 +1,4 @@
-//! The model of `MODEL.md`, one file per physical idea.
+//! The model of `docs/model.md`, one file per physical idea.
 //!
 //! - [`waves`]: Stokes second-order kinematics and the dispersion relation;
 //! - [`fluid`]: waves plus current, the material acceleration, the free surface;

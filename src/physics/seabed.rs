@@ -1,4 +1,4 @@
-//! The elastic seabed at z = 0 (MODEL.md, force 4; report eq. 21).
+//! The elastic seabed at z = 0 (docs/model.md, "Line forces", 4; report eq. 21).
 //!
 //! A lumped mass below the seabed is pushed up with `kE·|z|`. Beyond the
 //! report, and off by default: normal damping while penetrating, and Coulomb

@@ -1,7 +1,7 @@
 //! Irregular seas: a wave spectrum (JONSWAP or Pierson–Moskowitz, given by
 //! its significant height Hs and peak period Tp) realised as a sum of linear
 //! (Airy) components with seeded random phases — the same seed gives the
-//! same sea. Beyond the report, which has regular waves only (MODEL.md,
+//! same sea. Beyond the report, which has regular waves only (docs/model.md,
 //! "Waves and current", for the regular wave this generalises).
 //!
 //! Components: `N` frequencies, one drawn at random within each of `N`

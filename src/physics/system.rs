@@ -1,5 +1,5 @@
 //! The coupled system: state layout, generalised forces through Kane's
-//! partial velocities, and the block-diagonal mass matrix (MODEL.md,
+//! partial velocities, and the block-diagonal mass matrix (docs/model.md,
 //! "Kinematics" and "Equations of motion"; report §2.1, §4).
 //!
 //! State `x = [q, u]` with `q = (x_G, z_G, θ, line 1: x1, z1, …, xn, zn,

@@ -1,4 +1,4 @@
-//! Stokes second-order regular waves (MODEL.md, "Waves and current").
+//! Stokes second-order regular waves (docs/model.md, "Waves and current").
 //!
 //! Elevation, particle velocity and the analytic derivatives of the velocity
 //! field, from which [`crate::physics::fluid`] forms the material

@@ -96,7 +96,7 @@ impl Default for Environment {
     }
 }
 
-/// The elastic seabed at z = 0 (MODEL.md, force 4).
+/// The elastic seabed at z = 0 (docs/model.md, "Line forces", 4).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Seabed {

@@ -1,4 +1,4 @@
-//! The structure of the system's Jacobians (MODEL.md, "Equations of
+//! The structure of the system's Jacobians (docs/model.md, "Equations of
 //! motion"): a lumped mass couples only to its neighbours on its line, and
 //! each line's first mass to the body. A [`BlockMatrix`] stores exactly those
 //! blocks — per line a block-tridiagonal band of 2×2 blocks, plus the body's

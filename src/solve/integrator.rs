@@ -1,4 +1,4 @@
-//! Time integration of `ẋ = f(t, x)` (MODEL.md, "Equations of motion").
+//! Time integration of `ẋ = f(t, x)` (docs/model.md, "Equations of motion").
 //!
 //! [`Integrator`] is the small interface every scheme implements: take one
 //! accepted step, never past a given time. [`DormandPrince`] is the adaptive

@@ -1,5 +1,5 @@
 //! A linearly implicit integrator whose step is limited by accuracy, not by
-//! the stiff axial modes of short segments (MODEL.md, "Equations of motion").
+//! the stiff axial modes of short segments (docs/model.md, "Equations of motion").
 //!
 //! ROS34PW2, the four-stage Rosenbrock–W method of Rang and Angermann (BIT
 //! Numer. Math. 45, 2005): third order with any approximation J of the

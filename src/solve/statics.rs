@@ -1,4 +1,4 @@
-//! Static equilibrium of the buoy and its lines (MODEL.md, all forces with
+//! Static equilibrium of the buoy and its lines (docs/model.md, "Statics": all forces with
 //! every velocity zero, in still water with the current).
 //!
 //! The residual is the system's own generalised force vector at rest, so the
