@@ -7,15 +7,15 @@
 //! naming the problem (quiet for a closed pipe), or 0 and the right answer;
 //! never a panic (101), never a NaN or null in an output.
 
-use std::io::{Read, Write};
+mod common;
+
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_moorlab");
+use common::cli::{moorlab, text};
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+const BIN: &str = env!("CARGO_BIN_EXE_moorlab");
 
 /// A scenario file of the report's test problem, shortened to `duration` s.
 fn scenario_file(tag: &str, duration: f64) -> PathBuf {
@@ -25,18 +25,6 @@ fn scenario_file(tag: &str, duration: f64) -> PathBuf {
         std::env::temp_dir().join(format!("moorlab-hostile-{tag}-{}.json", std::process::id()));
     std::fs::write(&path, s.to_json()).unwrap();
     path
-}
-
-fn run_with_stdin(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
 }
 
 /// Exit status 1, a message containing `want`, and no panic.
@@ -268,16 +256,16 @@ fn json_that_is_not_the_format_is_refused_by_field() {
         ),
     ];
     for (json, want) in cases {
-        refused(&run_with_stdin(&["check", "-"], json), want, json);
+        refused(&moorlab(&["check", "-"], Some(json)), want, json);
     }
     // A tiny mass is not blamed on added mass; a byte-order mark is skipped.
-    let out = run_with_stdin(&["check", "-"], r#"{"buoy":{"mass":1e-200}}"#);
+    let out = moorlab(&["check", "-"], Some(r#"{"buoy":{"mass":1e-200}}"#));
     assert!(
         !text(&out.stderr).contains("added_mass"),
         "{}",
         text(&out.stderr)
     );
-    let out = run_with_stdin(&["check", "-"], "\u{feff}{}");
+    let out = moorlab(&["check", "-"], Some("\u{feff}{}"));
     assert!(out.status.success(), "{}", text(&out.stderr));
 }
 
@@ -470,7 +458,7 @@ fn bad_arguments_to_every_command_are_named() {
 #[test]
 fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
     let massless = r#"{"buoy":{"mass":1e-10},"solver":{"integrator":"rosenbrock","rtol":1e-4,"atol":1e-4,"duration":20}}"#;
-    let out = run_with_stdin(&["run", "-", "--summary"], massless);
+    let out = moorlab(&["run", "-", "--summary"], Some(massless));
     assert!(out.status.success(), "{}", text(&out.stderr));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let top = &summary["line1_top_tension [N]"];
@@ -494,7 +482,7 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         max.is_some_and(|m| (m - hi).abs() < 1.0),
         "max_tension {max:?}"
     );
-    let out = run_with_stdin(&["run", "-"], massless);
+    let out = moorlab(&["run", "-"], Some(massless));
     let csv = text(&out.stdout);
     assert!(
         !csv.contains("NaN") && !csv.contains("inf") && csv.lines().count() > 100,
@@ -503,13 +491,13 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
     // With Dormand–Prince the same input stops, and says why.
     let explicit = massless.replace("rosenbrock", "dopri5");
     refused(
-        &run_with_stdin(&["run", "-", "--summary"], &explicit),
+        &moorlab(&["run", "-", "--summary"], Some(&explicit)),
         "the simulation diverged",
         "dopri5",
     );
     // A buoy that cannot float, a line that cannot reach: refused by physics.
     refused(
-        &run_with_stdin(&["static", "-"], r#"{"buoy":{"mass":1e6}}"#),
+        &moorlab(&["static", "-"], Some(r#"{"buoy":{"mass":1e6}}"#)),
         "cannot float",
         "heavy buoy",
     );

@@ -1,6 +1,9 @@
-//! References the validation tests compute for themselves, written apart
-//! from the library's own closed forms.
+//! What the tests share: references the validation tests compute for
+//! themselves, written apart from the library's own closed forms, and
+//! ([`cli`]) a runner for the command line.
 #![allow(dead_code)]
+
+pub mod cli;
 
 /// Irvine's elastic catenary end point (report eqs. 69–70) for top forces
 /// (h, v), line length l, submerged weight w per length, stiffness ea.
