@@ -4,7 +4,7 @@
 mod common;
 
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
 use common::cli::{moorlab, text};
 
@@ -342,106 +342,4 @@ fn output_files_are_checked_first_and_appear_whole() {
         "no temporary file left behind"
     );
     std::fs::remove_dir_all(dir).unwrap();
-}
-
-/// Arguments a command does not take are errors naming them; numbers are
-/// finite and in range; a sweep with no answer fails.
-#[test]
-fn every_argument_is_checked() {
-    let mut s = moorlab::scenario::preset("report-test").unwrap();
-    s.solver.duration = 5.0;
-    let json = s.to_json();
-    let file = std::env::temp_dir().join(format!("moorlab-args-{}.json", std::process::id()));
-    std::fs::write(&file, &json).unwrap();
-    let sweep = |extra: &[&str]| {
-        let mut args = vec![
-            "sweep",
-            "-",
-            "--param",
-            "lines[0].length",
-            "--from",
-            "55",
-            "--to",
-            "60",
-            "--steps",
-            "2",
-        ];
-        args.extend_from_slice(extra);
-        moorlab(&args, Some(&json))
-    };
-    let cases: Vec<(Output, &str)> = vec![
-        (
-            sweep(&["--thread", "4"]),
-            "unknown option \"--thread\": sweep takes --param",
-        ),
-        (sweep(&["--steps", "3"]), "--steps is given twice"),
-        (
-            sweep(&["--threads", "1000"]),
-            "--threads \"1000\": a whole number from 1 to",
-        ),
-        (
-            moorlab(
-                &[
-                    "sweep",
-                    "-",
-                    "--param",
-                    "lines[0].length",
-                    "--from",
-                    "-1e308",
-                    "--to",
-                    "1e308",
-                    "--steps",
-                    "3",
-                ],
-                Some(&json),
-            ),
-            "a finite distance apart",
-        ),
-        (
-            moorlab(
-                &[
-                    "sweep",
-                    "-",
-                    "--param",
-                    "lines[0].length",
-                    "--from",
-                    "-5",
-                    "--to",
-                    "-1",
-                    "--steps",
-                    "2",
-                ],
-                Some(&json),
-            ),
-            "every one of the 2 cases failed",
-        ),
-        (
-            moorlab(&["run", "-", "--output", "x.csv"], Some(&json)),
-            "unknown option \"--output\": run takes --out, --summary",
-        ),
-        (
-            moorlab(&["run", "-", "extra"], Some(&json)),
-            "unexpected argument \"extra\"",
-        ),
-        (
-            moorlab(&["presets", "extra"], None),
-            "unexpected argument \"extra\"",
-        ),
-        (
-            moorlab(
-                &["compare", "-", file.to_str().unwrap(), "--after", "1e6"],
-                Some(&json),
-            ),
-            "--after 1000000: must be from 0 to less than",
-        ),
-    ];
-    for (out, want) in cases {
-        let err = text(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{want}: {err}");
-        assert!(
-            err.contains(want) && !err.contains("panicked"),
-            "wanted {want:?} in {err}"
-        );
-    }
-    std::fs::remove_file(file).unwrap();
 }

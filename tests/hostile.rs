@@ -326,6 +326,11 @@ fn bad_arguments_to_every_command_are_named() {
             "unknown option \"--thread\"",
         ),
         (
+            with(&sweep[..], &["--steps", "3"]),
+            "--steps is given twice",
+        ),
+        (owned(&["run", f, "extra"]), "unexpected argument \"extra\""),
+        (
             with(&sweep[..], &["--threads", "0"]),
             "--threads \"0\": a whole number from 1 to",
         ),
