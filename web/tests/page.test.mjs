@@ -9,7 +9,8 @@ import { extname, join, normalize } from "node:path";
 import { fileURLToPath } from "node:url";
 import { execFileSync } from "node:child_process";
 import { createHash } from "node:crypto";
-import { existsSync } from "node:fs";
+import { existsSync, readdirSync } from "node:fs";
+import { brotliCompressSync } from "node:zlib";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 
@@ -69,6 +70,15 @@ const isBlueWater = ([r, g, b]) => b > 80 && b > r + 40 && b > g;
 const isSand = ([r, g, b]) => r > 150 && r > b + 40 && g > 110;
 const isSky = ([r, g, b]) => b > 200 && g > 180 && r > 140;
 const isBuoy = ([r, g, b]) => r > 200 && g > 150 && b < 100;
+
+test("the page's module is at most 1 MB gzipped (issue #12)", async () => {
+  const name = readdirSync(dist).find((f) => f.endsWith(".wasm"));
+  const raw = await readFile(join(dist, name));
+  // Measured as the README says, with GNU gzip at its default level.
+  const gz = execFileSync("gzip", ["-c", join(dist, name)], { maxBuffer: 1 << 26 }).length;
+  console.log(`wasm module: ${raw.length} bytes, ${gz} gzipped (gzip -c), ${brotliCompressSync(raw).length} with brotli`);
+  assert.ok(gz <= 1_000_000, `${gz} bytes gzipped: more than 1 MB`);
+});
 
 for (const [mode, cfg] of Object.entries(MODES)) {
   describe(`page on ${cfg.backend}`, () => {
