@@ -189,6 +189,10 @@ impl Sea {
     pub fn velocity_clamped(&self, x: f64, z: f64, t: f64) -> Vector2<f64> {
         match &self.wave {
             None => Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0),
+            Some(WaveTrain::Irregular(sea)) => {
+                let ((u, w), top) = sea.clamped_velocity(x, z, t);
+                Vector2::new(u + self.current.speed_and_shear(z.min(top)).0, w)
+            }
             Some(_) => self.kinematics_clamped(x, z, t).0.velocity,
         }
     }

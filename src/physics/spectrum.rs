@@ -71,6 +71,18 @@ pub struct Component {
     exp_2kd: f64,
 }
 
+impl Component {
+    /// `cosh(ks)/sinh(kd)` and `sinh(ks)/sinh(kd)` at height `s` in depth `d`,
+    /// from exponentials ≤ 1 (finite in any depth);
+    /// `e^(−k(s+d)) = e^(−2kd) / e^(k(s−d))`, one exponential fewer.
+    #[inline]
+    fn depth_factors(&self, s: f64, d: f64) -> (f64, f64) {
+        let ep = (self.k * (s - d)).exp();
+        let em = if ep > 0.0 { self.exp_2kd / ep } else { 0.0 };
+        ((ep + em) * self.inv_den, (ep - em) * self.inv_den)
+    }
+}
+
 /// A realised irregular sea.
 #[derive(Clone, Debug, PartialEq)]
 pub struct IrregularSea {
@@ -179,6 +191,27 @@ impl IrregularSea {
         })
     }
 
+    /// The velocity `(u, w)` alone of [`IrregularSea::clamped_field`], and the
+    /// surface's height above the seabed: the same sums without the
+    /// velocity's derivatives (a line segment's drag needs no more).
+    pub fn clamped_velocity(&self, x: f64, z: f64, t: f64) -> ((f64, f64), f64) {
+        self.with_trig(x, t, |trig| {
+            let (eta, _, _) = self.surface_from(t, trig.iter().copied());
+            let d = self.depth;
+            let top = d + eta;
+            let s = z.min(top).max(0.0) * (d / (d + eta).max(1e-9 * d));
+            let (mut u, mut w) = (0.0, 0.0);
+            for (c, &(sn, cs)) in self.components.iter().zip(trig) {
+                let (ch, sh) = c.depth_factors(s, d);
+                let aw = c.amplitude * c.omega;
+                u += aw * ch * cs;
+                w += aw * sh * sn;
+            }
+            let (r, _) = ramp(t, self.ramp_time);
+            ((r * self.direction * u, r * w), top)
+        })
+    }
+
     /// Calls `f` with every component's (sin ψ, cos ψ) at `(x, t)`, held in a
     /// buffer of this thread's that is reused (not cleared) from call to call.
     fn with_trig<R>(&self, x: f64, t: f64, f: impl FnOnce(&[(f64, f64)]) -> R) -> R {
@@ -223,12 +256,7 @@ impl IrregularSea {
         let (mut u_t, mut u_x, mut w_t, mut w_x) = (0.0, 0.0, 0.0, 0.0);
         for (c, &(sn, cs)) in self.components.iter().zip(trig) {
             let (k, om) = (c.k, c.omega);
-            // cosh(ks)/sinh(kd) and sinh(ks)/sinh(kd) from exponentials ≤ 1;
-            // e^(−k(s+d)) = e^(−2kd) / e^(k(s−d)), one exponential fewer.
-            let ep = (k * (s - d)).exp();
-            let em = if ep > 0.0 { c.exp_2kd / ep } else { 0.0 };
-            let ch = (ep + em) * c.inv_den;
-            let sh = (ep - em) * c.inv_den;
+            let (ch, sh) = c.depth_factors(s, d);
             let aw = c.amplitude * om;
             // U = σ aω ch cos ψ, W = aω sh sin ψ; ∂ψ/∂t = −ω, ∂ψ/∂x = σk.
             u += sig * aw * ch * cs;
@@ -287,5 +315,41 @@ impl IrregularSea {
             ));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{IrregularSea, Spectrum};
+
+    /// The velocity alone is the full field's velocity, to the bit, under
+    /// the surface, above it (clamped) and near the seabed.
+    #[test]
+    fn the_velocity_alone_is_the_fields_velocity() {
+        let mut sea = IrregularSea::new(
+            Spectrum::Jonswap { gamma: 3.3 },
+            3.0,
+            9.0,
+            50.0,
+            9.81,
+            -1.0,
+            7,
+            64,
+        );
+        sea.ramp_time = 20.0;
+        for (x, z, t) in [
+            (0.0, 10.0, 3.0),
+            (37.5, 49.0, 12.25),
+            (-80.0, 53.5, 40.0),
+            (5.0, 0.0, 0.5),
+        ] {
+            let ((u, w), top) = sea.clamped_velocity(x, z, t);
+            let (field, top_field) = sea.clamped_field(x, z, t);
+            assert_eq!(
+                (u, w, top),
+                (field.u, field.w, top_field),
+                "at ({x}, {z}, {t})"
+            );
+        }
     }
 }
