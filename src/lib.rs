@@ -21,7 +21,12 @@
 //! ## Map of the code
 //! Data flows one way: scenario → system → integrator → results.
 //! - [`scenario`]: every input (serde, JSON, SI units), defaults, presets,
-//!   validation, and [`scenario::share`] links.
+//!   validation, and [`scenario::share`] links; [`scenario::schema`], the one
+//!   description of every field (label, unit, range, relevance) that
+//!   validation, the page's forms and the README's table read;
+//!   [`scenario::path`], field paths; [`scenario::lessons`], learn mode's
+//!   lessons and controls; [`scenario::check`], what the page is told of a
+//!   scenario it edits.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
 //!   [`physics::fluid`] (waves + current), [`physics::seabed`],
 //!   [`physics::line`], [`physics::body`], and [`physics::system`] (state
@@ -40,10 +45,15 @@
 //!   lumped-mass statics) and the mooring's restoring-force curve.
 //! - [`sweep`]: one field varied over a range, each case reduced to its
 //!   tensions, offset and heave range.
-//! - [`scene`]: the picture as coloured triangles (no GPU types), and the view.
+//! - [`scene`]: the picture as coloured triangles (no GPU types), the view,
+//!   and the view's policy (extent, tension scale, plot window).
+//! - [`arrows`]: force arrows in the view's pixels; [`events`]: the captions'
+//!   events (slack, snap, lift-off, touchdown, break) found in the results.
 //! - `web` (wasm32 only): the page's bindings, the wgpu renderer and the plots.
 
+pub mod arrows;
 pub mod catenary;
+pub mod events;
 pub mod moordyn;
 pub mod physics;
 pub mod quasistatic;
@@ -54,6 +64,7 @@ pub mod scene;
 pub mod simulation;
 pub mod solve;
 pub mod sweep;
+pub mod tracers;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

@@ -86,6 +86,43 @@ impl Column<'_> {
     }
 }
 
+/// A line's strength figures.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LineSummary {
+    pub name: String,
+    /// Largest axial force of any segment at the outputs (N).
+    pub max_tension: f64,
+    pub breaking_load: Option<f64>,
+    /// Breaking load over the largest tension.
+    pub safety_factor: Option<f64>,
+    pub broke: Option<LineBreak>,
+}
+
+/// One line's figures in a run's summary.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LineRun {
+    /// Tension of the top segment (N).
+    pub top_tension: Option<Stats>,
+    /// Magnitude of the force on the fairlead (N).
+    pub fairlead_force: Option<Stats>,
+    pub seabed_nodes_max: f64,
+    pub slack_segments_max: f64,
+    #[serde(flatten)]
+    pub safety: LineSummary,
+}
+
+/// A run's figures so far: per line, and of the buoy's motion.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunSummary {
+    pub lines: Vec<LineRun>,
+    /// Largest horizontal distance of G from its start (m).
+    pub max_offset: f64,
+    /// Heave range max z − min z of G (m).
+    pub heave_range: Option<f64>,
+    /// Roll θ (rad).
+    pub roll: Option<Stats>,
+}
+
 /// Statistics of one column, suited to random seas as well as regular ones.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Stats {
@@ -251,24 +288,48 @@ impl Results {
         Ok(())
     }
 
-    /// Per line, as JSON: `name`, the largest segment force `max_tension`
-    /// (N), `breaking_load` (N or null), `safety_factor` (breaking load /
-    /// max tension, or null), and `broke` (the [`LineBreak`], or null).
-    pub fn line_summaries(&self, lines: &[crate::scenario::Line]) -> Vec<serde_json::Value> {
+    /// Per line: its largest segment tension, breaking load, safety
+    /// factor and break.
+    pub fn line_summaries(&self, lines: &[crate::scenario::Line]) -> Vec<LineSummary> {
         lines
             .iter()
             .enumerate()
             .map(|(i, l)| {
                 let max = self.max_segment_tension(i);
-                serde_json::json!({
-                    "name": l.name,
-                    "max_tension": max,
-                    "breaking_load": l.breaking_load,
-                    "safety_factor": l.breaking_load.filter(|_| max > 0.0).map(|b| b / max),
-                    "broke": self.breaks.iter().find(|b| b.line == i),
-                })
+                LineSummary {
+                    name: l.name.clone(),
+                    max_tension: max,
+                    breaking_load: l.breaking_load,
+                    safety_factor: l.breaking_load.filter(|_| max > 0.0).map(|b| b / max),
+                    broke: self.breaks.iter().find(|b| b.line == i).cloned(),
+                }
             })
             .collect()
+    }
+
+    /// What the page's summary table shows of the run so far.
+    pub fn run_summary(&self, lines: &[crate::scenario::Line]) -> RunSummary {
+        let max = |v: &[f64]| v.iter().fold(0.0f64, |a, &v| a.max(v));
+        let x0 = self.body[0].first().copied().unwrap_or(0.0);
+        RunSummary {
+            lines: self
+                .lines
+                .iter()
+                .zip(self.line_summaries(lines))
+                .map(|(l, safety)| LineRun {
+                    top_tension: Stats::of(&l.top_tension),
+                    fairlead_force: Stats::of(&l.fairlead[2]),
+                    seabed_nodes_max: max(&l.seabed_nodes),
+                    slack_segments_max: max(&l.slack_segments),
+                    safety,
+                })
+                .collect(),
+            max_offset: self.body[0]
+                .iter()
+                .fold(0.0f64, |a, &v| a.max((v - x0).abs())),
+            heave_range: Stats::of(&self.body[1]).map(|s| s.max - s.min),
+            roll: Stats::of(&self.body[2]),
+        }
     }
 
     /// The segment of line `line` broken by time `t`, if any.

@@ -98,6 +98,60 @@ impl View {
     }
 }
 
+/// How much of a run the plots show by default: the last minute.
+pub const ROLLING_WINDOW: f64 = 60.0;
+
+/// The time window of the plots (s): the last [`ROLLING_WINDOW`] up to
+/// `now` when `rolling` (the first minute while the run is younger),
+/// otherwise the whole `duration`.
+pub fn plot_window(now: f64, duration: f64, rolling: bool) -> (f64, f64) {
+    if rolling {
+        let end = now.max(ROLLING_WINDOW.min(duration));
+        (end - ROLLING_WINDOW.min(duration), end)
+    } else {
+        (0.0, duration.max(now))
+    }
+}
+
+/// The world box the scene fits at a run's start (m): `[xmin, zmin, xmax,
+/// zmax]` — every line point and the buoy, the whole water column and a
+/// margin of sky.
+pub fn extent(frame: &Frame, depth: f64, buoy_diameter: f64, buoy_height: f64) -> [f64; 4] {
+    let (mut lo, mut hi) = (frame.body[0], frame.body[0]);
+    for p in frame.lines.iter().flat_map(|l| &l.points) {
+        lo = lo.min(p[0]);
+        hi = hi.max(p[0]);
+    }
+    let pad = buoy_diameter.max(0.1 * (hi - lo));
+    [
+        lo - pad,
+        -0.08 * depth,
+        hi + pad,
+        depth + buoy_height.max(0.15 * depth),
+    ]
+}
+
+/// The top of the tension colour map (N): the largest top tension of the
+/// last 30 s of `tensions` (sampled every `interval` s), rounded up to 1,
+/// 2 or 5 × 10^k so that the legend reads cleanly, and so that a start-up
+/// snap does not wash out the colours for the rest of the run. `None`
+/// while there is no tension.
+pub fn tension_scale<'a>(tensions: impl Iterator<Item = &'a [f64]>, interval: f64) -> Option<f64> {
+    let window = (30.0 / interval).ceil().max(1.0) as usize;
+    let peak = tensions
+        .flat_map(|t| t[t.len().saturating_sub(window)..].iter())
+        .fold(0.0f64, |a, &v| a.max(v));
+    if !(peak > 0.0 && peak.is_finite()) {
+        return None;
+    }
+    let e = 10f64.powf(peak.log10().floor());
+    let m = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .find(|m| m * e >= peak)
+        .unwrap_or(10.0);
+    Some(m * e)
+}
+
 /// Viridis (matplotlib's perceptually uniform map), sampled at 9 points.
 const VIRIDIS: [[f32; 3]; 9] = [
     [0.267, 0.005, 0.329],
@@ -397,6 +451,47 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn plots_roll_over_the_last_minute_or_show_the_whole_run() {
+        assert_eq!(plot_window(10.0, 300.0, true), (0.0, 60.0));
+        assert_eq!(plot_window(100.0, 300.0, true), (40.0, 100.0));
+        assert_eq!(plot_window(100.0, 300.0, false), (0.0, 300.0));
+        // A run shorter than the window: the whole of it.
+        assert_eq!(plot_window(5.0, 20.0, true), (0.0, 20.0));
+    }
+
+    #[test]
+    fn the_tension_scale_rounds_up_the_last_30_s() {
+        let early_snap: Vec<f64> = (0..600)
+            .map(|i| if i == 10 { 9e6 } else { 3.4e5 })
+            .collect();
+        // 0.1 s outputs: the snap at 1 s is long gone from the last 30 s.
+        assert_eq!(tension_scale([&early_snap[..]].into_iter(), 0.1), Some(5e5));
+        assert_eq!(tension_scale([&[0.0, 0.0][..]].into_iter(), 0.1), None);
+        assert_eq!(
+            tension_scale([&[1.2e3][..], &[1.9e4][..]].into_iter(), 0.1),
+            Some(2e4)
+        );
+    }
+
+    #[test]
+    fn the_extent_holds_the_lines_the_buoy_and_the_water_column() {
+        let frame = Frame {
+            t: 0.0,
+            body: [10.0, 48.0, 0.0],
+            lines: vec![crate::simulation::LineFrame {
+                points: vec![[10.0, 47.0], [-50.0, 0.0]],
+                tension: vec![1.0],
+                broken: None,
+            }],
+        };
+        let [x0, z0, x1, z1] = extent(&frame, 50.0, 12.0, 6.0);
+        assert!(
+            x0 < -50.0 && x1 > 10.0 && z0 < 0.0 && z1 > 56.0,
+            "{x0} {z0} {x1} {z1}"
+        );
+    }
 
     #[test]
     fn view_maps_world_to_pixels_and_back() {

@@ -40,6 +40,30 @@ pub enum Status {
     Failed(SimError),
 }
 
+/// The forces at one instant, each with the point it acts at (N, m).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Forces {
+    pub centre_of_mass: [f64; 2],
+    pub centre_of_buoyancy: [f64; 2],
+    /// At G.
+    pub weight: [f64; 2],
+    /// At the centre of buoyancy, as are the drag and the fluid inertia.
+    pub buoyancy: [f64; 2],
+    pub drag: [f64; 2],
+    /// The waves' pressure and added-mass force, [E] aF.
+    pub fluid_inertia: [f64; 2],
+    pub lines: Vec<LineEnds>,
+}
+
+/// A line's pull at each end: `[point, force]`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LineEnds {
+    /// On the buoy, at P0.
+    pub fairlead: [[f64; 2]; 2],
+    /// On the far end.
+    pub anchor: [[f64; 2]; 2],
+}
+
 /// One line's drawable state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LineFrame {
@@ -534,6 +558,65 @@ impl Simulation {
             body: [pose.x, pose.y, pose.z],
             lines,
         }
+    }
+
+    /// The forces at the current state, each where it acts (for the page's
+    /// arrows): every line's pull on the buoy at its fairlead and on its far
+    /// end, and the buoy's weight, buoyancy, drag and fluid inertia.
+    pub fn live_forces(&mut self) -> Forces {
+        self.scratch.resize(self.system.dof(), 0.0);
+        self.system
+            .generalized_forces(self.t, &self.x, &mut self.scratch);
+        let pose = self.system.body_pose(self.t, &self.x);
+        let velocity = self.system.body_velocity(self.t, &self.x);
+        let parts = self
+            .system
+            .body
+            .force_parts(&self.system.sea, self.t, &pose, &velocity);
+        let at = |v: nalgebra::Vector2<f64>| [v.x, v.y];
+        let lines = (0..self.system.lines.len())
+            .map(|i| {
+                let points = self.system.line_points(i);
+                let force = &self.system.line_loads(i).force;
+                let last = points.len() - 1;
+                LineEnds {
+                    fairlead: [at(points[0]), at(force[0])],
+                    anchor: [at(points[last]), at(force[last])],
+                }
+            })
+            .collect();
+        Forces {
+            centre_of_mass: [pose.x, pose.y],
+            centre_of_buoyancy: at(parts.centre_of_buoyancy),
+            weight: at(parts.weight),
+            buoyancy: at(parts.buoyancy),
+            drag: at(parts.drag),
+            fluid_inertia: at(parts.fluid_inertia),
+            lines,
+        }
+    }
+
+    /// Whether `scenario` is this run's but for its waves and current (so
+    /// that [`Simulation::change_sea`] can go on with it).
+    pub fn differs_only_in_sea(&self, scenario: &Scenario) -> bool {
+        let mut same = scenario.clone();
+        same.waves = self.scenario.waves.clone();
+        same.current = self.scenario.current.clone();
+        same == self.scenario
+    }
+
+    /// Goes on from the present state in another sea — `scenario`'s waves
+    /// and current, everything else as it is — as a lesson's controls
+    /// change them while it runs. The next step starts afresh.
+    pub fn change_sea(&mut self, scenario: &Scenario) -> Result<(), SimError> {
+        let mut s = self.scenario.clone();
+        s.waves = scenario.waves.clone();
+        s.current = scenario.current.clone();
+        s.validate().map_err(SimError::Invalid)?;
+        self.system.sea = crate::physics::system::sea_of(&s);
+        self.scenario = s;
+        self.integrator.reset();
+        Ok(())
     }
 
     /// The recorded frame at output `index` of `results`.

@@ -12,6 +12,8 @@ use serde::Serialize;
 use serde_json::Value;
 
 use crate::results::Results;
+use crate::scenario::path::FieldPath;
+use crate::scenario::schema::{self, Kind};
 use crate::scenario::{Scenario, ScenarioError};
 use crate::simulation::{SimError, Simulation};
 
@@ -95,78 +97,16 @@ impl Sweep {
     }
 }
 
-/// Sets the number at `path` (`a.b[2].c`, `[*]` for every element) in `v`.
-/// Fields that are null in the scenario (optional numbers) may be set too.
+/// Sets the number at `path` (`a.b[2].c`, `[*]` for every element) in `v`:
+/// a numeric field of the schema, which may be null in the scenario (an
+/// optional number).
 fn set_path(v: &mut Value, path: &str, value: f64) -> Result<(), String> {
-    let mut parts: Vec<Part> = Vec::new();
-    for piece in path.split('.') {
-        let (name, rest) = piece.split_once('[').map_or((piece, ""), |(n, r)| (n, r));
-        if name.is_empty() && rest.is_empty() {
-            return Err(format!(
-                "{path:?} is not a field path (e.g. lines[0].length)"
-            ));
-        }
-        if !name.is_empty() {
-            parts.push(Part::Field(name.to_string()));
-        }
-        for idx in rest.split('[').filter(|s| !s.is_empty()) {
-            let idx = idx
-                .strip_suffix(']')
-                .ok_or_else(|| format!("{path:?}: unclosed ["))?;
-            parts.push(if idx == "*" {
-                Part::Every
-            } else {
-                Part::Index(
-                    idx.parse()
-                        .map_err(|_| format!("{path:?}: {idx:?} is not an index"))?,
-                )
-            });
-        }
-    }
-    // Whole values as integers, so that counts (masses, components) take them.
-    let number = if value.fract() == 0.0 && value.abs() < 9.0e15 {
-        serde_json::Number::from(value as i64)
-    } else {
-        serde_json::Number::from_f64(value)
-            .ok_or_else(|| format!("{value} is not a finite number"))?
-    };
-    set_parts(v, &parts, &Value::Number(number), path)
-}
-
-enum Part {
-    Field(String),
-    Index(usize),
-    Every,
-}
-
-fn set_parts(v: &mut Value, parts: &[Part], value: &Value, path: &str) -> Result<(), String> {
-    let Some((first, rest)) = parts.split_first() else {
-        return match v {
-            Value::Number(_) | Value::Null => {
-                *v = value.clone();
-                Ok(())
-            }
-            _ => Err(format!("{path} is not a number field")),
-        };
-    };
-    match (first, v) {
-        (Part::Field(name), Value::Object(map)) => {
-            let child = map
-                .get_mut(name)
-                .ok_or_else(|| format!("{path}: the scenario has no field {name:?}"))?;
-            set_parts(child, rest, value, path)
-        }
-        (Part::Index(i), Value::Array(items)) => {
-            let n = items.len();
-            let child = items
-                .get_mut(*i)
-                .ok_or_else(|| format!("{path}: index {i} is past the end ({n} items)"))?;
-            set_parts(child, rest, value, path)
-        }
-        (Part::Every, Value::Array(items)) => items
-            .iter_mut()
-            .try_for_each(|child| set_parts(child, rest, value, path)),
-        _ => Err(format!("{path} does not name a number in the scenario")),
+    FieldPath::parse(path)?.set_number(v, value, path)?;
+    match schema::field_of(path).map(|f| f.kind) {
+        Some(Kind::Number { .. } | Kind::Integer { .. }) => Ok(()),
+        _ => Err(format!(
+            "{path} is not a number field a sweep can vary (the README's scenario table lists them)"
+        )),
     }
 }
 

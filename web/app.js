@@ -2,118 +2,62 @@
 // scene and the plots are Rust (wasm); this script only edits scenarios,
 // drives the clock and moves data between the two.
 
-const FIELDS = [
-  ["Environment", "environment.gravity", "Gravity", "m/s²", { min: 0.1, max: 100 }],
-  ["Environment", "environment.water_density", "Water density", "kg/m³", { min: 1, max: 2000 }],
-  ["Environment", "environment.depth", "Water depth", "m", { min: 0.5, max: 10000 }],
-  ["Environment", "environment.seabed.stiffness", "Seabed stiffness per mass", "N/m", { min: 0 }],
-  ["Environment", "environment.seabed.damping", "Seabed damping", "N·s/m", { min: 0 }],
-  ["Environment", "environment.seabed.friction", "Seabed friction coefficient", "–", { min: 0, max: 10 }],
-  ["Environment", "environment.seabed.friction_speed", "Friction smoothing speed", "m/s", { min: 1e-6, max: 10 }],
-  ["Waves", "waves.kind", "Waves", "", { options: [["none", "none (still water)"], ["stokes2", "regular Stokes 2nd order"], ["jonswap", "irregular: JONSWAP spectrum"], ["pierson-moskowitz", "irregular: Pierson–Moskowitz spectrum"]] }],
-  ["Waves", "waves.height", "Wave height H", "m", { min: 0, max: 100 }],
-  ["Waves", "waves.period", "Period T (blank if λ given)", "s", { optional: true, min: 0.5, max: 100 }],
-  ["Waves", "waves.wavelength", "Wavelength λ (blank if T given)", "m", { optional: true, min: 0.5, max: 10000 }],
-  ["Waves", "waves.phase", "Phase φ", "rad", {}],
-  ["Waves", "waves.direction", "Direction", "", { options: [["+x", "towards +x"], ["-x", "towards −x"]] }],
-  ["Waves", "waves.ramp_time", "Ramp-in time", "s", { min: 0 }],
-  ["Waves", "waves.significant_height", "Irregular: significant height Hs", "m", { min: 0, max: 50 }],
-  ["Waves", "waves.peak_period", "Irregular: peak period Tp", "s", { min: 1, max: 40 }],
-  ["Waves", "waves.gamma", "JONSWAP peak factor γ", "–", { min: 1, max: 10 }],
-  ["Waves", "waves.seed", "Irregular: random seed", "–", { min: 0, max: 9007199254740991, step: 1 }],
-  ["Waves", "waves.components", "Irregular: components", "–", { min: 1, max: 500, step: 1 }],
-  ["Current", "current.kind", "Current", "", { options: [["uniform", "uniform"], ["profile", "profile over depth"]] }],
-  ["Current", "current.speed", "Uniform speed (+x)", "m/s", { min: -10, max: 10 }],
-  ["Current", "current.profile", "Profile: z [m] : speed [m/s]; …", "", { profile: true }],
-  ["Buoy", "buoy.diameter", "Diameter D", "m", { min: 0.01, max: 1000 }],
-  ["Buoy", "buoy.height", "Height h", "m", { min: 0.01, max: 1000 }],
-  ["Buoy", "buoy.mass", "Mass M0", "kg", { min: 0 }],
-  ["Buoy", "buoy.inertia", "Inertia I3 (blank: solid)", "kg·m²", { optional: true, min: 0 }],
-  ["Buoy", "buoy.gk", "GK, G above base (blank: h/2)", "m", { optional: true, min: 0 }],
-  ["Buoy", "buoy.metacentric_height", "GM (blank: from draft)", "m", { optional: true }],
-  ["Buoy", "buoy.drag_sway", "Drag coefficient, sway", "–", { min: 0, max: 100 }],
-  ["Buoy", "buoy.drag_heave", "Drag coefficient, heave", "–", { min: 0, max: 100 }],
-  ["Buoy", "buoy.added_mass[0][0]", "Added mass Axx", "kg", {}],
-  ["Buoy", "buoy.added_mass[0][1]", "Added mass Axz", "kg", {}],
-  ["Buoy", "buoy.added_mass[1][0]", "Added mass Azx", "kg", {}],
-  ["Buoy", "buoy.added_mass[1][1]", "Added mass Azz", "kg", {}],
-  ["Buoy", "buoy.added_inertia", "Added rotational inertia", "kg·m²", { min: 0 }],
-  ["Buoy", "buoy.heave_damping", "Heave damping ch", "N·s/m", { min: 0 }],
-  ["Buoy", "buoy.roll_damping", "Roll damping cr", "N·m·s/rad", { min: 0 }],
-  ["Buoy", "buoy.position.x", "Position x (first guess)", "m", {}],
-  ["Buoy", "buoy.position.z", "Position z (blank: floating)", "m", { optional: true }],
-  ["Buoy", "buoy.position.theta", "Roll θ", "rad", { min: -3.1416, max: 3.1416 }],
-  ["Buoy", "buoy.motion.kind", "Motion", "", { options: [["free", "free (3 DOF)"], ["prescribed", "prescribed"]] }],
-  ["Buoy", "buoy.motion.amplitude[0]", "Prescribed surge amplitude", "m", {}],
-  ["Buoy", "buoy.motion.amplitude[1]", "Prescribed heave amplitude", "m", {}],
-  ["Buoy", "buoy.motion.amplitude[2]", "Prescribed roll amplitude", "rad", {}],
-  ["Buoy", "buoy.motion.period", "Prescribed period", "s", { min: 0.1 }],
-  ["Buoy", "buoy.motion.phase", "Prescribed phase", "rad", {}],
-  ["Solver", "solver.duration", "Duration", "s", { min: 0, max: 86400 }],
-  ["Solver", "solver.output_interval", "Output interval", "s", { min: 0.0001, max: 3600 }],
-  ["Solver", "solver.rtol", "Relative tolerance", "–", { min: 1e-13, max: 0.1 }],
-  ["Solver", "solver.atol", "Absolute tolerance", "–", { min: 1e-13, max: 1 }],
-  ["Solver", "solver.max_step", "Largest step", "s", { min: 1e-6, max: 100 }],
-  ["Solver", "solver.start", "Start from", "", { options: [["equilibrium", "static equilibrium"], ["offset", "equilibrium + offset"], ["position", "the buoy's position"]] }],
-  ["Solver", "solver.offset[0]", "Offset x", "m", {}],
-  ["Solver", "solver.offset[1]", "Offset z", "m", {}],
-  ["Solver", "solver.offset[2]", "Offset θ", "rad", {}],
-];
-
-const LINE_COLUMNS = [
-  ["name", "Name", "", { text: true }],
-  ["attachment[0]", "Attach p1", "m", {}],
-  ["attachment[1]", "Attach p2", "m", {}],
-  ["anchor[0]", "Anchor x", "m", {}],
-  ["anchor[1]", "Anchor z", "m", {}],
-  ["length", "Length", "m", { min: 0 }],
-  ["diameter", "Diameter", "m", { min: 0 }],
-  ["mass_per_length", "Mass/length", "kg/m", { min: 0 }],
-  ["modulus", "Modulus E", "Pa", { min: 0 }],
-  ["masses", "Masses", "–", { min: 1, max: 1000, step: 1 }],
-  ["damping.kind", "Damping", "", { options: [["ratio", "ratio ζ"], ["coefficient", "cs N·s/m"]] }],
-  ["damping.value", "Damping value", "", { min: 0 }],
-  ["cdn", "Cdn", "–", { min: 0 }],
-  ["cdt", "Cdt", "–", { min: 0 }],
-  ["can", "Can", "–", { min: 0 }],
-  ["cat", "Cat", "–", { min: 0 }],
-  ["anchor_motion.amplitude[0]", "Anchor ax", "m", {}],
-  ["anchor_motion.amplitude[1]", "Anchor az", "m", {}],
-  ["anchor_motion.period", "Anchor period", "s", { min: 0.1 }],
-  ["breaking_load", "Breaking load (blank: none)", "N", { optional: true, min: 0 }],
-  ["break_time", "Break at (blank: never)", "s", { optional: true, min: 0 }],
-];
-
 const SESSION_KEY = "moorlab.session";
+const MODE_KEY = "moorlab.mode";
+/** How long a caption stays (ms), and how many at once. */
+const CAPTION_MS = 4000;
+const MAX_CAPTIONS = 3;
+/** Within this many CSS pixels of the buoy or an anchor, a press grabs it. */
+const GRAB_PX = 24;
 const MAX_SESSION = 512 * 1024;
 const MAX_FILE = 256 * 1024;
 
 const $ = (id) => document.getElementById(id);
 
-function pathParts(path) {
-  return path.replace(/\[(\d+)\]/g, ".$1").split(".").map((p) => (/^\d+$/.test(p) ? Number(p) : p));
-}
-function getPath(obj, path) {
-  return pathParts(path).reduce((o, k) => (o == null ? undefined : o[k]), obj);
-}
-function setPath(obj, path, value) {
-  const parts = pathParts(path);
+// Fields come from the solver's schema (src/scenario/schema.rs): each has
+// its path, label, unit, kind (number with limits, integer, choice, text,
+// profile), what null means and its keys, the path already split, so that
+// this script walks a scenario without a path grammar of its own.
+const keyed = (obj, keys) => keys.reduce((o, k) => (o == null ? undefined : o[k]), obj);
+function setKeyed(obj, keys, value) {
   let o = obj;
-  for (let i = 0; i < parts.length - 1; i++) {
-    if (o[parts[i]] == null) o[parts[i]] = typeof parts[i + 1] === "number" ? [] : {};
-    o = o[parts[i]];
+  for (let i = 0; i < keys.length - 1; i++) {
+    if (o[keys[i]] == null) o[keys[i]] = typeof keys[i + 1] === "number" ? [] : {};
+    o = o[keys[i]];
   }
-  o[parts[parts.length - 1]] = value;
+  o[keys[keys.length - 1]] = value;
+}
+const withUnit = (label, unit) => (unit ? `${label} [${unit}]` : label);
+/** The concrete path of a field: a line's field for line i. */
+const pathOf = (f, i) => (f.group === "Line" ? f.path.replace("[*]", `[${i}]`) : f.path);
+/** "0.1 to 100 m", "> 0 to 1e12 N/m": the schema's limits, for a tooltip. */
+function limitsText(f) {
+  const k = f.kind;
+  const end = (l) => (l === "none" ? null : l.at ?? l.beyond ?? l.field);
+  let range = "";
+  if (k.number) {
+    const [lo, hi] = [end(k.number.min), end(k.number.max)];
+    range = lo == null && hi == null ? "any finite number" : `${k.number.min.beyond != null ? "above " : ""}${lo ?? "−∞"} to ${hi ?? "∞"}${f.unit ? " " + f.unit : ""}`;
+  } else if (k.integer) range = `a whole number from ${k.integer.min} to ${k.integer.max}`;
+  return [f.meaning, range, f.null ? `blank: ${f.null}` : ""].filter(Boolean).join("; ");
 }
 
 const idOf = (path) => "f-" + path.replace(/[^a-z0-9]+/gi, "-");
 const fmt = (v, d = 1) => (Number.isFinite(v) ? v.toFixed(d) : "–");
 
-/** A select for fields with options, otherwise a text input (numbers are parsed by the page). */
-function makeInput(opts) {
-  if (opts.options) {
+/** The unit a control shows its value in: forces in kN, masses in t (1000 kg). */
+const shownUnit = (unit) => ({ N: ["kN", 1e3], kg: ["t", 1e3] })[unit] ?? [unit, 1];
+/** A control's value in its shown unit. */
+function formatValue(v, unit) {
+  const x = v / shownUnit(unit)[1];
+  return Number.isInteger(x) ? String(x) : x.toFixed(Math.abs(x) < 1 ? 2 : 1);
+}
+
+/** A select for a choice, otherwise a text input (numbers are parsed by the page). */
+function makeInput(f) {
+  if (f.kind.choice) {
     const select = document.createElement("select");
-    for (const [v, t] of opts.options) {
+    for (const [v, t] of f.kind.choice.options) {
       const o = document.createElement("option");
       o.value = v;
       o.textContent = t;
@@ -123,7 +67,7 @@ function makeInput(opts) {
   }
   const input = document.createElement("input");
   input.type = "text";
-  input.inputMode = opts.text || opts.profile ? "text" : "decimal";
+  input.inputMode = f.kind === "text" || f.kind === "profile" ? "text" : "decimal";
   input.autocomplete = "off";
   input.spellcheck = false;
   return input;
@@ -161,6 +105,8 @@ class App {
   }
 
   async start() {
+    this.fields = this.wasm.schema();
+    this.lineFields = this.fields.filter((f) => f.group === "Line");
     this.buildFields();
     this.buildLineHeader();
     for (const name of this.wasm.presets()) {
@@ -170,6 +116,8 @@ class App {
       $("preset").append(o);
     }
     this.bindControls();
+    this.lessons = this.wasm.lessons();
+    this.buildLearn();
     try {
       this.scene = await this.wasm.Scene.create($("scene"));
       $("backend").textContent = this.scene.backend();
@@ -178,13 +126,31 @@ class App {
     }
     // A share link wins; otherwise the last session (running scenario and
     // unapplied edits) comes back; otherwise the default preset.
-    const linked = this.scenarioFromLink();
-    const saved = linked ? null : this.restoreSession();
-    const initial = linked ?? saved?.scenario ?? this.wasm.preset("report-appendix-b");
-    if (!this.load(initial, !linked && !saved) && saved) this.load(this.wasm.preset("report-appendix-b"), true);
-    if (saved?.draft) {
-      this.draft = saved.draft;
-      this.fillForm();
+    // A lesson link (#lesson=ID) opens that lesson in learn mode. The mode
+    // is remembered; a first visit is in learn mode, on the first lesson.
+    // A share link (#s=…), even a broken one, opens expert mode.
+    const lessonLink = location.hash.match(/^#lesson=([a-z]+)$/)?.[1];
+    const lesson = this.lessons.find((l) => l.id === lessonLink);
+    const hasLink = /^#s=/.test(location.hash);
+    let stored = null;
+    try {
+      stored = localStorage.getItem(MODE_KEY);
+    } catch {
+      // Storage disabled: a first visit each time.
+    }
+    const mode = lesson ? "learn" : hasLink ? "expert" : stored ?? "learn";
+    const linked = hasLink ? this.scenarioFromLink() : null;
+    const saved = linked || mode === "learn" ? null : this.restoreSession();
+    this.setMode(mode);
+    if (mode === "learn") {
+      this.openLesson(lesson ?? this.lessons[0]);
+    } else {
+      const initial = linked ?? saved?.scenario ?? this.wasm.preset("report-appendix-b");
+      if (!this.load(initial, !linked && !saved) && saved) this.load(this.wasm.preset("report-appendix-b"), true);
+      if (saved?.draft) {
+        this.draft = saved.draft;
+        this.fillForm();
+      }
     }
     new ResizeObserver(() => this.resize()).observe($("scene"));
     this.resize();
@@ -197,8 +163,8 @@ class App {
     const m = location.hash.match(/^#s=(.*)$/s);
     if (!m) return null;
     // Decoded, parsed and validated by the solver (src/scenario/share.rs).
-    const r = JSON.parse(this.wasm.share_decode(m[1]));
-    if (r.ok) return r.json;
+    const r = this.wasm.share_decode(m[1]);
+    if (r.ok) return r.scenario;
     const why = r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; ");
     this.showMessage(`The share link could not be used (${why}); the default scenario is loaded instead.`);
     return null;
@@ -210,9 +176,10 @@ class App {
       const text = localStorage.getItem(SESSION_KEY);
       if (!text || text.length > MAX_SESSION) return null;
       const saved = JSON.parse(text);
-      if (typeof saved?.scenario !== "string" || !JSON.parse(this.wasm.check(saved.scenario)).ok) return null;
+      const checked = typeof saved?.scenario === "string" ? this.wasm.check_text(saved.scenario) : null;
+      if (!checked?.ok) return null;
       const draft = typeof saved.draft === "string" ? JSON.parse(saved.draft) : null;
-      return { scenario: saved.scenario, draft: draft && typeof draft === "object" && Array.isArray(draft.lines) ? draft : null };
+      return { scenario: checked.scenario, draft: draft && typeof draft === "object" && Array.isArray(draft.lines) ? draft : null };
     } catch {
       return null;
     }
@@ -226,48 +193,284 @@ class App {
     }
   }
 
+  // --- learn mode ---------------------------------------------------------
+
+  setMode(mode) {
+    this.mode = mode === "expert" ? "expert" : "learn";
+    document.body.classList.toggle("learn", this.mode === "learn");
+    $("mode-learn").setAttribute("aria-pressed", String(this.mode === "learn"));
+    $("mode-expert").setAttribute("aria-pressed", String(this.mode === "expert"));
+    try {
+      localStorage.setItem(MODE_KEY, this.mode);
+    } catch {
+      // Storage disabled: the mode is not remembered.
+    }
+    this.plotsStale = true;
+    if (this.mode === "expert" && this.scenario) this.refreshForm();
+    requestAnimationFrame(() => this.resize());
+  }
+
+  buildLearn() {
+    for (const l of this.lessons) {
+      const b = document.createElement("button");
+      b.type = "button";
+      b.id = `lesson-${l.id}`;
+      b.textContent = l.title;
+      b.setAttribute("aria-pressed", "false");
+      b.addEventListener("click", () => this.openLesson(l));
+      $("lessons").append(b);
+    }
+    $("mode-learn").addEventListener("click", () => {
+      this.setMode("learn");
+      if (!this.lesson) this.openLesson(this.lessons[0]);
+    });
+    $("mode-expert").addEventListener("click", () => this.setMode("expert"));
+    $("reset-all").addEventListener("click", () => {
+      for (const id of ["show-lines", "show-weight", "show-drag", "show-wave", "whole-run"]) $(id).checked = false;
+      $("show-water").checked = true;
+      this.openLesson(this.lesson ?? this.lessons[0]);
+    });
+    for (const id of ["show-lines", "show-weight", "show-drag", "show-wave"]) $(id).addEventListener("change", () => (this.dirty = true));
+    $("whole-run").addEventListener("change", () => (this.plotsStale = true));
+  }
+
+  /** Opens a lesson: its scenario from its equilibrium, its controls, playing. */
+  openLesson(lesson) {
+    this.lesson = lesson;
+    for (const l of this.lessons) $(`lesson-${l.id}`).setAttribute("aria-pressed", String(l === lesson));
+    $("lesson-text").textContent = lesson.description;
+    $("learn-state").textContent = "";
+    const box = $("sliders");
+    box.replaceChildren();
+    for (const c of lesson.controls) {
+      const id = `control-${c.path.replace(/[^a-z0-9]+/gi, "-")}`;
+      const div = document.createElement("div");
+      div.className = "slider";
+      const label = document.createElement("label");
+      label.htmlFor = id;
+      const name = document.createElement("span");
+      name.textContent = `${c.label} [${shownUnit(c.unit)[0]}]`;
+      const out = document.createElement("output");
+      out.id = id + "-value";
+      label.append(name, out);
+      const input = document.createElement("input");
+      input.type = "range";
+      input.id = id;
+      Object.assign(input, { min: c.min, max: c.max, step: c.step, value: c.value });
+      input.dataset.path = c.path;
+      const list = document.createElement("datalist");
+      list.id = id + "-ticks";
+      const ticks = document.createElement("div");
+      ticks.className = "ticks";
+      ticks.setAttribute("aria-hidden", "true");
+      for (const t of c.ticks) {
+        const o = document.createElement("option");
+        o.value = t;
+        list.append(o);
+        const span = document.createElement("span");
+        span.textContent = formatValue(t, c.unit);
+        ticks.append(span);
+      }
+      input.setAttribute("list", list.id);
+      const show = () => {
+        out.textContent = formatValue(Number(input.value), c.unit);
+        input.setAttribute("aria-valuetext", `${out.textContent} ${shownUnit(c.unit)[0]}`);
+      };
+      show();
+      // Acts while being dragged: the newest value is taken on the next frame.
+      input.addEventListener("input", () => {
+        show();
+        this.pendingControl = { path: c.path, value: Number(input.value) };
+      });
+      div.append(label, input, list, ticks);
+      box.append(div);
+    }
+    this.load(lesson.scenario);
+    this.playing = true;
+    this.updatePlay();
+  }
+
+  /** A control's new value: the sea changes under the running state; anything else starts again from its equilibrium. */
+  applyControl({ path, value }) {
+    const r = this.wasm.with_value(this.scenario, path, value);
+    if (!r.ok) {
+      $("learn-state").textContent = r.error ?? r.problems.map((p) => `${p.path}: ${p.message}`).join("; ");
+      return;
+    }
+    $("learn-state").textContent = "";
+    let continued = false;
+    try {
+      continued = this.lab.continue_with(r.scenario);
+    } catch (e) {
+      $("learn-state").textContent = `${e}`;
+      return;
+    }
+    if (continued) {
+      this.scenario = r.scenario;
+      this.draft = structuredClone(r.scenario);
+    } else if (this.load(r.scenario, false, true)) {
+      this.playing = true;
+      this.updatePlay();
+    }
+  }
+
+  /** The object under a CSS pixel of the scene: the buoy, an anchor, or null. */
+  grab(cssX, cssY) {
+    if (!this.scene || !this.lab || this.mode !== "learn") return null;
+    const dpr = window.devicePixelRatio || 1;
+    const near = (x, z, r) => {
+      const [px, py] = this.scene.pixel(x, z);
+      return Math.hypot(px / dpr - cssX, py / dpr - cssY) <= r;
+    };
+    const [gx, gz] = this.lab.pose();
+    const radius = Math.max(GRAB_PX, (this.scenario.buoy.diameter / 2) * (this.scene.scale() / dpr));
+    if (near(gx, gz, radius)) return { kind: "buoy" };
+    for (let i = 0; i < this.lab.line_count(); i++) {
+      const p = this.lab.points(i);
+      if (near(p[p.length - 2], p[p.length - 1], GRAB_PX)) return { kind: "anchor", line: i };
+    }
+    return null;
+  }
+
+  /** Moves a grabbed object to a world point: the buoy held there (its lines re-solved), or an anchor along the seabed. */
+  moveObject(obj, [x, z]) {
+    let next;
+    if (obj.kind === "buoy") {
+      // As far as the lines reach: a chain may be swung up, not stretched.
+      [x, z] = this.lab.within_reach(x, z);
+      next = structuredClone(this.scenario);
+      next.buoy.position = { x, z: Math.max(z, 0.1), theta: 0 };
+      next.solver.start = "position";
+      const r = this.wasm.check(next);
+      if (!r.ok) return;
+      next = r.scenario;
+    } else {
+      const r = this.wasm.with_value(this.scenario, `lines[${obj.line}].anchor[0]`, x);
+      if (!r.ok) return;
+      next = r.scenario;
+    }
+    const before = this.scenario;
+    if (this.load(next, false, true)) {
+      // The buoy is released where it was let go; later changes start from equilibrium.
+      this.scenario.solver.start = before.solver.start;
+      this.scenario.buoy.position = before.buoy.position;
+      this.draft = structuredClone(this.scenario);
+    }
+  }
+
+  /** Captions where the eye is: beside the line they are about, for a few seconds. */
+  showEvents(events) {
+    const dpr = window.devicePixelRatio || 1;
+    for (const e of events) {
+      const box = $("captions");
+      while (box.children.length >= MAX_CAPTIONS) box.firstChild.remove();
+      const c = document.createElement("div");
+      c.className = "caption";
+      c.dataset.kind = e.kind;
+      c.textContent = e.text;
+      const p = this.lab.points(e.line);
+      const mid = 2 * Math.floor(p.length / 4);
+      const [px, py] = this.scene ? this.scene.pixel(p[mid], p[mid + 1]) : [100, 100];
+      const w = $("scene").clientWidth;
+      c.style.left = `${Math.min(Math.max(px / dpr, 80), w - 80)}px`;
+      c.style.top = `${Math.max(py / dpr, 40)}px`;
+      box.append(c);
+      setTimeout(() => c.classList.add("fading"), CAPTION_MS - 600);
+      setTimeout(() => c.remove(), CAPTION_MS);
+    }
+  }
+
+  /** Force arrows on the overlay, from the solver's forces at the live state. */
+  drawArrows() {
+    const canvas = $("overlay");
+    const scene = $("scene");
+    if (canvas.width !== scene.width || canvas.height !== scene.height) {
+      canvas.width = scene.width;
+      canvas.height = scene.height;
+    }
+    const ctx = canvas.getContext("2d");
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    const on = ["show-lines", "show-weight", "show-drag", "show-wave"].map((id) => $(id).checked);
+    this.arrows = [];
+    if (!this.scene || !this.lab || this.viewIndex != null) return;
+    const dprW = window.devicePixelRatio || 1;
+    if (this.mode === "learn" && $("show-water").checked) {
+      // Water particles: each a dot carried by the waves and the current.
+      const w = this.scene.water(this.lab);
+      ctx.fillStyle = "rgba(255, 255, 255, 0.85)";
+      for (let i = 0; i + 1 < w.length; i += 2) {
+        ctx.beginPath();
+        ctx.arc(w[i], w[i + 1], 3.5 * dprW, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+    }
+    if (!on.some(Boolean)) return;
+    this.arrows = this.scene.arrows(this.lab, ...on);
+    const dpr = window.devicePixelRatio || 1;
+    const colours = { fairlead: "#d62728", anchor: "#d62728", weight: "#14212b", buoyancy: "#0b6bcb", drag: "#2ca02c", wave: "#9467bd" };
+    ctx.lineWidth = 3 * dpr;
+    ctx.font = `${13 * dpr}px sans-serif`;
+    for (const a of this.arrows) {
+      const [x0, y0] = a.from;
+      const [x1, y1] = a.to;
+      const ang = Math.atan2(y1 - y0, x1 - x0);
+      const head = Math.min(10 * dpr, Math.hypot(x1 - x0, y1 - y0) / 2);
+      ctx.strokeStyle = ctx.fillStyle = colours[a.kind];
+      ctx.beginPath();
+      ctx.moveTo(x0, y0);
+      ctx.lineTo(x1, y1);
+      ctx.stroke();
+      ctx.beginPath();
+      ctx.moveTo(x1, y1);
+      ctx.lineTo(x1 - head * Math.cos(ang - 0.45), y1 - head * Math.sin(ang - 0.45));
+      ctx.lineTo(x1 - head * Math.cos(ang + 0.45), y1 - head * Math.sin(ang + 0.45));
+      ctx.fill();
+      ctx.fillText(a.label, x1 + 4 * dpr, y1 - 4 * dpr);
+    }
+  }
+
   // --- the scenario form -------------------------------------------------
 
   buildFields() {
     const groups = new Map();
-    for (const [group, path, label, unit, opts] of FIELDS) {
-      if (!groups.has(group)) {
+    for (const f of this.fields.filter((f) => f.group !== "Line")) {
+      if (!groups.has(f.group)) {
         const fs = document.createElement("fieldset");
         const lg = document.createElement("legend");
-        lg.textContent = group;
+        lg.textContent = f.group;
         fs.append(lg);
         $("fields").append(fs);
-        groups.set(group, fs);
+        groups.set(f.group, fs);
       }
       const div = document.createElement("div");
       div.className = "field";
-      const id = idOf(path);
+      const id = idOf(f.path);
+      div.id = id + "-row";
       const lab = document.createElement("label");
       lab.htmlFor = id;
-      lab.textContent = unit && unit !== "–" ? `${label} [${unit}]` : label;
-      const input = makeInput(opts);
+      lab.textContent = withUnit(f.label, f.unit);
+      const input = makeInput(f);
       input.id = id;
-      input.dataset.path = path;
+      input.dataset.path = f.path;
       input.setAttribute("aria-describedby", id + "-err");
-      if (opts.min != null || opts.max != null) {
-        input.title = `${opts.min ?? "−∞"} to ${opts.max ?? "∞"}${unit && unit !== "–" ? " " + unit : ""}${opts.optional ? "; blank: automatic" : ""}`;
-      }
+      input.title = limitsText(f);
       const err = document.createElement("span");
       err.className = "error";
       err.id = id + "-err";
       div.append(lab, input, err);
-      groups.get(group).append(div);
-      input.addEventListener("input", () => this.edit(path, input.value, opts));
-      input.addEventListener("change", () => this.edit(path, input.value, opts));
+      groups.get(f.group).append(div);
+      input.addEventListener("input", () => this.edit(f, f.path, f.keys, input.value));
+      input.addEventListener("change", () => this.edit(f, f.path, f.keys, input.value));
     }
   }
 
   buildLineHeader() {
     const tr = document.createElement("tr");
-    for (const [, label, unit] of LINE_COLUMNS) {
+    for (const f of this.lineFields) {
       const th = document.createElement("th");
       th.scope = "col";
-      th.textContent = unit && unit !== "–" ? `${label} [${unit}]` : label;
+      th.textContent = withUnit(f.label, f.unit);
+      th.title = limitsText(f);
       tr.append(th);
     }
     const th = document.createElement("th");
@@ -276,7 +479,7 @@ class App {
     $("lines").tHead.append(tr);
     $("addline").addEventListener("click", () => {
       const lines = this.draft.lines;
-      const copy = structuredClone(lines[lines.length - 1] ?? JSON.parse(this.wasm.preset("report-test")).lines[0]);
+      const copy = structuredClone(lines[lines.length - 1] ?? this.wasm.preset("report-test").lines[0]);
       copy.name = `line ${lines.length + 1}`;
       lines.push(copy);
       this.fillLines();
@@ -289,17 +492,17 @@ class App {
     body.replaceChildren();
     this.draft.lines.forEach((line, i) => {
       const tr = document.createElement("tr");
-      for (const [key, label, unit, opts] of LINE_COLUMNS) {
+      for (const f of this.lineFields) {
         const td = document.createElement("td");
-        const path = `lines[${i}].${key}`;
-        const input = makeInput(opts);
+        const path = pathOf(f, i);
+        const input = makeInput(f);
         input.id = idOf(path);
         input.dataset.path = path;
-        input.setAttribute("aria-label", `Line ${i + 1} ${label}${unit && unit !== "–" ? ` [${unit}]` : ""}`);
-        const v = getPath(line, key);
-        input.value = v ?? "";
-        input.addEventListener("input", () => this.edit(path, input.value, opts));
-        input.addEventListener("change", () => this.edit(path, input.value, opts));
+        input.title = limitsText(f);
+        input.setAttribute("aria-label", `Line ${i + 1} ${withUnit(f.label, f.unit)}`);
+        input.value = keyed(line, f.keys) ?? "";
+        input.addEventListener("input", () => this.edit(f, path, ["lines", i, ...f.keys], input.value));
+        input.addEventListener("change", () => this.edit(f, path, ["lines", i, ...f.keys], input.value));
         td.append(input);
         tr.append(td);
       }
@@ -335,10 +538,10 @@ class App {
   }
 
   fillForm() {
-    for (const [, path, , , opts] of FIELDS) {
-      const input = $(idOf(path));
-      const v = getPath(this.draft, path);
-      if (opts.profile) input.value = (v ?? []).map((p) => `${p.z}:${p.speed}`).join("; ");
+    for (const f of this.fields.filter((f) => f.group !== "Line")) {
+      const input = $(idOf(f.path));
+      const v = keyed(this.draft, f.keys);
+      if (f.kind === "profile") input.value = (v ?? []).map((p) => `${p.z}:${p.speed}`).join("; ");
       else input.value = v ?? "";
     }
     this.localErrors.clear();
@@ -346,12 +549,13 @@ class App {
     this.recheck();
   }
 
-  edit(path, text, opts) {
+  /** An edit of field `f` at `path` (keys into the draft): parsed here, checked by the solver. */
+  edit(f, path, keys, text) {
     const t = text.trim();
     this.localErrors.delete(path);
-    if (opts.options || opts.text) {
-      setPath(this.draft, path, text);
-    } else if (opts.profile) {
+    if (f.kind.choice || f.kind === "text") {
+      setKeyed(this.draft, keys, text);
+    } else if (f.kind === "profile") {
       const pts = [];
       let bad = false;
       for (const part of t.split(";").map((s) => s.trim()).filter(Boolean)) {
@@ -362,32 +566,38 @@ class App {
         else pts.push({ z, speed: u });
       }
       if (bad) this.localErrors.set(path, "write each point as z:speed, separated by ;");
-      else setPath(this.draft, path, pts);
-    } else if (t === "" && opts.optional) {
-      setPath(this.draft, path, null);
+      else setKeyed(this.draft, keys, pts);
+    } else if (t === "" && f.null) {
+      setKeyed(this.draft, keys, null);
     } else {
       const v = t === "" ? NaN : Number(t);
       if (!Number.isFinite(v)) {
         this.localErrors.set(path, t === "" ? "enter a number" : `"${t}" is not a finite number`);
-      } else if (opts.step === 1 && (!Number.isInteger(v) || v < (opts.min ?? 0) || v > (opts.max ?? 1e9))) {
-        this.localErrors.set(path, `must be a whole number from ${opts.min ?? 0} to ${opts.max ?? 1e9}`);
+      } else if (f.kind.integer && !Number.isInteger(v)) {
+        this.localErrors.set(path, `must be a whole number from ${f.kind.integer.min} to ${f.kind.integer.max}`);
       } else {
-        setPath(this.draft, path, v);
+        setKeyed(this.draft, keys, v);
       }
     }
     this.recheck();
   }
 
   recheck() {
-    const json = JSON.stringify(this.draft);
-    const r = JSON.parse(this.wasm.check(json));
+    const r = this.wasm.check(this.draft);
     const messages = new Map(this.localErrors);
+    // A value of the wrong type (a negative count, say) is told beside its field.
+    if (r.error && r.error_path && !messages.has(r.error_path)) messages.set(r.error_path, r.error.replace(`${r.error_path}: `, ""));
     for (const p of r.problems) if (!messages.has(p.path)) messages.set(p.path, `${p.message} (now ${p.value})`);
+    // Only the fields that matter under the current choices are shown.
+    const irrelevant = new Set(r.irrelevant);
     document.querySelectorAll("[data-path]").forEach((el) => {
       const msg = messages.get(el.dataset.path);
       el.setAttribute("aria-invalid", msg ? "true" : "false");
       const err = $(el.id + "-err");
       if (err) err.textContent = msg ?? "";
+      const row = $(el.id + "-row");
+      if (row) row.hidden = irrelevant.has(el.dataset.path);
+      else el.disabled = irrelevant.has(el.dataset.path);
     });
     // Problems with no input of their own (e.g. "lines", "buoy.added_mass").
     this.draft.lines.forEach((_, i) => {
@@ -396,13 +606,13 @@ class App {
     });
     const loose = [...messages].filter(([k]) => !document.querySelector(`[data-path="${CSS.escape(k)}"]`) && !/^lines\[\d+\]\./.test(k));
     const state = $("formstate");
-    const count = messages.size + (r.error ? 1 : 0);
+    const count = messages.size + (r.error && !r.error_path ? 1 : 0);
     state.className = count ? "bad" : "";
     state.textContent = count
-      ? `${count} problem${count > 1 ? "s" : ""}: fix ${count > 1 ? "them" : "it"} to apply. ${loose.map(([k, m]) => `${k}: ${m}`).join(" ")}${r.error ?? ""}`
+      ? `${count} problem${count > 1 ? "s" : ""}: fix ${count > 1 ? "them" : "it"} to apply. ${loose.map(([k, m]) => `${k}: ${m}`).join(" ")}${r.error_path ? "" : r.error ?? ""}`
       : r.warnings.length
         ? `Valid, with warnings: ${r.warnings.join(" ")}`
-        : json === JSON.stringify(this.scenario) ? "The form shows the running scenario." : "Valid: apply to restart with these changes.";
+        : JSON.stringify(this.draft) === JSON.stringify(this.scenario) ? "The form shows the running scenario." : "Valid: apply to restart with these changes.";
     $("apply").disabled = count > 0;
     this.draftOk = count === 0;
     if (this.scenario) this.saveSession();
@@ -411,10 +621,14 @@ class App {
 
   // --- running ------------------------------------------------------------
 
-  load(json, fromPreset = false) {
+  /**
+   * Starts `scenario` (an object) from its equilibrium; false, with a message, if it cannot.
+   * `keepView`: the view stays where it is (a control or a drag), not fitted anew.
+   */
+  load(scenario, fromPreset = false, keepView = false) {
     let lab;
     try {
-      lab = new this.wasm.Lab(json);
+      lab = new this.wasm.Lab(scenario);
     } catch (e) {
       this.showMessage(`Could not start this scenario: ${e}`);
       return false;
@@ -422,14 +636,16 @@ class App {
     this.lab?.free();
     this.lab = lab;
     if (this.refSnap) lab.set_reference(this.refSnap);
-    this.scenario = JSON.parse(json);
+    this.scenario = structuredClone(scenario);
     this.draft = structuredClone(this.scenario);
     if (fromPreset && this.scenario.name) $("preset").value = this.scenario.name;
     this.viewIndex = null;
-    this.fillForm();
-    this.fillSweepFields();
+    // The expert forms are filled when shown: learn mode's controls reload often.
+    this.formStale = true;
+    if (this.mode !== "learn") this.refreshForm();
     this.hideMessage();
-    if (this.scene) {
+    if (this.scene && !keepView) {
+      this.userView = false;
       this.scene.fit(this.lab.extent());
       this.resize();
     }
@@ -439,9 +655,16 @@ class App {
     return true;
   }
 
+  refreshForm() {
+    if (!this.formStale) return;
+    this.formStale = false;
+    this.fillForm();
+    this.fillSweepFields();
+  }
+
   apply() {
     if (!this.recheck()) return;
-    if (this.load(JSON.stringify(this.draft))) {
+    if (this.load(this.draft)) {
       this.playing = true;
       this.updatePlay();
     }
@@ -457,10 +680,9 @@ class App {
     c.height = h;
     this.scene.resize(w, h, dpr);
     this.dirty = true;
-    if (this.lab && !this.fitted) {
-      this.scene.fit(this.lab.extent());
-      this.fitted = true;
-    }
+    // The whole mooring stays in view as the page's size changes, unless
+    // the view was zoomed or panned by hand.
+    if (this.lab && !this.userView) this.scene.fit(this.lab.extent());
   }
 
   bindControls() {
@@ -478,7 +700,7 @@ class App {
       this.updatePlay();
     });
     $("reset").addEventListener("click", () => {
-      if (this.scenario) this.load(JSON.stringify(this.scenario));
+      if (this.scenario) this.load(this.scenario);
       this.playing = false;
       this.updatePlay();
     });
@@ -506,9 +728,9 @@ class App {
       e.target.value = "";
       if (!file) return;
       if (file.size > MAX_FILE) return this.showMessage(`${file.name} is larger than the limit of ${MAX_FILE / 1024} KiB.`);
-      const r = JSON.parse(this.wasm.moordyn_import(await file.text(), JSON.stringify(this.scenario)));
-      if (!r.ok) return this.showMessage(`${file.name} was not loaded: ${r.error}`);
-      if (this.load(r.json) && r.warnings.length) this.showMessage(`${file.name} loaded onto the current buoy and sea. Note: ${r.warnings.join("; ")}`);
+      const r = this.wasm.moordyn_import(await file.text(), this.scenario);
+      if (!r.scenario) return this.showMessage(`${file.name} was not loaded: ${r.error}`);
+      if (this.load(r.scenario) && r.warnings.length) this.showMessage(`${file.name} loaded onto the current buoy and sea. Note: ${r.warnings.join("; ")}`);
     });
     $("pin").addEventListener("click", () => {
       this.refSnap?.free();
@@ -538,15 +760,15 @@ class App {
       if (!file) return;
       if (file.size > MAX_FILE) return this.showMessage(`${file.name} is larger than the limit of ${MAX_FILE / 1024} KiB.`);
       const text = await file.text();
-      const r = JSON.parse(this.wasm.check(text));
+      const r = this.wasm.check_text(text);
       if (!r.ok) {
         const list = r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; ");
         return this.showMessage(`${file.name} was not loaded: ${list}`);
       }
-      this.load(text);
+      this.load(r.scenario);
     });
     $("share").addEventListener("click", async () => {
-      const link = `${location.origin}${location.pathname}#s=${this.wasm.share_encode(JSON.stringify(this.scenario))}`;
+      const link = `${location.origin}${location.pathname}#s=${this.wasm.share_encode(this.scenario)}`;
       history.replaceState(null, "", link);
       try {
         await navigator.clipboard.writeText(link);
@@ -563,18 +785,34 @@ class App {
       e.preventDefault();
       const dpr = window.devicePixelRatio || 1;
       this.scene?.zoom(Math.exp(-e.deltaY * 0.0015), e.offsetX * dpr, e.offsetY * dpr);
+      this.userView = true;
       this.dirty = true;
     }, { passive: false });
     c.addEventListener("pointerdown", (e) => {
       c.setPointerCapture(e.pointerId);
+      // In learn mode the buoy and the anchors can be grabbed; elsewhere a drag pans.
+      const obj = pointers.size === 0 ? this.grab(e.offsetX, e.offsetY) : null;
+      if (obj) {
+        this.dragging = { obj, id: e.pointerId, playing: this.playing };
+        this.selected = obj;
+        this.playing = false;
+        this.updatePlay();
+        return;
+      }
       pointers.set(e.pointerId, [e.offsetX, e.offsetY]);
     });
     c.addEventListener("pointermove", (e) => {
+      if (this.dragging?.id === e.pointerId) {
+        const dpr = window.devicePixelRatio || 1;
+        this.pendingMove = { obj: this.dragging.obj, at: this.scene.world(e.offsetX * dpr, e.offsetY * dpr) };
+        return;
+      }
       if (!pointers.has(e.pointerId) || !this.scene) return;
       const dpr = window.devicePixelRatio || 1;
       const [px, py] = pointers.get(e.pointerId);
       pointers.set(e.pointerId, [e.offsetX, e.offsetY]);
       this.dirty = true;
+      this.userView = true;
       if (pointers.size === 1) {
         this.scene.pan((e.offsetX - px) * dpr, (e.offsetY - py) * dpr);
       } else if (pointers.size === 2) {
@@ -585,12 +823,23 @@ class App {
       }
     });
     const up = (e) => {
+      if (this.dragging?.id === e.pointerId) {
+        // Let go: the run goes on from where the object was put.
+        if (this.pendingMove) this.moveObject(this.pendingMove.obj, this.pendingMove.at);
+        this.pendingMove = null;
+        this.dragging = null;
+        this.playing = true;
+        this.viewIndex = null;
+        this.updatePlay();
+        return;
+      }
       pointers.delete(e.pointerId);
       if (pointers.size < 2) pinch = 0;
     };
     c.addEventListener("pointerup", up);
     c.addEventListener("pointercancel", up);
     c.addEventListener("dblclick", () => {
+      this.userView = false;
       if (this.scene && this.lab) this.scene.fit(this.lab.extent());
       this.dirty = true;
     });
@@ -604,7 +853,7 @@ class App {
         const px = (e.offsetX * canvas.width) / canvas.clientWidth;
         if (px < g.left || px > g.right) return this.hideReadout();
         const t = g.t0 + ((px - g.left) / (g.right - g.left)) * (g.t1 - g.t0);
-        const r = JSON.parse(this.lab.readout(t));
+        const r = this.lab.readout(t);
         const keys = names[k] ?? Object.keys(r).filter((n) => /fairlead_force/.test(n));
         const lines = [`t = ${fmt(r["t [s]"], 2)} s`, ...keys.map((n) => (/force/.test(n) ? `${n.replace("_fairlead_force [N]", "")}: ${fmt(r[n] / 1000, 1)} kN` : `${n}: ${fmt(r[n], 3)}`))];
         const box = $("readout");
@@ -616,6 +865,30 @@ class App {
         box.style.top = `${host.top - plots.top + e.offsetY + 12}px`;
       });
       canvas.addEventListener("mouseleave", () => this.hideReadout());
+    });
+    // Keyboard: with the scene focused, arrow keys move the selected object
+    // (the buoy unless an anchor was picked), 1 m a press, 5 m with Shift.
+    c.addEventListener("keydown", (e) => {
+      const d = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[e.key];
+      if (!d || this.mode !== "learn" || !this.lab) return;
+      e.preventDefault();
+      const obj = this.selected ?? { kind: "buoy" };
+      const step = e.shiftKey ? 5 : 1;
+      let at;
+      if (obj.kind === "buoy") {
+        const [x, z] = this.lab.pose();
+        at = [x + d[0] * step, z + d[1] * step];
+      } else {
+        const p = this.lab.points(obj.line);
+        at = [p[p.length - 2] + d[0] * step, 0];
+      }
+      this.moveObject(obj, at);
+      this.playing = true;
+      this.updatePlay();
+    });
+    c.addEventListener("click", (e) => {
+      const obj = this.grab(e.offsetX, e.offsetY);
+      if (obj) this.selected = obj;
     });
     document.addEventListener("keydown", (e) => {
       if (e.target.closest("input, select, textarea")) return;
@@ -667,6 +940,15 @@ class App {
       }
     }
     const solveMs = performance.now() - t0;
+    if (this.pendingControl) {
+      this.applyControl(this.pendingControl);
+      this.pendingControl = null;
+    }
+    if (this.pendingMove) {
+      this.moveObject(this.pendingMove.obj, this.pendingMove.at);
+      this.pendingMove = null;
+    }
+    if (this.mode === "learn" && this.lab) this.showEvents(this.lab.events());
     this.tickSweep();
     const outputs = this.lab.outputs();
     const scrub = $("scrub");
@@ -681,6 +963,7 @@ class App {
         this.showMessage(`Drawing failed: ${e}`);
       }
       if (this.stats.firstFrameMs == null) this.stats.firstFrameMs = performance.now();
+      this.drawArrows();
     }
     this.stats.frames++;
     const drawMs = performance.now() - t0 - solveMs;
@@ -714,7 +997,7 @@ class App {
     $("scalelabel").textContent = `${len >= 1 ? len : len.toPrecision(1)} m`;
   }
 
-  /** The numeric fields a sweep can vary: the form's, and each line column for every line or one. */
+  /** The numeric fields a sweep can vary: the schema's, and each line's for every line or one. */
   fillSweepFields() {
     const select = $("sweep-param");
     const keep = select.value;
@@ -725,15 +1008,15 @@ class App {
       o.textContent = label;
       select.append(o);
     };
-    for (const [key, label, unit, opts] of LINE_COLUMNS) {
-      if (opts.options || opts.text) continue;
-      const u = unit && unit !== "–" ? ` [${unit}]` : "";
-      add(`lines[*].${key}`, `every line: ${label}${u}`);
-      this.scenario.lines.forEach((_, i) => add(`lines[${i}].${key}`, `line ${i + 1}: ${label}${u}`));
+    // The schema's numeric fields that matter in the running scenario.
+    const numeric = (f) => f.kind.number || (f.kind.integer && f.path !== "version");
+    const irrelevant = new Set(this.wasm.check(this.scenario).irrelevant);
+    for (const f of this.lineFields.filter(numeric)) {
+      add(f.path, `every line: ${withUnit(f.label, f.unit)}`);
+      this.scenario.lines.forEach((_, i) => add(pathOf(f, i), `line ${i + 1}: ${withUnit(f.label, f.unit)}`));
     }
-    for (const [group, path, label, unit, opts] of FIELDS) {
-      if (opts.options || opts.profile) continue;
-      add(path, `${group}: ${label}${unit && unit !== "–" ? ` [${unit}]` : ""}`);
+    for (const f of this.fields.filter((f) => f.group !== "Line" && numeric(f) && !irrelevant.has(f.path))) {
+      add(f.path, `${f.group}: ${withUnit(f.label, f.unit)}`);
     }
     if ([...select.options].some((o) => o.value === keep)) select.value = keep;
     else select.value = "lines[*].length";
@@ -746,14 +1029,13 @@ class App {
     const t0 = performance.now();
     try {
       if (!Number.isInteger(steps)) throw new Error(`Points: "${$("curve-steps").value}" must be a whole number from 2 to 200`);
-      const json = JSON.stringify(this.scenario);
       let points;
       if (kind === "restoring") {
-        points = JSON.parse(this.wasm.draw_restoring($("plot-restoring"), json, num("curve-from"), num("curve-to"), steps));
+        points = this.wasm.draw_restoring($("plot-restoring"), this.scenario, num("curve-from"), num("curve-to"), steps);
       } else {
         const line = num("curve-line");
         if (!Number.isInteger(line) || line < 1 || line > this.scenario.lines.length) throw new Error(`Line: "${$("curve-line").value}" must be a whole number from 1 to ${this.scenario.lines.length}`);
-        points = JSON.parse(this.wasm.draw_excursion($("plot-excursion"), json, line - 1, steps));
+        points = this.wasm.draw_excursion($("plot-excursion"), this.scenario, line - 1, steps);
       }
       $("curve-state").textContent = `${points.length} static solves in ${((performance.now() - t0) / 1000).toFixed(2)} s.`;
     } catch (e) {
@@ -767,7 +1049,7 @@ class App {
     const steps = num("sweep-steps");
     try {
       if (!Number.isInteger(steps)) throw new Error(`Cases: "${$("sweep-steps").value}" must be a whole number from 1 to 200`);
-      this.sweep = new this.wasm.SweepRun(JSON.stringify(this.scenario), $("sweep-param").value, num("sweep-from"), num("sweep-to"), steps, num("sweep-after"));
+      this.sweep = new this.wasm.SweepRun(this.scenario, $("sweep-param").value, num("sweep-from"), num("sweep-to"), steps, num("sweep-after"));
     } catch (e) {
       $("sweep-state").textContent = `${e.message ?? e}`;
       return;
@@ -804,7 +1086,7 @@ class App {
     }
     if (this.sweep.done()) {
       this.sweepCsv = this.sweep.csv();
-      const failed = JSON.parse(this.sweep.table()).filter((c) => c.error).length;
+      const failed = this.sweep.table().filter((c) => c.error).length;
       $("sweep-csv").disabled = false;
       this.stopSweep(`${done} cases done${failed ? `, ${failed} stopped early or could not start (see the CSV)` : ""}.`);
     } else {
@@ -814,11 +1096,11 @@ class App {
 
   drawPlots() {
     try {
-      this.plotGeometry = JSON.parse(this.lab.draw_plots($("plot-x"), $("plot-z"), $("plot-theta"), $("plot-tension")));
+      this.plotGeometry = this.lab.draw_plots($("plot-x"), $("plot-z"), $("plot-theta"), $("plot-tension"), !$("whole-run").checked);
     } catch (e) {
       console.warn("plots:", e);
     }
-    const s = JSON.parse(this.lab.summary());
+    const s = this.lab.summary();
     const body = $("summary").tBodies[0];
     body.replaceChildren();
     s.lines.forEach((l, i) => {

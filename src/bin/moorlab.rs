@@ -355,7 +355,8 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         }
         map.insert(
             "lines".into(),
-            results.line_summaries(&sim.scenario.lines).into(),
+            serde_json::to_value(results.line_summaries(&sim.scenario.lines))
+                .expect("numbers serialise"),
         );
         map.insert("wall_seconds".into(), wall.into());
         map.insert("steps".into(), steps.into());

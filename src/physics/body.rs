@@ -188,40 +188,75 @@ impl BodyModel {
 
     /// The body's loads at `q` = (x, z, θ) moving at `u`, time `t`.
     pub fn loads(&self, sea: &Sea, t: f64, q: &Vector3<f64>, u: &Vector3<f64>) -> BodyLoads {
+        let p = self.force_parts(sea, t, q, u);
+        // Summed in the order of the model's terms (buoyancy, weight,
+        // damping, drag, inertia), so that the sums are those of before.
+        let hydrostatic = p.buoyancy.y + p.weight.y - self.heave_damping * u.y;
+        BodyLoads {
+            force: Vector3::new(
+                p.drag.x + p.fluid_inertia.x,
+                hydrostatic + p.drag.y + p.fluid_inertia.y,
+                -self.roll_damping * u.z + p.restoring_couple,
+            ),
+            draft: p.draft,
+            submerged_volume: p.submerged_volume,
+        }
+    }
+
+    /// The body's loads one by one (docs/model.md, "Forces on the buoy"),
+    /// as the page draws them; [`BodyModel::loads`] is their sum.
+    pub fn force_parts(&self, sea: &Sea, t: f64, q: &Vector3<f64>, u: &Vector3<f64>) -> ForceParts {
         let rho = sea.density;
         let g = sea.gravity;
         // Force 8: draft of the base below the instantaneous surface at G.
         let dk = sea.surface(q.x, t) - q.y + self.gk;
         let wet_depth = dk.clamp(0.0, self.height);
         let vs = self.base_area() * wet_depth;
-        let mut f = Vector3::new(
-            0.0,
-            rho * vs * g - self.mass * g - self.heave_damping * u.y,
-            -self.roll_damping * u.z,
-        );
+        let cb_z = q.y - self.gk + wet_depth / 2.0;
+        let mut p = ForceParts {
+            weight: Vector2::new(0.0, -self.mass * g),
+            buoyancy: Vector2::new(0.0, rho * vs * g),
+            centre_of_buoyancy: Vector2::new(q.x, cb_z),
+            draft: dk,
+            submerged_volume: vs,
+            ..ForceParts::default()
+        };
         if vs > 0.0 {
-            f.z -= self.metacentric_height(dk) * rho * vs * g * q.z.sin();
+            p.restoring_couple = -self.metacentric_height(dk) * rho * vs * g * q.z.sin();
             // Force 11: fluid kinematics at the centre of the submerged draft.
-            let cb_z = q.y - self.gk + wet_depth / 2.0;
             if let Some(k) = sea.kinematics(q.x, cb_z, t) {
                 // Force 9: drag per inertial direction, areas at θ = 0.
                 let vr = k.velocity - Vector2::new(u.x, u.y);
                 let areas = [wet_depth * self.diameter, self.base_area()];
                 for i in 0..2 {
-                    f[i] += 0.5 * rho * areas[i] * self.drag[i] * vr[i] * vr[i].abs();
+                    p.drag[i] = 0.5 * rho * areas[i] * self.drag[i] * vr[i] * vr[i].abs();
                 }
                 // Force 10: fluid inertia [E] aF, [E] = ρ Vs I + [A].
-                let fi = (Matrix2::identity() * (rho * vs) + self.added_mass) * k.acceleration;
-                f.x += fi.x;
-                f.y += fi.y;
+                p.fluid_inertia =
+                    (Matrix2::identity() * (rho * vs) + self.added_mass) * k.acceleration;
             }
         }
-        BodyLoads {
-            force: f,
-            draft: dk,
-            submerged_volume: vs,
-        }
+        p
     }
+}
+
+/// The body's own loads one by one (N; lines and linear damping excluded).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ForceParts {
+    pub weight: Vector2<f64>,
+    /// ρ g Vs, upwards.
+    pub buoyancy: Vector2<f64>,
+    /// Where the buoyancy, drag and fluid inertia act: G's x, the middle of
+    /// the submerged draft (m).
+    pub centre_of_buoyancy: Vector2<f64>,
+    /// Morison drag of the relative flow (the current's and the waves').
+    pub drag: Vector2<f64>,
+    /// Fluid inertia [E] aF: the waves' pressure and added-mass force.
+    pub fluid_inertia: Vector2<f64>,
+    /// Hydrostatic restoring couple −GM ρ g Vs sin θ (N·m).
+    pub restoring_couple: f64,
+    pub draft: f64,
+    pub submerged_volume: f64,
 }
 
 #[cfg(test)]

@@ -4,10 +4,15 @@
 //! link encodes. Every field has a default (so `{}` is a valid scenario: the
 //! report's test problem), unknown fields are rejected, and
 //! [`Scenario::validate`] reports every problem at once with its field path.
-//! The field-by-field reference is in the README.
+//! Every field's label, unit, range and relevance is in [`schema`], from
+//! which validation, the page's forms and the README's table are made.
 
+pub mod check;
+pub mod lessons;
 pub(crate) mod parse;
+pub mod path;
 mod presets;
+pub mod schema;
 pub mod share;
 mod validate;
 
@@ -51,7 +56,10 @@ impl Scenario {
     }
 
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a scenario always serialises")
+        // Through a JSON value: one serialisation of the scenario's types in
+        // the page's module, not one per output format.
+        let value = serde_json::to_value(self).expect("a scenario always serialises");
+        serde_json::to_string_pretty(&value).expect("a JSON value always serialises")
     }
 
     /// Every problem of the scenario, or `Ok` when it can be simulated.

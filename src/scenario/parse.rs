@@ -3,9 +3,10 @@
 //! order, which silently sets them by position), and every error named by
 //! its field path, not only by a line and column.
 
+use serde::Deserialize;
 use serde_json::Value;
 
-use super::{CurrentPoint, Scenario};
+use super::{schema, CurrentPoint, Scenario};
 
 /// Parses a scenario (not yet validated). A leading UTF-8 byte-order mark,
 /// as some editors write, is skipped.
@@ -33,12 +34,12 @@ pub fn from_value(value: Value) -> Result<Scenario, String> {
     if let Some(problem) = shape_problem(&value, &reference(), "") {
         return Err(problem);
     }
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let what = plain_words(e.inner());
-        match named(&path) {
-            Some(path) => format!("{path}: {what}"),
-            None => what,
+    // serde's first error, named by the schema: the field it is at.
+    Scenario::deserialize(&value).map_err(|e| {
+        let what = plain_words(&e);
+        match schema::mismatch(&value) {
+            Some(path) if !path.is_empty() => format!("{path}: {what}"),
+            _ => what,
         }
     })
 }
@@ -149,6 +150,43 @@ mod tests {
         assert!(e.starts_with("solver.duration: number out of range"), "{e}");
         let e = refused(r#"{"solver":{"duration":1"#);
         assert!(e.contains("EOF while parsing"), "{e}");
+    }
+
+    #[test]
+    fn lengths_options_and_unknown_fields_are_named_too() {
+        for (text, start) in [
+            (
+                r#"{"lines":[{"attachment":[0,1,2]}]}"#,
+                "lines[0].attachment: invalid length 3",
+            ),
+            (
+                r#"{"buoy":{"added_mass":[[0,0]]}}"#,
+                "buoy.added_mass: invalid length 1",
+            ),
+            (
+                r#"{"lines":[{}, {"damping":{"kind":"viscous"}}]}"#,
+                "lines[1].damping.kind: unknown variant `viscous`",
+            ),
+            (
+                r#"{"current":{"profile":[{"z":1,"u":2}]}}"#,
+                "current.profile: unknown field `u`",
+            ),
+            (
+                r#"{"buoy":{"position":{"x":"far"}}}"#,
+                "buoy.position.x: invalid type: string \"far\"",
+            ),
+            (
+                r#"{"waves":{"seed":-1}}"#,
+                "waves.seed: invalid value: integer `-1`",
+            ),
+            (
+                r#"{"solver":{"offset":[0,0,true]}}"#,
+                "solver.offset[2]: invalid type: boolean",
+            ),
+        ] {
+            let e = refused(text);
+            assert!(e.starts_with(start), "{text}: {e}");
+        }
     }
 
     #[test]

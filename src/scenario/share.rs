@@ -32,7 +32,10 @@ pub enum ShareError {
 
 /// The payload of a share link for `scenario`.
 pub fn encode(scenario: &Scenario) -> String {
-    let json = serde_json::to_string(scenario).expect("a scenario always serialises");
+    // Through a JSON value, as `Scenario::to_json`: the same text.
+    let json = serde_json::to_value(scenario)
+        .expect("a scenario always serialises")
+        .to_string();
     URL_SAFE_NO_PAD.encode(json)
 }
 

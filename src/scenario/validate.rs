@@ -3,7 +3,11 @@
 
 use std::fmt;
 
-use super::{Buoy, CurrentKind, MotionKind, Scenario, WaveKind, FORMAT_VERSION};
+use serde_json::Value;
+
+use super::path::FieldPath;
+use super::schema::{self, Kind, Limit};
+use super::{Buoy, CurrentKind, Scenario, WaveKind};
 
 /// Largest number of mooring lines.
 pub const MAX_LINES: usize = 16;
@@ -31,7 +35,7 @@ pub const MAX_OUTPUTS: f64 = 1.0e6;
 pub const MAX_RECORDED: f64 = 2.5e7;
 
 /// One thing wrong with a scenario.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Problem {
     /// Field path, e.g. `lines[1].length`.
     pub path: String,
@@ -123,12 +127,33 @@ impl Checker {
         }
     }
 
-    fn positive(&mut self, path: &str, v: f64, hi: f64, unit: &str) {
-        self.range(path, v, 0.0, true, hi, unit);
-    }
-
-    fn non_negative(&mut self, path: &str, v: f64, hi: f64, unit: &str) {
-        self.range(path, v, 0.0, false, hi, unit);
+    /// Within `min` and `max` (the lower limit given as a value).
+    fn number(&mut self, path: &str, v: f64, min: Bound, max: Bound, unit: &str) {
+        if !self.finite(path, v, unit) {
+            return;
+        }
+        let u = unit_suffix(unit);
+        let limit = |b: Bound| match b.field {
+            Some(field) => format!("{}{u} ({field})", show(b.value)),
+            None => format!("{}{u}", show(b.value)),
+        };
+        let below = if min.strict {
+            v <= min.value
+        } else {
+            v < min.value
+        };
+        let above = if max.strict {
+            v >= max.value
+        } else {
+            v > max.value
+        };
+        if below && min.value.is_finite() {
+            let op = if min.strict { ">" } else { ">=" };
+            self.push(path, show(v), format!("must be {op} {}", limit(min)));
+        } else if above && max.value.is_finite() {
+            let op = if max.strict { "<" } else { "<=" };
+            self.push(path, show(v), format!("must be {op} {}", limit(max)));
+        }
     }
 }
 
@@ -144,60 +169,13 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     let mut c = Checker {
         problems: Vec::new(),
     };
-    if s.version != FORMAT_VERSION {
-        c.push(
-            "version",
-            s.version.to_string(),
-            format!("this build reads format version {FORMAT_VERSION}"),
-        );
-    }
-
-    let env = &s.environment;
-    c.range(
-        "environment.gravity",
-        env.gravity,
-        0.1,
-        false,
-        100.0,
-        "m/s²",
-    );
-    c.range(
-        "environment.water_density",
-        env.water_density,
-        1.0,
-        false,
-        2000.0,
-        "kg/m³",
-    );
-    c.range("environment.depth", env.depth, 0.5, false, 10_000.0, "m");
-    c.positive(
-        "environment.seabed.stiffness",
-        env.seabed.stiffness,
-        1e12,
-        "N/m",
-    );
-    c.non_negative(
-        "environment.seabed.damping",
-        env.seabed.damping,
-        1e9,
-        "N·s/m",
-    );
-    c.non_negative("environment.seabed.friction", env.seabed.friction, 10.0, "");
-    c.range(
-        "environment.seabed.friction_speed",
-        env.seabed.friction_speed,
-        1e-6,
-        false,
-        10.0,
-        "m/s",
-    );
+    let root = serde_json::to_value(s).expect("a scenario always serialises");
+    check_fields(&mut c, &root);
+    optional_numbers_are_finite(&mut c, s);
 
     let w = &s.waves;
     if w.kind == WaveKind::Stokes2 {
-        c.positive("waves.height", w.height, 100.0, "m");
         match (w.period, w.wavelength) {
-            (Some(t), None) => c.range("waves.period", t, 0.5, false, 100.0, "s"),
-            (None, Some(l)) => c.range("waves.wavelength", l, 0.5, false, 10_000.0, "m"),
             (Some(_), Some(_)) => c.push(
                 "waves.wavelength",
                 "given with waves.period",
@@ -208,143 +186,161 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
                 "null",
                 "a regular wave needs a period (s) or a wavelength (m)",
             ),
+            _ => {}
         }
-        c.finite("waves.phase", w.phase, "rad");
-        c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
     }
-    if w.kind.is_irregular() {
-        c.positive("waves.significant_height", w.significant_height, 50.0, "m");
-        c.range("waves.peak_period", w.peak_period, 1.0, false, 40.0, "s");
-        if w.kind == WaveKind::Jonswap {
-            c.range("waves.gamma", w.gamma, 1.0, false, 10.0, "");
-        }
-        if w.components < 1 || w.components > MAX_WAVE_COMPONENTS {
+    if s.current.kind == CurrentKind::Profile {
+        current_profile(&mut c, &s.current.profile);
+    }
+    added_mass_is_physical(&mut c, &s.buoy);
+    line_counts(&mut c, s);
+    for (i, l) in s.lines.iter().enumerate() {
+        // The seabed is z = 0: every point of the far end's motion on or above it.
+        let reach = l.anchor_motion.amplitude[1].abs();
+        if l.anchor[1] >= 0.0 && l.anchor[1] < reach {
             c.push(
-                "waves.components",
-                w.components.to_string(),
-                format!("must be between 1 and {MAX_WAVE_COMPONENTS}"),
+                format!("lines[{i}].anchor_motion.amplitude[1]"),
+                show(l.anchor_motion.amplitude[1]),
+                format!(
+                    "the far end would move {:.3} m below the seabed: at most anchor[1] = {} m",
+                    reach - l.anchor[1],
+                    show(l.anchor[1])
+                ),
             );
         }
-        if w.seed > MAX_SEED {
-            c.push(
-                "waves.seed",
-                w.seed.to_string(),
-                format!("must be between 0 and {MAX_SEED} (2^53 − 1, exact in a web page)"),
-            );
-        }
-        c.non_negative("waves.ramp_time", w.ramp_time, MAX_DURATION, "s");
     }
+    recorded_outputs(&mut c, s);
 
-    let cur = &s.current;
-    match cur.kind {
-        CurrentKind::Uniform => c.range("current.speed", cur.speed, -10.0, false, 10.0, "m/s"),
-        CurrentKind::Profile => {
-            if cur.profile.is_empty() {
-                c.push(
-                    "current.profile",
-                    "[]",
-                    "a current profile needs at least one point",
-                );
+    if c.problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Problems(c.problems))
+    }
+}
+
+/// Every field of the schema that matters here, against its range.
+fn check_fields(c: &mut Checker, root: &Value) {
+    for f in schema::FIELDS {
+        let path = FieldPath::parse(f.path).expect("schema paths parse");
+        for (concrete, line, v) in path.values(root) {
+            if !f.when.holds(root, line) || (v.is_null() && f.null.is_some()) {
+                continue;
             }
-            let mut last = f64::NEG_INFINITY;
-            for (i, p) in cur.profile.iter().enumerate() {
-                let path = format!("current.profile[{i}]");
-                c.range(&format!("{path}.speed"), p.speed, -10.0, false, 10.0, "m/s");
-                if c.finite(&format!("{path}.z"), p.z, "m") && p.z <= last {
-                    c.push(
-                        format!("{path}.z"),
-                        show(p.z),
-                        format!("heights must increase: must be > {} m", show(last)),
-                    );
+            match f.kind {
+                // A number that serialised as null was not finite.
+                Kind::Number { min, max } => {
+                    let (Some(min), Some(max)) = (bound(root, min), bound(root, max)) else {
+                        continue;
+                    };
+                    c.number(&concrete, v.as_f64().unwrap_or(f64::NAN), min, max, f.unit);
                 }
-                last = last.max(p.z);
+                Kind::Integer { min, max } => {
+                    let n = v.as_u64();
+                    if !n.is_some_and(|n| (min..=max).contains(&n)) {
+                        let value = n.map_or_else(|| v.to_string(), |n| n.to_string());
+                        let message = if min == max {
+                            format!("must be {min}")
+                        } else {
+                            format!("must be between {min} and {max}")
+                        };
+                        c.push(concrete, value, message);
+                    }
+                }
+                Kind::Choice { .. } | Kind::Text | Kind::Profile => {}
             }
         }
     }
+}
 
+/// A limit of a number as validation applies it.
+#[derive(Clone, Copy)]
+struct Bound {
+    value: f64,
+    /// The value may not equal it.
+    strict: bool,
+    /// The field whose value it is.
+    field: Option<&'static str>,
+}
+
+/// A schema limit in numbers (infinite for none); `None` while the field
+/// it refers to is itself not a finite number (reported on its own).
+fn bound(root: &Value, limit: Limit) -> Option<Bound> {
+    let at = |value| Bound {
+        value,
+        strict: false,
+        field: None,
+    };
+    Some(match limit {
+        // No limit: NaN compares false, and is skipped.
+        Limit::None => at(f64::NAN),
+        Limit::At(v) => at(v),
+        Limit::Beyond(v) => Bound {
+            strict: true,
+            ..at(v)
+        },
+        Limit::Field(other) => {
+            let v = FieldPath::parse(other)
+                .ok()?
+                .values(root)
+                .first()?
+                .2
+                .as_f64()?;
+            Bound {
+                field: Some(other),
+                ..at(v)
+            }
+        }
+    })
+}
+
+/// Optional numbers, when given, are finite (serialised, a non-finite
+/// number reads as null: as if not given).
+fn optional_numbers_are_finite(c: &mut Checker, s: &Scenario) {
     let b = &s.buoy;
-    c.range("buoy.diameter", b.diameter, 0.01, false, 1000.0, "m");
-    c.range("buoy.height", b.height, 0.01, false, 1000.0, "m");
-    // The floors keep 1/mass and the mass block's determinant in range:
-    // any lighter buoy is as good as massless, and must say so.
-    c.range(
-        "buoy.mass",
-        b.mass,
-        MIN_BODY_INERTIA,
-        false,
-        MAX_BUOY_MASS,
-        "kg",
-    );
-    if let Some(i) = b.inertia {
-        c.range("buoy.inertia", i, MIN_BODY_INERTIA, false, 1e15, "kg·m²");
+    let mut given = vec![
+        ("waves.period".to_string(), s.waves.period),
+        ("waves.wavelength".into(), s.waves.wavelength),
+        ("buoy.inertia".into(), b.inertia),
+        ("buoy.gk".into(), b.gk),
+        ("buoy.metacentric_height".into(), b.metacentric_height),
+        ("buoy.position.z".into(), b.position.z),
+    ];
+    for (i, l) in s.lines.iter().enumerate() {
+        given.push((format!("lines[{i}].breaking_load"), l.breaking_load));
+        given.push((format!("lines[{i}].break_time"), l.break_time));
     }
-    if let Some(gk) = b.gk {
-        if b.height.is_finite() {
-            c.range("buoy.gk", gk, 0.0, false, b.height, "m (the buoy's height)");
+    for (path, v) in given {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            let unit = schema::field_of(&path).map_or("", |f| f.unit);
+            c.finite(&path, v, unit);
         }
     }
-    if let Some(gm) = b.metacentric_height {
-        c.range("buoy.metacentric_height", gm, -1000.0, false, 1000.0, "m");
+}
+
+fn current_profile(c: &mut Checker, profile: &[super::CurrentPoint]) {
+    if profile.is_empty() {
+        c.push(
+            "current.profile",
+            "[]",
+            "a current profile needs at least one point",
+        );
     }
-    c.non_negative("buoy.drag_sway", b.drag_sway, 100.0, "");
-    c.non_negative("buoy.drag_heave", b.drag_heave, 100.0, "");
-    for (i, row) in b.added_mass.iter().enumerate() {
-        for (j, &a) in row.iter().enumerate() {
-            c.range(
-                &format!("buoy.added_mass[{i}][{j}]"),
-                a,
-                -1e10,
-                false,
-                1e10,
-                "kg",
+    let mut last = f64::NEG_INFINITY;
+    for (i, p) in profile.iter().enumerate() {
+        let path = format!("current.profile[{i}]");
+        c.range(&format!("{path}.speed"), p.speed, -10.0, false, 10.0, "m/s");
+        if c.finite(&format!("{path}.z"), p.z, "m") && p.z <= last {
+            c.push(
+                format!("{path}.z"),
+                show(p.z),
+                format!("heights must increase: must be > {} m", show(last)),
             );
         }
+        last = last.max(p.z);
     }
-    added_mass_is_physical(&mut c, b);
-    c.non_negative("buoy.added_inertia", b.added_inertia, 1e15, "kg·m²");
-    c.non_negative("buoy.heave_damping", b.heave_damping, 1e10, "N·s/m");
-    c.non_negative("buoy.roll_damping", b.roll_damping, 1e12, "N·m·s/rad");
-    c.range("buoy.position.x", b.position.x, -1e5, false, 1e5, "m");
-    if let Some(z) = b.position.z {
-        c.range("buoy.position.z", z, -1e5, false, 1e5, "m");
-    }
-    c.range(
-        "buoy.position.theta",
-        b.position.theta,
-        -std::f64::consts::PI,
-        false,
-        std::f64::consts::PI,
-        "rad",
-    );
-    if b.motion.kind == MotionKind::Prescribed {
-        c.range(
-            "buoy.motion.amplitude[0]",
-            b.motion.amplitude[0],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        c.range(
-            "buoy.motion.amplitude[1]",
-            b.motion.amplitude[1],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        c.range(
-            "buoy.motion.amplitude[2]",
-            b.motion.amplitude[2],
-            -1.5,
-            false,
-            1.5,
-            "rad",
-        );
-        c.range("buoy.motion.period", b.motion.period, 0.1, false, 1e5, "s");
-        c.finite("buoy.motion.phase", b.motion.phase, "rad");
-    }
+}
 
+fn line_counts(c: &mut Checker, s: &Scenario) {
     if s.lines.is_empty() {
         c.push("lines", "[]", "at least one mooring line is needed");
     }
@@ -363,152 +359,33 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             format!("at most {MAX_TOTAL_MASSES} lumped masses over all lines"),
         );
     }
-    for (i, l) in s.lines.iter().enumerate() {
-        let p = |f: &str| format!("lines[{i}].{f}");
-        c.range(
-            &p("attachment[0]"),
-            l.attachment[0],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        c.range(
-            &p("attachment[1]"),
-            l.attachment[1],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        c.range(&p("anchor[0]"), l.anchor[0], -1e5, false, 1e5, "m");
-        // The seabed is z = 0: an anchor (and every point of its motion) on or above it.
-        c.range(&p("anchor[1]"), l.anchor[1], 0.0, false, 1e5, "m");
-        if l.anchor[1] >= 0.0 && l.anchor[1] < l.anchor_motion.amplitude[1].abs() {
-            c.push(
-                p("anchor_motion.amplitude[1]"),
-                l.anchor_motion.amplitude[1].to_string(),
-                format!(
-                    "the far end would move {:.3} m below the seabed: at most anchor[1] = {} m",
-                    l.anchor_motion.amplitude[1].abs() - l.anchor[1],
-                    l.anchor[1]
-                ),
-            );
-        }
-        c.range(
-            &p("anchor_motion.amplitude[0]"),
-            l.anchor_motion.amplitude[0],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        c.range(
-            &p("anchor_motion.amplitude[1]"),
-            l.anchor_motion.amplitude[1],
-            -1000.0,
-            false,
-            1000.0,
-            "m",
-        );
-        if l.anchor_motion.amplitude != [0.0, 0.0] {
-            c.range(
-                &p("anchor_motion.period"),
-                l.anchor_motion.period,
-                0.1,
-                false,
-                1e5,
-                "s",
-            );
-            c.finite(&p("anchor_motion.phase"), l.anchor_motion.phase, "rad");
-        }
-        // Lower bounds well above underflow: the statics and the stiffness
-        // scales multiply these together.
-        c.range(&p("length"), l.length, 1e-3, false, 1e5, "m");
-        c.range(&p("diameter"), l.diameter, 1e-6, false, 10.0, "m");
-        c.range(
-            &p("mass_per_length"),
-            l.mass_per_length,
-            1e-6,
-            false,
-            1e6,
-            "kg/m",
-        );
-        c.range(&p("modulus"), l.modulus, 1e3, false, 1e13, "Pa");
-        if l.masses < 1 || l.masses > MAX_MASSES_PER_LINE {
-            c.push(
-                p("masses"),
-                l.masses.to_string(),
-                format!("must be between 1 and {MAX_MASSES_PER_LINE}"),
-            );
-        }
-        let unit = match l.damping.kind {
-            super::DampingKind::Coefficient => "N·s/m",
-            super::DampingKind::Ratio => "(ratio of critical)",
-        };
-        c.non_negative(&p("damping.value"), l.damping.value, 1e12, unit);
-        c.non_negative(&p("cdn"), l.cdn, 100.0, "");
-        c.non_negative(&p("cdt"), l.cdt, 100.0, "");
-        c.non_negative(&p("can"), l.can, 100.0, "");
-        c.non_negative(&p("cat"), l.cat, 100.0, "");
-        if let Some(mbl) = l.breaking_load {
-            c.positive(&p("breaking_load"), mbl, 1e10, "N");
-        }
-        if let Some(t) = l.break_time {
-            c.non_negative(&p("break_time"), t, MAX_DURATION, "s");
-        }
-    }
+}
 
+/// What a run would record must fit in memory.
+fn recorded_outputs(c: &mut Checker, s: &Scenario) {
     let sv = &s.solver;
-    c.positive("solver.duration", sv.duration, MAX_DURATION, "s");
-    c.range(
-        "solver.output_interval",
-        sv.output_interval,
-        1e-4,
-        false,
-        3600.0,
-        "s",
-    );
-    if sv.duration.is_finite() && sv.output_interval.is_finite() && sv.output_interval > 0.0 {
-        let n = sv.duration / sv.output_interval;
-        let per_output: usize = 4 + s
-            .lines
-            .iter()
-            .map(|l| 3 * l.masses.min(MAX_MASSES_PER_LINE) + 5 + 24)
-            .sum::<usize>();
-        let recorded = (n + 1.0) * per_output as f64;
-        if n > MAX_OUTPUTS {
-            c.push(
-                "solver.output_interval",
-                show(sv.output_interval),
-                format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"),
-            );
-        } else if recorded > MAX_RECORDED {
-            c.push(
-                "solver.output_interval",
-                show(sv.output_interval),
-                format!("with these lines it records {recorded:.2e} numbers over the duration: at most {MAX_RECORDED:.1e}; lengthen the interval or shorten the duration"),
-            );
-        }
+    if !(sv.duration.is_finite() && sv.output_interval.is_finite() && sv.output_interval > 0.0) {
+        return;
     }
-    c.range("solver.rtol", sv.rtol, 1e-13, false, 0.1, "");
-    c.range("solver.atol", sv.atol, 1e-13, false, 1.0, "");
-    c.range("solver.max_step", sv.max_step, 1e-6, false, 100.0, "s");
-    for (i, v) in sv.offset.iter().enumerate() {
-        c.range(
-            &format!("solver.offset[{i}]"),
-            *v,
-            -1e4,
-            false,
-            1e4,
-            if i == 2 { "rad" } else { "m" },
+    let n = sv.duration / sv.output_interval;
+    let per_output: usize = 4 + s
+        .lines
+        .iter()
+        .map(|l| 3 * l.masses.min(MAX_MASSES_PER_LINE) + 5 + 24)
+        .sum::<usize>();
+    let recorded = (n + 1.0) * per_output as f64;
+    if n > MAX_OUTPUTS {
+        c.push(
+            "solver.output_interval",
+            show(sv.output_interval),
+            format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"),
         );
-    }
-
-    if c.problems.is_empty() {
-        Ok(())
-    } else {
-        Err(Problems(c.problems))
+    } else if recorded > MAX_RECORDED {
+        c.push(
+            "solver.output_interval",
+            show(sv.output_interval),
+            format!("with these lines it records {recorded:.2e} numbers over the duration: at most {MAX_RECORDED:.1e}; lengthen the interval or shorten the duration"),
+        );
     }
 }
 

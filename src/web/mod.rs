@@ -2,7 +2,9 @@
 //! core — [`Lab`] runs a simulation within a per-frame time budget and
 //! exports its results, [`Scene`] draws it with wgpu, the plot functions draw
 //! the time series with plotters. The page's script (`web/app.js`) owns the
-//! forms and the controls; it sees the solver only through these.
+//! forms and the controls; it sees the solver only through these. What
+//! crosses is typed native values (built and tested natively) passed as
+//! JavaScript values by serde-wasm-bindgen, and typed arrays for bulk series.
 
 mod plots;
 mod render;
@@ -11,19 +13,35 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::physics::system::sea_of;
-use crate::results::Stats;
-use crate::scenario::{self, share, Scenario, ScenarioError};
+use crate::events::EventWatch;
+use crate::scenario::check::Checked;
+use crate::scenario::{self, share, Scenario};
 use crate::scene::{self, SceneInput, View};
 use crate::simulation::{Frame, Simulation, Status};
 use crate::sweep::CaseResult;
 
-/// Largest scenario text accepted from the page (bytes).
-pub const MAX_SCENARIO_BYTES: usize = 256 * 1024;
-
 #[wasm_bindgen(start)]
 pub fn start() {
     console_error_panic_hook::set_once();
+}
+
+/// A typed native value as a JavaScript value (objects, not Maps). It
+/// passes through a JSON value so that serde-wasm-bindgen's serializer is
+/// instantiated once, not once per type: the module stays smaller.
+fn to_js<T: serde::Serialize>(value: &T) -> JsValue {
+    use serde::Serialize;
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| {
+            v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+                .ok()
+        })
+        .unwrap_or(JsValue::NULL)
+}
+
+/// A JavaScript value as JSON (the scenario the form holds).
+fn from_js(value: JsValue) -> Result<serde_json::Value, String> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| format!("not a scenario: {e}"))
 }
 
 /// The preset names.
@@ -35,12 +53,34 @@ pub fn presets() -> Vec<String> {
         .collect()
 }
 
-/// A preset's scenario JSON, or an empty string for an unknown name.
+/// A preset's scenario, or null for an unknown name.
 #[wasm_bindgen]
-pub fn preset(name: &str) -> String {
-    scenario::preset(name)
-        .map(|s| s.to_json())
-        .unwrap_or_default()
+pub fn preset(name: &str) -> JsValue {
+    to_js(&scenario::preset(name))
+}
+
+/// Every scenario field, for the forms (`scenario::schema::FormField`).
+#[wasm_bindgen]
+pub fn schema() -> JsValue {
+    to_js(&scenario::schema::form_fields())
+}
+
+/// The lessons of learn mode ([`crate::scenario::lessons::Lesson`]).
+#[wasm_bindgen]
+pub fn lessons() -> JsValue {
+    to_js(&scenario::lessons::lessons())
+}
+
+/// `scenario` with the number at `path` set to `value` ([`Checked`]: the
+/// new scenario, or why it cannot be).
+#[wasm_bindgen]
+pub fn with_value(scenario: JsValue, path: &str, value: f64) -> JsValue {
+    let changed =
+        scenario_of(scenario).and_then(|s| scenario::lessons::with_value(&s, path, value));
+    to_js(&match changed {
+        Ok(s) => Checked::of_value(serde_json::to_value(&s).unwrap_or_default()),
+        Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
+    })
 }
 
 /// Size of the module's linear memory (bytes); it grows, never shrinks.
@@ -49,79 +89,75 @@ pub fn memory_bytes() -> f64 {
     (core::arch::wasm32::memory_size(0) * 65536) as f64
 }
 
-/// The answer of [`check`] and [`share_decode`] for a failed parse or validation.
-fn refusal(error: Option<String>, problems: &[scenario::Problem]) -> String {
-    let problems: Vec<_> = problems
-        .iter()
-        .map(|p| serde_json::json!({"path": p.path, "value": p.value, "message": p.message}))
-        .collect();
-    serde_json::json!({"ok": false, "error": error, "problems": problems, "warnings": []})
-        .to_string()
+/// Checks the scenario the form holds ([`Checked`]).
+#[wasm_bindgen]
+pub fn check(scenario: JsValue) -> JsValue {
+    to_js(&match from_js(scenario) {
+        Ok(v) => Checked::of_value(v),
+        Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
+    })
 }
 
-/// Checks a scenario: `{"ok": bool, "error": text or null, "problems":
-/// [{"path", "value", "message"}], "warnings": [text]}`.
+/// Checks a scenario file's text ([`Checked`]).
 #[wasm_bindgen]
-pub fn check(json: &str) -> String {
-    if json.len() > MAX_SCENARIO_BYTES {
-        return refusal(
-            Some(format!(
-                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
-            )),
-            &[],
-        );
-    }
-    match Scenario::from_json(json) {
-        Ok(s) => {
-            let sea = sea_of(&s);
-            let warnings: Vec<String> = sea
-                .wave
-                .map(|w| w.validity_warnings(sea.gravity))
-                .unwrap_or_default();
-            serde_json::json!({"ok": true, "error": null, "problems": [], "warnings": warnings})
-                .to_string()
-        }
-        Err(ScenarioError::Parse(e)) => refusal(Some(e), &[]),
-        Err(ScenarioError::Invalid(p)) => refusal(None, &p.0),
-    }
+pub fn check_text(text: &str) -> JsValue {
+    to_js(&Checked::of_text(text))
 }
 
-/// Reads a MoorDyn v2 input file onto the scenario `base_json` (its buoy,
-/// sea and solver kept; attachments relative to its static equilibrium):
-/// `{"ok", "json", "warnings", "error"}`.
+/// Decodes a share-link payload ([`Checked`], with the scenario when usable).
 #[wasm_bindgen]
-pub fn moordyn_import(text: &str, base_json: &str) -> String {
-    let result = Scenario::from_json(base_json)
-        .map_err(|e| e.to_string())
-        .and_then(|base| {
-            let pose = crate::report::static_report(&base)
-                .map(|r| [r.body.x, r.body.z])
-                .map_err(|e| e.to_string())?;
-            crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
-        });
-    match result {
-        Ok((s, warnings)) => serde_json::json!({"ok": true, "json": s.to_json(), "warnings": warnings, "error": null}).to_string(),
-        Err(e) => serde_json::json!({"ok": false, "json": null, "warnings": [], "error": e}).to_string(),
-    }
+pub fn share_decode(payload: &str) -> JsValue {
+    to_js(&Checked::of_share(payload))
 }
 
-/// The share-link payload of a (valid) scenario JSON; empty if it is not one.
+/// The share-link payload of a valid scenario; empty if it is not one.
 #[wasm_bindgen]
-pub fn share_encode(json: &str) -> String {
-    Scenario::from_json(json)
+pub fn share_encode(scenario: JsValue) -> String {
+    from_js(scenario)
+        .ok()
+        .and_then(|v| scenario::parse::from_value(v).ok())
+        .filter(|s| s.validate().is_ok())
         .map(|s| share::encode(&s))
         .unwrap_or_default()
 }
 
-/// Decodes a share-link payload: as [`check`], plus `"json"`, the
-/// scenario, when it is usable.
+/// What reading a MoorDyn file onto a scenario gave.
+#[derive(serde::Serialize)]
+struct Imported {
+    scenario: Option<Scenario>,
+    warnings: Vec<String>,
+    error: Option<String>,
+}
+
+/// Reads a MoorDyn v2 input file onto the scenario `base` (its buoy, sea
+/// and solver kept; attachments relative to its static equilibrium).
 #[wasm_bindgen]
-pub fn share_decode(payload: &str) -> String {
-    match share::decode(payload) {
-        Ok(s) => serde_json::json!({"ok": true, "json": s.to_json(), "error": null, "problems": [], "warnings": []}).to_string(),
-        Err(share::ShareError::Scenario(ScenarioError::Invalid(p))) => refusal(None, &p.0),
-        Err(e) => refusal(Some(e.to_string()), &[]),
-    }
+pub fn moordyn_import(text: &str, base: JsValue) -> JsValue {
+    let result = scenario_of(base).and_then(|base| {
+        let pose = crate::report::static_report(&base)
+            .map(|r| [r.body.x, r.body.z])
+            .map_err(|e| e.to_string())?;
+        crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
+    });
+    to_js(&match result {
+        Ok((s, warnings)) => Imported {
+            scenario: Some(s),
+            warnings,
+            error: None,
+        },
+        Err(e) => Imported {
+            scenario: None,
+            warnings: Vec::new(),
+            error: Some(e),
+        },
+    })
+}
+
+/// A valid scenario from the page, or every reason it is not one.
+pub(crate) fn scenario_of(value: JsValue) -> Result<Scenario, String> {
+    let s = scenario::parse::from_value(from_js(value)?)?;
+    s.validate().map_err(|p| p.to_string())?;
+    Ok(s)
 }
 
 fn now_ms() -> f64 {
@@ -143,6 +179,10 @@ pub struct Lab {
     clock: f64,
     /// A pinned run to compare with.
     reference: Option<Reference>,
+    /// What has happened, for the captions.
+    events: EventWatch,
+    /// Water particles, seeded on first drawing.
+    tracers: Option<crate::tracers::Tracers>,
 }
 
 /// A pinned run: its name and what it recorded.
@@ -164,13 +204,8 @@ impl Lab {
     /// Validates the scenario and solves its static equilibrium; the error
     /// is a message for the page.
     #[wasm_bindgen(constructor)]
-    pub fn new(json: &str) -> Result<Lab, String> {
-        if json.len() > MAX_SCENARIO_BYTES {
-            return Err(format!(
-                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
-            ));
-        }
-        let scenario = Scenario::from_json(json).map_err(|e| e.to_string())?;
+    pub fn new(scenario: JsValue) -> Result<Lab, String> {
+        let scenario = scenario_of(scenario)?;
         let sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
         let mut lab = Lab {
             sim,
@@ -178,31 +213,57 @@ impl Lab {
             wall_ms: 0.0,
             clock: 0.0,
             reference: None,
+            events: EventWatch::default(),
+            tracers: None,
         };
         lab.update_scale();
         Ok(lab)
     }
 
-    /// The colour map spans the largest top tension of the last 30 s,
-    /// rounded up to 1, 2 or 5 × 10^k N so the legend reads cleanly (a
-    /// start-up snap does not wash out the colours for the rest of the run).
+    /// The colour map's top ([`scene::tension_scale`]), kept while there
+    /// is no tension.
     fn update_scale(&mut self) {
         let r = self.sim.results();
-        let window = (30.0 / self.sim.scenario.solver.output_interval).ceil() as usize;
-        let from = r.len().saturating_sub(window.max(1));
-        let peak = r
+        let tensions = r.lines.iter().map(|l| &l.top_tension[..]);
+        if let Some(v) = scene::tension_scale(tensions, self.sim.scenario.solver.output_interval) {
+            self.tension_scale = v;
+        }
+    }
+
+    /// Goes on from the present state with `scenario` when it differs from
+    /// the run's only in its waves and current (a lesson's sea controls);
+    /// false when it needs a run of its own (from its equilibrium).
+    pub fn continue_with(&mut self, scenario: JsValue) -> Result<bool, String> {
+        let s = scenario_of(scenario)?;
+        if !self.sim.differs_only_in_sea(&s) {
+            return Ok(false);
+        }
+        self.sim.change_sea(&s).map_err(|e| e.to_string())?;
+        Ok(true)
+    }
+
+    /// Where the buoy may be pulled towards `(x, z)` from where it is, no
+    /// line pulled straight ([`scenario::lessons::within_reach`]).
+    pub fn within_reach(&mut self, x: f64, z: f64) -> Vec<f64> {
+        let g = self.sim.live_frame().body;
+        scenario::lessons::within_reach(&self.sim.scenario, [g[0], g[1]], [x, z]).to_vec()
+    }
+
+    /// What has happened since the last call ([`crate::events::Event`]s).
+    pub fn events(&mut self) -> JsValue {
+        let names: Vec<String> = self
+            .sim
+            .scenario
             .lines
             .iter()
-            .flat_map(|l| l.top_tension[from..].iter())
-            .fold(0.0f64, |a, &v| a.max(v));
-        if peak > 0.0 && peak.is_finite() {
-            let e = 10f64.powf(peak.log10().floor());
-            let m = [1.0, 2.0, 5.0, 10.0]
-                .into_iter()
-                .find(|m| m * e >= peak)
-                .unwrap_or(10.0);
-            self.tension_scale = m * e;
-        }
+            .map(|l| l.name.clone())
+            .collect();
+        to_js(&self.events.update(self.sim.results(), &names))
+    }
+
+    /// The scenario the run goes on with (it may have changed its sea).
+    pub fn scenario(&self) -> JsValue {
+        to_js(&self.sim.scenario)
     }
 
     /// Moves the clock on by `dt` (s of simulated time) and steps towards
@@ -280,34 +341,17 @@ impl Lab {
         self.sim.results().to_csv()
     }
 
-    /// Per line: max, min, mean top tension and fairlead force; max offset,
-    /// heave range, most masses on the seabed — as JSON.
-    pub fn summary(&self) -> String {
+    /// The run's figures so far ([`crate::results::RunSummary`]) and,
+    /// against a pinned run, both runs' figures and their difference.
+    pub fn summary(&self) -> JsValue {
+        #[derive(serde::Serialize)]
+        struct Summary {
+            #[serde(flatten)]
+            run: crate::results::RunSummary,
+            comparison: Option<serde_json::Value>,
+            time: f64,
+        }
         let r = self.sim.results();
-        let stats = |v: &[f64]| {
-            Stats::of(v).map(|s| serde_json::json!({"min": s.min, "max": s.max, "mean": s.mean, "std": s.std, "peak_third": s.peak_third}))
-        };
-        let x0 = r.body[0].first().copied().unwrap_or(0.0);
-        let safety = r.line_summaries(&self.sim.scenario.lines);
-        let lines: Vec<_> = r
-            .lines
-            .iter()
-            .zip(safety)
-            .map(|(l, safety)| {
-                serde_json::json!({
-                    "top_tension": stats(&l.top_tension),
-                    "fairlead_force": stats(&l.fairlead[2]),
-                    "seabed_nodes_max": l.seabed_nodes.iter().fold(0.0f64, |a, &v| a.max(v)),
-                    "slack_segments_max": l.slack_segments.iter().fold(0.0f64, |a, &v| a.max(v)),
-                    "max_tension": safety["max_tension"],
-                    "safety_factor": safety["safety_factor"],
-                    "broke": safety["broke"],
-                })
-            })
-            .collect();
-        let offset = r.body[0].iter().fold(0.0f64, |a, &v| a.max((v - x0).abs()));
-        let z = Stats::of(&r.body[1]);
-        // Against a pinned run: both runs' figures and this one's minus the reference's.
         let comparison = self.reference.as_ref().map(|f| {
             let mut c = crate::sweep::compare(
                 &CaseResult::of(0.0, &f.results, String::new(), 0.0),
@@ -316,42 +360,40 @@ impl Lab {
             c["name"] = f.name.clone().into();
             c
         });
-        serde_json::json!({
-            "comparison": comparison,
-            "lines": lines,
-            "max_offset": offset,
-            "heave_range": z.map(|s| s.max - s.min),
-            "roll": stats(&r.body[2]),
-            "time": self.sim.time(),
+        to_js(&Summary {
+            run: r.run_summary(&self.sim.scenario.lines),
+            comparison,
+            time: self.sim.time(),
         })
-        .to_string()
     }
 
-    /// Values of every column at the output nearest to `t` (s), as JSON
-    /// `{"t", "x", …}` keyed by CSV header.
-    pub fn readout(&self, t: f64) -> String {
+    /// Values of every column at the output nearest to `t` (s), as an
+    /// object `{"t [s]", "x [m]", …}` keyed by CSV header.
+    pub fn readout(&self, t: f64) -> JsValue {
         let r = self.sim.results();
+        let mut map = serde_json::Map::new();
         if r.is_empty() {
-            return "{}".into();
+            return to_js(&map);
         }
         let i = r.time.partition_point(|&v| v < t).min(r.len() - 1);
-        let mut map = serde_json::Map::new();
         for c in r.columns() {
             map.insert(c.header(), c.values[i].into());
         }
-        serde_json::Value::Object(map).to_string()
+        to_js(&map)
     }
 
     /// Draws the buoy's x, z and θ on three canvases and each line's
-    /// fairlead tension on a fourth. Returns the time-axis geometry of each
-    /// as JSON `[{"left", "right", "t0", "t1"}, …]` for the hover readout.
+    /// fairlead tension on a fourth, over the last minute (`rolling`) or
+    /// the whole run. Returns the time-axis geometry of each
+    /// as `[{"left", "right", "t0", "t1"}, …]` for the hover readout.
     pub fn draw_plots(
         &self,
         x: HtmlCanvasElement,
         z: HtmlCanvasElement,
         theta: HtmlCanvasElement,
         tension: HtmlCanvasElement,
-    ) -> Result<String, String> {
+        rolling: bool,
+    ) -> Result<JsValue, String> {
         let r = self.sim.results();
         let reference = self.reference.as_ref().map(|f| &f.results);
         let d = self.duration().max(
@@ -359,6 +401,7 @@ impl Lab {
                 .and_then(|f| f.time.last().copied())
                 .unwrap_or(0.0),
         );
+        let window = scene::plot_window(self.sim.time(), d, rolling);
         const REF: plots::RGBColor = plots::RGBColor(150, 150, 150);
         // A curve of this run and, under it, the same one of the reference.
         let body = |k: usize, label: &str, c: usize| {
@@ -409,7 +452,7 @@ impl Lab {
                     times: is_ref.then(|| &reference.expect("a reference").time[..]),
                 })
                 .collect();
-            plots::draw(canvas, title, unit, &r.time, &curves, d)
+            plots::draw(canvas, title, unit, &r.time, &curves, window)
         };
         let g = [
             draw(x, "Buoy x", "x [m]", &body(0, "x", 0))?,
@@ -417,7 +460,7 @@ impl Lab {
             draw(theta, "Buoy roll θ", "θ [rad]", &body(2, "θ", 2))?,
             draw(tension, "Fairlead tension", "T [kN]", &tensions)?,
         ];
-        Ok(serde_json::to_string(&g.iter().map(|g| serde_json::json!({"left": g.left, "right": g.right, "t0": g.t0, "t1": g.t1})).collect::<Vec<_>>()).unwrap_or_default())
+        Ok(to_js(&g))
     }
 
     /// The frame at output `index` (recorded), or the live state if `index`
@@ -475,23 +518,9 @@ impl Lab {
 
     /// The world box the scene should show (m): `[xmin, zmin, xmax, zmax]`.
     pub fn extent(&mut self) -> Vec<f64> {
-        let f = self.sim.live_frame();
-        let depth = self.sim.system().sea.depth;
-        let (mut lo, mut hi) = ([f.body[0], 0.0], [f.body[0], depth]);
-        for l in &f.lines {
-            for p in &l.points {
-                lo[0] = lo[0].min(p[0]);
-                hi[0] = hi[0].max(p[0]);
-            }
-        }
-        let b = &self.sim.system().body;
-        let pad = b.diameter.max(0.1 * (hi[0] - lo[0]));
-        vec![
-            lo[0] - pad,
-            -0.08 * depth,
-            hi[0] + pad,
-            depth + b.height.max(0.15 * depth),
-        ]
+        let frame = self.sim.live_frame();
+        let sys = self.sim.system();
+        scene::extent(&frame, sys.sea.depth, sys.body.diameter, sys.body.height).to_vec()
     }
 }
 
@@ -568,6 +597,63 @@ impl Scene {
         self.view
             .map(|v| v.pixel(x, z).to_vec())
             .unwrap_or_default()
+    }
+
+    /// World point `[x, z]` (m) under a device pixel.
+    pub fn world(&self, px: f64, py: f64) -> Vec<f64> {
+        self.view
+            .map(|v| v.world(px, py).to_vec())
+            .unwrap_or_default()
+    }
+
+    /// The force arrows of `lab`'s live state in device pixels
+    /// ([`crate::arrows::Arrow`]s): the lines' pulls, weight and buoyancy,
+    /// drag, the wave force, as chosen.
+    pub fn arrows(
+        &self,
+        lab: &mut Lab,
+        lines: bool,
+        weight: bool,
+        drag: bool,
+        wave: bool,
+    ) -> JsValue {
+        let Some(view) = self.view else {
+            return to_js(&Vec::<crate::arrows::Arrow>::new());
+        };
+        let forces = lab.sim.live_forces();
+        let scale = crate::arrows::pixels_per_newton(forces.weight[1], &view);
+        let choice = crate::arrows::Choice {
+            lines,
+            weight_and_buoyancy: weight,
+            drag,
+            wave,
+        };
+        to_js(&crate::arrows::arrows(&forces, &view, scale, choice))
+    }
+
+    /// The water particles of `lab` ([`crate::tracers`]) carried on to its
+    /// time, in device pixels, flattened `[px0, py0, px1, py1, …]`.
+    pub fn water(&self, lab: &mut Lab) -> Vec<f64> {
+        let Some(view) = self.view else {
+            return Vec::new();
+        };
+        let t = lab.sim.time();
+        if lab.tracers.is_none() {
+            let frame = lab.sim.live_frame();
+            let sea = &lab.sim.system().sea;
+            let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, 0.0);
+            lab.tracers = Some(crate::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
+        }
+        let sea = &lab.sim.system().sea;
+        let Some(tracers) = lab.tracers.as_mut() else {
+            return Vec::new();
+        };
+        tracers.advance(sea, t);
+        tracers
+            .points
+            .iter()
+            .flat_map(|p| view.pixel(p[0], p[1]))
+            .collect()
     }
 
     /// Pixels per metre of the current view.

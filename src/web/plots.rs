@@ -15,7 +15,7 @@ pub struct Curve<'a> {
 }
 
 /// Where the plotting area lies, so the page can map the pointer to a time.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
 pub struct Geometry {
     pub left: f64,
     pub right: f64,
@@ -61,31 +61,64 @@ fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
     out
 }
 
-/// Draws `curves` against `time` (s) on `canvas`, y in `unit`, the time
-/// axis spanning the whole run.
+/// Draws `curves` against `time` (s) on `canvas`, y in `unit`, over the
+/// time window `window` (s; [`crate::scene::plot_window`]).
 pub fn draw(
     canvas: HtmlCanvasElement,
     title: &str,
     unit: &str,
     time: &[f64],
     curves: &[Curve],
-    duration: f64,
+    window: (f64, f64),
 ) -> Result<Geometry, String> {
-    let t1 = duration.max(time.last().copied().unwrap_or(1.0)).max(1e-3);
-    draw_xy(canvas, title, "t [s]", unit, time, (0.0, t1), curves)
+    let within = |xs: &[f64]| {
+        let from = xs.partition_point(|&t| t < window.0);
+        from..xs.partition_point(|&t| t <= window.1).max(from)
+    };
+    let shown: Vec<Curve> = curves
+        .iter()
+        .map(|c| {
+            let xs = c.times.unwrap_or(time);
+            let xs = &xs[..xs.len().min(c.values.len())];
+            let r = within(xs);
+            Curve {
+                label: c.label.clone(),
+                values: &c.values[r.clone()],
+                colour: c.colour,
+                times: Some(&xs[r]),
+            }
+        })
+        .collect();
+    let axis = XAxis {
+        label: "t [s]",
+        range: window,
+        markers: false,
+    };
+    draw_xy(canvas, title, axis, unit, &time[within(time)], &shown)
 }
 
-/// Draws `curves` against `xs` over `x_range` on `canvas`, x labelled
-/// `x_label`, y in `unit`.
+/// The x axis of a plot: its label, its range, and whether each of few
+/// points is marked (a sweep's cases).
+pub struct XAxis<'a> {
+    pub label: &'a str,
+    pub range: (f64, f64),
+    pub markers: bool,
+}
+
+/// Draws `curves` against `xs` on `canvas` along `axis`, y in `unit`.
 pub fn draw_xy(
     canvas: HtmlCanvasElement,
     title: &str,
-    x_label: &str,
+    axis: XAxis,
     unit: &str,
     xs: &[f64],
-    x_range: (f64, f64),
     curves: &[Curve],
 ) -> Result<Geometry, String> {
+    let XAxis {
+        label: x_label,
+        range: x_range,
+        markers,
+    } = axis;
     let time = xs;
     let backend =
         CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
@@ -141,8 +174,8 @@ pub fn draw_xy(
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
             });
-        if time.len() <= 200 {
-            // Few points (a sweep): mark each.
+        if markers && time.len() <= 200 {
+            // Few points (a sweep's cases): mark each.
             chart
                 .draw_series(points().map(|p| Circle::new(p, 3, colour.filled())))
                 .map_err(|e| e.to_string())?;

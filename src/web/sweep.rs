@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use super::plots::{self, Curve, PALETTE};
-use super::{now_ms, MAX_SCENARIO_BYTES};
+use super::{now_ms, scenario_of};
 use crate::scenario::Scenario;
 use crate::sweep::{to_csv, CaseResult, Sweep};
 use crate::{Simulation, Status};
@@ -24,22 +24,17 @@ pub struct SweepRun {
 #[wasm_bindgen]
 impl SweepRun {
     /// A sweep of `path` from `from` to `to` in `steps` cases on the
-    /// scenario `json`, figures over t ≥ `after`; the error is a message.
+    /// scenario `base`, figures over t ≥ `after`; the error is a message.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        json: &str,
+        base: JsValue,
         path: &str,
         from: f64,
         to: f64,
         steps: usize,
         after: f64,
     ) -> Result<SweepRun, String> {
-        if json.len() > MAX_SCENARIO_BYTES {
-            return Err(format!(
-                "the scenario is larger than {MAX_SCENARIO_BYTES} bytes"
-            ));
-        }
-        let base = Scenario::from_json(json).map_err(|e| e.to_string())?;
+        let base = scenario_of(base)?;
         let spec = Sweep {
             path: path.to_string(),
             from,
@@ -122,9 +117,9 @@ impl SweepRun {
         to_csv(&self.spec, &names, &self.cases)
     }
 
-    /// The cases so far as JSON (non-finite figures as null).
-    pub fn table(&self) -> String {
-        serde_json::to_string(&self.cases).unwrap_or_else(|_| "[]".into())
+    /// The cases so far ([`CaseResult`]; non-finite figures as null).
+    pub fn table(&self) -> JsValue {
+        super::to_js(&self.cases)
     }
 
     /// Plots max and mean top tension of every line (kN) against the swept value.
@@ -161,10 +156,13 @@ impl SweepRun {
         plots::draw_xy(
             canvas,
             "Top tension against the swept value",
-            &self.spec.path,
+            plots::XAxis {
+                label: &self.spec.path,
+                range: (self.spec.from, self.spec.to),
+                markers: true,
+            },
             "kN",
             &xs,
-            (self.spec.from, self.spec.to),
             &curves,
         )
         .map(|_| ())
@@ -192,28 +190,31 @@ impl SweepRun {
         plots::draw_xy(
             canvas,
             "Buoy motion against the swept value",
-            &self.spec.path,
+            plots::XAxis {
+                label: &self.spec.path,
+                range: (self.spec.from, self.spec.to),
+                markers: true,
+            },
             "m",
             &xs,
-            (self.spec.from, self.spec.to),
             &curves,
         )
         .map(|_| ())
     }
 }
 
-/// Computes the mooring's restoring-force curve of scenario `json` over
+/// Computes the mooring's restoring-force curve of `scenario` over
 /// offsets `from`..`to` m in `steps` points and draws it (kN against m) on
-/// `canvas`; returns the points as JSON, or a message.
+/// `canvas`; returns the points, or a message.
 #[wasm_bindgen]
 pub fn draw_restoring(
     canvas: HtmlCanvasElement,
-    json: &str,
+    scenario: JsValue,
     from: f64,
     to: f64,
     steps: usize,
-) -> Result<String, String> {
-    let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
+) -> Result<JsValue, String> {
+    let s = scenario_of(scenario)?;
     let curve = crate::quasistatic::restoring_curve(&s, from, to, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.offset).collect();
     let mut series = vec![(
@@ -241,26 +242,29 @@ pub fn draw_restoring(
     plots::draw_xy(
         canvas,
         "Horizontal force of the mooring on the buoy",
-        "offset from equilibrium [m]",
+        plots::XAxis {
+            label: "offset from equilibrium [m]",
+            range: (from, to),
+            markers: true,
+        },
         "kN",
         &xs,
-        (from, to),
         &curves,
     )?;
-    serde_json::to_string(&curve).map_err(|e| e.to_string())
+    Ok(super::to_js(&curve))
 }
 
 /// Computes line `line`'s (0-based) load–excursion curve in `steps` points
 /// and draws the closed form and the lumped line's statics (kN against m);
-/// returns the points as JSON, or a message.
+/// returns the points, or a message.
 #[wasm_bindgen]
 pub fn draw_excursion(
     canvas: HtmlCanvasElement,
-    json: &str,
+    scenario: JsValue,
     line: usize,
     steps: usize,
-) -> Result<String, String> {
-    let s = Scenario::from_json(json).map_err(|e| e.to_string())?;
+) -> Result<JsValue, String> {
+    let s = scenario_of(scenario)?;
     let curve = crate::quasistatic::load_excursion(&s, line, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
     let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
@@ -286,11 +290,14 @@ pub fn draw_excursion(
     plots::draw_xy(
         canvas,
         &format!("Load–excursion of line {}", line + 1),
-        "scope, anchor to fairlead [m]",
+        plots::XAxis {
+            label: "scope, anchor to fairlead [m]",
+            range,
+            markers: true,
+        },
         "kN",
         &xs,
-        range,
         &curves,
     )?;
-    serde_json::to_string(&curve).map_err(|e| e.to_string())
+    Ok(super::to_js(&curve))
 }

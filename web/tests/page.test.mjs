@@ -92,6 +92,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
       page.on("request", (r) => !r.url().startsWith(base) && !/^(data|blob):/.test(r.url()) && foreign.push(r.url()));
+      // This suite is the engineer's page: expert mode (learn mode has its own suite).
+      await page.addInitScript(() => localStorage.getItem("moorlab.mode") || localStorage.setItem("moorlab.mode", "expert"));
       await page.goto(base);
       await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
     });
@@ -227,10 +229,10 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("editing a field and applying changes the results", async () => {
-      const before = await page.evaluate(() => JSON.parse(moorlab.lab.readout(0))["x [m]"]);
+      const before = await page.evaluate(() => moorlab.lab.readout(0)["x [m]"]);
       await page.fill("#f-lines-0-length", "64");
       await page.click("#apply");
-      const after = await page.evaluate(() => JSON.parse(moorlab.lab.readout(0))["x [m]"]);
+      const after = await page.evaluate(() => moorlab.lab.readout(0)["x [m]"]);
       assert.equal(await page.evaluate(() => moorlab.scenario.lines[0].length), 64);
       assert.ok(Math.abs(after - before) > 0.1, `a longer line moves the equilibrium: ${before} → ${after} m`);
     });
@@ -273,7 +275,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         [Buffer.from('{"solver": {"duration": -5}}').toString("base64url"), /solver\.duration/],
         ["", /the link is empty/],
       ];
-      const defaultName = await other.evaluate(() => JSON.parse(window.wasmBindings.preset("report-appendix-b")).name);
+      const defaultName = await other.evaluate(() => window.wasmBindings.preset("report-appendix-b").name);
       for (const [bad, why] of broken) {
         await other.goto(base + "#s=" + bad);
         await other.reload();
@@ -289,7 +291,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     test("wasm against native speed on the MoorDyn comparison line (measured, not asserted)", async () => {
       const native = join(here, "..", "..", "target", "release", "examples", "heave_line");
       const runs = await page.evaluate(() => {
-        const s = JSON.parse(window.wasmBindings.preset("report-test"));
+        const s = window.wasmBindings.preset("report-test");
         s.current.speed = 0;
         s.buoy.motion = { kind: "prescribed", amplitude: [0, 1.5, 0], period: 7, phase: 0 };
         s.buoy.position = { x: 28.8873, z: 50.3312, theta: 0 };
@@ -301,7 +303,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
           const walls = [];
           for (let i = 0; i < 3; i++) {
             const t0 = performance.now();
-            const lab = new window.wasmBindings.Lab(JSON.stringify(s));
+            const lab = new window.wasmBindings.Lab(s);
             lab.advance(300, 1e9);
             walls.push((performance.now() - t0) / 1000);
             if (lab.time() < 300) throw new Error(`stopped at ${lab.time()}: ${lab.status()}`);
@@ -326,7 +328,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
 
     test("8 lines of 100 masses against real time in the page (measured, not asserted)", async () => {
       const runs = await page.evaluate(() => {
-        const s = JSON.parse(window.wasmBindings.preset("report-test"));
+        const s = window.wasmBindings.preset("report-test");
         s.current.speed = 0;
         s.buoy.motion = { kind: "prescribed", amplitude: [0, 1.5, 0], period: 7, phase: 0 };
         s.buoy.position = { x: 28.8873, z: 50.3312, theta: 0 };
@@ -336,7 +338,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         const out = [];
         for (const [integrator, tol, seconds] of [["dopri5", 1e-6, 5], ["rosenbrock", 1e-4, 20]]) {
           Object.assign(s.solver, { integrator, rtol: tol, atol: tol, duration: seconds });
-          const lab = new window.wasmBindings.Lab(JSON.stringify(s));
+          const lab = new window.wasmBindings.Lab(s);
           const t0 = performance.now();
           lab.advance(seconds, 1e9);
           const wall = (performance.now() - t0) / 1000;
@@ -365,11 +367,48 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.fill("#f-environment-depth", "50");
     });
 
+    test("the forms hold every schema field exactly once, with its limits, and hide what does not matter", async () => {
+      const r = await page.evaluate(() => {
+        const fields = window.wasmBindings.schema();
+        const lines = moorlab.draft.lines.length;
+        const count = (path) => document.querySelectorAll(`[data-path="${CSS.escape(path)}"]`).length;
+        const wrong = [];
+        for (const f of fields) {
+          const paths = f.group === "Line" ? [...Array(lines).keys()].map((i) => f.path.replace("[*]", `[${i}]`)) : [f.path];
+          for (const p of paths) {
+            if (count(p) !== 1) wrong.push(`${p}: ${count(p)} inputs`);
+            const el = document.querySelector(`[data-path="${CSS.escape(p)}"]`);
+            const lim = f.kind.number ? [f.kind.number.min, f.kind.number.max].map((l) => (typeof l === "object" ? l.at ?? l.beyond : null)).filter((v) => v != null) : [];
+            for (const v of lim) if (el && !el.title.includes(String(v))) wrong.push(`${p}: its tooltip "${el.title}" lacks the limit ${v}`);
+          }
+        }
+        const extra = [...document.querySelectorAll("#fields [data-path], #lines [data-path]")].filter((el) => !fields.some((f) => el.dataset.path === f.path || el.dataset.path.replace(/\[\d+\]/, "[*]") === f.path)).map((el) => el.dataset.path);
+        const shown = (p) => document.getElementById("f-" + p.replace(/[^a-z0-9]+/gi, "-") + "-row")?.hidden === false;
+        return { wrong, extra, fields: fields.length, gamma: shown("waves.gamma"), height: shown("waves.height"), integrator: count("solver.integrator"), phase: count("lines[0].anchor_motion.phase") };
+      });
+      console.log(`${cfg.backend}: ${r.fields} schema fields, each with one input`);
+      assert.deepEqual(r.wrong, []);
+      assert.deepEqual(r.extra, []);
+      assert.equal(r.integrator, 1);
+      assert.equal(r.phase, 1);
+      // Appendix B is a regular wave: JONSWAP's γ is hidden, the height shown.
+      assert.equal(r.gamma, false);
+      assert.equal(r.height, true);
+      await page.selectOption("#f-waves-kind", "jonswap");
+      try {
+        assert.equal(await page.isVisible("#f-waves-gamma"), true);
+        assert.equal(await page.isVisible("#f-waves-height"), false);
+      } finally {
+        await page.selectOption("#f-waves-kind", "stokes2");
+      }
+    });
+
     test("every numeric field rejects what it must and the run goes on", async () => {
       await play();
       const t0 = await page.evaluate(() => moorlab.lab.time());
       const bad = ["", "abc", "NaN", "Infinity", "1e999", "-1e308", "-5", "0", "1e12"];
-      const fields = await page.evaluate(() => [...document.querySelectorAll("#fields input[data-path], #lines input[data-path]")].filter((i) => i.inputMode === "decimal").map((i) => i.id));
+      // Every numeric field the form shows (those that matter under the current choices).
+      const fields = await page.evaluate(() => [...document.querySelectorAll("#fields input[data-path], #lines input[data-path]")].filter((i) => i.inputMode === "decimal" && i.checkVisibility() && !i.disabled).map((i) => i.id));
       let tried = 0;
       let rejected = 0;
       for (const id of fields) {
@@ -572,7 +611,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#speed", "1");
       await pause();
       await page.waitForTimeout(400);
-      const heave = await page.evaluate(() => JSON.parse(moorlab.lab.summary()).heave_range);
+      const heave = await page.evaluate(() => moorlab.lab.summary().heave_range);
       assert.ok(heave > 1.0, `heave range ${heave} m`);
       const row = await page.evaluate(() => [...document.querySelector("#summary tbody tr").cells].map((c) => c.textContent));
       const [max, , mean, sigma, third] = row.slice(1, 6).map(Number);
@@ -599,6 +638,192 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.deepEqual(errors, []);
     });
   });
+
+  // Learn mode, as a first-time visitor meets it: a fresh browser, no storage.
+  describe(`learn mode on ${cfg.backend}`, () => {
+    let browser;
+    let page;
+    const errors = [];
+    before(async () => {
+      browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
+    });
+    after(async () => browser?.close());
+    const open = async (viewport = { width: 1280, height: 800 }) => {
+      await page?.close();
+      page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
+      page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+    };
+    /** Page coordinates of a world point (m) on the scene. */
+    const onScreen = (x, z) => page.evaluate(([x, z]) => {
+      const r = document.getElementById("scene").getBoundingClientRect();
+      const [px, py] = moorlab.scene.pixel(x, z);
+      return [r.left + px / devicePixelRatio, r.top + py / devicePixelRatio];
+    }, [x, z]);
+    const topTension = () => page.evaluate(() => moorlab.lab.summary().lines.map((l) => l.top_tension?.max ?? 0));
+
+    test("a first visit opens a lesson, moving, with at most six controls; screenshots at desktop and phone widths", async () => {
+      await open();
+      const s = await page.evaluate(() => ({ mode: moorlab.mode, name: moorlab.scenario.name, controls: document.querySelectorAll("#sliders input[type=range]").length, form: document.getElementById("fields").checkVisibility(), t: moorlab.lab.time() }));
+      assert.equal(s.mode, "learn");
+      assert.match(s.name, /lesson/);
+      assert.ok(s.controls >= 1 && s.controls <= 6, `${s.controls} controls`);
+      assert.equal(s.form, false, "the expert form is one click away, not shown");
+      await page.waitForTimeout(1500);
+      assert.ok((await page.evaluate(() => moorlab.lab.time())) > s.t, "it opens moving");
+      await page.screenshot({ path: join(artifacts, `learn-desktop-${mode}.png`) });
+      await page.setViewportSize({ width: 390, height: 844 });
+      await page.waitForTimeout(800);
+      // The whole mooring fits the phone's width: both anchors are on the canvas.
+      const fits = await page.evaluate(() => {
+        const c = document.getElementById("scene");
+        return [...Array(moorlab.lab.line_count()).keys()].every((i) => {
+          const p = moorlab.lab.points(i);
+          const [px] = moorlab.scene.pixel(p[p.length - 2], p[p.length - 1]);
+          return px >= 0 && px <= c.width;
+        });
+      });
+      assert.ok(fits, "both anchors are in view at 390 px");
+      await page.screenshot({ path: join(artifacts, `learn-phone-${mode}.png`) });
+      console.log(`${cfg.backend}: learn-mode screenshots in web/test-results/learn-desktop-${mode}.png and learn-phone-${mode}.png`);
+      // Expert mode is remembered across a reload.
+      await page.setViewportSize({ width: 1280, height: 800 });
+      await page.click("#mode-expert");
+      await page.reload();
+      await page.waitForFunction(() => window.moorlab?.lab);
+      assert.equal(await page.evaluate(() => moorlab.mode), "expert");
+      assert.ok(await page.isVisible("#fields"));
+      await page.click("#mode-learn");
+    });
+
+    test("a first-visit check: three interactions at most, no typing, and a line goes slack and the page says so", async () => {
+      await open();
+      // One interaction: the wave-height slider pushed to its end with the pointer.
+      const box = await page.locator("#control-waves-height").boundingBox();
+      await page.mouse.click(box.x + box.width - 2, box.y + box.height / 2);
+      const caption = await page.waitForSelector(".caption[data-kind=slack]", { timeout: 60000 });
+      const text = await caption.textContent();
+      console.log(`${cfg.backend}: after 1 interaction, at t = ${(await page.evaluate(() => moorlab.lab.time())).toFixed(1)} s: "${text}"`);
+      assert.match(text, /went slack/);
+      assert.deepEqual(errors, []);
+    });
+
+    test("moving the wave-height control raises the peak tension within a second, without a restart", async () => {
+      await open();
+      await page.waitForFunction(() => moorlab.lab.time() > 12, null, { timeout: 60000 });
+      // At 5× speed: a second of the page is more than half the wave's
+      // period, so the first crest of the higher sea has come whatever the
+      // phase it met the buoy at (at 1× it comes within half a period).
+      await page.selectOption("#speed", "5");
+      const before = Math.max(...(await topTension()));
+      const t0 = await page.evaluate(() => moorlab.lab.time());
+      await page.fill("#control-waves-height", "6");
+      await page.waitForTimeout(1000);
+      const after = Math.max(...(await topTension()));
+      const t1 = await page.evaluate(() => moorlab.lab.time());
+      console.log(`${cfg.backend}: wave height 1 → 6 m: peak top tension ${(before / 1e3).toFixed(1)} → ${(after / 1e3).toFixed(1)} kN within 1 s (t ${t0.toFixed(1)} → ${t1.toFixed(1)} s)`);
+      assert.ok(t1 > t0, "the run went on: no restart");
+      assert.ok(after > 1.1 * before, `peak ${before} → ${after} N`);
+      assert.equal(await page.evaluate(() => moorlab.scenario.waves.height), 6);
+      await page.selectOption("#speed", "1");
+    });
+
+    test("dragging the buoy displaces it, and let go it springs back", async () => {
+      await open();
+      await page.click("#play");
+      await page.waitForFunction(() => !moorlab.playing);
+      const [x0, z0] = await page.evaluate(() => moorlab.lab.pose());
+      const [px, py] = await onScreen(x0, z0);
+      const [qx, qy] = await onScreen(x0 + 12, z0);
+      await page.mouse.move(px, py);
+      await page.mouse.down();
+      await page.mouse.move((px + qx) / 2, py, { steps: 3 });
+      await page.mouse.move(qx, qy, { steps: 3 });
+      await page.waitForTimeout(300);
+      await page.mouse.up();
+      const [x1] = await page.evaluate(() => moorlab.lab.pose());
+      // Held where it was let go — or where the west chain would be pulled straight.
+      assert.ok(x1 > x0 + 4 && x1 < x0 + 12.5, `held at x = ${x1}, dragged to ${x0 + 12}`);
+      assert.ok(await page.evaluate(() => moorlab.playing), "let go, it plays");
+      await page.selectOption("#speed", "5");
+      // It swings back: within 40 s of release it has come at least halfway home.
+      await page.waitForFunction(([x0, x1]) => Math.abs(moorlab.lab.pose()[0] - x0) < 0.5 * Math.abs(x1 - x0) || moorlab.lab.time() > 40, [x0, x1], { timeout: 60000 });
+      const [x2] = await page.evaluate(() => moorlab.lab.pose());
+      const t2 = await page.evaluate(() => moorlab.lab.time());
+      console.log(`${cfg.backend}: buoy dragged from x = ${x0.toFixed(2)} to ${x1.toFixed(2)} m; ${t2.toFixed(1)} s after release at ${x2.toFixed(2)} m`);
+      assert.ok(Math.abs(x2 - x0) < 0.5 * Math.abs(x1 - x0), "it came back towards its station");
+      // The keyboard moves it too: three presses of → with the scene focused.
+      await page.focus("#scene");
+      const [k0] = await page.evaluate(() => moorlab.lab.pose());
+      for (let i = 0; i < 3; i++) await page.keyboard.press("ArrowRight");
+      const [k1] = await page.evaluate(() => moorlab.lab.pose());
+      assert.ok(k1 - k0 > 2 && k1 - k0 < 4, `three presses moved it ${k1 - k0} m`);
+      await page.selectOption("#speed", "1");
+    });
+
+    test("an anchor dragged along the seabed moves, and its line with it", async () => {
+      await open();
+      const p = await page.evaluate(() => moorlab.lab.points(1));
+      const [ax, az] = [p[p.length - 2], p[p.length - 1]];
+      const [px, py] = await onScreen(ax, az);
+      const [qx] = await onScreen(ax + 8, az);
+      await page.mouse.move(px, py);
+      await page.mouse.down();
+      await page.mouse.move(qx, py, { steps: 4 });
+      await page.mouse.up();
+      const moved = await page.evaluate(() => moorlab.scenario.lines[1].anchor[0]);
+      assert.ok(Math.abs(moved - (ax + 8)) < 1, `anchor at ${moved}, dragged to ${ax + 8}`);
+    });
+
+    test("force arrows appear where the forces act, as long as the forces, labelled in kN", async () => {
+      await open();
+      await page.check("#show-weight");
+      await page.check("#show-lines");
+      await page.click("#play");
+      await page.waitForTimeout(300);
+      const a = await page.evaluate(() => {
+        moorlab.dirty = true;
+        moorlab.drawArrows();
+        const [gx, gz] = moorlab.lab.pose();
+        const c = document.getElementById("scene");
+        return { arrows: moorlab.arrows, g: moorlab.scene.pixel(gx, gz), side: Math.min(c.width, c.height) };
+      });
+      const weight = a.arrows.find((x) => x.kind === "weight");
+      assert.ok(weight, JSON.stringify(a.arrows.map((x) => x.kind)));
+      // At G, straight down, 20% of the canvas's smaller side (the scale the weight sets).
+      assert.ok(Math.hypot(weight.from[0] - a.g[0], weight.from[1] - a.g[1]) < 0.5);
+      assert.ok(Math.abs(weight.to[1] - weight.from[1] - 0.2 * a.side) < 0.5, JSON.stringify(weight));
+      assert.match(weight.label, /^weight 392 kN$/);
+      const fairleads = a.arrows.filter((x) => x.kind === "fairlead");
+      assert.equal(fairleads.length, 2);
+      // The arrow is drawn there: the middle of its shaft is the weight's ink
+      // (#14212b) with the arrows on, and the scene's own colour without.
+      const mid = [(weight.from[0] + weight.to[0]) / 2, (weight.from[1] + weight.to[1]) / 2];
+      const at = async () => pixel(PNG.sync.read(await page.locator("#scene").screenshot()), mid[0], mid[1]);
+      const on = await at();
+      await page.uncheck("#show-weight");
+      await page.uncheck("#show-lines");
+      await page.evaluate(() => moorlab.drawArrows());
+      const off = await at();
+      assert.ok(on.every((v, i) => Math.abs(v - [20, 33, 43][i]) < 25), `shaft pixel ${on}`);
+      assert.ok(off.some((v, i) => Math.abs(v - on[i]) > 20), `without arrows ${off}, with ${on}`);
+    });
+
+    test("a lesson link opens that lesson in learn mode, and Reset all restores it", async () => {
+      await page?.close();
+      page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      await page.goto(base + "#lesson=storm");
+      await page.waitForFunction(() => window.moorlab?.lab);
+      assert.equal(await page.evaluate(() => moorlab.lesson.id), "storm");
+      await page.fill("#control-current-speed", "-0.5");
+      await page.waitForFunction(() => moorlab.scenario.current.speed === -0.5);
+      await page.click("#reset-all");
+      assert.equal(await page.evaluate(() => moorlab.scenario.current.speed), 1);
+      assert.equal(await page.inputValue("#control-current-speed"), "1");
+    });
+  });
 }
 
 // Soak: minutes of play at full speed with resets, edits (good and bad),
@@ -616,6 +841,8 @@ describe("soak", () => {
       const errors = [];
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
+      // The soak plays the expert page: presets, edits, applies.
+      await page.addInitScript(() => localStorage.getItem("moorlab.mode") || localStorage.setItem("moorlab.mode", "expert"));
       await page.goto(base);
       await page.waitForFunction(() => window.moorlab?.lab, null, { timeout: 60000 });
       const cdp = await page.context().newCDPSession(page);

@@ -1,0 +1,145 @@
+//! What the page is told of a scenario it is editing or loading: whether
+//! it can run, every problem by field, the sea's validity warnings, and the
+//! fields that do not matter under its current choices (the form hides
+//! them). Built here, natively tested; the bindings only hand it over.
+
+use serde::Serialize;
+use serde_json::Value;
+
+use super::{parse, schema, share, Problem, Scenario, ScenarioError};
+use crate::physics::system::sea_of;
+
+/// Largest scenario text accepted from the page or a share link (bytes).
+pub const MAX_SCENARIO_BYTES: usize = 256 * 1024;
+
+/// The verdict on a scenario.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Checked {
+    pub ok: bool,
+    /// Why the text is not a scenario at all (syntax, types), if so.
+    pub error: Option<String>,
+    /// The field that error is at, when it is at one.
+    pub error_path: Option<String>,
+    /// Every out-of-range value, by field path.
+    pub problems: Vec<Problem>,
+    /// Valid, but outside a wave theory's range, for example.
+    pub warnings: Vec<String>,
+    /// Concrete paths of the fields that do not matter here.
+    pub irrelevant: Vec<String>,
+    /// The scenario, when it is usable.
+    pub scenario: Option<Scenario>,
+}
+
+impl Checked {
+    /// Not usable: why, by field where there are fields to name.
+    pub fn refused(
+        error: Option<String>,
+        problems: Vec<Problem>,
+        irrelevant: Vec<String>,
+    ) -> Checked {
+        Checked {
+            ok: false,
+            error,
+            error_path: None,
+            problems,
+            warnings: Vec::new(),
+            irrelevant,
+            scenario: None,
+        }
+    }
+
+    /// A scenario as the form holds it (a JSON value).
+    pub fn of_value(value: Value) -> Checked {
+        let irrelevant = schema::irrelevant(&value);
+        let error_path = schema::mismatch(&value);
+        match parse::from_value(value) {
+            Ok(s) => Checked::of_scenario(s, irrelevant),
+            Err(e) => Checked {
+                error_path,
+                ..Checked::refused(Some(e), Vec::new(), irrelevant)
+            },
+        }
+    }
+
+    /// A scenario file's text, read strictly.
+    pub fn of_text(text: &str) -> Checked {
+        if text.len() > MAX_SCENARIO_BYTES {
+            let e = format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes");
+            return Checked::refused(Some(e), Vec::new(), Vec::new());
+        }
+        match parse::parse(text) {
+            Ok(s) => {
+                let irrelevant = schema::irrelevant(&serde_json::to_value(&s).unwrap_or_default());
+                Checked::of_scenario(s, irrelevant)
+            }
+            Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
+        }
+    }
+
+    /// A share link's payload.
+    pub fn of_share(payload: &str) -> Checked {
+        match share::decode(payload) {
+            Ok(s) => Checked::of_scenario(s, Vec::new()),
+            Err(share::ShareError::Scenario(ScenarioError::Invalid(p))) => {
+                Checked::refused(None, p.0, Vec::new())
+            }
+            Err(e) => Checked::refused(Some(e.to_string()), Vec::new(), Vec::new()),
+        }
+    }
+
+    fn of_scenario(s: Scenario, irrelevant: Vec<String>) -> Checked {
+        if let Err(p) = s.validate() {
+            return Checked::refused(None, p.0, irrelevant);
+        }
+        let sea = sea_of(&s);
+        let warnings = sea
+            .wave
+            .map(|w| w.validity_warnings(sea.gravity))
+            .unwrap_or_default();
+        Checked {
+            ok: true,
+            error: None,
+            error_path: None,
+            problems: Vec::new(),
+            warnings,
+            irrelevant,
+            scenario: Some(s),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_form_value_is_checked_by_field_and_its_hidden_fields_listed() {
+        let mut v = serde_json::to_value(Scenario::default()).unwrap();
+        v["lines"][0]["length"] = (-5.0).into();
+        let c = Checked::of_value(v.clone());
+        assert!(!c.ok && c.scenario.is_none());
+        assert_eq!(c.problems[0].path, "lines[0].length");
+        assert!(c.irrelevant.contains(&"waves.gamma".to_string()));
+        v["lines"][0]["length"] = "x".into();
+        let c = Checked::of_value(v);
+        let e = c.error.unwrap();
+        assert!(e.starts_with("lines[0].length: invalid type"), "{e}");
+        assert_eq!(c.error_path.as_deref(), Some("lines[0].length"));
+        assert!(c.irrelevant.contains(&"waves.gamma".to_string()));
+    }
+
+    #[test]
+    fn texts_and_links_say_why_they_cannot_be_used() {
+        let ok = Checked::of_text("{}");
+        assert!(ok.ok && ok.scenario == Some(Scenario::default()));
+        let huge = " ".repeat(MAX_SCENARIO_BYTES + 1);
+        assert!(Checked::of_text(&huge)
+            .error
+            .unwrap()
+            .contains("larger than"));
+        assert!(Checked::of_text("{").error.is_some());
+        assert!(Checked::of_share("!!").error.is_some());
+        let link = share::encode(&Scenario::default());
+        assert_eq!(Checked::of_share(&link).scenario, Some(Scenario::default()));
+    }
+}
