@@ -474,7 +474,8 @@ class App {
       tr.append(th);
     }
     const th = document.createElement("th");
-    th.textContent = "";
+    th.scope = "col";
+    th.textContent = "Line actions";
     tr.append(th);
     $("lines").tHead.append(tr);
     $("addline").addEventListener("click", () => {

@@ -811,6 +811,27 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.ok(off.some((v, i) => Math.abs(v - on[i]) > 20), `without arrows ${off}, with ${on}`);
     });
 
+    test("axe-core finds no accessibility violation in either mode", async () => {
+      await page?.close();
+      // axe is injected as a script: this context alone bypasses the page's CSP.
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, bypassCSP: true });
+      page = await context.newPage();
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+      await page.addScriptTag({ path: join(here, "..", "node_modules", "axe-core", "axe.min.js") });
+      const audit = () => page.evaluate(async () => (await axe.run(document)).violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`));
+      const learn = await audit();
+      await page.click("#mode-expert");
+      await page.waitForFunction(() => document.getElementById("fields").checkVisibility());
+      const expert = await audit();
+      console.log(`${cfg.backend}: axe-core ${await page.evaluate(() => axe.version)}: ${learn.length} violations in learn mode, ${expert.length} in expert mode`);
+      assert.deepEqual(learn, []);
+      assert.deepEqual(expert, []);
+      await page.click("#mode-learn");
+      await context.close();
+      page = null;
+    });
+
     test("a lesson link opens that lesson in learn mode, and Reset all restores it", async () => {
       await page?.close();
       page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
