@@ -113,6 +113,20 @@ pub fn plot_window(now: f64, duration: f64, rolling: bool) -> (f64, f64) {
     }
 }
 
+/// The scale bar for `pixels_per_metre`: a round length (1, 2 or 5 ×
+/// 10^k m) drawn close to `target` pixels long — at least 60% of it — and
+/// its length in pixels.
+pub fn scale_bar(pixels_per_metre: f64, target: f64) -> (f64, f64) {
+    let want = target / pixels_per_metre;
+    let e = 10f64.powf(want.log10().floor());
+    let metres = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * e)
+        .find(|&v| v >= 0.6 * want)
+        .unwrap_or(10.0 * e);
+    (metres, metres * pixels_per_metre)
+}
+
 /// The world box the scene fits at a run's start (m): `[xmin, zmin, xmax,
 /// zmax]` — every line point and the buoy, the whole water column and a
 /// margin of sky.
@@ -451,6 +465,17 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_scale_bar_is_a_round_length_near_its_target() {
+        // 7.3 px/m: 100 px is 13.7 m, and 10 m is at least 60% of it.
+        assert_eq!(scale_bar(7.3, 100.0), (10.0, 73.0));
+        let (m, px) = scale_bar(0.9, 100.0);
+        assert_eq!(m, 100.0);
+        assert!((px - 90.0).abs() < 1e-9);
+        let (m, _) = scale_bar(400.0, 100.0);
+        assert!((m - 0.2).abs() < 1e-12, "{m}");
+    }
 
     #[test]
     fn plots_roll_over_the_last_minute_or_show_the_whole_run() {

@@ -989,12 +989,8 @@ class App {
 
   updateScaleBar() {
     if (!this.scene) return;
-    const dpr = window.devicePixelRatio || 1;
-    const pxPerM = this.scene.scale() / dpr;
-    const target = 100 / pxPerM;
-    const e = 10 ** Math.floor(Math.log10(target));
-    const len = [1, 2, 5, 10].map((m) => m * e).find((v) => v >= target * 0.6) ?? e * 10;
-    document.querySelector("#scalebar .bar-line").style.width = `${len * pxPerM}px`;
+    const [len, px] = this.scene.scale_bar(100);
+    document.querySelector("#scalebar .bar-line").style.width = `${px}px`;
     $("scalelabel").textContent = `${len >= 1 ? len : len.toPrecision(1)} m`;
   }
 

@@ -82,6 +82,15 @@ const CURRENT: Control = control(
     [-1.0, 1.0, 0.05],
     &[-1.0, -0.5, 0.0, 0.5, 1.0],
 );
+/// Not a field: the distance between the first and last anchors, set by
+/// moving every anchor away from or towards their middle ([`with_value`]).
+pub const ANCHOR_SPREAD: &str = "anchor_spread";
+const SPREAD: Control = control(
+    ANCHOR_SPREAD,
+    "Anchor spread",
+    [100.0, 130.0, 1.0],
+    &[100.0, 110.0, 120.0, 130.0],
+);
 const BUOY_MASS: Control = control(
     "buoy.mass",
     "Buoy mass",
@@ -112,6 +121,9 @@ pub fn lessons() -> Vec<Lesson> {
     let lesson = |id, title, description, controls: &[Control], scenario: Scenario| {
         let json = serde_json::to_value(&scenario).expect("a scenario serialises");
         let value = |path: &str| {
+            if path == ANCHOR_SPREAD {
+                return spread(&scenario);
+            }
             let p = FieldPath::parse(path).expect("lesson paths parse");
             p.values(&json)
                 .first()
@@ -126,7 +138,7 @@ pub fn lessons() -> Vec<Lesson> {
                 .iter()
                 .map(|&control| ControlInfo {
                     control,
-                    unit: schema::field_of(control.path).map_or("", |f| f.unit),
+                    unit: schema::field_of(control.path).map_or("m", |f| f.unit),
                     value: value(control.path),
                 })
                 .collect(),
@@ -134,7 +146,7 @@ pub fn lessons() -> Vec<Lesson> {
         }
     };
     vec![
-        lesson("sag", "Why moorings sag", "A chain hangs in a curve: its weight pulls it down, the buoy pulls it out. Drag the buoy away and let go, or make the waves bigger.", &[WAVE_HEIGHT, WAVE_PERIOD, CURRENT, CHAIN_LENGTH, BUOY_MASS], sag),
+        lesson("sag", "Why moorings sag", "A chain hangs in a curve: its weight pulls it down, the buoy pulls it out. Drag the buoy away and let go, or make the waves bigger.", &[WAVE_HEIGHT, WAVE_PERIOD, CURRENT, CHAIN_LENGTH, BUOY_MASS, SPREAD], sag),
         lesson("snap", "Waves and snap loads", "Big waves lift the buoy until a slack chain is pulled straight with a jerk: a snap load, several times the usual pull.", &[WAVE_HEIGHT, WAVE_PERIOD, CHAIN_LENGTH], snap),
         lesson("break", "A line breaks", "The east chain breaks if it is pulled harder than 180 kN. Raise the waves, then watch the other chain take the whole load.", &[WAVE_HEIGHT, WAVE_PERIOD, control("lines[1].breaking_load", "East chain's strength", [1.0e5, 4.0e5, 1.0e4], &[1.0e5, 2.0e5, 3.0e5, 4.0e5])], breaks),
         lesson("storm", "Storm sea", "A real sea is many waves at once: every so often a few add up to a big one, and the tension peaks with it.", &[control("waves.significant_height", "Wave height Hs", [0.5, 6.0, 0.1], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]), control("waves.peak_period", "Wave period Tp", [5.0, 15.0, 0.5], &[5.0, 7.5, 10.0, 12.5, 15.0]), CURRENT], storm),
@@ -143,11 +155,40 @@ pub fn lessons() -> Vec<Lesson> {
 
 /// `scenario` with the field at `path` set to `value`, validated.
 pub fn with_value(scenario: &Scenario, path: &str, value: f64) -> Result<Scenario, String> {
+    if path == ANCHOR_SPREAD {
+        let mut s = scenario.clone();
+        let (lo, hi) = anchor_span(&s);
+        let middle = 0.5 * (lo + hi);
+        let factor = if hi > lo { value / (hi - lo) } else { 1.0 };
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(format!("anchor spread = {value}: must be > 0 m"));
+        }
+        for l in &mut s.lines {
+            l.anchor[0] = middle + (l.anchor[0] - middle) * factor;
+        }
+        s.validate().map_err(|p| p.to_string())?;
+        return Ok(s);
+    }
     let mut v = serde_json::to_value(scenario).expect("a scenario serialises");
     FieldPath::parse(path)?.set_number(&mut v, value, path)?;
     let s = super::parse::from_value(v)?;
     s.validate().map_err(|p| p.to_string())?;
     Ok(s)
+}
+
+/// The anchors' least and greatest x (m).
+fn anchor_span(s: &Scenario) -> (f64, f64) {
+    s.lines
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), l| {
+            (lo.min(l.anchor[0]), hi.max(l.anchor[0]))
+        })
+}
+
+/// The distance between the outermost anchors (m).
+fn spread(s: &Scenario) -> f64 {
+    let (lo, hi) = anchor_span(s);
+    hi - lo
 }
 
 /// How far a learner may pull the buoy: each line's straight span from
@@ -193,6 +234,9 @@ impl Control {
     /// Whether the range lies within the field's own limits.
     fn within_schema(&self) -> bool {
         use super::schema::{Kind, Limit};
+        if self.path == ANCHOR_SPREAD {
+            return self.min > 0.0 && self.min < self.max && self.step > 0.0;
+        }
         let Some(f) = schema::field_of(self.path) else {
             return false;
         };
@@ -281,6 +325,18 @@ mod tests {
         held.buoy.position.z = Some(got[1]);
         held.solver.start = crate::scenario::StartKind::Position;
         assert!(Simulation::new(&held).is_ok());
+    }
+
+    #[test]
+    fn the_anchor_spread_moves_every_anchor_from_their_middle() {
+        let s = &lessons()[0].scenario;
+        assert_eq!(spread(s), 120.0);
+        let wide = with_value(s, ANCHOR_SPREAD, 130.0).unwrap();
+        let x: Vec<f64> = wide.lines.iter().map(|l| l.anchor[0]).collect();
+        assert_eq!(x, vec![-65.0, 65.0]);
+        assert!(with_value(s, ANCHOR_SPREAD, -5.0)
+            .unwrap_err()
+            .contains("must be > 0 m"));
     }
 
     #[test]

@@ -656,6 +656,14 @@ impl Scene {
             .collect()
     }
 
+    /// The scale bar for `target` CSS pixels: `[metres, CSS pixels]`
+    /// ([`scene::scale_bar`]).
+    pub fn scale_bar(&self, target: f64) -> Vec<f64> {
+        let ppm = self.scale() / self.pixel_ratio;
+        let (m, px) = scene::scale_bar(ppm, target);
+        vec![m, px]
+    }
+
     /// Pixels per metre of the current view.
     pub fn scale(&self) -> f64 {
         self.view.map(|v| v.pixels_per_metre).unwrap_or(1.0)
