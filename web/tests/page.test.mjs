@@ -893,7 +893,8 @@ describe("soak", () => {
           runs++;
         } else if (what < 6) {
           const id = fields[random(fields.length)];
-          if (await page.locator(id).count()) {
+          // Only the fields shown: a preset hides what does not matter to it.
+          if (await page.locator(id).isVisible()) {
             await page.fill(id, values[random(values.length)]);
             if (await page.evaluate(() => moorlab.draftOk)) {
               await page.click("#apply");
