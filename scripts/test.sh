@@ -22,7 +22,7 @@ MOORLAB_MOORDYN_PYTHON="$PWD/bench/.venv/bin/python" cargo test --release
 ensure_web_tools
 ensure_chromium
 say "cargo clippy -D warnings (wasm32, the page's library)"
-cargo clippy --release --target wasm32-unknown-unknown --no-default-features --lib -- -D warnings
+cargo clippy --release --target wasm32-unknown-unknown -p moorlab-web -- -D warnings
 say "building the page (trunk build)"
 rm -rf dist
 trunk build --release

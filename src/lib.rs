@@ -49,7 +49,8 @@
 //!   and the view's policy (extent, tension scale, plot window).
 //! - [`arrows`]: force arrows in the view's pixels; [`events`]: the captions'
 //!   events (slack, snap, lift-off, touchdown, break) found in the results.
-//! - `web` (wasm32 only): the page's bindings, the wgpu renderer and the plots.
+//! - the page's bindings, the wgpu renderer and the plots are the crate
+//!   `moorlab-web` (`crates/web`, wasm32 only), which uses this one.
 
 pub mod arrows;
 pub mod catenary;
@@ -65,8 +66,6 @@ pub mod simulation;
 pub mod solve;
 pub mod sweep;
 pub mod tracers;
-#[cfg(target_arch = "wasm32")]
-pub mod web;
 
 pub use scenario::Scenario;
 pub use simulation::{SimError, Simulation, Status};

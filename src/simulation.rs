@@ -591,7 +591,7 @@ impl Simulation {
             weight: at(parts.weight),
             buoyancy: at(parts.buoyancy),
             drag: at(parts.drag),
-            fluid_inertia: at(parts.fluid_inertia),
+            fluid_inertia: at(parts.fluid_inertia + parts.wave_pressure),
             lines,
         }
     }

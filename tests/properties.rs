@@ -3,8 +3,8 @@
 //! solver either converges or says that it did not; nothing panics.
 
 use moorlab::scenario::{
-    preset, Current, CurrentKind, DampingKind, Line, Pose, Scenario, StructuralDamping, WaveKind,
-    Waves,
+    preset, Current, CurrentKind, DampingKind, Line, Pose, Scenario, StructuralDamping,
+    WaveCurrent, WaveKind, Waves,
 };
 use moorlab::{SimError, Simulation, Status};
 use proptest::prelude::*;
@@ -102,8 +102,14 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                 s.current = Current {
                     kind: CurrentKind::Uniform,
                     speed: current,
-                    profile: vec![],
+                    ..Current::default()
                 };
+                // Short waves against a strong current are blocked (and
+                // refused): those ride on it as the report has them.
+                let on = moorlab::physics::system::current_of(&s);
+                if moorlab::physics::system::waves_of(&s, &on).is_err() {
+                    s.current.interaction = WaveCurrent::Superposed;
+                }
                 s.solver.duration = 4.0;
                 s.solver.output_interval = 0.1;
                 s

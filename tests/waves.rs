@@ -368,3 +368,128 @@ fn steep_or_depth_limited_irregular_seas_are_flagged() {
     .validity_warnings(G)
     .is_empty());
 }
+
+/// A Stokes sea on a uniform current `u` (m/s), Doppler-shifted or
+/// superposed as the report does.
+fn on_current(height: f64, period: f64, depth: f64, direction: f64, u: f64, doppler: bool) -> Sea {
+    let current = CurrentProfile::uniform(u);
+    let still = StokesWave::new(
+        height,
+        std::f64::consts::TAU / period,
+        depth,
+        G,
+        0.4,
+        direction,
+    );
+    let wave = if doppler {
+        let (k, intrinsic) = current
+            .doppler(still.omega, direction, depth, G)
+            .expect("not blocked");
+        still.on_current(k, intrinsic, G)
+    } else {
+        still
+    };
+    Sea {
+        depth,
+        density: 1025.0,
+        gravity: G,
+        wave: Some(WaveTrain::Stokes(wave)),
+        current,
+    }
+}
+
+/// The kinematic free-surface condition of the combined field,
+/// `∂η/∂t + (U + u) ∂η/∂x = w` on `z = d + η`, by central differences of the
+/// elevation: the largest residue over a wavelength (m/s).
+fn kinematic_residue(sea: &Sea) -> f64 {
+    let w = stokes(sea);
+    let (dx, dt) = (1e-4, 1e-5);
+    (0..48)
+        .map(|i| {
+            let (x, t) = (i as f64 * w.wavelength() / 48.0, 1.3);
+            let eta = |x: f64, t: f64| w.elevation(x, t);
+            let eta_t = (eta(x, t + dt) - eta(x, t - dt)) / (2.0 * dt);
+            let eta_x = (eta(x + dx, t) - eta(x - dx, t)) / (2.0 * dx);
+            let k = sea
+                .kinematics(x, sea.depth + eta(x, t) - 1e-12, t)
+                .expect("wet at the surface");
+            (eta_t + k.velocity.x * eta_x - k.velocity.y).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Waves on a current (docs/model.md, "Waves and current"): the Doppler
+/// shift makes the combined field satisfy the free-surface condition to the
+/// order of Stokes' theory (halving H divides the residue by about eight);
+/// superposing the still-water wave on the current breaks it at first order.
+#[test]
+fn waves_on_a_current_satisfy_the_free_surface_condition() {
+    for (u, direction) in [(1.0, 1.0), (1.0, -1.0), (-0.6, 1.0)] {
+        let big = kinematic_residue(&on_current(1.0, 7.0, 50.0, direction, u, true));
+        let small = kinematic_residue(&on_current(0.5, 7.0, 50.0, direction, u, true));
+        let report = kinematic_residue(&on_current(1.0, 7.0, 50.0, direction, u, false));
+        let w = on_current(1.0, 7.0, 50.0, direction, u, true);
+        let wave = stokes(&w);
+        // ω − σ k U = √(g k tanh kd).
+        let lhs = wave.omega - direction * wave.k * u;
+        assert!((lhs - (G * wave.k * (wave.k * 50.0).tanh()).sqrt()).abs() < 1e-12 * lhs);
+        assert!((wave.intrinsic - lhs).abs() < 1e-12 * lhs);
+        println!("U = {u} m/s, σ = {direction}: residue {big:.2e} m/s (H = 1 m), {small:.2e} (H = 0.5 m), ratio {:.2}; superposed {report:.2e}", big / small);
+        assert!(big / small > 6.5, "ratio {}", big / small);
+        assert!(big < 0.1 * report, "Doppler {big} vs superposed {report}");
+    }
+}
+
+/// The current weighted by the wave: uniform, the speed itself; a linear
+/// shear `U0 + S z'` (z' below the surface) in deep water, `U0 − S/(2k)`
+/// (Stewart and Joy 1974).
+#[test]
+fn the_current_a_wave_feels_is_its_profile_weighted_by_its_decay() {
+    let depth = 200.0;
+    let uniform = CurrentProfile::piecewise(vec![(0.0, 0.7), (depth, 0.7)]);
+    assert!((uniform.felt_by(0.08, depth) - 0.7).abs() < 1e-12);
+    let (u0, shear) = (1.0, 0.02);
+    let sheared = CurrentProfile::piecewise(vec![(0.0, u0 - shear * depth), (depth, u0)]);
+    for k in [0.05, 0.2, 1.0] {
+        let felt = sheared.felt_by(k, depth);
+        assert!(
+            (felt - (u0 - shear / (2.0 * k))).abs() < 1e-9,
+            "k = {k}: {felt}"
+        );
+    }
+}
+
+/// An opposing current faster than a wave's group velocity blocks it: the
+/// scenario is refused at the current's field, with the limit; just below
+/// the limit the wave exists, much shortened.
+#[test]
+fn a_current_that_blocks_the_waves_is_refused_by_name() {
+    let mut s = moorlab::scenario::preset("report-appendix-b").unwrap();
+    s.current.interaction = moorlab::scenario::WaveCurrent::Doppler;
+    s.current.speed = -3.0;
+    let err = s
+        .validate()
+        .expect_err("a 3 m/s current against 7 s waves blocks them");
+    let text = err.to_string();
+    println!("{text}");
+    assert!(text.starts_with("current.speed = -3: a current of 3.000 m/s against waves of period 7.000 s blocks them"), "{text}");
+    let limit: f64 = text
+        .split("at most ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    // The limit is a quarter of the still-water phase speed in deep water
+    // (kd ≈ 4 here: within 1%).
+    let c0 = G * 7.0 / std::f64::consts::TAU;
+    assert!(
+        (limit - c0 / 4.0).abs() < 0.01 * c0,
+        "{limit} vs {}",
+        c0 / 4.0
+    );
+    s.current.speed = -0.98 * limit;
+    assert!(s.validate().is_ok());
+}

@@ -1,14 +1,19 @@
 //! The floating cylinder B (docs/model.md, "Body forces", 8–11; report §3.1.1, 3.3.1, 3.4.1).
 //!
 //! Gravity, buoyancy at the instantaneous draft, the restoring couple, heave
-//! and roll damping, Morison drag and fluid inertia, all acting at G; the
-//! translational added mass [A] and the added rotational inertia join the
-//! body's mass block. A body may instead follow a prescribed motion.
+//! and roll damping, Morison drag and fluid inertia — all acting at G in the
+//! report's model, or, in the hull model (docs/model.md, "Wave loads on the
+//! hull"), with the wave's pressure integrated over the wetted hull
+//! ([`super::hull`]) and the drag taken strip by strip, both with their
+//! moments about G. The translational added mass [A] and the added
+//! rotational inertia join the body's mass block. A body may instead follow
+//! a prescribed motion.
 
 use nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
 
-use super::fluid::Sea;
-use crate::scenario;
+use super::fluid::{Kinematics, Sea};
+use super::hull::{Excitation, WettedHull, GAUSS_LEGENDRE_3};
+use crate::scenario::{self, Hydrodynamics};
 
 /// A prescribed sinusoidal motion of (x, z, θ).
 #[derive(Clone, Debug, PartialEq)]
@@ -51,6 +56,7 @@ pub struct BodyModel {
     pub added_mass: Matrix2<f64>,
     pub heave_damping: f64,
     pub roll_damping: f64,
+    pub hydrodynamics: Hydrodynamics,
     /// Inverse of the translational mass block M0 I + [A].
     pub inverse_mass: Matrix2<f64>,
     pub prescribed: Option<PrescribedMotion>,
@@ -118,6 +124,7 @@ impl BodyModel {
             added_mass,
             heave_damping: b.heave_damping,
             roll_damping: b.roll_damping,
+            hydrodynamics: b.hydrodynamics,
             inverse_mass,
             prescribed,
         }
@@ -194,9 +201,9 @@ impl BodyModel {
         let hydrostatic = p.buoyancy.y + p.weight.y - self.heave_damping * u.y;
         BodyLoads {
             force: Vector3::new(
-                p.drag.x + p.fluid_inertia.x,
-                hydrostatic + p.drag.y + p.fluid_inertia.y,
-                -self.roll_damping * u.z + p.restoring_couple,
+                p.drag.x + p.fluid_inertia.x + p.wave_pressure.x,
+                hydrostatic + p.drag.y + p.fluid_inertia.y + p.wave_pressure.y,
+                -self.roll_damping * u.z + p.restoring_couple + p.moment,
             ),
             draft: p.draft,
             submerged_volume: p.submerged_volume,
@@ -225,18 +232,99 @@ impl BodyModel {
             p.restoring_couple = -self.metacentric_height(dk) * rho * vs * g * q.z.sin();
             // Force 11: fluid kinematics at the centre of the submerged draft.
             if let Some(k) = sea.kinematics(q.x, cb_z, t) {
-                // Force 9: drag per inertial direction, areas at θ = 0.
-                let vr = k.velocity - Vector2::new(u.x, u.y);
-                let areas = [wet_depth * self.diameter, self.base_area()];
-                for i in 0..2 {
-                    p.drag[i] = 0.5 * rho * areas[i] * self.drag[i] * vr[i] * vr[i].abs();
+                match self.hydrodynamics {
+                    Hydrodynamics::Report => self.report_fluid_loads(&mut p, rho, &k, u, wet_depth),
+                    Hydrodynamics::Hull => self.hull_fluid_loads(&mut p, sea, t, q, u, &k),
                 }
-                // Force 10: fluid inertia [E] aF, [E] = ρ Vs I + [A].
-                p.fluid_inertia =
-                    (Matrix2::identity() * (rho * vs) + self.added_mass) * k.acceleration;
             }
         }
         p
+    }
+}
+
+impl BodyModel {
+    /// The report's fluid loads (forces 9 and 10) at the centre of the
+    /// draft, from the fluid's kinematics `k` there.
+    fn report_fluid_loads(
+        &self,
+        p: &mut ForceParts,
+        rho: f64,
+        k: &Kinematics,
+        u: &Vector3<f64>,
+        wet_depth: f64,
+    ) {
+        // Force 9: drag per inertial direction, areas at θ = 0.
+        let vr = k.velocity - Vector2::new(u.x, u.y);
+        let areas = [wet_depth * self.diameter, self.base_area()];
+        for i in 0..2 {
+            p.drag[i] = 0.5 * rho * areas[i] * self.drag[i] * vr[i] * vr[i].abs();
+        }
+        // Force 10: fluid inertia [E] aF, [E] = ρ Vs I + [A].
+        p.fluid_inertia =
+            (Matrix2::identity() * (rho * p.submerged_volume) + self.added_mass) * k.acceleration;
+    }
+
+    /// The wetted hull, upright, with G at `q` and the surface at `surface`
+    /// (heights above the seabed).
+    fn wetted_hull(&self, q: &Vector3<f64>, surface: f64) -> WettedHull {
+        let bottom = q.y - self.gk;
+        let top = bottom + self.height;
+        WettedHull {
+            x: q.x,
+            z_g: q.y,
+            radius: self.diameter / 2.0,
+            bottom,
+            side_top: surface.min(top),
+            submerged_top: (surface > top).then_some(top),
+        }
+    }
+
+    /// The hull model's fluid loads (docs/model.md, "Wave loads on the
+    /// hull"): the wave's pressure over the wetted hull, less the part the
+    /// buoyancy at the draft below the surface at G already holds; the
+    /// diffraction force [A] aF at the centre of the draft (`k` there); the
+    /// sway drag by strips down the wetted side, each at its own relative
+    /// flow, with their moment about G; the heave drag at the base.
+    fn hull_fluid_loads(
+        &self,
+        p: &mut ForceParts,
+        sea: &Sea,
+        t: f64,
+        q: &Vector3<f64>,
+        u: &Vector3<f64>,
+        k: &Kinematics,
+    ) {
+        let (rho, g) = (sea.density, sea.gravity);
+        let surface = q.y - self.gk + p.draft;
+        let hull = self.wetted_hull(q, surface);
+        let mut excitation = Excitation::default();
+        if let Some(wave) = &sea.wave {
+            wave.pressure_harmonics(q.x, t, |h| excitation.add(&hull, rho * g, h));
+        }
+        // The buoyancy at the draft counts ρ g A η over the base; the pressure
+        // integral has the wave's own head there instead.
+        if hull.submerged_top.is_none() {
+            excitation.force.y -= rho * g * self.base_area() * (surface - sea.depth);
+        }
+        p.wave_pressure = excitation.force;
+        p.moment = excitation.moment;
+        p.fluid_inertia = self.added_mass * k.acceleration;
+        // Sway drag, three Gauss–Legendre strips down the wetted side.
+        let (z0, z1) = (hull.bottom, hull.side_top);
+        let (mid, half) = (0.5 * (z0 + z1), 0.5 * (z1 - z0));
+        for (xi, w) in GAUSS_LEGENDRE_3 {
+            let z = mid + half * xi;
+            let arm = z - q.y;
+            let flow = sea.velocity(q.x, z, t).map_or(0.0, |v| v.x);
+            let vr = flow - (u.x - u.z * arm);
+            let f = 0.5 * rho * self.drag[0] * self.diameter * w * half * vr * vr.abs();
+            p.drag.x += f;
+            p.moment -= arm * f;
+        }
+        // Heave drag at the base.
+        let flow = sea.velocity(q.x, hull.bottom, t).map_or(0.0, |v| v.y);
+        let vr = flow - u.y;
+        p.drag.y = 0.5 * rho * self.base_area() * self.drag[1] * vr * vr.abs();
     }
 }
 
@@ -253,8 +341,13 @@ pub struct ForceParts {
     pub drag: Vector2<f64>,
     /// Fluid inertia [E] aF: the waves' pressure and added-mass force.
     pub fluid_inertia: Vector2<f64>,
+    /// The hull model's wave pressure beyond the buoyancy at the draft
+    /// (Froude–Krylov; zero in the report's model).
+    pub wave_pressure: Vector2<f64>,
     /// Hydrostatic restoring couple −GM ρ g Vs sin θ (N·m).
     pub restoring_couple: f64,
+    /// The hull model's moment about G of the wave pressure and the drag (N·m).
+    pub moment: f64,
     pub draft: f64,
     pub submerged_volume: f64,
 }

@@ -7,8 +7,9 @@
 
 use nalgebra::Vector2;
 
+use super::hull::{PressureHarmonic, GAUSS_LEGENDRE_5};
 use super::spectrum::IrregularSea;
-use super::waves::{StokesWave, WaveField};
+use super::waves::{doppler_wavenumber, wavenumber, Blocked, StokesWave, WaveField};
 
 /// A horizontal current that varies linearly between given heights above the
 /// seabed and is constant beyond the first and last.
@@ -55,6 +56,75 @@ impl CurrentProfile {
 
     pub fn is_zero(&self) -> bool {
         self.points.iter().all(|&(_, u)| u == 0.0)
+    }
+
+    /// The current a wave of wavenumber `k` feels in depth `depth`, its
+    /// profile weighted by the wave's own decay:
+    /// `Ũ = 2k ∫₀^d U(z) cosh(2kz) dz / sinh(2kd)` (Kirby and Chen, J.
+    /// Geophys. Res. 94(C1), 1989; Stewart and Joy, Deep-Sea Res. 21, 1974,
+    /// in deep water); the speed itself when it is uniform.
+    pub fn felt_by(&self, k: f64, depth: f64) -> f64 {
+        if self.points.len() <= 1 {
+            return self.speed_and_shear(0.0).0;
+        }
+        let e4 = -(-4.0 * k * depth).exp_m1();
+        let weight = |z: f64| {
+            if k * depth < 1e-9 {
+                1.0 / depth
+            } else {
+                2.0 * k * ((2.0 * k * (z - depth)).exp() + (-2.0 * k * (z + depth)).exp()) / e4
+            }
+        };
+        // Gauss–Legendre, 5 points a panel; panels break at the profile's
+        // points and are at most a quarter of the wave's decay length.
+        let mut cuts: Vec<f64> = self
+            .points
+            .iter()
+            .map(|p| p.0)
+            .filter(|&z| z > 0.0 && z < depth)
+            .collect();
+        cuts.insert(0, 0.0);
+        cuts.push(depth);
+        let longest = (0.125 / k).max(depth / 200.0);
+        let mut sum = 0.0;
+        for pair in cuts.windows(2) {
+            let panels = ((pair[1] - pair[0]) / longest).ceil().max(1.0) as usize;
+            let width = (pair[1] - pair[0]) / panels as f64;
+            for i in 0..panels {
+                let mid = pair[0] + (i as f64 + 0.5) * width;
+                for (x, w) in GAUSS_LEGENDRE_5 {
+                    let z = mid + 0.5 * width * x;
+                    sum += 0.5 * width * w * weight(z) * self.speed_and_shear(z).0;
+                }
+            }
+        }
+        sum
+    }
+
+    /// Waves of absolute angular frequency `omega` travelling along
+    /// `direction` (±1) on this current: their wavenumber (rad/m) and
+    /// intrinsic frequency `ω − σ k Ũ` (rad/s), from the Doppler-shifted
+    /// dispersion relation with the current [`CurrentProfile::felt_by`] the
+    /// wave (iterated when the profile varies with height).
+    pub fn doppler(
+        &self,
+        omega: f64,
+        direction: f64,
+        depth: f64,
+        gravity: f64,
+    ) -> Result<(f64, f64), Blocked> {
+        let mut k = wavenumber(omega, depth, gravity);
+        let mut felt = 0.0;
+        for _ in 0..50 {
+            felt = self.felt_by(k, depth);
+            let next = doppler_wavenumber(omega, direction * felt, depth, gravity)?;
+            let done = (next - k).abs() <= 1e-14 * next;
+            k = next;
+            if done || self.points.len() <= 1 {
+                break;
+            }
+        }
+        Ok((k, omega - direction * k * felt))
     }
 }
 
@@ -104,6 +174,15 @@ impl WaveTrain {
                 (w.field_at(&p, z.min(top)), top)
             }
             WaveTrain::Irregular(w) => w.clamped_field(x, z, t),
+        }
+    }
+
+    /// Calls `f` with each harmonic of the waves' dynamic pressure at `x`,
+    /// time `t` (see [`super::hull`]).
+    pub fn pressure_harmonics(&self, x: f64, t: f64, f: impl FnMut(&PressureHarmonic)) {
+        match self {
+            WaveTrain::Stokes(w) => w.pressure_harmonics(x, t).iter().for_each(f),
+            WaveTrain::Irregular(w) => w.pressure_harmonics(x, t, f),
         }
     }
 

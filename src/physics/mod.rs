@@ -5,10 +5,12 @@
 //! - [`seabed`]: elastic contact, optional damping and friction;
 //! - [`line`]: a lumped-mass line's forces and mass blocks;
 //! - [`body`]: the floating cylinder's forces and mass block;
+//! - [`hull`]: the wave's pressure integrated over the wetted hull;
 //! - [`system`]: the coupled state, Kane's generalised forces, `M u̇ = F`.
 
 pub mod body;
 pub mod fluid;
+pub mod hull;
 pub mod line;
 pub mod seabed;
 pub mod spectrum;

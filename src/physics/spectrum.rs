@@ -15,7 +15,9 @@
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::waves::{ramp, wavenumber, WaveField};
+use super::fluid::CurrentProfile;
+use super::hull::{PressureHarmonic, Profile};
+use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
 /// Most components a sea may have (the scenario's limit).
 pub const MAX_COMPONENTS: usize = 500;
@@ -60,9 +62,13 @@ impl Spectrum {
 /// One linear component.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Component {
-    /// Amplitude (m), angular frequency (rad/s), wavenumber (rad/m), phase (rad).
+    /// Amplitude (m), absolute angular frequency (rad/s), wavenumber
+    /// (rad/m), phase (rad).
     pub amplitude: f64,
     pub omega: f64,
+    /// Intrinsic angular frequency, relative to the current (rad/s): the
+    /// orbital velocities' scale (ω in still water).
+    pub intrinsic: f64,
     pub k: f64,
     pub phase: f64,
     /// `1/(1 − e^(−2kd))`, as in the Stokes wave: finite in any depth.
@@ -72,6 +78,18 @@ pub struct Component {
 }
 
 impl Component {
+    fn new(amplitude: f64, omega: f64, intrinsic: f64, k: f64, phase: f64, depth: f64) -> Self {
+        Component {
+            amplitude,
+            omega,
+            intrinsic,
+            k,
+            phase,
+            inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
+            exp_2kd: (-2.0 * k * depth).exp(),
+        }
+    }
+
     /// `cosh(ks)/sinh(kd)` and `sinh(ks)/sinh(kd)` at height `s` in depth `d`,
     /// from exponentials ≤ 1 (finite in any depth);
     /// `e^(−k(s+d)) = e^(−2kd) / e^(k(s−d))`, one exponential fewer.
@@ -124,14 +142,8 @@ impl IrregularSea {
                 let omega = lo + (i as f64 + uniform(&mut rng)) * dw;
                 let phase = std::f64::consts::TAU * uniform(&mut rng);
                 let k = wavenumber(omega, depth, gravity);
-                Component {
-                    amplitude: (2.0 * spectrum.density(omega, hs, wp) * dw).sqrt(),
-                    omega,
-                    k,
-                    phase,
-                    inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
-                    exp_2kd: (-2.0 * k * depth).exp(),
-                }
+                let amplitude = (2.0 * spectrum.density(omega, hs, wp) * dw).sqrt();
+                Component::new(amplitude, omega, omega, k, phase, depth)
             })
             .collect();
         IrregularSea {
@@ -143,6 +155,23 @@ impl IrregularSea {
             ramp_time: 0.0,
             components,
         }
+    }
+
+    /// The same sea, each component of the same absolute frequency, on
+    /// `current`: Doppler-shifted wavenumbers, intrinsic frequencies for the
+    /// orbital velocities (docs/model.md, "Waves and current"). A component
+    /// the current blocks stops it.
+    pub fn on_current(
+        &self,
+        current: &CurrentProfile,
+        gravity: f64,
+    ) -> Result<IrregularSea, Blocked> {
+        let mut sea = self.clone();
+        for c in &mut sea.components {
+            let (k, intrinsic) = current.doppler(c.omega, self.direction, self.depth, gravity)?;
+            *c = Component::new(c.amplitude, c.omega, intrinsic, k, c.phase, self.depth);
+        }
+        Ok(sea)
     }
 
     /// Free-surface elevation above mean sea level (m).
@@ -203,7 +232,7 @@ impl IrregularSea {
             let (mut u, mut w) = (0.0, 0.0);
             for (c, &(sn, cs)) in self.components.iter().zip(trig) {
                 let (ch, sh) = c.depth_factors(s, d);
-                let aw = c.amplitude * c.omega;
+                let aw = c.amplitude * c.intrinsic;
                 u += aw * ch * cs;
                 w += aw * sh * sn;
             }
@@ -257,7 +286,7 @@ impl IrregularSea {
         for (c, &(sn, cs)) in self.components.iter().zip(trig) {
             let (k, om) = (c.k, c.omega);
             let (ch, sh) = c.depth_factors(s, d);
-            let aw = c.amplitude * om;
+            let aw = c.amplitude * c.intrinsic;
             // U = σ aω ch cos ψ, W = aω sh sin ψ; ∂ψ/∂t = −ω, ∂ψ/∂x = σk.
             u += sig * aw * ch * cs;
             w += aw * sh * sn;
@@ -280,6 +309,27 @@ impl IrregularSea {
             dw_dx: r * (w_x + w_s * s_x),
             dw_dz: r * w_s * s_z,
         }
+    }
+
+    /// Calls `f` with each component's harmonic of the dynamic pressure at
+    /// `x`, time `t`: `p/ρg = a cosh(ks)/cosh(kd) cos ψ`, Wheeler-stretched
+    /// with the elevation at `x` (docs/model.md, "Wave loads on the hull").
+    pub fn pressure_harmonics(&self, x: f64, t: f64, mut f: impl FnMut(&PressureHarmonic)) {
+        self.with_trig(x, t, |trig| {
+            let (eta, _, _) = self.surface_from(t, trig.iter().copied());
+            let d = self.depth;
+            let stretch = d / (d + eta).max(1e-9 * d);
+            let (r, _) = ramp(t, self.ramp_time);
+            for (c, &(sin, cos)) in self.components.iter().zip(trig) {
+                f(&PressureHarmonic {
+                    head: r * c.amplitude,
+                    kappa: self.direction * c.k,
+                    sin,
+                    cos,
+                    profile: Profile::cosh_ratio(c.k, d, stretch),
+                });
+            }
+        })
     }
 
     /// Variance of the elevation the components carry, Σ a²/2 (m²).

@@ -16,31 +16,68 @@ use super::fluid::{CurrentProfile, Sea, WaveTrain};
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
 use super::spectrum::{IrregularSea, Spectrum};
-use super::waves::{angular_frequency, StokesWave};
-use crate::scenario::{CurrentKind, Scenario, WaveKind};
+use super::waves::{angular_frequency, Blocked, StokesWave};
+use crate::scenario::{CurrentKind, Scenario, WaveCurrent, WaveKind};
 
-/// Builds the sea described by a (validated) scenario.
-pub fn sea_of(s: &Scenario) -> Sea {
+/// The current described by a scenario.
+pub fn current_of(s: &Scenario) -> CurrentProfile {
+    match s.current.kind {
+        CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),
+        CurrentKind::Profile => {
+            CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect())
+        }
+    }
+}
+
+/// The waves a scenario describes, on its current: Doppler-shifted unless
+/// `current.interaction` is "superposed" (docs/model.md, "Waves and
+/// current"); `Blocked` when the current stops them.
+pub fn waves_of(s: &Scenario, current: &CurrentProfile) -> Result<Option<WaveTrain>, Blocked> {
     let env = &s.environment;
     let w = &s.waves;
-    let wave = match w.kind {
+    let doppler = s.current.interaction == WaveCurrent::Doppler && !current.is_zero();
+    let (depth, g, sign) = (env.depth, env.gravity, w.direction.sign());
+    Ok(match w.kind {
         WaveKind::None => None,
         WaveKind::Stokes2 => {
-            let omega = match (w.period, w.wavelength) {
-                (Some(period), _) => std::f64::consts::TAU / period,
+            let mut wave = match (w.period, w.wavelength) {
+                (Some(period), _) => {
+                    let wave = StokesWave::new(
+                        w.height,
+                        std::f64::consts::TAU / period,
+                        depth,
+                        g,
+                        w.phase,
+                        sign,
+                    );
+                    if doppler {
+                        let (k, intrinsic) = current.doppler(wave.omega, sign, depth, g)?;
+                        wave.on_current(k, intrinsic, g)
+                    } else {
+                        wave
+                    }
+                }
                 (None, Some(lambda)) => {
-                    angular_frequency(std::f64::consts::TAU / lambda, env.depth, env.gravity)
+                    // The wavelength fixes k; the current moves the period.
+                    let k = std::f64::consts::TAU / lambda;
+                    let intrinsic = angular_frequency(k, depth, g);
+                    let felt = if doppler {
+                        current.felt_by(k, depth)
+                    } else {
+                        0.0
+                    };
+                    let still = StokesWave::new(
+                        w.height,
+                        intrinsic + sign * k * felt,
+                        depth,
+                        g,
+                        w.phase,
+                        sign,
+                    );
+                    still.on_current(k, intrinsic, g)
                 }
                 (None, None) => unreachable!("validation requires a period or a wavelength"),
             };
-            let mut wave = StokesWave::new(
-                w.height,
-                omega,
-                env.depth,
-                env.gravity,
-                w.phase,
-                w.direction.sign(),
-            );
             wave.ramp_time = w.ramp_time;
             Some(WaveTrain::Stokes(wave))
         }
@@ -54,22 +91,26 @@ pub fn sea_of(s: &Scenario) -> Sea {
                 spectrum,
                 w.significant_height,
                 w.peak_period,
-                env.depth,
-                env.gravity,
-                w.direction.sign(),
+                depth,
+                g,
+                sign,
                 w.seed,
                 w.components,
             );
+            if doppler {
+                sea = sea.on_current(current, g)?;
+            }
             sea.ramp_time = w.ramp_time;
             Some(WaveTrain::Irregular(sea))
         }
-    };
-    let current = match s.current.kind {
-        CurrentKind::Uniform => CurrentProfile::uniform(s.current.speed),
-        CurrentKind::Profile => {
-            CurrentProfile::piecewise(s.current.profile.iter().map(|p| (p.z, p.speed)).collect())
-        }
-    };
+    })
+}
+
+/// Builds the sea described by a (validated) scenario.
+pub fn sea_of(s: &Scenario) -> Sea {
+    let env = &s.environment;
+    let current = current_of(s);
+    let wave = waves_of(s, &current).expect("validation refuses waves the current blocks");
     Sea {
         depth: env.depth,
         density: env.water_density,

@@ -7,6 +7,8 @@
 //! `σ = ±1` the direction of travel. The hyperbolic ratios are evaluated in a
 //! form that cannot overflow in deep water.
 
+use super::hull::{Exponential, PressureHarmonic, Profile};
+
 /// Linear dispersion relation `ω² = g k tanh(k d)`: the wavenumber (rad/m)
 /// for angular frequency `omega` (rad/s) in depth `depth` (m).
 pub fn wavenumber(omega: f64, depth: f64, gravity: f64) -> f64 {
@@ -25,6 +27,114 @@ pub fn wavenumber(omega: f64, depth: f64, gravity: f64) -> f64 {
         }
     }
     k
+}
+
+/// A wave that cannot travel against the current: its speed of energy
+/// relative to the water is below the opposing current's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blocked {
+    /// Absolute angular frequency of the wave (rad/s).
+    pub omega: f64,
+    /// The current against it (m/s, > 0).
+    pub opposing: f64,
+    /// The largest opposing current this wave can travel against (m/s).
+    pub limit: f64,
+}
+
+impl std::fmt::Display for Blocked {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "a current of {:.3} m/s against waves of period {:.3} s blocks them: they travel against at most {:.3} m/s (their group velocity relative to the water)",
+            self.opposing,
+            std::f64::consts::TAU / self.omega,
+            self.limit
+        )
+    }
+}
+
+/// Intrinsic group velocity `dσ/dk`, σ = √(g k tanh kd) (m/s).
+fn group_velocity(k: f64, depth: f64, gravity: f64) -> f64 {
+    let th = (k * depth).tanh();
+    let sigma = (gravity * k * th).sqrt();
+    gravity * (th + k * depth * (1.0 - th * th)) / (2.0 * sigma)
+}
+
+/// Doppler-shifted dispersion relation `ω − k V = √(g k tanh kd)`, with `ω`
+/// the absolute angular frequency and `V` the current along the direction
+/// of travel (m/s): the wavenumber (rad/m), the root whose intrinsic group
+/// velocity exceeds an opposing current (the other is a wave swept back).
+/// An opposing current faster than every such wave blocks it (Peregrine,
+/// "Interaction of water waves and currents", Adv. Appl. Mech. 16, 1976).
+pub fn doppler_wavenumber(
+    omega: f64,
+    along: f64,
+    depth: f64,
+    gravity: f64,
+) -> Result<f64, Blocked> {
+    let still = wavenumber(omega, depth, gravity);
+    if along == 0.0 {
+        return Ok(still);
+    }
+    let ahead = |k: f64| omega - k * along - angular_frequency(k, depth, gravity) > 0.0;
+    if along > 0.0 {
+        // f(0) = ω > 0, f(k_still) = −V k < 0, f decreasing.
+        return Ok(bisect(0.0, still, ahead));
+    }
+    // Opposing: f is convex, least where the group velocity equals −V.
+    let opposing = -along;
+    let faster = |k: f64| group_velocity(k, depth, gravity) > opposing;
+    let mut hi = still.max(1e-9 / depth);
+    while faster(hi) {
+        hi *= 2.0;
+    }
+    let shallow = (gravity * depth).sqrt();
+    let turning = if opposing < shallow {
+        bisect(0.0, hi, faster)
+    } else {
+        hi
+    };
+    if opposing >= shallow || ahead(turning) {
+        let limit = largest_opposing_current(omega, depth, gravity);
+        return Err(Blocked {
+            omega,
+            opposing,
+            limit,
+        });
+    }
+    Ok(bisect(still, turning, ahead))
+}
+
+/// Where `holds` turns false between `lo` (true) and `hi` (false), by
+/// bisection to round-off.
+fn bisect(mut lo: f64, mut hi: f64, holds: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if holds(mid) {
+            lo = mid
+        } else {
+            hi = mid
+        }
+        if hi - lo <= 1e-15 * hi {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The opposing current (m/s) that just blocks waves of absolute angular
+/// frequency `omega`: there the two roots of the Doppler relation meet,
+/// `V = c_g(k)` and `ω = σ(k) − k c_g(k)` (in deep water `V = g/(4ω)`).
+fn largest_opposing_current(omega: f64, depth: f64, gravity: f64) -> f64 {
+    let below = |k: f64| {
+        angular_frequency(k, depth, gravity) - k * group_velocity(k, depth, gravity) < omega
+    };
+    let lo = wavenumber(omega, depth, gravity);
+    let mut hi = 2.0 * lo;
+    while below(hi) && hi < 1e12 * lo {
+        hi *= 2.0;
+    }
+    group_velocity(bisect(lo, hi, below), depth, gravity)
 }
 
 /// Angular frequency (rad/s) of a wave of wavenumber `k` (rad/m).
@@ -78,7 +188,11 @@ pub struct WaveField {
 #[derive(Clone, Debug, PartialEq)]
 pub struct StokesWave {
     pub height: f64,
+    /// Absolute angular frequency ω (rad/s): the phase's rate at a fixed point.
     pub omega: f64,
+    /// Intrinsic angular frequency `ω − σ k U`, relative to the current the
+    /// wave rides on (ω in still water): the orbital velocities' scale.
+    pub intrinsic: f64,
     pub k: f64,
     pub depth: f64,
     pub phase: f64,
@@ -116,6 +230,7 @@ impl StokesWave {
         StokesWave {
             height,
             omega,
+            intrinsic: omega,
             k,
             depth,
             phase,
@@ -125,6 +240,26 @@ impl StokesWave {
             inv_den,
             ramp_time: 0.0,
         }
+    }
+
+    /// The same wave, of the same absolute frequency ω, on a current: with
+    /// wavenumber `k` and intrinsic frequency `ω − σ k U` from
+    /// [`super::fluid::CurrentProfile::doppler`]. In the frame moving with
+    /// the water it is an ordinary Stokes wave of the intrinsic frequency
+    /// (docs/model.md, "Waves and current").
+    pub fn on_current(&self, k: f64, intrinsic: f64, gravity: f64) -> StokesWave {
+        let mut w = StokesWave::new(
+            self.height,
+            intrinsic,
+            self.depth,
+            gravity,
+            self.phase,
+            self.direction,
+        );
+        w.k = k;
+        w.omega = self.omega;
+        w.ramp_time = self.ramp_time;
+        w
     }
 
     /// Wavelength (m).
@@ -172,6 +307,7 @@ impl StokesWave {
     #[inline]
     pub fn field_at(&self, p: &Phase, z: f64) -> WaveField {
         let (k, d, h, om) = (self.k, self.depth, self.height, self.omega);
+        let omr = self.intrinsic;
         let s = z.max(0.0);
         let Phase {
             s1,
@@ -181,8 +317,8 @@ impl StokesWave {
             ramp,
             ramp_rate,
         } = *p;
-        let a1 = 0.5 * h * om;
-        let a2 = 3.0 / 16.0 * om * k * h * h;
+        let a1 = 0.5 * h * omr;
+        let a2 = 3.0 / 16.0 * omr * k * h * h;
         // cosh(ks)/sinh(kd) = (e⁺ + e⁻)/(1 − e^(−2kd)), e⁺ = e^(k(s−d)), e⁻ = e^(−k(s+d));
         // cosh(2ks)/sinh⁴(kd) = 8 e^(−2kd) (e⁺² + e⁻²)/(1 − e^(−2kd))⁴.
         let ep = (k * (s - d)).exp();
@@ -212,6 +348,66 @@ impl StokesWave {
             dw_dx: ramp * sig * k * dw_dpsi,
             dw_dz: ramp * dw_ds,
         }
+    }
+
+    /// The harmonics of the wave's dynamic pressure at `x`, time `t`
+    /// (docs/model.md, "Wave loads on the hull"), Stokes second order (Dean
+    /// and Dalrymple, Water Wave Mechanics for Engineers and Scientists,
+    /// 1991, ch. 11), with `z` above the seabed and the ramp scaling all:
+    ///
+    /// ```text
+    /// p/ρg = H/2 · cosh kz/cosh kd · cos ψ
+    ///      + 3/8 k H²/sinh 2kd · (cosh 2kz/sinh² kd − 1/3) cos 2ψ
+    ///      − 1/8 k H²/sinh 2kd · (cosh 2kz − 1)
+    /// ```
+    pub fn pressure_harmonics(&self, x: f64, t: f64) -> [PressureHarmonic; 3] {
+        let p = self.phase_at(x, t);
+        let (k, d, h) = (self.k, self.depth, self.height);
+        let e2 = self.exp_m2kd;
+        let inv4 = 1.0 / (-(-4.0 * k * d).exp_m1());
+        // cosh 2kz/sinh 2kd = (e^(2k(z−d)) + e^(−2k(z+d)))/(1 − e^(−4kd)).
+        let cosh_2kz = |coefficient: f64| {
+            let term = |rate: f64, origin: f64| Exponential {
+                coefficient,
+                rate,
+                origin,
+            };
+            [term(2.0 * k, d), term(-2.0 * k, -d)]
+        };
+        let second = Profile {
+            constant: -2.0 / 3.0 * e2 * inv4,
+            terms: cosh_2kz(4.0 * e2 * inv4 * self.inv_den * self.inv_den),
+            stretch: 1.0,
+        };
+        let mean = Profile {
+            constant: -2.0 * e2 * inv4,
+            terms: cosh_2kz(inv4),
+            stretch: 1.0,
+        };
+        let kappa = self.direction * k;
+        [
+            PressureHarmonic {
+                head: p.ramp * 0.5 * h,
+                kappa,
+                sin: p.s1,
+                cos: p.c1,
+                profile: Profile::cosh_ratio(k, d, 1.0),
+            },
+            PressureHarmonic {
+                head: p.ramp * 3.0 / 8.0 * k * h * h,
+                kappa: 2.0 * kappa,
+                sin: p.s2,
+                cos: p.c2,
+                profile: second,
+            },
+            PressureHarmonic {
+                head: p.ramp * -k * h * h / 8.0,
+                kappa: 0.0,
+                sin: 0.0,
+                cos: 1.0,
+                profile: mean,
+            },
+        ]
     }
 
     /// Steepness limit of Stokes second-order theory, `H/λ > 0.142 tanh(k d)`,

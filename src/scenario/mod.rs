@@ -9,7 +9,7 @@
 
 pub mod check;
 pub mod lessons;
-pub(crate) mod parse;
+pub mod parse;
 pub mod path;
 mod presets;
 pub mod schema;
@@ -231,6 +231,8 @@ pub enum CurrentKind {
 #[serde(default, deny_unknown_fields)]
 pub struct Current {
     pub kind: CurrentKind,
+    /// How the waves ride on it.
+    pub interaction: WaveCurrent,
     /// Uniform current speed along +x (m/s), for kind "uniform".
     pub speed: f64,
     /// For kind "profile": points `{z, speed}` with z in m above the seabed,
@@ -242,6 +244,7 @@ impl Default for Current {
     fn default() -> Self {
         Current {
             kind: CurrentKind::Uniform,
+            interaction: WaveCurrent::default(),
             speed: 0.0,
             profile: Vec::new(),
         }
@@ -267,6 +270,34 @@ pub struct Pose {
     pub z: Option<f64>,
     /// Roll θ, counter-clockwise from +x (rad).
     pub theta: f64,
+}
+
+/// How waves and current combine (docs/model.md, "Waves and current").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum WaveCurrent {
+    /// The wave's period is measured at a fixed point; its wavenumber
+    /// follows the Doppler-shifted dispersion relation ω − kU = √(gk tanh kd).
+    #[default]
+    Doppler,
+    /// The report's: the still-water wavenumber, the current added.
+    Superposed,
+}
+
+/// Which model gives the fluid's loads on the buoy (docs/model.md, "Wave
+/// loads on the hull").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Hydrodynamics {
+    /// The report's: every fluid force at the centre of the submerged
+    /// draft, the buoyancy at the draft below the surface at G, the
+    /// Froude–Krylov force as ρ Vs aF; no wave moment.
+    Report,
+    /// The wave's pressure integrated over the wetted hull (force and roll
+    /// moment), [A] aF for diffraction, the sway drag by strips down the
+    /// draft with its moment about G.
+    #[default]
+    Hull,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -329,6 +360,8 @@ pub struct Buoy {
     pub heave_damping: f64,
     /// Linear roll damping cr (N·m·s/rad).
     pub roll_damping: f64,
+    /// The model of the fluid's loads on the hull.
+    pub hydrodynamics: Hydrodynamics,
     /// Nominal pose: the static solver's first guess, the start with
     /// `solver.start = "position"`, and the centre of a prescribed motion.
     pub position: Pose,
@@ -350,6 +383,7 @@ impl Default for Buoy {
             added_inertia: 0.0,
             heave_damping: 0.0,
             roll_damping: 0.0,
+            hydrodynamics: Hydrodynamics::default(),
             position: Pose::default(),
             motion: Motion::default(),
         }

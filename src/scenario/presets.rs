@@ -3,8 +3,8 @@
 //! the Appendix B mooring in an irregular (JONSWAP) sea.
 
 use super::{
-    Buoy, Current, DampingKind, Environment, Line, Pose, Scenario, Solver, StructuralDamping,
-    WaveKind, Waves, FORMAT_VERSION,
+    Buoy, Current, DampingKind, Environment, Hydrodynamics, Line, Pose, Scenario, Solver,
+    StructuralDamping, WaveCurrent, WaveKind, Waves, FORMAT_VERSION,
 };
 
 /// Names of the presets, in the order a picker shows them.
@@ -45,13 +45,20 @@ pub(super) fn report_test() -> Scenario {
                 moored at its centre of mass by one 60 m line (10 lumped masses). The report prints M0 = 3.5e5 kg, but its \
                 own vertical support (ρV0 − M0)g = 9.2018e4 N with V0 = 301.8342 m³ requires M0 = 3.0e5 kg, used here. \
                 The report states no line drag coefficients; this preset assumes Cdn = 1.2, Cdt = 0.008 (those of \
-                MoorDyn's comparison), Can = 1, Cat = 0, and structural damping of 0.8 × critical. The report finds G at \
-                (28.8873, 50.3312) m."
+                MoorDyn's comparison), Can = 1, Cat = 0, and structural damping of 0.8 × critical. The report computed the \
+                buoy's hydrodynamics elsewhere and states none of them: this preset uses the report's model of the fluid \
+                loads (buoy.hydrodynamics = \"report\": every fluid force at the centre of the draft, no wave moment) with \
+                sway and heave drag coefficients 1.5 and 1.0, no added mass and no heave or roll damping. The report finds \
+                G at (28.8873, 50.3312) m."
             .into(),
         environment: Environment::default(),
         waves: Waves::default(),
-        current: Current { speed: 1.0, ..Current::default() },
-        buoy: Buoy { position: Pose { x: 28.0, z: None, theta: 0.0 }, ..Buoy::default() },
+        current: Current { speed: 1.0, interaction: WaveCurrent::Superposed, ..Current::default() },
+        buoy: Buoy {
+            position: Pose { x: 28.0, z: None, theta: 0.0 },
+            hydrodynamics: Hydrodynamics::Report,
+            ..Buoy::default()
+        },
         lines: vec![Line { name: "line 1".into(), ..report_line(0.0) }],
         solver: Solver::default(),
     }
@@ -65,7 +72,9 @@ fn report_appendix_b() -> Scenario {
                 T = 7 s, H = 3 m (λ = 76 m in 50 m of water) with the 1 m/s current. The report gives the second anchor as \
                 (0, 20); read here as 20 m along the seabed, (20, 0). M0 = 3.0e5 kg as in the test problem. The wave grows \
                 over its first two periods (waves.ramp_time = 14 s; set it to 0 for an abrupt start, which snaps line 1 \
-                to about 1.6 MN in the first seconds)."
+                to about 1.6 MN in the first seconds). As in the report, the wave and the current are superposed \
+                (current.interaction = \"superposed\": the still-water wavenumber), and the buoy's fluid loads are the \
+                report's model, as in the test problem."
             .into(),
         waves: Waves { kind: WaveKind::Stokes2, height: 3.0, period: Some(7.0), ramp_time: 14.0, ..Waves::default() },
         lines: vec![Line { name: "line 1".into(), ..report_line(0.0) }, Line { name: "line 2".into(), ..report_line(20.0) }],
@@ -99,7 +108,9 @@ fn slack_chain() -> Scenario {
         notes: "A small buoy held between two slack chains in 25 m of water, in a steep 4 m, 8 s wave. Watch the chains \
                 lift off the seabed as the buoy is pushed away and land again as it comes back, and the tension snap up \
                 when a chain straightens. Chain: 115 kg/m (76 mm studless), hydrodynamic diameter 0.14 m. The wave grows \
-                over its first two periods."
+                over its first two periods. Buoy: the wave's pressure on the hull (buoy.hydrodynamics = \"hull\"), drag \
+                coefficients 1.0 in sway and 1.5 in heave, added masses 2e4 kg (sway) and 3e4 kg (heave) assumed, no \
+                added inertia, no linear damping."
             .into(),
         environment: Environment { depth: 25.0, ..Environment::default() },
         waves: Waves { kind: WaveKind::Stokes2, height: 4.0, period: Some(8.0), ramp_time: 16.0, ..Waves::default() },
@@ -127,10 +138,15 @@ fn jonswap_sea() -> Scenario {
         notes: "The report's buoy and two lines (Appendix B) in an irregular sea: a JONSWAP spectrum with Hs = 3 m, \
                 Tp = 9 s, γ = 3.3, as 64 linear components with random phases (seed 1: change it for another sea with \
                 the same statistics), growing in over 20 s, with the 1 m/s current. The summary gives each line's mean \
-                of the highest third of its tension peaks."
+                of the highest third of its tension peaks. The buoy's fluid loads are the wave's pressure on the hull \
+                (buoy.hydrodynamics = \"hull\", so the waves roll it), each component Doppler-shifted by the current \
+                (current.interaction = \"doppler\"), with Appendix B's coefficients: drag 1.5 in sway, \
+                1.0 in heave, no added mass or linear damping."
             .into(),
         waves: Waves { kind: WaveKind::Jonswap, significant_height: 3.0, peak_period: 9.0, ramp_time: 20.0, ..Waves::default() },
         solver: Solver { duration: 300.0, ..b.solver.clone() },
+        buoy: Buoy { hydrodynamics: Hydrodynamics::Hull, ..b.buoy.clone() },
+        current: Current { interaction: WaveCurrent::Doppler, ..b.current.clone() },
         ..b
     }
 }

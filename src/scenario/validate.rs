@@ -210,11 +210,30 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         }
     }
     recorded_outputs(&mut c, s);
+    if c.problems.is_empty() {
+        waves_travel_on_the_current(&mut c, s);
+    }
 
     if c.problems.is_empty() {
         Ok(())
     } else {
         Err(Problems(c.problems))
+    }
+}
+
+/// Waves the current blocks cannot be modelled (checked once every field is
+/// in range, since it builds the waves).
+fn waves_travel_on_the_current(c: &mut Checker, s: &Scenario) {
+    let current = crate::physics::system::current_of(s);
+    if let Err(blocked) = crate::physics::system::waves_of(s, &current) {
+        let (path, value) = match s.current.kind {
+            CurrentKind::Uniform => ("current.speed", show(s.current.speed)),
+            CurrentKind::Profile => (
+                "current.profile",
+                format!("{} points", s.current.profile.len()),
+            ),
+        };
+        c.push(path, value, blocked.to_string());
     }
 }
 

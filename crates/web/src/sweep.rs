@@ -7,9 +7,9 @@ use web_sys::HtmlCanvasElement;
 
 use super::plots::{self, Curve, PALETTE};
 use super::{now_ms, scenario_of};
-use crate::scenario::Scenario;
-use crate::sweep::{to_csv, CaseResult, Sweep};
-use crate::{Simulation, Status};
+use moorlab::scenario::Scenario;
+use moorlab::sweep::{to_csv, CaseResult, Sweep};
+use moorlab::{Simulation, Status};
 
 #[wasm_bindgen]
 pub struct SweepRun {
@@ -215,7 +215,7 @@ pub fn draw_restoring(
     steps: usize,
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
-    let curve = crate::quasistatic::restoring_curve(&s, from, to, steps)?;
+    let curve = moorlab::quasistatic::restoring_curve(&s, from, to, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.offset).collect();
     let mut series = vec![(
         "all lines".to_string(),
@@ -265,7 +265,7 @@ pub fn draw_excursion(
     steps: usize,
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
-    let curve = crate::quasistatic::load_excursion(&s, line, steps)?;
+    let curve = moorlab::quasistatic::load_excursion(&s, line, steps)?;
     let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
     let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
     let lumped: Vec<f64> = curve.iter().map(|p| p.lumped / 1e3).collect();

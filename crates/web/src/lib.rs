@@ -5,6 +5,11 @@
 //! forms and the controls; it sees the solver only through these. What
 //! crosses is typed native values (built and tested natively) passed as
 //! JavaScript values by serde-wasm-bindgen, and typed arrays for bulk series.
+//!
+//! Its own crate, so that the page's build (the `wasm-release` profile)
+//! makes these bindings, the renderer and the plots small and the solver
+//! fast.
+#![cfg(target_arch = "wasm32")]
 
 mod plots;
 mod render;
@@ -13,12 +18,12 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::events::EventWatch;
-use crate::scenario::check::Checked;
-use crate::scenario::{self, share, Scenario};
-use crate::scene::{self, SceneInput, View};
-use crate::simulation::{Frame, Simulation, Status};
-use crate::sweep::CaseResult;
+use moorlab::events::EventWatch;
+use moorlab::scenario::check::Checked;
+use moorlab::scenario::{self, share, Scenario};
+use moorlab::scene::{self, SceneInput, View};
+use moorlab::simulation::{Frame, Simulation, Status};
+use moorlab::sweep::CaseResult;
 
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -65,7 +70,7 @@ pub fn schema() -> JsValue {
     to_js(&scenario::schema::form_fields())
 }
 
-/// The lessons of learn mode ([`crate::scenario::lessons::Lesson`]).
+/// The lessons of learn mode ([`moorlab::scenario::lessons::Lesson`]).
 #[wasm_bindgen]
 pub fn lessons() -> JsValue {
     to_js(&scenario::lessons::lessons())
@@ -134,10 +139,10 @@ struct Imported {
 #[wasm_bindgen]
 pub fn moordyn_import(text: &str, base: JsValue) -> JsValue {
     let result = scenario_of(base).and_then(|base| {
-        let pose = crate::report::static_report(&base)
+        let pose = moorlab::report::static_report(&base)
             .map(|r| [r.body.x, r.body.z])
             .map_err(|e| e.to_string())?;
-        crate::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
+        moorlab::moordyn::import(text, &base, pose).map_err(|e| e.to_string())
     });
     to_js(&match result {
         Ok((s, warnings)) => Imported {
@@ -182,14 +187,14 @@ pub struct Lab {
     /// What has happened, for the captions.
     events: EventWatch,
     /// Water particles, seeded on first drawing.
-    tracers: Option<crate::tracers::Tracers>,
+    tracers: Option<moorlab::tracers::Tracers>,
 }
 
 /// A pinned run: its name and what it recorded.
 #[wasm_bindgen]
 pub struct Reference {
     name: String,
-    results: crate::results::Results,
+    results: moorlab::results::Results,
 }
 
 #[wasm_bindgen]
@@ -249,7 +254,7 @@ impl Lab {
         scenario::lessons::within_reach(&self.sim.scenario, [g[0], g[1]], [x, z]).to_vec()
     }
 
-    /// What has happened since the last call ([`crate::events::Event`]s).
+    /// What has happened since the last call ([`moorlab::events::Event`]s).
     pub fn events(&mut self) -> JsValue {
         let names: Vec<String> = self
             .sim
@@ -341,19 +346,19 @@ impl Lab {
         self.sim.results().to_csv()
     }
 
-    /// The run's figures so far ([`crate::results::RunSummary`]) and,
+    /// The run's figures so far ([`moorlab::results::RunSummary`]) and,
     /// against a pinned run, both runs' figures and their difference.
     pub fn summary(&self) -> JsValue {
         #[derive(serde::Serialize)]
         struct Summary {
             #[serde(flatten)]
-            run: crate::results::RunSummary,
+            run: moorlab::results::RunSummary,
             comparison: Option<serde_json::Value>,
             time: f64,
         }
         let r = self.sim.results();
         let comparison = self.reference.as_ref().map(|f| {
-            let mut c = crate::sweep::compare(
+            let mut c = moorlab::sweep::compare(
                 &CaseResult::of(0.0, &f.results, String::new(), 0.0),
                 &CaseResult::of(0.0, r, String::new(), 0.0),
             );
@@ -477,7 +482,7 @@ impl Lab {
     /// attachments are at the run's static equilibrium.
     pub fn moordyn(&self) -> String {
         let eq = self.sim.equilibrium();
-        crate::moordyn::export(&self.sim.scenario, [eq[0], eq[1], eq[2]])
+        moorlab::moordyn::export(&self.sim.scenario, [eq[0], eq[1], eq[2]])
     }
 
     /// This run, as it stands, to pin as the reference of later runs.
@@ -607,7 +612,7 @@ impl Scene {
     }
 
     /// The force arrows of `lab`'s live state in device pixels
-    /// ([`crate::arrows::Arrow`]s): the lines' pulls, weight and buoyancy,
+    /// ([`moorlab::arrows::Arrow`]s): the lines' pulls, weight and buoyancy,
     /// drag, the wave force, as chosen.
     pub fn arrows(
         &self,
@@ -618,20 +623,20 @@ impl Scene {
         wave: bool,
     ) -> JsValue {
         let Some(view) = self.view else {
-            return to_js(&Vec::<crate::arrows::Arrow>::new());
+            return to_js(&Vec::<moorlab::arrows::Arrow>::new());
         };
         let forces = lab.sim.live_forces();
-        let scale = crate::arrows::pixels_per_newton(forces.weight[1], &view);
-        let choice = crate::arrows::Choice {
+        let scale = moorlab::arrows::pixels_per_newton(forces.weight[1], &view);
+        let choice = moorlab::arrows::Choice {
             lines,
             weight_and_buoyancy: weight,
             drag,
             wave,
         };
-        to_js(&crate::arrows::arrows(&forces, &view, scale, choice))
+        to_js(&moorlab::arrows::arrows(&forces, &view, scale, choice))
     }
 
-    /// The water particles of `lab` ([`crate::tracers`]) carried on to its
+    /// The water particles of `lab` ([`moorlab::tracers`]) carried on to its
     /// time, in device pixels, flattened `[px0, py0, px1, py1, …]`.
     pub fn water(&self, lab: &mut Lab) -> Vec<f64> {
         let Some(view) = self.view else {
@@ -642,7 +647,7 @@ impl Scene {
             let frame = lab.sim.live_frame();
             let sea = &lab.sim.system().sea;
             let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, 0.0);
-            lab.tracers = Some(crate::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
+            lab.tracers = Some(moorlab::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
         }
         let sea = &lab.sim.system().sea;
         let Some(tracers) = lab.tracers.as_mut() else {

@@ -1,0 +1,322 @@
+//! Wave loads on the hull (docs/model.md, "Wave loads on the hull"; beyond
+//! the report, issue #14): the incident wave's dynamic pressure integrated
+//! over the wetted faces of the upright cylinder — the Froude–Krylov force
+//! in sway and heave and its moment about G.
+//!
+//! The wave's dynamic pressure is a sum of harmonics
+//! `p = ρ g P D(z) cos(ψ + κ ξ)`, with `ξ` the horizontal distance from the
+//! axis, `κ` the signed wavenumber, `ψ` the phase at the axis and `D` a depth
+//! profile made of exponentials (so that its integrals over the draft are
+//! closed forms). The field does not vary across the plane of motion, so the
+//! integral around the cylinder is a Bessel function of `κR`:
+//!
+//! ```text
+//! side   F_x = ρ g P 2πR J1(κR) sin ψ ∫ D dz,   M = −ρ g P 2πR J1(κR) sin ψ ∫ (z − z_G) D dz
+//! base   F_z = ρ g P D(z_K) cos ψ · A · 2 J1(κR)/(κR),   M = −ρ g P D(z_K) sin ψ · 2πR² J2(κR)/κ
+//! ```
+//!
+//! (a submerged top face adds the same with the opposite sign). In long
+//! waves these tend to `ρ V ∂u/∂t` and to `ρ g V GM` times the wave slope:
+//! a small buoy heaves with the surface and rolls with its slope.
+
+use nalgebra::Vector2;
+
+/// Gauss–Legendre rules on [−1, 1], as (node, weight) pairs.
+pub const GAUSS_LEGENDRE_3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
+pub const GAUSS_LEGENDRE_5: [(f64, f64); 5] = [
+    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (0.0, 0.568_888_888_888_888_9),
+    (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+];
+
+/// One exponential of a depth profile: `c e^(λ (s − o))` with `s` the
+/// (stretched) height `stretch · z`; `o` keeps the exponent ≤ 0 in the water.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exponential {
+    pub coefficient: f64,
+    pub rate: f64,
+    pub origin: f64,
+}
+
+/// A depth profile `D(z) = c0 + Σ c e^(λ (σ z − o))`, `σ` the stretch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Profile {
+    pub constant: f64,
+    pub terms: [Exponential; 2],
+    pub stretch: f64,
+}
+
+impl Profile {
+    /// `cosh(k s)/cosh(k d)` at `s = stretch · z`, in a form finite in any depth.
+    pub fn cosh_ratio(k: f64, depth: f64, stretch: f64) -> Profile {
+        let norm = 1.0 / (1.0 + (-2.0 * k * depth).exp());
+        Profile {
+            constant: 0.0,
+            terms: [
+                Exponential {
+                    coefficient: norm,
+                    rate: k,
+                    origin: depth,
+                },
+                Exponential {
+                    coefficient: norm,
+                    rate: -k,
+                    origin: -depth,
+                },
+            ],
+            stretch,
+        }
+    }
+
+    /// The profile scaled by `factor`, plus `constant`.
+    pub fn scaled(mut self, factor: f64, constant: f64) -> Profile {
+        for t in &mut self.terms {
+            t.coefficient *= factor;
+        }
+        self.constant = self.constant * factor + constant;
+        self
+    }
+
+    /// D(z).
+    pub fn at(&self, z: f64) -> f64 {
+        let s = self.stretch * z;
+        self.constant
+            + self
+                .terms
+                .iter()
+                .map(|t| t.coefficient * (t.rate * (s - t.origin)).exp())
+                .sum::<f64>()
+    }
+
+    /// `∫ D dz` and `∫ (z − zg) D dz` over `[z1, z2]`, closed forms.
+    pub fn integrals(&self, z1: f64, z2: f64, zg: f64) -> (f64, f64) {
+        let sigma = self.stretch;
+        let (s1, s2, sg) = (sigma * z1, sigma * z2, sigma * zg);
+        let mut zeroth = self.constant * (z2 - z1);
+        let mut first = self.constant * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2));
+        for t in &self.terms {
+            let lam = t.rate;
+            if t.coefficient == 0.0 || lam == 0.0 {
+                zeroth += t.coefficient * (z2 - z1);
+                first += t.coefficient * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2));
+                continue;
+            }
+            let e = |s: f64| (lam * (s - t.origin)).exp();
+            let (e1, e2) = (e(s1), e(s2));
+            zeroth += t.coefficient * (e2 - e1) / (lam * sigma);
+            let antiderivative = |s: f64, es: f64| es * ((s - sg) / lam - 1.0 / (lam * lam));
+            first +=
+                t.coefficient * (antiderivative(s2, e2) - antiderivative(s1, e1)) / (sigma * sigma);
+        }
+        (zeroth, first)
+    }
+}
+
+/// The wetted hull, upright, with G at `(x, z_g)` (heights above the seabed).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WettedHull {
+    pub x: f64,
+    pub z_g: f64,
+    pub radius: f64,
+    /// The base K.
+    pub bottom: f64,
+    /// Top of the wetted side: the waterline, or the top face when submerged.
+    pub side_top: f64,
+    /// The top face, when it is under water.
+    pub submerged_top: Option<f64>,
+}
+
+/// A harmonic of the wave's dynamic pressure: `ρ g P D(z) cos(ψ + κ ξ)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PressureHarmonic {
+    /// P (m of head).
+    pub head: f64,
+    /// κ, signed by the direction of travel (rad/m).
+    pub kappa: f64,
+    /// sin ψ and cos ψ at the axis.
+    pub sin: f64,
+    pub cos: f64,
+    pub profile: Profile,
+}
+
+/// Force (N) and moment about G (N·m, positive as θ) of the wave's pressure.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Excitation {
+    pub force: Vector2<f64>,
+    pub moment: f64,
+}
+
+/// `Σ (−1)^m (x²/4)^m / (m! (m + n)!)`, so that `J_n(x) = (x/2)^n S_n(x)`
+/// (the Bessel function's power series). Cancellation costs at most four
+/// digits for |x| ≤ [`SERIES_LIMIT`].
+fn bessel_series(n: u32, x: f64) -> f64 {
+    let y = 0.25 * x * x;
+    let mut term = 1.0 / (1..=n).map(f64::from).product::<f64>();
+    let mut sum = term;
+    for m in 1..80 {
+        term *= -y / (f64::from(m) * f64::from(m + n));
+        sum += term;
+        if term.abs() <= 1e-17 * sum.abs() && f64::from(m) > y.sqrt() {
+            break;
+        }
+    }
+    sum
+}
+
+/// Where [`bessel_factors`] leaves the series for Bessel's integral.
+const SERIES_LIMIT: f64 = 12.0;
+
+/// `J_n(x) = (1/π) ∫₀^π cos(nτ − x sin τ) dτ` by the trapezoidal rule, exact
+/// to round-off for this periodic integrand with more than |x| + 30 points.
+fn bessel_integral(n: u32, x: f64) -> f64 {
+    let points = x.abs().ceil() as usize + 32;
+    let h = std::f64::consts::PI / points as f64;
+    let f = |tau: f64| (f64::from(n) * tau - x * tau.sin()).cos();
+    let inner: f64 = (1..points).map(|i| f(i as f64 * h)).sum();
+    (inner + 0.5 * (f(0.0) + f(std::f64::consts::PI))) / points as f64
+}
+
+/// `2 J1(x)/x`, `J1(x)` and `2π J2(x)/x²` (Bessel functions of the first
+/// kind): from the power series, which has no quotient to lose digits at
+/// small x, up to |x| = 12, from Bessel's integral beyond. Written here, not
+/// taken from `libm`, whose J0/J1 bring their own copy of the trigonometric
+/// functions into the page (5 KB gzipped); the tests compare with `libm`.
+fn bessel_factors(x: f64) -> (f64, f64, f64) {
+    if x.abs() <= SERIES_LIMIT {
+        let s1 = bessel_series(1, x);
+        (
+            s1,
+            0.5 * x * s1,
+            0.5 * std::f64::consts::PI * bessel_series(2, x),
+        )
+    } else {
+        let j1 = bessel_integral(1, x);
+        (
+            2.0 * j1 / x,
+            j1,
+            std::f64::consts::TAU * bessel_integral(2, x) / (x * x),
+        )
+    }
+}
+
+impl Excitation {
+    /// Adds one harmonic's pressure integrated over `hull`; `rho_g` = ρ g.
+    pub fn add(&mut self, hull: &WettedHull, rho_g: f64, h: &PressureHarmonic) {
+        let r = hull.radius;
+        let area = std::f64::consts::PI * r * r;
+        let (ratio, j1, j2_over) = bessel_factors(h.kappa * r);
+        let amp = rho_g * h.head;
+        if hull.side_top > hull.bottom {
+            let (zeroth, first) = h.profile.integrals(hull.bottom, hull.side_top, hull.z_g);
+            let ring = amp * std::f64::consts::TAU * r * j1 * h.sin;
+            self.force.x += ring * zeroth;
+            self.moment -= ring * first;
+        }
+        // 2πR² J2(κR)/κ = κ R⁴ · 2π J2(κR)/(κR)².
+        let base_moment = h.kappa * r.powi(4) * j2_over;
+        let mut face = |z: f64, outward: f64| {
+            let p = amp * h.profile.at(z);
+            self.force.y -= outward * p * h.cos * area * ratio;
+            self.moment += outward * p * h.sin * base_moment;
+        };
+        face(hull.bottom, -1.0);
+        if let Some(top) = hull.submerged_top {
+            face(top, 1.0);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Gauss–Legendre on `[a, b]` with `n` panels of 5 points.
+    fn quadrature(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+        let hw = (b - a) / n as f64;
+        (0..n)
+            .map(|i| {
+                let mid = a + (i as f64 + 0.5) * hw;
+                let panel: f64 = GAUSS_LEGENDRE_5
+                    .iter()
+                    .map(|&(x, w)| w * f(mid + 0.5 * hw * x))
+                    .sum();
+                panel * 0.5 * hw
+            })
+            .sum()
+    }
+
+    #[test]
+    fn closed_form_integrals_match_quadrature() {
+        for (k, d, stretch) in [
+            (0.05, 50.0, 1.0),
+            (0.4, 30.0, 0.95),
+            (2.0, 10.0, 1.03),
+            (1e-4, 20.0, 1.0),
+        ] {
+            let p = Profile::cosh_ratio(k, d, stretch).scaled(1.7, 0.3);
+            let (z1, z2, zg) = (d - 6.0, d + 0.8, d - 2.0);
+            let (i0, i1) = p.integrals(z1, z2, zg);
+            let q0 = quadrature(|z| p.at(z), z1, z2, 40);
+            let q1 = quadrature(|z| (z - zg) * p.at(z), z1, z2, 40);
+            assert!(
+                (i0 - q0).abs() < 1e-9 * q0.abs().max(1.0),
+                "k {k}: {i0} vs {q0}"
+            );
+            assert!(
+                (i1 - q1).abs() < 1e-8 * q1.abs().max(1.0),
+                "k {k}: {i1} vs {q1}"
+            );
+        }
+    }
+
+    /// The Bessel integrals against direct quadrature of the pressure over
+    /// the cylinder's side (around it) and base (over the disc).
+    #[test]
+    fn ring_and_disc_integrals_match_quadrature_around_the_cylinder() {
+        let (r, kappa, psi) = (6.0, -0.3, 0.7);
+        let (ratio, j1, j2_over) = bessel_factors(kappa * r);
+        // ∫ cos(ψ + κR cos α) cos α dα over a turn = −2π J1(κR) sin ψ.
+        let ring = quadrature(
+            |a| (psi + kappa * r * a.cos()).cos() * a.cos(),
+            0.0,
+            std::f64::consts::TAU,
+            64,
+        );
+        assert!((ring + std::f64::consts::TAU * j1 * psi.sin()).abs() < 1e-12);
+        // Over the disc: ∫∫ cos(ψ + κ ξ) dA and ∫∫ ξ cos(ψ + κ ξ) dA, by chords.
+        let chord = |xi: f64| 2.0 * (r * r - xi * xi).max(0.0).sqrt();
+        let disc = quadrature(|xi| chord(xi) * (psi + kappa * xi).cos(), -r, r, 400);
+        let area = std::f64::consts::PI * r * r;
+        assert!((disc - area * ratio * psi.cos()).abs() < 1e-6 * area);
+        let first = quadrature(|xi| xi * chord(xi) * (psi + kappa * xi).cos(), -r, r, 400);
+        assert!((first + kappa * r.powi(4) * j2_over * psi.sin()).abs() < 1e-6 * area * r);
+        // Against libm's J0 and J1 (J2 = 2 J1/x − J0), on both sides of the
+        // series' limit and far beyond it, and at both signs.
+        for x in [
+            1e-9, 1e-3, 0.37, 2.0, 5.3, 11.99, 12.01, 30.0, 157.3, -4.1, -60.0,
+        ] {
+            let (a, b, c) = bessel_factors(x);
+            let (j0, j1) = (libm::j0(x), libm::j1(x));
+            let j2 = 2.0 * j1 / x - j0;
+            assert!((b - j1).abs() < 1e-12, "J1({x}): {b} vs {j1}");
+            assert!((a - 2.0 * j1 / x).abs() < 1e-12, "2J1/x at {x}");
+            if x.abs() > 1e-2 {
+                assert!(
+                    (c * x * x / std::f64::consts::TAU - j2).abs() < 1e-12,
+                    "J2({x})"
+                );
+            } else {
+                assert!(
+                    (c - std::f64::consts::TAU / 8.0).abs() < 1e-5,
+                    "2πJ2/x² at {x}"
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,447 @@
+//! The wave loads on the hull (docs/model.md, "Wave loads on the hull";
+//! issue #14), each against a reference computed here: the pressure field
+//! against the free-surface condition and Euler's equation, the hull model
+//! against the report's in still water, mirror symmetry, and a small buoy in
+//! long waves against the motion of the water itself.
+
+use moorlab::physics::body::BodyModel;
+use moorlab::physics::fluid::{CurrentProfile, Sea, WaveTrain};
+use moorlab::physics::hull::PressureHarmonic;
+use moorlab::physics::spectrum::{IrregularSea, Spectrum};
+use moorlab::physics::waves::{wavenumber, StokesWave};
+use moorlab::scenario::{self, Hydrodynamics, Scenario, WaveKind};
+use moorlab::simulation::{Simulation, Status};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+const G: f64 = 9.81;
+const RHO: f64 = 1025.0;
+
+fn sea(wave: Option<WaveTrain>, depth: f64, current: f64) -> Sea {
+    Sea {
+        depth,
+        density: RHO,
+        gravity: G,
+        wave,
+        current: CurrentProfile::uniform(current),
+    }
+}
+
+fn stokes(height: f64, period: f64, depth: f64, direction: f64) -> WaveTrain {
+    WaveTrain::Stokes(StokesWave::new(
+        height,
+        std::f64::consts::TAU / period,
+        depth,
+        G,
+        0.3,
+        direction,
+    ))
+}
+
+/// The total pressure (Pa) at `(x, z)`: hydrostatic about the mean level
+/// plus the wave's harmonics evaluated at `x` itself.
+fn pressure(s: &Sea, x: f64, z: f64, t: f64) -> f64 {
+    let mut head = s.depth - z;
+    if let Some(w) = &s.wave {
+        w.pressure_harmonics(x, t, |h: &PressureHarmonic| {
+            head += h.head * h.profile.at(z) * h.cos
+        });
+    }
+    RHO * G * head
+}
+
+/// On the free surface the pressure vanishes, to the order of the theory:
+/// Stokes second order leaves an O(H³) residue, so halving H divides it by
+/// about eight.
+#[test]
+fn the_stokes_pressure_vanishes_on_the_free_surface_to_third_order() {
+    for (period, depth) in [(7.0, 50.0), (9.0, 12.0)] {
+        let worst = |height: f64| {
+            let s = sea(Some(stokes(height, period, depth, 1.0)), depth, 0.0);
+            let w = s.wave.as_ref().unwrap();
+            (0..64)
+                .map(|i| {
+                    let x = i as f64 * 1.37;
+                    (pressure(&s, x, depth + w.elevation(x, 0.0), 0.0) / (RHO * G)).abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        let (big, small) = (worst(1.0), worst(0.5));
+        println!("T = {period} s, d = {depth} m: |p/ρg| on the surface {big:.3e} m (H = 1 m), {small:.3e} m (H = 0.5 m): ratio {:.2}", big / small);
+        assert!(
+            big / small > 6.5 && big / small < 9.5,
+            "ratio {}",
+            big / small
+        );
+        assert!(big < 0.05, "a residue of {big} m of head at H = 1 m");
+    }
+}
+
+/// Euler's equation, ∇p = −ρ (a + g ẑ) with a the material acceleration the
+/// kinematics give, by central differences of the pressure: the residue of
+/// second-order theory is O(H³); for a linear sea it is O(H²).
+#[test]
+fn the_pressure_gradient_balances_the_fluid_acceleration() {
+    let residue = |s: &Sea, points: &[(f64, f64, f64)]| {
+        let dh = 1e-3;
+        points
+            .iter()
+            .map(|&(x, z, t)| {
+                let k = s.kinematics(x, z, t).expect("a wet point");
+                let px = (pressure(s, x + dh, z, t) - pressure(s, x - dh, z, t)) / (2.0 * dh);
+                let pz = (pressure(s, x, z + dh, t) - pressure(s, x, z - dh, t)) / (2.0 * dh);
+                let rx = px + RHO * k.acceleration.x;
+                let rz = pz + RHO * (k.acceleration.y + G);
+                (rx.abs().max(rz.abs()), RHO * k.acceleration.norm())
+            })
+            .fold((0.0, 0.0), |a: (f64, f64), b| (a.0.max(b.0), a.1.max(b.1)))
+    };
+    let points = [
+        (0.0, 45.0, 1.0),
+        (13.0, 40.0, 2.5),
+        (-21.0, 30.0, 4.0),
+        (40.0, 49.2, 6.0),
+        (5.0, 20.0, 0.0),
+    ];
+    for direction in [1.0, -1.0] {
+        let (big, scale) = residue(
+            &sea(Some(stokes(1.0, 7.0, 50.0, direction)), 50.0, 0.0),
+            &points,
+        );
+        let (small, _) = residue(
+            &sea(Some(stokes(0.5, 7.0, 50.0, direction)), 50.0, 0.0),
+            &points,
+        );
+        println!("Stokes: residue {big:.3e} Pa/m at H = 1 m ({:.2e} of ρ|a|), {small:.3e} at H = 0.5 m: ratio {:.2}", big / scale, big / small);
+        assert!(big / small > 6.0, "ratio {}", big / small);
+        assert!(big < 2e-2 * scale);
+    }
+    // On a 1 m/s current, Doppler-shifted: the same balance, the material
+    // derivative advected by the current too.
+    let current = CurrentProfile::uniform(1.0);
+    let on_current = |height: f64| {
+        let still = StokesWave::new(height, std::f64::consts::TAU / 7.0, 50.0, G, 0.3, -1.0);
+        let (k, intrinsic) = current.doppler(still.omega, -1.0, 50.0, G).unwrap();
+        sea(
+            Some(WaveTrain::Stokes(still.on_current(k, intrinsic, G))),
+            50.0,
+            1.0,
+        )
+    };
+    let (big, scale) = residue(&on_current(1.0), &points);
+    let (small, _) = residue(&on_current(0.5), &points);
+    println!(
+        "Stokes against a 1 m/s current: residue {big:.3e} Pa/m ({:.2e} of ρ|a|), ratio {:.2}",
+        big / scale,
+        big / small
+    );
+    assert!(big / small > 6.0 && big < 2e-2 * scale);
+    let irregular = |hs: f64| {
+        let mut w = IrregularSea::new(
+            Spectrum::Jonswap { gamma: 3.3 },
+            hs,
+            9.0,
+            50.0,
+            G,
+            1.0,
+            3,
+            64,
+        );
+        w.ramp_time = 0.0;
+        sea(Some(WaveTrain::Irregular(w)), 50.0, 0.0)
+    };
+    let (big, scale) = residue(&irregular(0.2), &points);
+    let (small, _) = residue(&irregular(0.1), &points);
+    println!("irregular: residue {big:.3e} Pa/m at Hs = 0.2 m ({:.2e} of ρ|a|), ratio {:.2} at half the height", big / scale, big / small);
+    assert!(big / small > 3.0 && big < 2e-2 * scale);
+}
+
+fn buoy(hydrodynamics: Hydrodynamics) -> scenario::Buoy {
+    scenario::Buoy {
+        hydrodynamics,
+        added_mass: [[3e5, 0.0], [0.0, 4e5]],
+        ..scenario::Buoy::default()
+    }
+}
+
+/// In still water the pressure integral is the report's hydrostatics: the
+/// same buoyancy and restoring couple, no wave force, no moment at rest,
+/// whatever the draft and the heel.
+#[test]
+fn in_still_water_the_hull_model_is_the_reports_hydrostatics() {
+    let still = sea(None, 50.0, 0.0);
+    let report = BodyModel::new(&buoy(Hydrodynamics::Report), Vector3::zeros());
+    let hull = BodyModel::new(&buoy(Hydrodynamics::Hull), Vector3::zeros());
+    for q in [
+        Vector3::new(0.0, 50.5, 0.0),
+        Vector3::new(3.0, 49.0, 0.2),
+        Vector3::new(-2.0, 47.5, -0.4),
+        Vector3::new(0.0, 44.0, 0.1),
+    ] {
+        let (a, b) = (
+            report.force_parts(&still, 3.0, &q, &Vector3::zeros()),
+            hull.force_parts(&still, 3.0, &q, &Vector3::zeros()),
+        );
+        assert_eq!(
+            (a.buoyancy, a.restoring_couple, a.weight),
+            (b.buoyancy, b.restoring_couple, b.weight),
+            "at {q:?}"
+        );
+        assert_eq!(
+            (
+                b.wave_pressure.norm(),
+                b.moment,
+                b.drag.norm(),
+                b.fluid_inertia.norm()
+            ),
+            (0.0, 0.0, 0.0, 0.0)
+        );
+        assert_eq!(
+            report.loads(&still, 3.0, &q, &Vector3::zeros()).force,
+            hull.loads(&still, 3.0, &q, &Vector3::zeros()).force
+        );
+    }
+}
+
+/// Mirroring x → −x with the waves and the current reversed mirrors the
+/// loads: sway force and moment change sign, heave force stays, to round-off.
+#[test]
+fn mirrored_seas_give_mirrored_hull_loads() {
+    let hull = BodyModel::new(&buoy(Hydrodynamics::Hull), Vector3::zeros());
+    let irregular = |direction: f64| {
+        WaveTrain::Irregular(IrregularSea::new(
+            Spectrum::Jonswap { gamma: 3.3 },
+            3.0,
+            9.0,
+            50.0,
+            G,
+            direction,
+            11,
+            64,
+        ))
+    };
+    type Waves = Box<dyn Fn(f64) -> WaveTrain>;
+    let cases: [(Waves, &str); 2] = [
+        (Box::new(|d| stokes(3.0, 7.0, 50.0, d)), "stokes"),
+        (Box::new(irregular), "jonswap"),
+    ];
+    for (wave, name) in &cases {
+        for (i, &t) in [2.0, 5.5, 9.0, 13.7].iter().enumerate() {
+            let q = Vector3::new(
+                4.0 + i as f64,
+                49.6 + 0.3 * i as f64,
+                0.05 * i as f64 - 0.07,
+            );
+            let u = Vector3::new(0.4, -0.2, 0.03);
+            let mirror = |v: &Vector3<f64>| Vector3::new(-v.x, v.y, -v.z);
+            let a = hull
+                .loads(&sea(Some(wave(1.0)), 50.0, 0.8), t, &q, &u)
+                .force;
+            let b = hull
+                .loads(
+                    &sea(Some(wave(-1.0)), 50.0, -0.8),
+                    t,
+                    &mirror(&q),
+                    &mirror(&u),
+                )
+                .force;
+            let scale = a.norm();
+            assert!(
+                (a - mirror(&b)).norm() < 1e-12 * scale,
+                "{name} at t = {t}: {a:?} vs {b:?}"
+            );
+            assert!(
+                a.z.abs() > 1e-6 * scale,
+                "{name}: the hull model gives a roll moment"
+            );
+        }
+    }
+}
+
+/// A small buoy free in waves five hundred times its width: it heaves with
+/// the surface, rolls with its slope and sways with the water's excursion
+/// (the long-wave limit, in which a body moves with the water around it);
+/// the report's model would not roll it at all.
+#[test]
+fn in_long_waves_a_small_buoy_moves_with_the_water() {
+    let (depth, height, period) = (100.0, 0.2, 20.0);
+    let mut s = Scenario::default();
+    s.environment.depth = depth;
+    s.waves = scenario::Waves {
+        kind: WaveKind::Stokes2,
+        height,
+        period: Some(period),
+        ramp_time: 80.0,
+        ..scenario::Waves::default()
+    };
+    s.current.speed = 0.0;
+    let area = std::f64::consts::PI / 4.0;
+    s.buoy = scenario::Buoy {
+        diameter: 1.0,
+        height: 1.0,
+        mass: RHO * area * 0.5,
+        gk: Some(0.2),
+        drag_sway: 0.0,
+        drag_heave: 0.0,
+        heave_damping: 0.2 * 2.0 * (RHO * G * area * RHO * area * 0.5).sqrt(),
+        roll_damping: 40.0,
+        hydrodynamics: Hydrodynamics::Hull,
+        position: scenario::Pose {
+            x: 0.0,
+            z: None,
+            theta: 0.0,
+        },
+        ..scenario::Buoy::default()
+    };
+    // One long, light, slack line: it holds the buoy on station and no more.
+    s.lines = vec![scenario::Line {
+        anchor: [-60.0, 0.0],
+        attachment: [0.0, 0.0],
+        length: 150.0,
+        diameter: 0.002,
+        mass_per_length: 0.02,
+        modulus: 1e9,
+        ..scenario::Line::default()
+    }];
+    s.solver.duration = 180.0;
+    s.solver.output_interval = 0.05;
+    let mut sim = Simulation::new(&s).expect("the scenario is valid");
+    sim.record_without_frames();
+    sim.run().expect("the run ends");
+    assert!(
+        matches!(sim.status(), Status::Finished),
+        "{:?}",
+        sim.status()
+    );
+    let r = sim.results();
+    let start = r
+        .time
+        .iter()
+        .position(|&t| t >= 180.0 - 3.0 * period)
+        .unwrap();
+    let omega = std::f64::consts::TAU / period;
+    // The response at the wave's frequency: a least-squares fit of
+    // A cos ωt + B sin ωt plus a slow quadratic drift (the free buoy's sway
+    // wanders slowly on its slack line).
+    let amplitude = |v: &[f64]| {
+        let t = &r.time[start..];
+        let basis = |t: f64| [1.0, t, t * t, (omega * t).cos(), (omega * t).sin()];
+        let a = DMatrix::from_fn(t.len(), 5, |i, j| basis(t[i] - t[0])[j]);
+        let fit = a
+            .svd(true, true)
+            .solve(&DVector::from_column_slice(&v[start..]), 1e-12)
+            .unwrap();
+        fit[3].hypot(fit[4])
+    };
+    let k = wavenumber(omega, depth, G);
+    let a = height / 2.0;
+    let mean_draft_centre = depth - 0.25;
+    let excursion = a * (k * mean_draft_centre).cosh() / (k * depth).sinh();
+    let (sway, heave, roll) = (
+        amplitude(&r.body[0]),
+        amplitude(&r.body[1]),
+        amplitude(&r.body[2]),
+    );
+    println!(
+        "kR = {:.4}: heave {heave:.4} m / a = {:.4}; roll {roll:.3e} rad / ka = {:.4}; sway {sway:.4} m / excursion {excursion:.4} m = {:.4}",
+        k * 0.5,
+        heave / a,
+        roll / (k * a),
+        sway / excursion
+    );
+    assert!((heave / a - 1.0).abs() < 0.01, "heave RAO {}", heave / a);
+    assert!(
+        (roll / (k * a) - 1.0).abs() < 0.03,
+        "roll / slope {}",
+        roll / (k * a)
+    );
+    assert!(
+        (sway / excursion - 1.0).abs() < 0.03,
+        "sway / excursion {}",
+        sway / excursion
+    );
+}
+
+/// The current's drag acts at the middle of the draft, below G: it heels
+/// the report's buoy, moored at G, until the restoring couple balances it,
+/// `GM ρ g Vs sin θ = (GK − T/2) · ½ ρ Cd D T U²` (T the draft); the
+/// report's model keeps it upright.
+#[test]
+fn the_current_heels_the_buoy_by_its_drag_moment() {
+    let mut s = scenario::preset("report-test").unwrap();
+    let report = Simulation::new(&s).unwrap().equilibrium()[2];
+    s.buoy.hydrodynamics = Hydrodynamics::Hull;
+    let q = Simulation::new(&s).unwrap().equilibrium()[..3].to_vec();
+    let b = &s.buoy;
+    let (rho, g, u, d) = (
+        s.environment.water_density,
+        s.environment.gravity,
+        s.current.speed,
+        s.environment.depth,
+    );
+    let gk = b.gk.unwrap_or(b.height / 2.0);
+    let draft = d - (q[1] - gk);
+    let model = BodyModel::new(b, Vector3::zeros());
+    let vs = model.base_area() * draft;
+    let drag = 0.5 * rho * b.drag_sway * b.diameter * draft * u * u;
+    let expect =
+        ((gk - draft / 2.0) * drag / (model.metacentric_height(draft) * rho * g * vs)).asin();
+    println!(
+        "heel in a {u} m/s current: {:.4}° (closed form {:.4}°); the report's model: {report}",
+        q[2].to_degrees(),
+        expect.to_degrees()
+    );
+    assert_eq!(report, 0.0);
+    assert!(
+        (q[2] - expect).abs() < 1e-6 * expect.abs(),
+        "{} vs {expect}",
+        q[2]
+    );
+}
+
+/// Released heeled in still water, the report's buoy rolls at its natural
+/// period `2π √((I3 + Ia)/(ρ g Vs GM))`, GM at its draft (the lines, at G,
+/// add no moment; drag off, so nothing damps it).
+#[test]
+fn the_roll_period_is_the_closed_form() {
+    let mut s = scenario::preset("report-test").unwrap();
+    s.buoy.hydrodynamics = Hydrodynamics::Hull;
+    s.current.speed = 0.0;
+    s.buoy.drag_sway = 0.0;
+    s.buoy.drag_heave = 0.0;
+    s.buoy.added_inertia = 4.0e6;
+    s.solver.start = scenario::StartKind::Offset;
+    s.solver.offset = [0.0, 0.0, 0.03];
+    s.solver.duration = 60.0;
+    s.solver.output_interval = 0.01;
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.record_without_frames();
+    sim.run().unwrap();
+    let r = sim.results();
+    // Upward zero crossings of θ, interpolated.
+    let th = &r.body[2];
+    let crossings: Vec<f64> = (1..th.len())
+        .filter(|&i| th[i - 1] < 0.0 && th[i] >= 0.0)
+        .map(|i| r.time[i - 1] + (r.time[i] - r.time[i - 1]) * -th[i - 1] / (th[i] - th[i - 1]))
+        .collect();
+    let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let b = BodyModel::new(&s.buoy, Vector3::zeros());
+    let gk = b.gk;
+    // The draft at rest, upright: the heel moves G by the offset alone.
+    let mut upright = s.clone();
+    upright.solver.start = scenario::StartKind::Equilibrium;
+    let q0 = Simulation::new(&upright).unwrap().equilibrium()[..3].to_vec();
+    let draft = s.environment.depth - (q0[1] - gk);
+    let vs = b.base_area() * draft;
+    let (rho, g) = (s.environment.water_density, s.environment.gravity);
+    let expect = std::f64::consts::TAU
+        * (b.rotational_inertia / (rho * g * vs * b.metacentric_height(draft))).sqrt();
+    println!(
+        "roll period {period:.4} s over {} cycles; closed form {expect:.4} s",
+        crossings.len() - 1
+    );
+    assert!(crossings.len() >= 5);
+    assert!(
+        (period - expect).abs() < 2e-3 * expect,
+        "{period} vs {expect}"
+    );
+}
