@@ -493,3 +493,34 @@ fn a_current_that_blocks_the_waves_is_refused_by_name() {
     s.current.speed = -0.98 * limit;
     assert!(s.validate().is_ok());
 }
+
+/// In an irregular sea an opposing current blocks the shortest components
+/// only: they are left out with a warning that says how much of the sea
+/// they held (the storm lesson at Tp = 5 s against 1 m/s still runs); a
+/// current that blocks them all is refused.
+#[test]
+fn an_opposing_current_leaves_out_the_components_it_blocks() {
+    let mut s = moorlab::scenario::preset("jonswap-sea").unwrap();
+    s.waves.peak_period = 5.0;
+    s.current.speed = -1.0;
+    assert!(s.validate().is_ok());
+    let sea = moorlab::physics::system::sea_of(&s);
+    let warnings = sea.wave.as_ref().unwrap().validity_warnings(G);
+    let sea = irregular(&sea);
+    // Deep water: blocked where g/(4ω) < 1 m/s, ω > g/4 = 2.45 rad/s.
+    let limit = G / 4.0;
+    assert!(sea.blocked.count > 0 && sea.components.iter().all(|c| c.omega < limit * 1.01));
+    assert!(sea.blocked.longest_period < std::f64::consts::TAU / limit * 1.01);
+    println!("{}", warnings.join("\n"));
+    assert!(warnings.iter().any(|w| w.starts_with(&format!(
+        "the current blocks {} of the 64 components",
+        sea.blocked.count
+    ))));
+    s.current.speed = -8.0;
+    let err = s.validate().expect_err("8 m/s against the whole sea");
+    assert!(
+        err.to_string()
+            .starts_with("current.speed = -8: a current of 8.000 m/s against waves of period"),
+        "{err}"
+    );
+}

@@ -112,6 +112,18 @@ pub struct IrregularSea {
     pub direction: f64,
     pub ramp_time: f64,
     pub components: Vec<Component>,
+    /// The components a current blocks, left out.
+    pub blocked: BlockedComponents,
+}
+
+/// The components of a sea that an opposing current blocks.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BlockedComponents {
+    pub count: usize,
+    /// Their variance Σ a²/2 (m²).
+    pub variance: f64,
+    /// The longest of their periods (s): every shorter one is blocked too.
+    pub longest_period: f64,
 }
 
 /// Uniform in [0, 1) from 53 random bits.
@@ -154,24 +166,49 @@ impl IrregularSea {
             direction,
             ramp_time: 0.0,
             components,
+            blocked: BlockedComponents::default(),
         }
     }
 
     /// The same sea, each component of the same absolute frequency, on
     /// `current`: Doppler-shifted wavenumbers, intrinsic frequencies for the
-    /// orbital velocities (docs/model.md, "Waves and current"). A component
-    /// the current blocks stops it.
+    /// orbital velocities (docs/model.md, "Waves and current"). Components
+    /// the current blocks cannot reach the buoy: they are left out, and
+    /// [`IrregularSea::validity_warnings`] says how much of the sea they
+    /// held; a current that blocks every component stops the sea.
     pub fn on_current(
         &self,
         current: &CurrentProfile,
         gravity: f64,
     ) -> Result<IrregularSea, Blocked> {
         let mut sea = self.clone();
-        for c in &mut sea.components {
-            let (k, intrinsic) = current.doppler(c.omega, self.direction, self.depth, gravity)?;
-            *c = Component::new(c.amplitude, c.omega, intrinsic, k, c.phase, self.depth);
+        sea.components.clear();
+        let mut first = None;
+        for c in &self.components {
+            match current.doppler(c.omega, self.direction, self.depth, gravity) {
+                Ok((k, intrinsic)) => sea.components.push(Component::new(
+                    c.amplitude,
+                    c.omega,
+                    intrinsic,
+                    k,
+                    c.phase,
+                    self.depth,
+                )),
+                Err(b) => {
+                    first.get_or_insert(b);
+                    sea.blocked.count += 1;
+                    sea.blocked.variance += 0.5 * c.amplitude * c.amplitude;
+                    sea.blocked.longest_period = sea
+                        .blocked
+                        .longest_period
+                        .max(std::f64::consts::TAU / c.omega);
+                }
+            }
         }
-        Ok(sea)
+        match first {
+            Some(b) if sea.components.is_empty() => Err(b),
+            _ => Ok(sea),
+        }
     }
 
     /// Free-surface elevation above mean sea level (m).
@@ -355,6 +392,17 @@ impl IrregularSea {
             out.push(format!(
                 "Hs = {hs:.2} m exceeds 0.78 × depth = {:.2} m: the waves break on the depth",
                 0.78 * d
+            ));
+        }
+        let b = &self.blocked;
+        if b.count > 0 {
+            let total = self.variance() + b.variance;
+            out.push(format!(
+                "the current blocks {} of the {} components (periods of {:.2} s and less, {:.1}% of the variance): they are left out of the sea",
+                b.count,
+                b.count + self.components.len(),
+                b.longest_period,
+                100.0 * b.variance / total
             ));
         }
         let kp = wavenumber(std::f64::consts::TAU / tp, d, gravity);
