@@ -28,13 +28,16 @@
 //!   lessons and controls; [`scenario::check`], what the page is told of a
 //!   scenario it edits.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
-//!   [`physics::fluid`] (waves + current), [`physics::seabed`],
-//!   [`physics::line`], [`physics::body`], and [`physics::system`] (state
-//!   layout, Kane's generalised forces, block-diagonal mass matrix).
+//!   [`physics::spectrum`] (irregular seas, whose sums over components
+//!   [`physics::harmonics`] evaluates), [`physics::fluid`] (waves +
+//!   current), [`physics::seabed`], [`physics::line`], [`physics::body`],
+//!   [`physics::hull`] (the wave's pressure on the hull), and
+//!   [`physics::system`] (state layout, Kane's generalised forces,
+//!   block-diagonal mass matrix).
 //! - [`solve`]: [`solve::integrator`] (Dormand–Prince 5(4) behind the
 //!   [`solve::Integrator`] trait), [`solve::rosenbrock`] (linearly implicit
 //!   Rosenbrock–W), [`solve::blocks`] (the structured Jacobian and its
-//!   O(masses) solve) and [`solve::statics`] (Newton equilibrium).
+//!   O(masses) factorisation and solve) and [`solve::statics`] (Newton equilibrium).
 //! - [`catenary`]: closed-form catenaries, Irvine's elastic one and Appendix A's
 //!   inextensible one with touchdown.
 //! - [`simulation`]: a run from start state to recorded results.
@@ -45,27 +48,22 @@
 //!   lumped-mass statics) and the mooring's restoring-force curve.
 //! - [`sweep`]: one field varied over a range, each case reduced to its
 //!   tensions, offset and heave range.
-//! - [`scene`]: the picture as coloured triangles (no GPU types), the view,
-//!   and the view's policy (extent, tension scale, plot window).
-//! - [`arrows`]: force arrows in the view's pixels; [`events`]: the captions'
-//!   events (slack, snap, lift-off, touchdown, break) found in the results.
-//! - the page's bindings, the wgpu renderer and the plots are the crate
-//!   `moorlab-web` (`crates/web`, wasm32 only), which uses this one.
+//! - the page's content as data (the scene, force arrows, tracers, the
+//!   captions' events) is the crate
+//!   `moorlab-page` (`crates/page`), native and tested natively; the
+//!   page's bindings, the wgpu renderer and the plots are the crate
+//!   `moorlab-web` (`crates/web`, wasm32 only); both use this one.
 
-pub mod arrows;
 pub mod catenary;
-pub mod events;
 pub mod moordyn;
 pub mod physics;
 pub mod quasistatic;
 pub mod report;
 pub mod results;
 pub mod scenario;
-pub mod scene;
 pub mod simulation;
 pub mod solve;
 pub mod sweep;
-pub mod tracers;
 
 pub use scenario::Scenario;
 pub use simulation::{SimError, Simulation, Status};

@@ -299,7 +299,7 @@ fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_pat
     let surface = w.surface(x, t);
     let s = z * 50.0 / (50.0 + surface.0);
     let u: f64 = w
-        .components
+        .components()
         .iter()
         .map(|c| {
             c.amplitude * c.omega * (c.k * s).cosh() / (c.k * 50.0).sinh()
@@ -509,7 +509,7 @@ fn an_opposing_current_leaves_out_the_components_it_blocks() {
     let sea = irregular(&sea);
     // Deep water: blocked where g/(4ω) < 1 m/s, ω > g/4 = 2.45 rad/s.
     let limit = G / 4.0;
-    assert!(sea.blocked.count > 0 && sea.components.iter().all(|c| c.omega < limit * 1.01));
+    assert!(sea.blocked.count > 0 && sea.components().iter().all(|c| c.omega < limit * 1.01));
     assert!(sea.blocked.longest_period < std::f64::consts::TAU / limit * 1.01);
     println!("{}", warnings.join("\n"));
     assert!(warnings.iter().any(|w| w.starts_with(&format!(

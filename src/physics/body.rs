@@ -315,7 +315,9 @@ impl BodyModel {
         for (xi, w) in GAUSS_LEGENDRE_3 {
             let z = mid + half * xi;
             let arm = z - q.y;
-            let flow = sea.velocity(q.x, z, t).map_or(0.0, |v| v.x);
+            // The strips lie below the waterline at the axis: the velocity
+            // alone, continuous should rounding put one above the surface.
+            let flow = sea.velocity_clamped(q.x, z, t).x;
             let vr = flow - (u.x - u.z * arm);
             let f = 0.5 * rho * self.drag[0] * self.diameter * w * half * vr * vr.abs();
             p.drag.x += f;

@@ -145,7 +145,9 @@ pub enum WaveTrain {
 }
 
 impl WaveTrain {
-    /// Free-surface elevation above mean sea level (m).
+    /// Free-surface elevation above mean sea level (m). Not inlined: the
+    /// picture's many callers would each get a copy of both waves' sums.
+    #[inline(never)]
     pub fn elevation(&self, x: f64, t: f64) -> f64 {
         match self {
             WaveTrain::Stokes(w) => w.elevation(x, t),

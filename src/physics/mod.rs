@@ -2,6 +2,8 @@
 //!
 //! - [`waves`]: Stokes second-order kinematics and the dispersion relation;
 //! - [`fluid`]: waves plus current, the material acceleration, the free surface;
+//! - [`spectrum`]: irregular seas, sums of linear components;
+//! - [`harmonics`]: those sums' sines, cosines and exponentials, many at once;
 //! - [`seabed`]: elastic contact, optional damping and friction;
 //! - [`line`]: a lumped-mass line's forces and mass blocks;
 //! - [`body`]: the floating cylinder's forces and mass block;
@@ -10,6 +12,7 @@
 
 pub mod body;
 pub mod fluid;
+pub mod harmonics;
 pub mod hull;
 pub mod line;
 pub mod seabed;

@@ -16,6 +16,7 @@ use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::fluid::CurrentProfile;
+use super::harmonics::{exp_in_place, sin_cos_in_place};
 use super::hull::{PressureHarmonic, Profile};
 use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
@@ -71,33 +72,82 @@ pub struct Component {
     pub intrinsic: f64,
     pub k: f64,
     pub phase: f64,
-    /// `1/(1 − e^(−2kd))`, as in the Stokes wave: finite in any depth.
+    /// σk, the phase's rate along x (rad/m).
+    along: f64,
+    /// a ω_intrinsic (m/s).
+    velocity: f64,
+    /// `1/(1 − e^(−2kd))`, as in the Stokes wave (finite in any depth), and `e^(−2kd)`.
     inv_den: f64,
-    /// `e^(−2kd)`.
     exp_2kd: f64,
 }
 
 impl Component {
-    fn new(amplitude: f64, omega: f64, intrinsic: f64, k: f64, phase: f64, depth: f64) -> Self {
+    fn new(
+        amplitude: f64,
+        omega: f64,
+        intrinsic: f64,
+        k: f64,
+        phase: f64,
+        sea: (f64, f64),
+    ) -> Self {
+        let (direction, depth) = sea;
         Component {
             amplitude,
             omega,
             intrinsic,
             k,
             phase,
+            along: direction * k,
+            velocity: amplitude * intrinsic,
             inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
             exp_2kd: (-2.0 * k * depth).exp(),
         }
     }
+}
 
-    /// `cosh(ks)/sinh(kd)` and `sinh(ks)/sinh(kd)` at height `s` in depth `d`,
-    /// from exponentials ≤ 1 (finite in any depth);
-    /// `e^(−k(s+d)) = e^(−2kd) / e^(k(s−d))`, one exponential fewer.
-    #[inline]
-    fn depth_factors(&self, s: f64, d: f64) -> (f64, f64) {
-        let ep = (self.k * (s - d)).exp();
-        let em = if ep > 0.0 { self.exp_2kd / ep } else { 0.0 };
-        ((ep + em) * self.inv_den, (ep - em) * self.inv_den)
+/// One thread's buffers for a point's sums over the components: each one's
+/// sin ψ, cos ψ and depth factors, reused (not cleared) from call to call.
+struct Scratch {
+    sin: Vec<f64>,
+    cos: Vec<f64>,
+    ch: Vec<f64>,
+    sh: Vec<f64>,
+}
+
+impl Scratch {
+    const EMPTY: Scratch = Scratch {
+        sin: Vec::new(),
+        cos: Vec::new(),
+        ch: Vec::new(),
+        sh: Vec::new(),
+    };
+
+    /// Every component's `sin ψ` and `cos ψ` at `(x, t)`.
+    fn phases(&mut self, components: &[Component], x: f64, t: f64) {
+        self.sin.clear();
+        self.sin.extend(
+            components
+                .iter()
+                .map(|c| c.along * x - c.omega * t + c.phase),
+        );
+        self.cos.resize(self.sin.len(), 0.0);
+        sin_cos_in_place(&mut self.sin, &mut self.cos);
+    }
+
+    /// Every component's `cosh(ks)/sinh(kd)` and `sinh(ks)/sinh(kd)` at
+    /// height `s ≤ d` in depth `d`, from exponentials ≤ 1 (finite in any
+    /// depth); `e^(−k(s+d)) = e^(−2kd) / e^(k(s−d))`, one exponential fewer.
+    fn depth_factors(&mut self, components: &[Component], s: f64, d: f64) {
+        self.ch.clear();
+        self.ch
+            .extend(components.iter().map(|c| c.k * (s - d).min(0.0)));
+        exp_in_place(&mut self.ch);
+        self.sh.resize(self.ch.len(), 0.0);
+        for ((ch, sh), c) in self.ch.iter_mut().zip(self.sh.iter_mut()).zip(components) {
+            let ep = *ch;
+            let em = if ep > 0.0 { c.exp_2kd / ep } else { 0.0 };
+            (*ch, *sh) = ((ep + em) * c.inv_den, (ep - em) * c.inv_den);
+        }
     }
 }
 
@@ -111,7 +161,7 @@ pub struct IrregularSea {
     /// +1 travelling towards +x, −1 towards −x.
     pub direction: f64,
     pub ramp_time: f64,
-    pub components: Vec<Component>,
+    components: Vec<Component>,
     /// The components a current blocks, left out.
     pub blocked: BlockedComponents,
 }
@@ -149,13 +199,13 @@ impl IrregularSea {
         let (lo, hi) = (0.5 * wp, 3.0 * wp);
         let dw = (hi - lo) / n as f64;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let components = (0..n)
+        let components: Vec<Component> = (0..n)
             .map(|i| {
                 let omega = lo + (i as f64 + uniform(&mut rng)) * dw;
                 let phase = std::f64::consts::TAU * uniform(&mut rng);
                 let k = wavenumber(omega, depth, gravity);
                 let amplitude = (2.0 * spectrum.density(omega, hs, wp) * dw).sqrt();
-                Component::new(amplitude, omega, omega, k, phase, depth)
+                Component::new(amplitude, omega, omega, k, phase, (direction, depth))
             })
             .collect();
         IrregularSea {
@@ -168,6 +218,11 @@ impl IrregularSea {
             components,
             blocked: BlockedComponents::default(),
         }
+    }
+
+    /// The linear components the sea is the sum of.
+    pub fn components(&self) -> &[Component] {
+        &self.components
     }
 
     /// The same sea, each component of the same absolute frequency, on
@@ -192,7 +247,7 @@ impl IrregularSea {
                     intrinsic,
                     k,
                     c.phase,
-                    self.depth,
+                    (self.direction, self.depth),
                 )),
                 Err(b) => {
                     first.get_or_insert(b);
@@ -218,21 +273,15 @@ impl IrregularSea {
 
     /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
     pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
-        self.surface_from(
-            t,
-            self.components
-                .iter()
-                .map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()),
-        )
+        self.with_phases(x, t, |b| self.surface_from(t, b))
     }
 
-    fn surface_from(&self, t: f64, trig: impl Iterator<Item = (f64, f64)>) -> (f64, f64, f64) {
-        let sig = self.direction;
+    fn surface_from(&self, t: f64, b: &Scratch) -> (f64, f64, f64) {
         let (mut eta, mut eta_t, mut eta_x) = (0.0, 0.0, 0.0);
-        for (c, (sn, cs)) in self.components.iter().zip(trig) {
-            eta += c.amplitude * cs;
-            eta_t += c.amplitude * c.omega * sn;
-            eta_x -= c.amplitude * sig * c.k * sn;
+        for (c, (sin, cos)) in self.components.iter().zip(b.sin.iter().zip(&b.cos)) {
+            eta += c.amplitude * cos;
+            eta_t += c.amplitude * c.omega * sin;
+            eta_x -= c.amplitude * c.along * sin;
         }
         let (r, rdot) = ramp(t, self.ramp_time);
         (r * eta, r * eta_t + rdot * eta, r * eta_x)
@@ -241,19 +290,19 @@ impl IrregularSea {
     /// The field at `(x, z)` and time `t`, `None` above the surface: the
     /// phases are evaluated once for both.
     pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
-        self.with_trig(x, t, |trig| {
-            let surface = self.surface_from(t, trig.iter().copied());
-            (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, trig))
+        self.with_phases(x, t, |b| {
+            let surface = self.surface_from(t, b);
+            (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, b))
         })
     }
 
     /// The field at `(x, z)`, or at the surface above `x` where `z` lies above
     /// it, and the surface's height above the seabed.
     pub fn clamped_field(&self, x: f64, z: f64, t: f64) -> (WaveField, f64) {
-        self.with_trig(x, t, |trig| {
-            let surface = self.surface_from(t, trig.iter().copied());
+        self.with_phases(x, t, |b| {
+            let surface = self.surface_from(t, b);
             let top = self.depth + surface.0;
-            (self.field_with(t, z.min(top), surface, trig), top)
+            (self.field_with(t, z.min(top), surface, b), top)
         })
     }
 
@@ -261,53 +310,41 @@ impl IrregularSea {
     /// surface's height above the seabed: the same sums without the
     /// velocity's derivatives (a line segment's drag needs no more).
     pub fn clamped_velocity(&self, x: f64, z: f64, t: f64) -> ((f64, f64), f64) {
-        self.with_trig(x, t, |trig| {
-            let (eta, _, _) = self.surface_from(t, trig.iter().copied());
+        self.with_phases(x, t, |b| {
+            let (eta, _, _) = self.surface_from(t, b);
             let d = self.depth;
             let top = d + eta;
             let s = z.min(top).max(0.0) * (d / (d + eta).max(1e-9 * d));
+            b.depth_factors(&self.components, s, d);
             let (mut u, mut w) = (0.0, 0.0);
-            for (c, &(sn, cs)) in self.components.iter().zip(trig) {
-                let (ch, sh) = c.depth_factors(s, d);
-                let aw = c.amplitude * c.intrinsic;
-                u += aw * ch * cs;
-                w += aw * sh * sn;
+            for (i, c) in self.components.iter().enumerate() {
+                u += c.velocity * b.ch[i] * b.cos[i];
+                w += c.velocity * b.sh[i] * b.sin[i];
             }
             let (r, _) = ramp(t, self.ramp_time);
             ((r * self.direction * u, r * w), top)
         })
     }
 
-    /// Calls `f` with every component's (sin ψ, cos ψ) at `(x, t)`, held in a
-    /// buffer of this thread's that is reused (not cleared) from call to call.
-    fn with_trig<R>(&self, x: f64, t: f64, f: impl FnOnce(&[(f64, f64)]) -> R) -> R {
+    /// Calls `f` with this thread's buffers holding every component's
+    /// (sin ψ, cos ψ) at `(x, t)`.
+    fn with_phases<R>(&self, x: f64, t: f64, f: impl FnOnce(&mut Scratch) -> R) -> R {
         thread_local! {
-            static TRIG: std::cell::RefCell<Vec<(f64, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
+            static SCRATCH: std::cell::RefCell<Scratch> = const { std::cell::RefCell::new(Scratch::EMPTY) };
         }
-        TRIG.with(|cell| {
-            let mut trig = cell.borrow_mut();
-            trig.clear();
-            trig.extend(
-                self.components
-                    .iter()
-                    .map(|c| (self.direction * c.k * x - c.omega * t + c.phase).sin_cos()),
-            );
-            f(&trig)
+        SCRATCH.with(|cell| {
+            let b = &mut *cell.borrow_mut();
+            b.phases(&self.components, x, t);
+            f(b)
         })
     }
 
     /// Velocity and its derivatives at height `z` above the seabed, where
-    /// the surface is `surface` = [`IrregularSea::surface`] and `trig` the
+    /// the surface is `surface` = [`IrregularSea::surface`] and `b` holds the
     /// components' (sin ψ, cos ψ) at the same (x, t). Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
-    fn field_with(
-        &self,
-        t: f64,
-        z: f64,
-        surface: (f64, f64, f64),
-        trig: &[(f64, f64)],
-    ) -> WaveField {
+    fn field_with(&self, t: f64, z: f64, surface: (f64, f64, f64), b: &mut Scratch) -> WaveField {
         let d = self.depth;
         let (eta, eta_t, eta_x) = surface;
         let z = z.max(0.0);
@@ -317,24 +354,24 @@ impl IrregularSea {
         let (s_z, s_t, s_x) = (scale, -s * eta_t / (d + eta), -s * eta_x / (d + eta));
         let sig = self.direction;
         let (r, rdot) = ramp(t, self.ramp_time);
-        let (mut u, mut w) = (0.0, 0.0);
-        let (mut u_s, mut w_s) = (0.0, 0.0);
-        let (mut u_t, mut u_x, mut w_t, mut w_x) = (0.0, 0.0, 0.0, 0.0);
-        for (c, &(sn, cs)) in self.components.iter().zip(trig) {
-            let (k, om) = (c.k, c.omega);
-            let (ch, sh) = c.depth_factors(s, d);
-            let aw = c.amplitude * c.intrinsic;
-            // U = σ aω ch cos ψ, W = aω sh sin ψ; ∂ψ/∂t = −ω, ∂ψ/∂x = σk.
-            u += sig * aw * ch * cs;
-            w += aw * sh * sn;
-            let (u_psi, w_psi) = (-aw * ch * sn, aw * sh * cs);
-            u_t += -sig * om * u_psi;
-            u_x += k * u_psi;
-            w_t += -om * w_psi;
-            w_x += sig * k * w_psi;
-            u_s += sig * aw * k * sh * cs;
-            w_s += aw * k * ch * sn;
+        b.depth_factors(&self.components, s, d);
+        // U = σ Σ aω ch cos ψ, W = Σ aω sh sin ψ; their rates along ψ
+        // (∂ψ/∂t = −ω, ∂ψ/∂x = σk) and along s take four sums more.
+        let (mut chc, mut shs) = (0.0, 0.0);
+        let (mut om_chs, mut k_chs, mut om_shc, mut k_shc) = (0.0, 0.0, 0.0, 0.0);
+        for (i, c) in self.components.iter().enumerate() {
+            let (k, om, aw) = (c.k, c.omega, c.velocity);
+            let (ach, ash) = (aw * b.ch[i], aw * b.sh[i]);
+            chc += ach * b.cos[i];
+            shs += ash * b.sin[i];
+            om_chs += om * ach * b.sin[i];
+            k_chs += k * ach * b.sin[i];
+            om_shc += om * ash * b.cos[i];
+            k_shc += k * ash * b.cos[i];
         }
+        let (u, w) = (sig * chc, shs);
+        let (u_t, u_x, u_s) = (sig * om_chs, -k_chs, sig * k_shc);
+        let (w_t, w_x, w_s) = (-om_shc, sig * k_shc, k_chs);
         // The ramp scales the field: ∂(r U)/∂t = r ∂U/∂t + ṙ U.
         WaveField {
             u: r * u,
@@ -352,17 +389,17 @@ impl IrregularSea {
     /// `x`, time `t`: `p/ρg = a cosh(ks)/cosh(kd) cos ψ`, Wheeler-stretched
     /// with the elevation at `x` (docs/model.md, "Wave loads on the hull").
     pub fn pressure_harmonics(&self, x: f64, t: f64, mut f: impl FnMut(&PressureHarmonic)) {
-        self.with_trig(x, t, |trig| {
-            let (eta, _, _) = self.surface_from(t, trig.iter().copied());
+        self.with_phases(x, t, |b| {
+            let (eta, _, _) = self.surface_from(t, b);
             let d = self.depth;
             let stretch = d / (d + eta).max(1e-9 * d);
             let (r, _) = ramp(t, self.ramp_time);
-            for (c, &(sin, cos)) in self.components.iter().zip(trig) {
+            for (i, c) in self.components.iter().enumerate() {
                 f(&PressureHarmonic {
                     head: r * c.amplitude,
                     kappa: self.direction * c.k,
-                    sin,
-                    cos,
+                    sin: b.sin[i],
+                    cos: b.cos[i],
                     profile: Profile::cosh_ratio(c.k, d, stretch),
                 });
             }

@@ -18,12 +18,12 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use moorlab::events::EventWatch;
 use moorlab::scenario::check::Checked;
 use moorlab::scenario::{self, share, Scenario};
-use moorlab::scene::{self, SceneInput, View};
 use moorlab::simulation::{Frame, Simulation, Status};
 use moorlab::sweep::CaseResult;
+use moorlab_page::events::EventWatch;
+use moorlab_page::scene::{self, SceneInput, View};
 
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -70,7 +70,7 @@ pub fn schema() -> JsValue {
     to_js(&scenario::schema::form_fields())
 }
 
-/// The lessons of learn mode ([`moorlab::scenario::lessons::Lesson`]).
+/// The lessons of learn mode ([`scenario::lessons::Lesson`]).
 #[wasm_bindgen]
 pub fn lessons() -> JsValue {
     to_js(&scenario::lessons::lessons())
@@ -187,7 +187,7 @@ pub struct Lab {
     /// What has happened, for the captions.
     events: EventWatch,
     /// Water particles, seeded on first drawing.
-    tracers: Option<moorlab::tracers::Tracers>,
+    tracers: Option<moorlab_page::tracers::Tracers>,
 }
 
 /// A pinned run: its name and what it recorded.
@@ -254,7 +254,7 @@ impl Lab {
         scenario::lessons::within_reach(&self.sim.scenario, [g[0], g[1]], [x, z]).to_vec()
     }
 
-    /// What has happened since the last call ([`moorlab::events::Event`]s).
+    /// What has happened since the last call ([`moorlab_page::events::Event`]s).
     pub fn events(&mut self) -> JsValue {
         let names: Vec<String> = self
             .sim
@@ -612,7 +612,7 @@ impl Scene {
     }
 
     /// The force arrows of `lab`'s live state in device pixels
-    /// ([`moorlab::arrows::Arrow`]s): the lines' pulls, weight and buoyancy,
+    /// ([`moorlab_page::arrows::Arrow`]s): the lines' pulls, weight and buoyancy,
     /// drag, the wave force, as chosen.
     pub fn arrows(
         &self,
@@ -623,20 +623,20 @@ impl Scene {
         wave: bool,
     ) -> JsValue {
         let Some(view) = self.view else {
-            return to_js(&Vec::<moorlab::arrows::Arrow>::new());
+            return to_js(&Vec::<moorlab_page::arrows::Arrow>::new());
         };
         let forces = lab.sim.live_forces();
-        let scale = moorlab::arrows::pixels_per_newton(forces.weight[1], &view);
-        let choice = moorlab::arrows::Choice {
+        let scale = moorlab_page::arrows::pixels_per_newton(forces.weight[1], &view);
+        let choice = moorlab_page::arrows::Choice {
             lines,
             weight_and_buoyancy: weight,
             drag,
             wave,
         };
-        to_js(&moorlab::arrows::arrows(&forces, &view, scale, choice))
+        to_js(&moorlab_page::arrows::arrows(&forces, &view, scale, choice))
     }
 
-    /// The water particles of `lab` ([`moorlab::tracers`]) carried on to its
+    /// The water particles of `lab` ([`moorlab_page::tracers`]) carried on to its
     /// time, in device pixels, flattened `[px0, py0, px1, py1, …]`.
     pub fn water(&self, lab: &mut Lab) -> Vec<f64> {
         let Some(view) = self.view else {
@@ -647,7 +647,7 @@ impl Scene {
             let frame = lab.sim.live_frame();
             let sea = &lab.sim.system().sea;
             let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, 0.0);
-            lab.tracers = Some(moorlab::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
+            lab.tracers = Some(moorlab_page::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
         }
         let sea = &lab.sim.system().sea;
         let Some(tracers) = lab.tracers.as_mut() else {

@@ -62,7 +62,7 @@ fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
 }
 
 /// Draws `curves` against `time` (s) on `canvas`, y in `unit`, over the
-/// time window `window` (s; [`moorlab::scene::plot_window`]).
+/// time window `window` (s; [`moorlab_page::scene::plot_window`]).
 pub fn draw(
     canvas: HtmlCanvasElement,
     title: &str,

@@ -1,10 +1,10 @@
 //! The wgpu renderer: WebGPU where the browser offers an adapter, WebGL2
-//! otherwise. It uploads [`moorlab::scene`]'s triangle list and draws it with
+//! otherwise. It uploads [`moorlab_page::scene`]'s triangle list and draws it with
 //! one pipeline (clip-space positions, per-vertex colours, alpha blending).
 
 use web_sys::HtmlCanvasElement;
 
-use moorlab::scene::Vertex;
+use moorlab_page::scene::Vertex;
 
 const SHADER: &str = r#"
 struct Out {

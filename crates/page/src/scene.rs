@@ -6,8 +6,8 @@
 //! No GPU types here: the renderer (wasm only) uploads [`Vertex`] lists as
 //! they are. Coordinates go straight to clip space through a [`View`].
 
-use crate::physics::fluid::Sea;
-use crate::simulation::Frame;
+use moorlab::physics::fluid::Sea;
+use moorlab::simulation::Frame;
 
 /// One vertex: clip-space position and straight (non-premultiplied) RGBA colour.
 #[repr(C)]
@@ -505,7 +505,7 @@ mod tests {
         let frame = Frame {
             t: 0.0,
             body: [10.0, 48.0, 0.0],
-            lines: vec![crate::simulation::LineFrame {
+            lines: vec![moorlab::simulation::LineFrame {
                 points: vec![[10.0, 47.0], [-50.0, 0.0]],
                 tension: vec![1.0],
                 broken: None,

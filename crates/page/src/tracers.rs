@@ -5,7 +5,7 @@
 
 use nalgebra::Vector2;
 
-use crate::physics::fluid::Sea;
+use moorlab::physics::fluid::Sea;
 
 /// The longest step of the particles' integration (s).
 pub const MAX_STEP: f64 = 0.05;
@@ -69,9 +69,9 @@ impl Tracers {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::system::sea_of;
-    use crate::physics::waves::wavenumber;
-    use crate::scenario::{preset, WaveKind};
+    use moorlab::physics::system::sea_of;
+    use moorlab::physics::waves::wavenumber;
+    use moorlab::scenario::{preset, WaveKind};
 
     #[test]
     fn still_water_holds_them_and_a_current_carries_them() {

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::results::Results;
+use moorlab::results::Results;
 
 /// A snap is a peak at least this many times the line's mean tension so far.
 pub const SNAP_RATIO: f64 = 1.5;
@@ -144,7 +144,7 @@ impl EventWatch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::results::LineSeries;
+    use moorlab::results::LineSeries;
 
     /// A line that is taut, goes slack, snaps taut to three times its mean,
     /// lifts off and lands again.

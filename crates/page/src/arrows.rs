@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::scene::View;
-use crate::simulation::Forces;
+use moorlab::simulation::Forces;
 
 /// The buoy's weight is drawn this fraction of the view's smaller side long.
 pub const WEIGHT_FRACTION: f64 = 0.2;
@@ -134,7 +134,7 @@ pub fn arrows(forces: &Forces, view: &View, scale: f64, choice: Choice) -> Vec<A
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::simulation::LineEnds;
+    use moorlab::simulation::LineEnds;
 
     #[test]
     fn arrows_start_where_forces_act_and_are_as_long_as_the_forces() {

@@ -1,0 +1,18 @@
+//! What Moorlab's page shows, as data with no GPU or browser types: what
+//! the bindings (`crates/web`) draw and display, built and tested natively.
+//!
+//! - [`scene`]: the sea, seabed, buoy and lines as coloured triangles, the
+//!   view, and the view's policy (extent, tension scale, plot window);
+//! - [`arrows`]: force arrows in the view's pixels;
+//! - [`tracers`]: water particles carried by the flow;
+//! - [`events`]: the captions' events (slack, snap, lift-off, touchdown,
+//!   break) found in the results as they grow.
+//!
+//! A crate of its own so that the page's build can make it small (none of
+//! it is in the solver's loop) while the solver's crate is built for speed
+//! (the `wasm-release` profile in the workspace's Cargo.toml).
+
+pub mod arrows;
+pub mod events;
+pub mod scene;
+pub mod tracers;
