@@ -79,6 +79,7 @@ def main():
     sides = {
         best: lambda: md.run(scheme, dt, coupling),
         "Moorlab default": lambda: moorlab(10, 1, 300),
+        "Moorlab Dormand-Prince 1e-6 (the default before auto)": lambda: moorlab(10, 1, 300, "dopri5", 1e-6),
         "Moorlab Rosenbrock-W 1e-4": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-4),
         "Moorlab Rosenbrock-W 1e-3": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-3),
     }

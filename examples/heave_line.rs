@@ -8,7 +8,7 @@
 //! (second half of the run) max and min top-segment tension, read every
 //! 50 ms.
 //!
-//! `cargo run --release --example heave_line -- [RUNS] [MASSES] [LINES] [DURATION] [dopri5|rosenbrock] [TOL]`
+//! `cargo run --release --example heave_line -- [RUNS] [MASSES] [LINES] [DURATION] [auto|dopri5|rosenbrock] [TOL]`
 //! Without an integrator, the scenario format's default integrator and
 //! tolerances: what a user gets.
 
@@ -22,6 +22,8 @@ fn main() {
         IntegratorKind::Rosenbrock
     } else if words.iter().any(|w| w == "dopri5") {
         IntegratorKind::Dopri5
+    } else if words.iter().any(|w| w == "auto") {
+        IntegratorKind::Auto
     } else {
         defaults.integrator
     };
@@ -77,7 +79,7 @@ fn main() {
     println!(
         "{}",
         serde_json::json!({
-            "integrator": if integrator == IntegratorKind::Rosenbrock { "rosenbrock" } else { "dopri5" },
+            "integrator": integrator,
             "tolerance": tol,
             "wall_seconds": walls[walls.len() / 2],
             "walls": walls,

@@ -11,8 +11,8 @@ use crate::physics::System;
 use crate::results::{BreakCause, LineBreak, Results};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
 use crate::solve::{
-    initial_guess, solve_static, DormandPrince, Integrator, IntegratorError, RosenbrockW,
-    StaticError, StaticOptions,
+    initial_guess, solve_static, Automatic, DormandPrince, Integrator, IntegratorError,
+    RosenbrockW, StaticError, StaticOptions,
 };
 
 /// Why a simulation could not start or go on.
@@ -183,27 +183,30 @@ impl Simulation {
             }
         };
         let sv = &scenario.solver;
+        let explicit_step = sv.max_step.min(sv.output_interval);
+        // Steps of more than a few radians of the slowest axial mode fool
+        // Rosenbrock–W's error estimate (see RosenbrockW::AXIAL_STEP).
+        let implicit_step = || {
+            let omega = system
+                .lines
+                .iter()
+                .map(|l| l.lowest_axial_frequency(system.sea.density))
+                .fold(0.0, f64::max);
+            sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)
+        };
         let integrator: Box<dyn Integrator<System>> = match sv.integrator {
-            IntegratorKind::Dopri5 => Box::new(DormandPrince::new(
+            IntegratorKind::Auto => Box::new(Automatic::new(
                 2 * m,
                 sv.rtol,
                 sv.atol,
-                sv.max_step.min(sv.output_interval),
+                explicit_step,
+                implicit_step(),
             )),
+            IntegratorKind::Dopri5 => {
+                Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, explicit_step))
+            }
             IntegratorKind::Rosenbrock => {
-                // Steps of more than a few radians of the slowest axial mode
-                // fool the error estimate (see RosenbrockW::AXIAL_STEP).
-                let omega = system
-                    .lines
-                    .iter()
-                    .map(|l| l.lowest_axial_frequency(system.sea.density))
-                    .fold(0.0, f64::max);
-                Box::new(RosenbrockW::new(
-                    2 * m,
-                    sv.rtol,
-                    sv.atol,
-                    sv.max_step.min(RosenbrockW::AXIAL_STEP / omega),
-                ))
+                Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, implicit_step()))
             }
         };
         let mut sim = Simulation {

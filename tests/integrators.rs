@@ -1,6 +1,7 @@
-//! The linearly implicit Rosenbrock–W integrator against tight-tolerance
-//! Dormand–Prince on the same problems: the forced-heave line of the MoorDyn
-//! comparison and the report's buoy released from an offset.
+//! The linearly implicit Rosenbrock–W integrator, and the automatic default
+//! that hands steps to it, against tight-tolerance Dormand–Prince on the
+//! same problems: the forced-heave line of the MoorDyn comparison and the
+//! report's buoy released from an offset.
 
 use moorlab::scenario::{preset, IntegratorKind, MotionKind, Pose, Scenario, StartKind};
 use moorlab::Simulation;
@@ -144,5 +145,63 @@ fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
                 "{name} line {i}: max {max} vs {rmax}, min {min} vs {rmin}"
             );
         }
+    }
+}
+
+/// The default on the forced-heave line, taut and clear of the seabed, with
+/// the preset's 10 masses and with 50: Rosenbrock–W takes over, in under a
+/// third of Dormand–Prince's steps at the same tolerance, and the steady
+/// tensions stay within 0.5% of Dormand–Prince at 1e-9.
+#[test]
+fn the_automatic_default_hands_a_taut_stiff_line_to_rosenbrock() {
+    for masses in [10, 50] {
+        let mut s = heave_line();
+        s.lines[0].masses = masses;
+        let (ref_max, ref_min, _) = steady_tension(s.clone(), IntegratorKind::Dopri5, 1e-9);
+        let (_, _, explicit_steps) = steady_tension(s.clone(), IntegratorKind::Dopri5, 1e-6);
+        let (max, min, steps) = steady_tension(s, IntegratorKind::Auto, 1e-6);
+        let (em, en) = (
+            (max - ref_max).abs() / ref_max,
+            (min - ref_min).abs() / ref_min,
+        );
+        println!("{masses} masses: auto {steps} steps, max {:+.3}%, min {:+.3}%; Dormand–Prince 1e-6 {explicit_steps} steps", 100.0 * em, 100.0 * en);
+        assert!(
+            3 * steps < explicit_steps,
+            "{steps} against {explicit_steps} steps"
+        );
+        assert!(em < 0.005 && en < 0.005, "within 0.5% of the reference");
+    }
+}
+
+/// Where the implicit method is not longer-stepping, a trial gives the
+/// steps back: the heave line with 3 masses driven at 1 s, 5 cm, whose step
+/// is set by the forcing. The default then costs what Dormand–Prince does,
+/// within 5%, and agrees with it.
+#[test]
+fn a_trial_that_does_not_pay_hands_back_to_dormand_prince() {
+    let mut s = heave_line();
+    s.lines[0].masses = 3;
+    s.buoy.motion.period = 1.0;
+    s.buoy.motion.amplitude = [0.0, 0.05, 0.0];
+    let (dp_max, dp_min, dp_steps) = steady_tension(s.clone(), IntegratorKind::Dopri5, 1e-6);
+    let (max, min, steps) = steady_tension(s, IntegratorKind::Auto, 1e-6);
+    println!("auto {steps} steps, Dormand–Prince {dp_steps}; max {max:.1} against {dp_max:.1} N");
+    assert!((steps as f64) < 1.05 * dp_steps as f64 && (steps as f64) > 0.9 * dp_steps as f64);
+    assert!((max - dp_max).abs() < 1e-3 * dp_max && (min - dp_min).abs() < 1e-3 * dp_min);
+}
+
+/// A line with masses on the seabed never leaves Dormand–Prince: on
+/// `slack-chain` the default's run is Dormand–Prince's, value for value.
+#[test]
+fn the_default_keeps_dormand_prince_where_lines_touch_the_seabed() {
+    let mut s = preset("slack-chain").unwrap();
+    s.solver.duration = 20.0;
+    let (auto, dp) = (
+        run_with(&s, IntegratorKind::Auto, 1e-6),
+        run_with(&s, IntegratorKind::Dopri5, 1e-6),
+    );
+    assert_eq!(auto.work(), dp.work());
+    for (a, d) in auto.results().lines.iter().zip(&dp.results().lines) {
+        assert_eq!(a.top_tension, d.top_tension);
     }
 }

@@ -513,8 +513,11 @@ impl Line {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum IntegratorKind {
-    /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.
+    /// Dormand–Prince, handing over to Rosenbrock–W while the explicit
+    /// step is held by the stiff axial modes ([`crate::solve::Automatic`]).
     #[default]
+    Auto,
+    /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.
     Dopri5,
     /// Linearly implicit Rosenbrock–W ROS34PW2 (order 3(2)) on the
     /// structured Jacobian: the step follows accuracy, not the stiff axial
@@ -558,7 +561,7 @@ impl Default for Solver {
         Solver {
             duration: 300.0,
             output_interval: 0.1,
-            integrator: IntegratorKind::Dopri5,
+            integrator: IntegratorKind::Auto,
             rtol: 1e-6,
             atol: 1e-6,
             max_step: 0.5,

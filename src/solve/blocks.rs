@@ -24,11 +24,18 @@ pub struct LineBlocks {
     pub to_body: SMatrix<f64, 3, 2>,
 }
 
-/// Scratch space of [`BlockMatrix::solve_with`].
+/// A [`BlockMatrix`] factored for many right-hand sides: per line, block
+/// elimination along the band `T` (the inverted pivots and `T⁻¹`'s upper
+/// factors) and `Z = T⁻¹ C`, the line's response to the body; then the
+/// body's Schur complement, inverted (`None` when the body is held).
 #[derive(Clone, Debug, Default)]
-pub struct SolveWork {
-    cprime: Vec<Matrix2<f64>>,
-    sols: Vec<Vec<SMatrix<f64, 2, 4>>>,
+pub struct BlockFactors {
+    pivots: Vec<Vec<Matrix2<f64>>>,
+    upper: Vec<Vec<Matrix2<f64>>>,
+    body_response: Vec<Vec<SMatrix<f64, 2, 3>>>,
+    schur_inverse: Option<Matrix3<f64>>,
+    /// Each line's forward and back substitution, reused.
+    band: Vec<Vector2<f64>>,
 }
 
 /// A square matrix over the system's generalised coordinates with the
@@ -333,70 +340,107 @@ impl BlockMatrix {
     /// Solves `self · x = rhs`. With `hold_body` the body's unknowns are
     /// fixed at zero and its rows ignored. `None` if a block is singular.
     pub fn solve(&self, rhs: &[f64], hold_body: bool, x: &mut [f64]) -> Option<()> {
-        self.solve_with(rhs, hold_body, x, &mut SolveWork::default())
+        let mut factors = BlockFactors::default();
+        self.factor(hold_body, &mut factors)?;
+        self.solve_factored(&mut factors, rhs, x)
     }
 
-    /// [`BlockMatrix::solve`] with reusable workspace (no allocation once warm).
-    pub fn solve_with(
-        &self,
-        rhs: &[f64],
-        hold_body: bool,
-        x: &mut [f64],
-        work: &mut SolveWork,
-    ) -> Option<()> {
+    /// Factors `self` into `f` (reusing its space) for
+    /// [`BlockMatrix::solve_factored`]. `None` if a block is singular.
+    pub fn factor(&self, hold_body: bool, f: &mut BlockFactors) -> Option<()> {
         // Per line: T [Y | Z] = [g | C], T the band, C the body coupling on
-        // the first block row; then the body from its Schur complement.
+        // the first block row; the body then from its Schur complement.
         let mut schur = self.body;
-        let mut rhs_b = Vector3::new(rhs[0], rhs[1], rhs[2]);
-        work.sols.resize_with(self.lines.len(), Vec::new);
+        let lines = self.lines.len();
+        f.pivots.resize_with(lines, Vec::new);
+        f.upper.resize_with(lines, Vec::new);
+        f.body_response.resize_with(lines, Vec::new);
         for (a, lb) in self.lines.iter().enumerate() {
-            let off = self.offsets[a];
-            let n = lb.diag.len();
-            let cprime = &mut work.cprime;
-            cprime.clear();
-            let dprime = &mut work.sols[a];
-            dprime.clear();
-            for k in 0..n {
+            let (pivots, upper, z) = (&mut f.pivots[a], &mut f.upper[a], &mut f.body_response[a]);
+            pivots.clear();
+            upper.clear();
+            z.clear();
+            for k in 0..lb.diag.len() {
                 let mut dk = lb.diag[k];
-                let mut b = SMatrix::<f64, 2, 4>::zeros();
-                b[(0, 0)] = rhs[off + 2 * k];
-                b[(1, 0)] = rhs[off + 2 * k + 1];
-                if k == 0 {
-                    b.fixed_view_mut::<2, 3>(0, 1).copy_from(&lb.from_body);
-                }
+                let mut c = if k == 0 {
+                    lb.from_body
+                } else {
+                    SMatrix::<f64, 2, 3>::zeros()
+                };
                 if k > 0 {
-                    dk -= lb.lower[k] * cprime[k - 1];
-                    b -= lb.lower[k] * dprime[k - 1];
+                    dk -= lb.lower[k] * upper[k - 1];
+                    c -= lb.lower[k] * z[k - 1];
                 }
                 let inv = dk.try_inverse()?;
-                cprime.push(inv * lb.upper[k]);
-                dprime.push(inv * b);
+                pivots.push(inv);
+                upper.push(inv * lb.upper[k]);
+                z.push(inv * c);
             }
-            for k in (0..n.saturating_sub(1)).rev() {
-                let next = dprime[k + 1];
-                dprime[k] -= cprime[k] * next;
+            for k in (0..z.len().saturating_sub(1)).rev() {
+                let next = z[k + 1];
+                z[k] -= upper[k] * next;
             }
-            let first = dprime[0];
-            schur -= lb.to_body * first.fixed_view::<2, 3>(0, 1);
-            rhs_b -= lb.to_body * first.column(0);
+            if let Some(first) = z.first() {
+                schur -= lb.to_body * first;
+            }
         }
-        let xb = if hold_body {
-            Vector3::zeros()
+        f.schur_inverse = if hold_body {
+            None
         } else {
-            schur.try_inverse()? * rhs_b
+            Some(schur.try_inverse()?)
         };
-        x[0] = xb.x;
-        x[1] = xb.y;
-        x[2] = xb.z;
-        for (a, dp) in work.sols.iter().enumerate() {
+        Some(())
+    }
+
+    /// Solves `self · x = rhs` with `self`'s factors `f`
+    /// ([`BlockMatrix::factor`]). `None` if the solution is not finite.
+    pub fn solve_factored(&self, f: &mut BlockFactors, rhs: &[f64], x: &mut [f64]) -> Option<()> {
+        let mut rhs_b = Vector3::new(rhs[0], rhs[1], rhs[2]);
+        for (a, lb) in self.lines.iter().enumerate() {
+            let y = self.band_solve(f, a, rhs, lb);
+            rhs_b -= lb.to_body * y;
             let off = self.offsets[a];
-            for (k, s) in dp.iter().enumerate() {
-                let v = s.column(0) - s.fixed_view::<2, 3>(0, 1) * xb;
+            for (k, v) in f.band.iter().enumerate() {
                 x[off + 2 * k] = v.x;
                 x[off + 2 * k + 1] = v.y;
             }
         }
+        let xb = f.schur_inverse.map_or(Vector3::zeros(), |s| s * rhs_b);
+        x[..3].copy_from_slice(xb.as_slice());
+        for (a, z) in f.body_response.iter().enumerate() {
+            let off = self.offsets[a];
+            for (k, zk) in z.iter().enumerate() {
+                let v = zk * xb;
+                x[off + 2 * k] -= v.x;
+                x[off + 2 * k + 1] -= v.y;
+            }
+        }
         x.iter().all(|v| v.is_finite()).then_some(())
+    }
+
+    /// `T⁻¹ g` for line `a` (its rows of `rhs`) into `f.band`; returns its first block.
+    fn band_solve(
+        &self,
+        f: &mut BlockFactors,
+        a: usize,
+        rhs: &[f64],
+        lb: &LineBlocks,
+    ) -> Vector2<f64> {
+        let off = self.offsets[a];
+        let (pivots, upper, y) = (&f.pivots[a], &f.upper[a], &mut f.band);
+        y.clear();
+        for (k, inv) in pivots.iter().enumerate() {
+            let mut g = Vector2::new(rhs[off + 2 * k], rhs[off + 2 * k + 1]);
+            if k > 0 {
+                g -= lb.lower[k] * y[k - 1];
+            }
+            y.push(inv * g);
+        }
+        for k in (0..y.len().saturating_sub(1)).rev() {
+            let next = y[k + 1];
+            y[k] -= upper[k] * next;
+        }
+        y.first().copied().unwrap_or_else(Vector2::zeros)
     }
 }
 
@@ -492,6 +536,53 @@ mod tests {
                         got[i],
                         want[i]
                     );
+                }
+            }
+        }
+    }
+
+    /// One factorisation serves many right-hand sides: a stage matrix
+    /// `M − K` of two lines (its springs' stiffness) solved for three of
+    /// them, each checked by multiplying back; with the body held, its
+    /// unknowns are zero and the lines' rows still hold.
+    #[test]
+    fn one_factorisation_solves_many_right_hand_sides() {
+        let (mut s, x1) = stretched();
+        s.lines.push(s.lines[0].clone());
+        let mut sys = System::new(&s);
+        let m = sys.dof();
+        // The second line lies on the first: the same points and velocities.
+        let m1 = x1.len() / 2;
+        let mut x = x1[..m1].to_vec();
+        x.extend_from_slice(&x1[3..m1]);
+        x.extend_from_slice(&x1[m1..]);
+        x.extend_from_slice(&x1[m1 + 3..]);
+        assert_eq!(x.len(), 2 * m);
+        sys.generalized_forces(0.0, &x, &mut vec![0.0; m]);
+        let (mut a, mut c) = (BlockMatrix::zeros(&sys), BlockMatrix::zeros(&sys));
+        a.fill_spring_jacobian(&mut c, &sys, 0.0, &x);
+        a.combine(-1.0, &c, 0.0);
+        a.add_diagonal(&vec![1e6; m]);
+        for hold_body in [false, true] {
+            let mut f = BlockFactors::default();
+            a.factor(hold_body, &mut f).expect("non-singular");
+            for r in 0..3 {
+                let rhs: Vec<f64> = (0..m).map(|i| ((i * (r + 3)) % 7) as f64 - 3.0).collect();
+                let mut sol = vec![0.0; m];
+                a.solve_factored(&mut f, &rhs, &mut sol).expect("finite");
+                let mut back = vec![0.0; m];
+                a.mul(&sol, &mut back);
+                let rows = if hold_body { 3 } else { 0 };
+                for i in rows..m {
+                    assert!(
+                        (back[i] - rhs[i]).abs() < 1e-9 * 1e6,
+                        "row {i}: {} vs {}",
+                        back[i],
+                        rhs[i]
+                    );
+                }
+                if hold_body {
+                    assert_eq!(&sol[..3], &[0.0; 3]);
                 }
             }
         }

@@ -44,6 +44,8 @@ pub trait Stepper {
     fn counts(&self) -> StepCounts;
     /// The step size it would try next (s).
     fn step_size(&self) -> f64;
+    /// Sets the step size to try next (s), within its largest step.
+    fn set_step_size(&mut self, h: f64);
     /// Whether its steps may stride over output times, the outputs being
     /// interpolated (true for schemes whose steps are much longer than the
     /// output interval); otherwise every output time is a step's end.
@@ -243,6 +245,10 @@ impl Stepper for DormandPrince {
 
     fn step_size(&self) -> f64 {
         self.h
+    }
+
+    fn set_step_size(&mut self, h: f64) {
+        self.h = h.min(self.max_step);
     }
 }
 

@@ -29,7 +29,7 @@
 
 use nalgebra::Matrix3;
 
-use super::blocks::{BlockMatrix, SolveWork};
+use super::blocks::{BlockFactors, BlockMatrix};
 use super::controller::StepController;
 use super::integrator::{next_step, Integrator, IntegratorError, StepCounts, Stepper};
 use crate::physics::System;
@@ -112,7 +112,8 @@ pub struct RosenbrockW {
     sol: Vec<f64>,
     scratch: Vec<f64>,
     error: Vec<f64>,
-    work: SolveWork,
+    /// The stage matrix A, factored once a step for its four solves.
+    factors: BlockFactors,
 }
 
 /// The error of the axial force in every taut segment, `Σ (δN / sc)²` and
@@ -205,7 +206,7 @@ impl RosenbrockW {
             sol: v(),
             scratch: v(),
             error: v(),
-            work: SolveWork::default(),
+            factors: BlockFactors::default(),
         }
     }
 
@@ -342,7 +343,8 @@ impl RosenbrockW {
         if prescribed {
             self.rhs[..3].copy_from_slice(&r2[..3]);
         }
-        a.solve_with(&self.rhs[..m], false, &mut self.sol[..m], &mut self.work)?;
+        // A was factored by the step.
+        a.solve_factored(&mut self.factors, &self.rhs[..m], &mut self.sol[..m])?;
         let (oa, ob) = out.split_at_mut(m);
         ob.copy_from_slice(&self.sol[..m]);
         for i in 0..m {
@@ -429,8 +431,15 @@ impl Integrator<System> for RosenbrockW {
                 a.combine(1.0, c, -GAMMA * h);
                 a.combine(1.0, k, -GAMMA * GAMMA * h * h);
             }
-            let mut ok = true;
+            let mut ok = self
+                .stage
+                .as_ref()
+                .and_then(|a| a.factor(false, &mut self.factors))
+                .is_some();
             for i in 0..4 {
+                if !ok {
+                    break;
+                }
                 // Stage state and slope.
                 if i == 0 {
                     self.fstage.copy_from_slice(&self.f0);
@@ -519,6 +528,10 @@ impl Stepper for RosenbrockW {
 
     fn step_size(&self) -> f64 {
         self.h
+    }
+
+    fn set_step_size(&mut self, h: f64) {
+        self.h = h.min(self.max_step);
     }
 
     fn strides_outputs(&self) -> bool {

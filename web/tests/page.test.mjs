@@ -297,9 +297,9 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         s.buoy.position = { x: 28.8873, z: 50.3312, theta: 0 };
         s.solver.output_interval = 0.05;
         const out = [];
-        for (const integrator of ["dopri5", "rosenbrock"]) {
+        for (const integrator of ["auto", "dopri5", "rosenbrock"]) {
           s.solver.integrator = integrator;
-          s.solver.rtol = s.solver.atol = integrator === "dopri5" ? 1e-6 : 1e-4;
+          s.solver.rtol = s.solver.atol = integrator === "rosenbrock" ? 1e-4 : 1e-6;
           const walls = [];
           for (let i = 0; i < 3; i++) {
             const t0 = performance.now();
@@ -317,7 +317,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       for (const r of runs) {
         let line = `${cfg.backend} page, ${r.integrator}: 300 s of the heave line in ${r.wall.toFixed(3)} s of wasm`;
         if (existsSync(native)) {
-          const args = r.integrator === "dopri5" ? ["3"] : ["3", "10", "1", "300", "rosenbrock", "0.0001"];
+          const tol = r.integrator === "rosenbrock" ? "0.0001" : "0.000001";
+          const args = ["3", "10", "1", "300", r.integrator, tol];
           const n = JSON.parse(execFileSync(native, args, { encoding: "utf8" }));
           line += `; native ${n.wall_seconds.toFixed(3)} s; wasm/native ${(r.wall / n.wall_seconds).toFixed(2)}`;
         }
@@ -336,7 +337,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         s.lines = Array.from({ length: 8 }, () => structuredClone(s.lines[0]));
         s.solver.output_interval = 0.05;
         const out = [];
-        for (const [integrator, tol, seconds] of [["dopri5", 1e-6, 5], ["rosenbrock", 1e-4, 20]]) {
+        for (const [integrator, tol, seconds] of [["auto", 1e-6, 20], ["dopri5", 1e-6, 5], ["rosenbrock", 1e-4, 20]]) {
           Object.assign(s.solver, { integrator, rtol: tol, atol: tol, duration: seconds });
           const lab = new window.wasmBindings.Lab(s);
           const t0 = performance.now();
