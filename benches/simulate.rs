@@ -1,5 +1,5 @@
 //! Speed figures: 300 s of the report's test problem (§5, from a 5 m offset
-//! so that it moves) and of the Appendix B sea state, with Dormand–Prince.
+//! so that it moves) and of the Appendix B sea state, with the default integrator.
 //! Prints steps and right-hand-side evaluations per scenario, then divan's
 //! wall-time statistics. Run with `cargo bench`.
 
