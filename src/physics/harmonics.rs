@@ -17,8 +17,16 @@
 //!
 //! Arrays with a phase beyond [`REDUCIBLE`] (seas run for weeks) fall back
 //! to the library's functions, and so does the page (see [`FAST`]).
+//!
+//! Natively each loop is also compiled for AVX2 (four values a vector
+//! instead of two) and picked at run time where the processor has it
+//! (`multiversion`). The operations are the same, in the same order, and
+//! without fused multiply–adds, so the results are the same to the bit on
+//! any x86-64.
 
 use std::f64::consts::{FRAC_2_PI, LOG2_E};
+
+use multiversion::multiversion;
 
 /// The polynomials natively; the library's functions in the page, where
 /// the module's size is held to 1 MB and the loops are not vectorised.
@@ -102,6 +110,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 
 /// Replaces each phase in `sin` by its sine, writing its cosine into `cos`
 /// (of the same length).
+#[multiversion(targets("x86_64+avx+avx2"))]
 pub fn sin_cos_in_place(sin: &mut [f64], cos: &mut [f64]) {
     debug_assert_eq!(sin.len(), cos.len());
     if FAST && sin.iter().all(|x| x.abs() < REDUCIBLE) {
@@ -138,6 +147,7 @@ fn exp(x: f64) -> f64 {
 }
 
 /// Replaces each value in `x` (all finite and at most 709) by its exponential.
+#[multiversion(targets("x86_64+avx+avx2"))]
 pub fn exp_in_place(x: &mut [f64]) {
     for v in x.iter_mut() {
         *v = if FAST { exp(*v) } else { v.exp() };

@@ -12,6 +12,7 @@
 //! smooth up to the crest. Same conventions as [`super::waves`]: heights
 //! above the seabed, phase `ψ = σ k x − ω t + φ`.
 
+use multiversion::multiversion;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -143,11 +144,21 @@ impl Scratch {
             .extend(components.iter().map(|c| c.k * (s - d).min(0.0)));
         exp_in_place(&mut self.ch);
         self.sh.resize(self.ch.len(), 0.0);
-        for ((ch, sh), c) in self.ch.iter_mut().zip(self.sh.iter_mut()).zip(components) {
-            let ep = *ch;
-            let em = if ep > 0.0 { c.exp_2kd / ep } else { 0.0 };
-            (*ch, *sh) = ((ep + em) * c.inv_den, (ep - em) * c.inv_den);
-        }
+        hyperbolic_ratios(&mut self.ch, &mut self.sh, components);
+    }
+}
+
+/// From `e^(k(s−d))` in `ch`, the depth factors `cosh(ks)/sinh(kd)` into
+/// `ch` and `sinh(ks)/sinh(kd)` into `sh`.
+#[multiversion(targets("x86_64+avx+avx2"))]
+fn hyperbolic_ratios(ch: &mut [f64], sh: &mut [f64], components: &[Component]) {
+    for ((ch, sh), c) in ch.iter_mut().zip(sh.iter_mut()).zip(components) {
+        let ep = *ch;
+        // Without a branch, so that the loop vectorises: where `ep`
+        // underflowed to 0, k(d − s) > 708 and so 2kd > 1416, and
+        // `exp_2kd` is 0 too: `em` is then 0, as it should be.
+        let em = c.exp_2kd / ep.max(f64::MIN_POSITIVE);
+        (*ch, *sh) = ((ep + em) * c.inv_den, (ep - em) * c.inv_den);
     }
 }
 
