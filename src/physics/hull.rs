@@ -188,6 +188,32 @@ fn bessel_integral(n: u32, x: f64) -> f64 {
 /// taken from `libm`, whose J0/J1 bring their own copy of the trigonometric
 /// functions into the page (5 KB gzipped); the tests compare with `libm`.
 fn bessel_factors(x: f64) -> (f64, f64, f64) {
+    /// Slots of the memo: an irregular sea's components each keep one κR
+    /// for the whole run, and the hull asks for them at every evaluation.
+    const SLOTS: usize = 256;
+    type Memo = [(u64, (f64, f64, f64)); SLOTS];
+    thread_local! {
+        static MEMO: std::cell::RefCell<Memo> =
+            const { std::cell::RefCell::new([(u64::MAX, (0.0, 0.0, 0.0)); SLOTS]) };
+    }
+    if x.is_nan() {
+        return bessel_factors_of(x);
+    }
+    // Fibonacci hashing of the bits to a slot; u64::MAX, a NaN's bits,
+    // marks an empty one.
+    let key = x.to_bits();
+    let slot = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 56) as usize;
+    MEMO.with(|memo| {
+        let memo = &mut *memo.borrow_mut();
+        if memo[slot].0 != key {
+            memo[slot] = (key, bessel_factors_of(x));
+        }
+        memo[slot].1
+    })
+}
+
+/// [`bessel_factors`], computed.
+fn bessel_factors_of(x: f64) -> (f64, f64, f64) {
     if x.abs() <= SERIES_LIMIT {
         let s1 = bessel_series(1, x);
         (
