@@ -18,7 +18,8 @@
 //!   8 × 100 masses); a failed trial waits twice as long as the last before
 //!   the next one;
 //! - a kept implicit method hands back when its steps fall below half that
-//!   margin.
+//!   margin, and a failed implicit step hands back at once (the explicit
+//!   method retries from the same state).
 //!
 //! Rosenbrock–W runs at [`IMPLICIT_TOLERANCE`] times the requested
 //! tolerance: its embedded estimate is of second order and, at the same
@@ -166,10 +167,17 @@ impl Integrator<System> for Automatic {
                 self.explicit.step(sys, t, x, t_stop)?;
                 self.after_explicit(sys);
             }
-            Method::Implicit => {
-                self.implicit.step(sys, t, x, t_stop)?;
-                self.after_implicit(sys);
-            }
+            Method::Implicit => match self.implicit.step(sys, t, x, t_stop) {
+                Ok(()) => self.after_implicit(sys),
+                // A failed implicit step leaves the state as it was: the
+                // explicit method tries from there, and reports if it fails.
+                Err(_) => {
+                    self.trial = None;
+                    self.wait = 2 * self.wait.max(TRIAL);
+                    self.hand_to_explicit();
+                    self.explicit.step(sys, t, x, t_stop)?;
+                }
+            },
         }
         Ok(())
     }
