@@ -513,8 +513,9 @@ impl Line {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum IntegratorKind {
-    /// Dormand–Prince, handing over to Rosenbrock–W while the explicit
-    /// step is held by the stiff axial modes ([`crate::solve::Automatic`]).
+    /// Dormand–Prince, handing over to Rosenbrock–W while every line is
+    /// taut and clear of the seabed and its steps come out at least 3×
+    /// longer ([`crate::solve::Automatic`]).
     #[default]
     Auto,
     /// Adaptive Dormand–Prince 5(4), as MATLAB's ode45.

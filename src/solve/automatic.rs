@@ -14,8 +14,8 @@
 //!   mass is on the seabed, and handed back the moment that stops;
 //! - a trial lasts [`TRIAL`] steps, and it is kept only if its steps are on
 //!   average at least [`GAIN`] times the explicit ones (a Rosenbrock–W step
-//!   costs 1.7–2.5 explicit ones, measured on the report's line with 3 and
-//!   8 × 100 masses); a failed trial waits twice as long as the last before
+//!   costs 1.7–2.5 explicit ones, measured on the report's line with its 10
+//!   masses and with 8 lines × 100); a failed trial waits twice as long as the last before
 //!   the next one;
 //! - a kept implicit method hands back when its steps fall below half that
 //!   margin, and a failed implicit step hands back at once (the explicit
@@ -43,7 +43,7 @@ const MEAN_WEIGHT: f64 = 1.0 / 16.0;
 
 /// Which method takes the steps now.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Method {
+enum Method {
     Explicit,
     Implicit,
 }
@@ -60,8 +60,6 @@ pub struct Automatic {
     wait: usize,
     /// Implicit steps of the current trial (`None` once it is kept).
     trial: Option<usize>,
-    /// Changes of method so far.
-    pub switches: u64,
 }
 
 /// Whether every segment of every line is taut and no mass is on the seabed,
@@ -95,13 +93,7 @@ impl Automatic {
             since_trial: 0,
             wait: TRIAL,
             trial: None,
-            switches: 0,
         }
-    }
-
-    /// The method taking the steps now.
-    pub fn method(&self) -> Method {
-        self.method
     }
 
     fn hand_to_implicit(&mut self) {
@@ -110,7 +102,6 @@ impl Automatic {
         self.implicit.set_step_size(2.0 * self.explicit_step);
         self.implicit_step = 0.0;
         self.trial = Some(0);
-        self.switches += 1;
     }
 
     fn hand_to_explicit(&mut self) {
@@ -118,7 +109,6 @@ impl Automatic {
         self.explicit.reset();
         self.explicit.set_step_size(self.explicit_step);
         self.since_trial = 0;
-        self.switches += 1;
     }
 
     /// After an accepted explicit step: whether a trial is due.
@@ -143,7 +133,7 @@ impl Automatic {
         match self.trial {
             Some(n) if n + 1 < TRIAL => self.trial = Some(n + 1),
             Some(_) if ratio < GAIN => {
-                self.wait = 2 * self.wait.max(TRIAL);
+                self.wait = self.wait.max(TRIAL).saturating_mul(2);
                 self.trial = None;
                 self.hand_to_explicit();
             }
@@ -173,7 +163,7 @@ impl Integrator<System> for Automatic {
                 // explicit method tries from there, and reports if it fails.
                 Err(_) => {
                     self.trial = None;
-                    self.wait = 2 * self.wait.max(TRIAL);
+                    self.wait = self.wait.max(TRIAL).saturating_mul(2);
                     self.hand_to_explicit();
                     self.explicit.step(sys, t, x, t_stop)?;
                 }
