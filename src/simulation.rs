@@ -277,6 +277,13 @@ impl Simulation {
         (self.integrator.counts().accepted, self.system.evaluations)
     }
 
+    /// Of the accepted steps so far, those Rosenbrock–W took (all of them
+    /// with `rosenbrock`, none with `dopri5`, the trials and the kept ones
+    /// with `auto`).
+    pub fn implicit_steps(&self) -> u64 {
+        self.integrator.counts().implicit
+    }
+
     fn output_time(&self, i: usize) -> f64 {
         (i as f64 * self.scenario.solver.output_interval).min(self.scenario.solver.duration)
     }

@@ -111,6 +111,9 @@ fn run_writes_csv_with_units_and_a_summary() {
     for key in ["wall_seconds", "steps", "rhs_evaluations"] {
         assert!(summary[key].as_f64().unwrap() > 0.0, "{key}");
     }
+    // The default's taut line: Rosenbrock–W takes over after 30 steps.
+    let implicit = summary["implicit_steps"].as_u64().unwrap();
+    assert!(implicit > 0 && implicit < summary["steps"].as_u64().unwrap());
     let t = &summary["line1_top_tension [N]"];
     assert!(
         t["min"].as_f64().unwrap() <= t["mean"].as_f64().unwrap()

@@ -201,6 +201,7 @@ fn the_default_keeps_dormand_prince_where_lines_touch_the_seabed() {
         run_with(&s, IntegratorKind::Dopri5, 1e-6),
     );
     assert_eq!(auto.work(), dp.work());
+    assert_eq!(auto.implicit_steps(), 0);
     for (a, d) in auto.results().lines.iter().zip(&dp.results().lines) {
         assert_eq!(a.top_tension, d.top_tension);
     }

@@ -360,6 +360,7 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         );
         map.insert("wall_seconds".into(), wall.into());
         map.insert("steps".into(), steps.into());
+        map.insert("implicit_steps".into(), sim.implicit_steps().into());
         map.insert("rhs_evaluations".into(), rhs.into());
         map.insert("simulated_seconds".into(), sim.time().into());
         out(to_json(&map))?;

@@ -184,6 +184,7 @@ impl Stepper for Automatic {
         StepCounts {
             accepted: e.accepted + i.accepted,
             rejected: e.rejected + i.rejected,
+            implicit: i.implicit,
         }
     }
 

@@ -34,6 +34,8 @@ pub enum IntegratorError {
 pub struct StepCounts {
     pub accepted: u64,
     pub rejected: u64,
+    /// Of the accepted steps, those the linearly implicit method took.
+    pub implicit: u64,
 }
 
 /// What every integrator keeps and reports, whatever system it steps.

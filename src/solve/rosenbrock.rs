@@ -504,6 +504,7 @@ impl Integrator<System> for RosenbrockW {
                 x.copy_from_slice(&self.ynew);
                 *t = if last { t_stop } else { *t + h };
                 self.counts.accepted += 1;
+                self.counts.implicit += 1;
                 self.since_jacobian += 1;
                 self.rejected_in_a_row = 0;
                 let h_new = self.control.accepted(h, err).min(self.max_step);
