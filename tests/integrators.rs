@@ -107,8 +107,9 @@ fn rosenbrock_release_from_an_offset_follows_dormand_prince() {
 /// tension of every line under Rosenbrock–W at rtol 1e-4 within 1 % (of the
 /// max) of Dormand–Prince at 1e-8, and the steps each took. Not
 /// `slack-chain`: there snap loads as segments go slack and taut again are
-/// 8.6 % low under Rosenbrock–W at 1e-4 (measured), which is why
-/// Dormand–Prince stays the default.
+/// 8.6 % low under Rosenbrock–W at 1e-4 (measured), which is why the
+/// automatic default hands back to Dormand–Prince wherever a segment is
+/// slack or a mass is on the seabed.
 #[test]
 fn rosenbrock_matches_tight_dormand_prince_on_the_report_presets() {
     for name in ["report-test", "report-appendix-b"] {
