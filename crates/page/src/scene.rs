@@ -215,6 +215,40 @@ const GHOST: [f32; 4] = [0.95, 0.95, 1.0, 0.55];
 const BROKEN: [f32; 4] = [0.85, 0.10, 0.10, 1.0];
 const ARROW: [f32; 4] = [1.0, 1.0, 1.0, 0.55];
 
+/// The buoy's outline in its own axes (from G: `base` below, `lid` above,
+/// half-width `radius`), placed at a body pose.
+struct HullPlacement {
+    radius: f64,
+    base: f64,
+    lid: f64,
+    at: [f64; 2],
+    sin: f64,
+    cos: f64,
+}
+
+impl HullPlacement {
+    /// The world point of body coordinates `(bx, bz)`, rotated by θ about G.
+    fn corner(&self, bx: f64, bz: f64) -> [f64; 2] {
+        let (s, c) = (self.sin, self.cos);
+        [self.at[0] + bx * c - bz * s, self.at[1] + bx * s + bz * c]
+    }
+}
+
+impl SceneInput<'_> {
+    /// The buoy's outline at pose `[x, z, θ]`.
+    fn hull_at(&self, [gx, gz, theta]: [f64; 3]) -> HullPlacement {
+        let (sin, cos) = theta.sin_cos();
+        HullPlacement {
+            radius: self.buoy_diameter / 2.0,
+            base: -self.buoy_gk,
+            lid: self.buoy_height - self.buoy_gk,
+            at: [gx, gz],
+            sin,
+            cos,
+        }
+    }
+}
+
 /// What to draw besides the frame itself.
 pub struct SceneInput<'a> {
     pub frame: &'a Frame,
@@ -367,14 +401,9 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
                 }
             }
         }
-        let [gx, gz, theta] = g.body;
-        let (s, c) = theta.sin_cos();
-        let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
-        let (r, base, lid) = (
-            input.buoy_diameter / 2.0,
-            -input.buoy_gk,
-            input.buoy_height - input.buoy_gk,
-        );
+        let hull = input.hull_at(g.body);
+        let (r, base, lid) = (hull.radius, hull.base, hull.lid);
+        let corner = |bx, bz| hull.corner(bx, bz);
         let outline = [
             corner(-r, base),
             corner(r, base),
@@ -423,14 +452,10 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     }
 
     // The buoy, rotated about G, with its edge and waterline.
-    let [gx, gz, theta] = input.frame.body;
-    let (s, c) = theta.sin_cos();
-    let corner = |bx: f64, bz: f64| [gx + bx * c - bz * s, gz + bx * s + bz * c];
-    let (r, base, lid) = (
-        input.buoy_diameter / 2.0,
-        -input.buoy_gk,
-        input.buoy_height - input.buoy_gk,
-    );
+    let hull = input.hull_at(input.frame.body);
+    let [gx, gz, _] = input.frame.body;
+    let (r, base, lid, s, c) = (hull.radius, hull.base, hull.lid, hull.sin, hull.cos);
+    let corner = |bx, bz| hull.corner(bx, bz);
     let e = 1.5 * px;
     mesh.quad(
         [
