@@ -29,7 +29,8 @@
 //!   scenario it edits.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
 //!   [`physics::spectrum`] (irregular seas, whose sums over components
-//!   [`physics::harmonics`] evaluates), [`physics::fluid`] (waves +
+//!   [`physics::sea_cells`] evaluates, from [`physics::harmonics`]' sines,
+//!   cosines and exponentials at cell centres), [`physics::fluid`] (waves +
 //!   current), [`physics::seabed`], [`physics::line`], [`physics::body`],
 //!   [`physics::hull`] (the wave's pressure on the hull), and
 //!   [`physics::system`] (state layout, Kane's generalised forces,

@@ -1,10 +1,10 @@
 //! The sine, cosine and exponential of many phases at once, for the sums
-//! over an irregular sea's components ([`super::spectrum`]), which evaluate
-//! them at every point of every line at every right-hand side
-//! (docs/model.md, "Waves and current").
+//! over an irregular sea's components ([`super::spectrum`]): each
+//! component's phase in time at every right-hand side, and its phase along
+//! x and depth factors at the centre of each cell the points enter
+//! ([`super::sea_cells`]) (docs/model.md, "Waves and current").
 //!
-//! The library functions are called one value at a time and are the larger
-//! part of such a sum's cost. Here each array is reduced and summed by
+//! The library functions are called one value at a time. Here each array is reduced and summed by
 //! polynomials without branches, in loops the compiler can vectorise:
 //!
 //! - `sin x`, `cos x`: `x = q π/2 + r` with `|r| ≤ π/4` (π/2 in three parts,

@@ -21,6 +21,8 @@
 
 use nalgebra::Vector2;
 
+use super::harmonics::exp_in_place;
+
 /// Gauss–Legendre rules on [−1, 1], as (node, weight) pairs.
 pub const GAUSS_LEGENDRE_3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
@@ -55,7 +57,17 @@ pub struct Profile {
 impl Profile {
     /// `cosh(k s)/cosh(k d)` at `s = stretch · z`, in a form finite in any depth.
     pub fn cosh_ratio(k: f64, depth: f64, stretch: f64) -> Profile {
-        let norm = 1.0 / (1.0 + (-2.0 * k * depth).exp());
+        Profile::cosh_ratio_normed(k, depth, stretch, Profile::cosh_norm(k, depth))
+    }
+
+    /// `1/(1 + e^(−2kd))`, the factor of [`Profile::cosh_ratio`]'s terms.
+    pub fn cosh_norm(k: f64, depth: f64) -> f64 {
+        1.0 / (1.0 + (-2.0 * k * depth).exp())
+    }
+
+    /// [`Profile::cosh_ratio`] with its factor `norm` =
+    /// [`Profile::cosh_norm`] given (a sea's components keep theirs).
+    pub fn cosh_ratio_normed(k: f64, depth: f64, stretch: f64, norm: f64) -> Profile {
         Profile {
             constant: 0.0,
             terms: [
@@ -96,26 +108,58 @@ impl Profile {
 
     /// `∫ D dz` and `∫ (z − zg) D dz` over `[z1, z2]`, closed forms.
     pub fn integrals(&self, z1: f64, z2: f64, zg: f64) -> (f64, f64) {
+        let d = self.over(z1, z2, zg);
+        (d.zeroth, d.first)
+    }
+
+    /// `∫ D dz` and `∫ (z − zg) D dz` over `[z1, z2]` in closed form, and
+    /// `D` at both ends, from the same exponentials.
+    pub fn over(&self, z1: f64, z2: f64, zg: f64) -> Span {
         let sigma = self.stretch;
         let (s1, s2, sg) = (sigma * z1, sigma * z2, sigma * zg);
-        let mut zeroth = self.constant * (z2 - z1);
-        let mut first = self.constant * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2));
-        for t in &self.terms {
+        let c = self.constant;
+        let mut span = Span {
+            zeroth: c * (z2 - z1),
+            first: c * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2)),
+            at_start: c,
+            at_end: c,
+        };
+        // The terms' exponentials at both ends, together; the exponents
+        // are at most 0 in the water, and held below the overflow above.
+        let mut e: [f64; 4] = std::array::from_fn(|i| {
+            let t = &self.terms[i / 2];
+            (t.rate * ([s1, s2][i % 2] - t.origin)).min(700.0)
+        });
+        exp_in_place(&mut e);
+        for (t, e) in self.terms.iter().zip(e.chunks_exact(2)) {
             let lam = t.rate;
             if t.coefficient == 0.0 || lam == 0.0 {
-                zeroth += t.coefficient * (z2 - z1);
-                first += t.coefficient * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2));
+                span.zeroth += t.coefficient * (z2 - z1);
+                span.first += t.coefficient * 0.5 * ((z2 - zg).powi(2) - (z1 - zg).powi(2));
+                span.at_start += t.coefficient;
+                span.at_end += t.coefficient;
                 continue;
             }
-            let e = |s: f64| (lam * (s - t.origin)).exp();
-            let (e1, e2) = (e(s1), e(s2));
-            zeroth += t.coefficient * (e2 - e1) / (lam * sigma);
+            let (e1, e2) = (e[0], e[1]);
+            span.zeroth += t.coefficient * (e2 - e1) / (lam * sigma);
             let antiderivative = |s: f64, es: f64| es * ((s - sg) / lam - 1.0 / (lam * lam));
-            first +=
+            span.first +=
                 t.coefficient * (antiderivative(s2, e2) - antiderivative(s1, e1)) / (sigma * sigma);
+            span.at_start += t.coefficient * e1;
+            span.at_end += t.coefficient * e2;
         }
-        (zeroth, first)
+        span
     }
+}
+
+/// A profile over `[z1, z2]`: its integrals `∫ D dz`, `∫ (z − zg) D dz`,
+/// and `D(z1)`, `D(z2)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    pub zeroth: f64,
+    pub first: f64,
+    pub at_start: f64,
+    pub at_end: f64,
 }
 
 /// The wetted hull, upright, with G at `(x, z_g)` (heights above the seabed).
@@ -189,8 +233,10 @@ fn bessel_integral(n: u32, x: f64) -> f64 {
 /// functions into the page (5 KB gzipped); the tests compare with `libm`.
 fn bessel_factors(x: f64) -> (f64, f64, f64) {
     /// Slots of the memo: an irregular sea's components each keep one κR
-    /// for the whole run, and the hull asks for them at every evaluation.
-    const SLOTS: usize = 256;
+    /// for the whole run, and the hull asks for them at every evaluation;
+    /// 4096 slots leave one pair of 64 components sharing a slot, on
+    /// average, and 500 components most in slots of their own.
+    const SLOTS: usize = 4096;
     type Memo = [(u64, (f64, f64, f64)); SLOTS];
     thread_local! {
         static MEMO: std::cell::RefCell<Memo> =
@@ -202,7 +248,7 @@ fn bessel_factors(x: f64) -> (f64, f64, f64) {
     // Fibonacci hashing of the bits to a slot; u64::MAX, a NaN's bits,
     // marks an empty one.
     let key = x.to_bits();
-    let slot = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 56) as usize;
+    let slot = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 52) as usize;
     MEMO.with(|memo| {
         let memo = &mut *memo.borrow_mut();
         if memo[slot].0 != key {
@@ -238,22 +284,28 @@ impl Excitation {
         let area = std::f64::consts::PI * r * r;
         let (ratio, j1, j2_over) = bessel_factors(h.kappa * r);
         let amp = rho_g * h.head;
-        if hull.side_top > hull.bottom {
-            let (zeroth, first) = h.profile.integrals(hull.bottom, hull.side_top, hull.z_g);
-            let ring = amp * std::f64::consts::TAU * r * j1 * h.sin;
-            self.force.x += ring * zeroth;
-            self.moment -= ring * first;
-        }
         // 2πR² J2(κR)/κ = κ R⁴ · 2π J2(κR)/(κR)².
         let base_moment = h.kappa * r.powi(4) * j2_over;
-        let mut face = |z: f64, outward: f64| {
-            let p = amp * h.profile.at(z);
+        let mut face = |d: f64, outward: f64| {
+            let p = amp * d;
             self.force.y -= outward * p * h.cos * area * ratio;
             self.moment += outward * p * h.sin * base_moment;
         };
-        face(hull.bottom, -1.0);
-        if let Some(top) = hull.submerged_top {
-            face(top, 1.0);
+        if hull.side_top > hull.bottom {
+            let span = h.profile.over(hull.bottom, hull.side_top, hull.z_g);
+            face(span.at_start, -1.0);
+            // A submerged top face is the side's top.
+            if hull.submerged_top.is_some() {
+                face(span.at_end, 1.0);
+            }
+            let ring = amp * std::f64::consts::TAU * r * j1 * h.sin;
+            self.force.x += ring * span.zeroth;
+            self.moment -= ring * span.first;
+        } else {
+            face(h.profile.at(hull.bottom), -1.0);
+            if let Some(top) = hull.submerged_top {
+                face(h.profile.at(top), 1.0);
+            }
         }
     }
 }
@@ -288,6 +340,11 @@ mod tests {
             let p = Profile::cosh_ratio(k, d, stretch).scaled(1.7, 0.3);
             let (z1, z2, zg) = (d - 6.0, d + 0.8, d - 2.0);
             let (i0, i1) = p.integrals(z1, z2, zg);
+            let span = p.over(z1, z2, zg);
+            assert_eq!((span.zeroth, span.first), (i0, i1));
+            for (got, z) in [(span.at_start, z1), (span.at_end, z2)] {
+                assert!((got - p.at(z)).abs() <= 1e-15 * p.at(z).abs(), "D({z})");
+            }
             let q0 = quadrature(|z| p.at(z), z1, z2, 40);
             let q1 = quadrature(|z| (z - zg) * p.at(z), z1, z2, 40);
             assert!(

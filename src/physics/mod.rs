@@ -3,7 +3,8 @@
 //! - [`waves`]: Stokes second-order kinematics and the dispersion relation;
 //! - [`fluid`]: waves plus current, the material acceleration, the free surface;
 //! - [`spectrum`]: irregular seas, sums of linear components;
-//! - [`harmonics`]: those sums' sines, cosines and exponentials, many at once;
+//! - [`sea_cells`]: those sums at a point, from a memo of cells by angle addition;
+//! - [`harmonics`]: the sines, cosines and exponentials the memo holds, many at once;
 //! - [`seabed`]: elastic contact, optional damping and friction;
 //! - [`line`]: a lumped-mass line's forces and mass blocks;
 //! - [`body`]: the floating cylinder's forces and mass block;
@@ -15,6 +16,7 @@ pub mod fluid;
 pub mod harmonics;
 pub mod hull;
 pub mod line;
+pub mod sea_cells;
 pub mod seabed;
 pub mod spectrum;
 pub mod system;

@@ -12,13 +12,12 @@
 //! smooth up to the crest. Same conventions as [`super::waves`]: heights
 //! above the seabed, phase `ψ = σ k x − ω t + φ`.
 
-use multiversion::multiversion;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::fluid::CurrentProfile;
-use super::harmonics::{exp_in_place, sin_cos_in_place};
 use super::hull::{PressureHarmonic, Profile};
+use super::sea_cells::{Harmonic, Memo, MemoKey};
 use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
 /// Most components a sea may have (the scenario's limit).
@@ -77,9 +76,10 @@ pub struct Component {
     along: f64,
     /// a ω_intrinsic (m/s).
     velocity: f64,
-    /// `1/(1 − e^(−2kd))`, as in the Stokes wave (finite in any depth), and `e^(−2kd)`.
+    /// `1/(1 − e^(−2kd))`, as in the Stokes wave (finite in any depth), and
+    /// the pressure profile's `1/(1 + e^(−2kd))`.
     inv_den: f64,
-    exp_2kd: f64,
+    cosh_norm: f64,
 }
 
 impl Component {
@@ -101,65 +101,16 @@ impl Component {
             along: direction * k,
             velocity: amplitude * intrinsic,
             inv_den: 1.0 / (-(-2.0 * k * depth).exp_m1()),
-            exp_2kd: (-2.0 * k * depth).exp(),
+            cosh_norm: Profile::cosh_norm(k, depth),
         }
     }
 }
 
-/// One thread's buffers for a point's sums over the components: each one's
-/// sin ψ, cos ψ and depth factors, reused (not cleared) from call to call.
-struct Scratch {
-    sin: Vec<f64>,
-    cos: Vec<f64>,
-    ch: Vec<f64>,
-    sh: Vec<f64>,
-}
-
-impl Scratch {
-    const EMPTY: Scratch = Scratch {
-        sin: Vec::new(),
-        cos: Vec::new(),
-        ch: Vec::new(),
-        sh: Vec::new(),
-    };
-
-    /// Every component's `sin ψ` and `cos ψ` at `(x, t)`.
-    fn phases(&mut self, components: &[Component], x: f64, t: f64) {
-        self.sin.clear();
-        self.sin.extend(
-            components
-                .iter()
-                .map(|c| c.along * x - c.omega * t + c.phase),
-        );
-        self.cos.resize(self.sin.len(), 0.0);
-        sin_cos_in_place(&mut self.sin, &mut self.cos);
-    }
-
-    /// Every component's `cosh(ks)/sinh(kd)` and `sinh(ks)/sinh(kd)` at
-    /// height `s ≤ d` in depth `d`, from exponentials ≤ 1 (finite in any
-    /// depth); `e^(−k(s+d)) = e^(−2kd) / e^(k(s−d))`, one exponential fewer.
-    fn depth_factors(&mut self, components: &[Component], s: f64, d: f64) {
-        self.ch.clear();
-        self.ch
-            .extend(components.iter().map(|c| c.k * (s - d).min(0.0)));
-        exp_in_place(&mut self.ch);
-        self.sh.resize(self.ch.len(), 0.0);
-        hyperbolic_ratios(&mut self.ch, &mut self.sh, components);
-    }
-}
-
-/// From `e^(k(s−d))` in `ch`, the depth factors `cosh(ks)/sinh(kd)` into
-/// `ch` and `sinh(ks)/sinh(kd)` into `sh`.
-#[multiversion(targets("x86_64+avx+avx2"))]
-fn hyperbolic_ratios(ch: &mut [f64], sh: &mut [f64], components: &[Component]) {
-    for ((ch, sh), c) in ch.iter_mut().zip(sh.iter_mut()).zip(components) {
-        let ep = *ch;
-        // Without a branch, so that the loop vectorises: where `ep`
-        // underflowed to 0, k(d − s) > 708 and so 2kd > 1416, and
-        // `exp_2kd` is 0 too: `em` is then 0, as it should be.
-        let em = c.exp_2kd / ep.max(f64::MIN_POSITIVE);
-        (*ch, *sh) = ((ep + em) * c.inv_den, (ep - em) * c.inv_den);
-    }
+/// The sea at a point: the elevation η (m) and its rates ∂η/∂t (m/s),
+/// ∂η/∂x, and the ramp's factor and its rate (1/s).
+struct Point {
+    surface: (f64, f64, f64),
+    ramp: (f64, f64),
 }
 
 /// A realised irregular sea.
@@ -175,6 +126,8 @@ pub struct IrregularSea {
     components: Vec<Component>,
     /// The components a current blocks, left out.
     pub blocked: BlockedComponents,
+    /// The components' identity in this thread's memo of their harmonics.
+    memo: MemoKey,
 }
 
 /// The components of a sea that an opposing current blocks.
@@ -228,6 +181,7 @@ impl IrregularSea {
             ramp_time: 0.0,
             components,
             blocked: BlockedComponents::default(),
+            memo: MemoKey::fresh(),
         }
     }
 
@@ -249,6 +203,7 @@ impl IrregularSea {
     ) -> Result<IrregularSea, Blocked> {
         let mut sea = self.clone();
         sea.components.clear();
+        sea.memo = MemoKey::fresh();
         let mut first = None;
         for c in &self.components {
             match current.doppler(c.omega, self.direction, self.depth, gravity) {
@@ -284,36 +239,23 @@ impl IrregularSea {
 
     /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
     pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
-        self.with_phases(x, t, |b| self.surface_from(t, b))
-    }
-
-    fn surface_from(&self, t: f64, b: &Scratch) -> (f64, f64, f64) {
-        let (mut eta, mut eta_t, mut eta_x) = (0.0, 0.0, 0.0);
-        for (c, (sin, cos)) in self.components.iter().zip(b.sin.iter().zip(&b.cos)) {
-            eta += c.amplitude * cos;
-            eta_t += c.amplitude * c.omega * sin;
-            eta_x -= c.amplitude * c.along * sin;
-        }
-        let (r, rdot) = ramp(t, self.ramp_time);
-        (r * eta, r * eta_t + rdot * eta, r * eta_x)
+        self.at_point(x, t, |_, p| p.surface)
     }
 
     /// The field at `(x, z)` and time `t`, `None` above the surface: the
     /// phases are evaluated once for both.
     pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
-        self.with_phases(x, t, |b| {
-            let surface = self.surface_from(t, b);
-            (z <= self.depth + surface.0).then(|| self.field_with(t, z, surface, b))
+        self.at_point(x, t, |b, p| {
+            (z <= self.depth + p.surface.0).then(|| self.field_with(z, &p, b))
         })
     }
 
     /// The field at `(x, z)`, or at the surface above `x` where `z` lies above
     /// it, and the surface's height above the seabed.
     pub fn clamped_field(&self, x: f64, z: f64, t: f64) -> (WaveField, f64) {
-        self.with_phases(x, t, |b| {
-            let surface = self.surface_from(t, b);
-            let top = self.depth + surface.0;
-            (self.field_with(t, z.min(top), surface, b), top)
+        self.at_point(x, t, |b, p| {
+            let top = self.depth + p.surface.0;
+            (self.field_with(z.min(top), &p, b), top)
         })
     }
 
@@ -321,65 +263,60 @@ impl IrregularSea {
     /// surface's height above the seabed: the same sums without the
     /// velocity's derivatives (a line segment's drag needs no more).
     pub fn clamped_velocity(&self, x: f64, z: f64, t: f64) -> ((f64, f64), f64) {
-        self.with_phases(x, t, |b| {
-            let (eta, _, _) = self.surface_from(t, b);
-            let d = self.depth;
+        self.at_point(x, t, |b, p| {
+            let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
             let top = d + eta;
             let s = z.min(top).max(0.0) * (d / (d + eta).max(1e-9 * d));
-            b.depth_factors(&self.components, s, d);
-            let (mut u, mut w) = (0.0, 0.0);
-            for (i, c) in self.components.iter().enumerate() {
-                u += c.velocity * b.ch[i] * b.cos[i];
-                w += c.velocity * b.sh[i] * b.sin[i];
-            }
-            let (r, _) = ramp(t, self.ramp_time);
+            let [u, w] = b.velocity(s);
             ((r * self.direction * u, r * w), top)
         })
     }
 
-    /// Calls `f` with this thread's buffers holding every component's
-    /// (sin ψ, cos ψ) at `(x, t)`.
-    fn with_phases<R>(&self, x: f64, t: f64, f: impl FnOnce(&mut Scratch) -> R) -> R {
-        thread_local! {
-            static SCRATCH: std::cell::RefCell<Scratch> = const { std::cell::RefCell::new(Scratch::EMPTY) };
-        }
-        SCRATCH.with(|cell| {
-            let b = &mut *cell.borrow_mut();
-            b.phases(&self.components, x, t);
-            f(b)
+    /// Calls `f` with this thread's memo at the point `(x, t)`, and the
+    /// surface and ramp there.
+    fn at_point<R>(&self, x: f64, t: f64, f: impl FnOnce(&mut Memo, Point) -> R) -> R {
+        let harmonics = || {
+            let each = |c: &Component| Harmonic {
+                along: c.along,
+                k: c.k,
+                omega: c.omega,
+                phase: c.phase,
+                velocity: c.velocity * c.inv_den,
+                amplitude: c.amplitude,
+            };
+            self.components.iter().map(each).collect()
+        };
+        Memo::with(&self.memo, self.depth, harmonics, |b| {
+            let [eta, eta_t, eta_x] = b.surface(x, t);
+            let (r, rdot) = b.ramp(t, self.ramp_time, ramp);
+            let surface = (r * eta, r * eta_t + rdot * eta, r * eta_x);
+            f(
+                b,
+                Point {
+                    surface,
+                    ramp: (r, rdot),
+                },
+            )
         })
     }
 
-    /// Velocity and its derivatives at height `z` above the seabed, where
-    /// the surface is `surface` = [`IrregularSea::surface`] and `b` holds the
-    /// components' (sin ψ, cos ψ) at the same (x, t). Wheeler stretching:
+    /// Velocity and its derivatives at height `z` above the seabed, at the
+    /// point `p` where `b` is. Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
-    fn field_with(&self, t: f64, z: f64, surface: (f64, f64, f64), b: &mut Scratch) -> WaveField {
+    fn field_with(&self, z: f64, p: &Point, b: &mut Memo) -> WaveField {
         let d = self.depth;
-        let (eta, eta_t, eta_x) = surface;
+        let (eta, eta_t, eta_x) = p.surface;
         let z = z.max(0.0);
         let scale = d / (d + eta).max(1e-9 * d);
         let s = z * scale;
         // ∂s/∂z, ∂s/∂t, ∂s/∂x.
         let (s_z, s_t, s_x) = (scale, -s * eta_t / (d + eta), -s * eta_x / (d + eta));
         let sig = self.direction;
-        let (r, rdot) = ramp(t, self.ramp_time);
-        b.depth_factors(&self.components, s, d);
+        let (r, rdot) = p.ramp;
         // U = σ Σ aω ch cos ψ, W = Σ aω sh sin ψ; their rates along ψ
         // (∂ψ/∂t = −ω, ∂ψ/∂x = σk) and along s take four sums more.
-        let (mut chc, mut shs) = (0.0, 0.0);
-        let (mut om_chs, mut k_chs, mut om_shc, mut k_shc) = (0.0, 0.0, 0.0, 0.0);
-        for (i, c) in self.components.iter().enumerate() {
-            let (k, om, aw) = (c.k, c.omega, c.velocity);
-            let (ach, ash) = (aw * b.ch[i], aw * b.sh[i]);
-            chc += ach * b.cos[i];
-            shs += ash * b.sin[i];
-            om_chs += om * ach * b.sin[i];
-            k_chs += k * ach * b.sin[i];
-            om_shc += om * ash * b.cos[i];
-            k_shc += k * ash * b.cos[i];
-        }
+        let [chc, shs, om_chs, k_chs, om_shc, k_shc] = b.field(s);
         let (u, w) = (sig * chc, shs);
         let (u_t, u_x, u_s) = (sig * om_chs, -k_chs, sig * k_shc);
         let (w_t, w_x, w_s) = (-om_shc, sig * k_shc, k_chs);
@@ -400,18 +337,17 @@ impl IrregularSea {
     /// `x`, time `t`: `p/ρg = a cosh(ks)/cosh(kd) cos ψ`, Wheeler-stretched
     /// with the elevation at `x` (docs/model.md, "Wave loads on the hull").
     pub fn pressure_harmonics(&self, x: f64, t: f64, mut f: impl FnMut(&PressureHarmonic)) {
-        self.with_phases(x, t, |b| {
-            let (eta, _, _) = self.surface_from(t, b);
-            let d = self.depth;
+        self.at_point(x, t, |b, p| {
+            let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
             let stretch = d / (d + eta).max(1e-9 * d);
-            let (r, _) = ramp(t, self.ramp_time);
+            let (sin, cos) = b.phases();
             for (i, c) in self.components.iter().enumerate() {
                 f(&PressureHarmonic {
                     head: r * c.amplitude,
                     kappa: self.direction * c.k,
-                    sin: b.sin[i],
-                    cos: b.cos[i],
-                    profile: Profile::cosh_ratio(c.k, d, stretch),
+                    sin: sin[i],
+                    cos: cos[i],
+                    profile: Profile::cosh_ratio_normed(c.k, d, stretch, c.cosh_norm),
                 });
             }
         })
@@ -466,7 +402,139 @@ impl IrregularSea {
 
 #[cfg(test)]
 mod tests {
-    use super::{IrregularSea, Spectrum};
+    use super::super::sea_cells::cell_width;
+    use super::{Component, IrregularSea, Spectrum, WaveField};
+
+    /// The elevation and the Wheeler-stretched field at `(x, z, t)` summed
+    /// directly, component by component, with the library's sin, cos, cosh
+    /// and sinh (no ramp).
+    fn direct(sea: &IrregularSea, x: f64, z: f64, t: f64) -> (f64, WaveField) {
+        let (d, sig) = (sea.depth, sea.direction);
+        let psi = |c: &Component| c.along * x - c.omega * t + c.phase;
+        let sum = |f: &dyn Fn(&Component) -> f64| sea.components.iter().map(f).sum::<f64>();
+        let eta = sum(&|c| c.amplitude * psi(c).cos());
+        let eta_t = sum(&|c| c.amplitude * c.omega * psi(c).sin());
+        let eta_x = sum(&|c| -c.amplitude * c.along * psi(c).sin());
+        let s = z * d / (d + eta);
+        let (s_z, s_t, s_x) = (
+            d / (d + eta),
+            -s * eta_t / (d + eta),
+            -s * eta_x / (d + eta),
+        );
+        let ch = |c: &Component| c.velocity * (c.k * s).cosh() / (c.k * d).sinh();
+        let sh = |c: &Component| c.velocity * (c.k * s).sinh() / (c.k * d).sinh();
+        let u = sig * sum(&|c| ch(c) * psi(c).cos());
+        let w = sum(&|c| sh(c) * psi(c).sin());
+        let (u_t, u_x) = (
+            sig * sum(&|c| c.omega * ch(c) * psi(c).sin()),
+            -sum(&|c| c.k * ch(c) * psi(c).sin()),
+        );
+        let u_s = sig * sum(&|c| c.k * sh(c) * psi(c).cos());
+        let w_t = -sum(&|c| c.omega * sh(c) * psi(c).cos());
+        let (w_x, w_s) = (u_s, -u_x);
+        let field = WaveField {
+            u,
+            w,
+            du_dt: u_t + u_s * s_t,
+            du_dx: u_x + u_s * s_x,
+            du_dz: u_s * s_z,
+            dw_dt: w_t + w_s * s_t,
+            dw_dx: w_x + w_s * s_x,
+            dw_dz: w_s * s_z,
+        };
+        (eta, field)
+    }
+
+    fn seas() -> Vec<IrregularSea> {
+        [(7, 1.0, 3), (64, -1.0, 1), (64, 1.0, 9), (500, 1.0, 5)]
+            .map(|(n, direction, seed)| {
+                IrregularSea::new(
+                    Spectrum::Jonswap { gamma: 3.3 },
+                    3.0,
+                    9.0,
+                    50.0,
+                    9.81,
+                    direction,
+                    seed,
+                    n,
+                )
+            })
+            .into()
+    }
+
+    /// Points on cell centres and edges, far along x, late in time, at the
+    /// seabed, for a sea whose cells are `width` wide.
+    fn points(width: f64) -> [(f64, f64, f64); 6] {
+        [
+            (0.0, 10.0, 3.0),
+            (0.5 * width, 25.0, 3.0),
+            (-0.5 * width, 25.0 + 0.5 * width, 3.0),
+            (37.3, 47.0, 12.25),
+            (1.0e4 + 0.3, 30.0, 9.0e4),
+            (5.0, 0.0, 0.5),
+        ]
+    }
+
+    /// The sums from the memo of cells agree with the direct sums to
+    /// round-off, for seas of 7 components (not whole blocks of four), of
+    /// 64 in both directions, and of 500 (the limit).
+    #[test]
+    fn the_memo_of_cells_gives_the_direct_sums() {
+        for sea in seas() {
+            let width = cell_width(sea.components.iter().map(|c| c.k).fold(0.0, f64::max));
+            for (x, z, t) in points(width) {
+                let (eta, want) = direct(&sea, x, z, t);
+                let got = sea.wet_field(x, z, t).expect("below the surface");
+                let at = format!("at ({x}, {z}, {t}), {} components", sea.components.len());
+                // The direct phases round at the scale of |σk x| + |ω t|.
+                let phase = |c: &Component| (c.along * x).abs() + (c.omega * t).abs();
+                let tol = 1e-13 + 1e-15 * sea.components.iter().map(phase).fold(0.0, f64::max);
+                assert!(
+                    (sea.elevation(x, t) - eta).abs() <= tol,
+                    "η {at}: {} vs {eta}, tol {tol}",
+                    sea.elevation(x, t)
+                );
+                let pairs = [
+                    (got.u, want.u),
+                    (got.w, want.w),
+                    (got.du_dt, want.du_dt),
+                    (got.du_dx, want.du_dx),
+                    (got.du_dz, want.du_dz),
+                    (got.dw_dt, want.dw_dt),
+                    (got.dw_dx, want.dw_dx),
+                    (got.dw_dz, want.dw_dz),
+                ];
+                for (i, (got, want)) in pairs.into_iter().enumerate() {
+                    assert!(
+                        (got - want).abs() <= 1e-12 * (1.0 + want.abs()),
+                        "term {i} {at}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The memo is a cache, not a state: the same points asked in another
+    /// order, with other seas' points between, give the same bits.
+    #[test]
+    fn the_field_does_not_depend_on_the_order_of_the_calls() {
+        let seas = seas();
+        let width = cell_width(seas[1].components.iter().map(|c| c.k).fold(0.0, f64::max));
+        let pts = points(width);
+        let first: Vec<_> = pts
+            .iter()
+            .map(|&(x, z, t)| seas[1].clamped_field(x, z, t))
+            .collect();
+        for (i, &(x, z, t)) in pts.iter().enumerate().rev() {
+            let _ = seas[0].clamped_field(x + 0.1, z, t);
+            let _ = seas[1].clamped_velocity(x + 3.0, z, t + 1.0);
+            assert_eq!(
+                seas[1].clamped_field(x, z, t),
+                first[i],
+                "at ({x}, {z}, {t})"
+            );
+        }
+    }
 
     /// The velocity alone is the full field's velocity, to the bit, under
     /// the surface, above it (clamped) and near the seabed.
