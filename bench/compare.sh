@@ -24,14 +24,13 @@ sea["solver"]["duration"] = 30.0
 regular = json.loads(json.dumps(sea))
 regular["waves"].update(kind="stokes2", height=sea["waves"]["significant_height"], period=sea["waves"]["peak_period"])
 def per_rhs(s):
-    runs = []
-    for _ in range(5):
-        out = subprocess.run([ml, "run", "-", "--summary", "--quiet"], input=json.dumps(s), capture_output=True, text=True, check=True)
-        r = json.loads(out.stdout)
-        runs.append(1e6 * r["wall_seconds"] / r["rhs_evaluations"])
-    return sorted(runs)[2]
-a, b = per_rhs(sea), per_rhs(regular)
-print(f"µs per right-hand side (median of 5, 30 s simulated): irregular {a:.2f}, regular (Stokes, H = Hs, T = Tp) {b:.2f}: {a / b:.1f}x")
+    out = subprocess.run([ml, "run", "-", "--summary", "--quiet"], input=json.dumps(s), capture_output=True, text=True, check=True)
+    r = json.loads(out.stdout)
+    return 1e6 * r["wall_seconds"] / r["rhs_evaluations"]
+# Interleaved, so that the machine's load falls on both alike.
+rounds = [(per_rhs(sea), per_rhs(regular)) for _ in range(5)]
+a, b = (sorted(x)[2] for x in zip(*rounds))
+print(f"µs per right-hand side (median of 5 interleaved rounds, 30 s simulated): irregular {a:.2f}, regular (Stokes, H = Hs, T = Tp) {b:.2f}: {a / b:.1f}x")
 PY
 echo
 echo "==> Moorlab's cost against the size of the mooring (default integrator, Dormand-Prince 1e-6, Rosenbrock-W 1e-4)"

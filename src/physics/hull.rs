@@ -21,8 +21,6 @@
 
 use nalgebra::Vector2;
 
-use super::harmonics::exp_in_place;
-
 /// Gauss–Legendre rules on [−1, 1], as (node, weight) pairs.
 pub const GAUSS_LEGENDRE_3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
@@ -124,14 +122,7 @@ impl Profile {
             at_start: c,
             at_end: c,
         };
-        // The terms' exponentials at both ends, together; the exponents
-        // are at most 0 in the water, and held below the overflow above.
-        let mut e: [f64; 4] = std::array::from_fn(|i| {
-            let t = &self.terms[i / 2];
-            (t.rate * ([s1, s2][i % 2] - t.origin)).min(700.0)
-        });
-        exp_in_place(&mut e);
-        for (t, e) in self.terms.iter().zip(e.chunks_exact(2)) {
+        for t in &self.terms {
             let lam = t.rate;
             if t.coefficient == 0.0 || lam == 0.0 {
                 span.zeroth += t.coefficient * (z2 - z1);
@@ -140,7 +131,8 @@ impl Profile {
                 span.at_end += t.coefficient;
                 continue;
             }
-            let (e1, e2) = (e[0], e[1]);
+            let e = |s: f64| (lam * (s - t.origin)).exp();
+            let (e1, e2) = (e(s1), e(s2));
             span.zeroth += t.coefficient * (e2 - e1) / (lam * sigma);
             let antiderivative = |s: f64, es: f64| es * ((s - sg) / lam - 1.0 / (lam * lam));
             span.first +=
