@@ -104,12 +104,6 @@ impl Profile {
                 .sum::<f64>()
     }
 
-    /// `∫ D dz` and `∫ (z − zg) D dz` over `[z1, z2]`, closed forms.
-    pub fn integrals(&self, z1: f64, z2: f64, zg: f64) -> (f64, f64) {
-        let d = self.over(z1, z2, zg);
-        (d.zeroth, d.first)
-    }
-
     /// `∫ D dz` and `∫ (z − zg) D dz` over `[z1, z2]` in closed form, and
     /// `D` at both ends, from the same exponentials.
     pub fn over(&self, z1: f64, z2: f64, zg: f64) -> Span {
@@ -331,9 +325,8 @@ mod tests {
         ] {
             let p = Profile::cosh_ratio(k, d, stretch).scaled(1.7, 0.3);
             let (z1, z2, zg) = (d - 6.0, d + 0.8, d - 2.0);
-            let (i0, i1) = p.integrals(z1, z2, zg);
             let span = p.over(z1, z2, zg);
-            assert_eq!((span.zeroth, span.first), (i0, i1));
+            let (i0, i1) = (span.zeroth, span.first);
             for (got, z) in [(span.at_start, z1), (span.at_end, z2)] {
                 assert!((got - p.at(z)).abs() <= 1e-15 * p.at(z).abs(), "D({z})");
             }

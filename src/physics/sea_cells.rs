@@ -339,32 +339,36 @@ impl Memo {
     /// At the last point, height `s`: the velocity's sums `Σ ch cos ψ`,
     /// `Σ sh sin ψ` with the profiles `ch`, `sh` at `s`.
     pub fn velocity(&mut self, s: f64) -> [f64; 2] {
-        let (at_centre, ds) = profiles(
-            &mut self.depth_cells,
-            &self.harmonics,
-            self.depth,
-            self.width,
-            s,
-        );
-        let buf = (&mut self.ch[..], &mut self.sh[..]);
-        velocity_sums(at_centre, &self.weights, ds, (&self.sin, &self.cos), buf)
+        self.sums_at(s, velocity_sums)
     }
 
     /// At the last point, height `s`: the velocity's two sums and its
     /// rates' four, `Σ ω ch sin ψ`, `Σ k ch sin ψ`, `Σ ω sh cos ψ`,
     /// `Σ k sh cos ψ`.
     pub fn field(&mut self, s: f64) -> [f64; 6] {
-        let (at_centre, ds) = profiles(
-            &mut self.depth_cells,
-            &self.harmonics,
-            self.depth,
-            self.width,
-            s,
-        );
+        self.sums_at(s, field_sums)
+    }
+
+    /// The sums `kernel` makes at the last point, height `s`, from the
+    /// profiles at its cell's centre.
+    fn sums_at<const N: usize>(&mut self, s: f64, kernel: SumsKernel<N>) -> [f64; N] {
+        let (h, d, width) = (&self.harmonics, self.depth, self.width);
+        let (at_centre, ds) = profiles(&mut self.depth_cells, h, d, width, s);
         let buf = (&mut self.ch[..], &mut self.sh[..]);
-        field_sums(at_centre, &self.weights, ds, (&self.sin, &self.cos), buf)
+        kernel(at_centre, &self.weights, ds, (&self.sin, &self.cos), buf)
     }
 }
+
+/// [`velocity_sums`] or [`field_sums`]: the profiles at a cell's centre,
+/// the weights, the offset from the centre, the phases, room for the
+/// profiles at the point.
+type SumsKernel<const N: usize> = fn(
+    (&[Block], &[Block]),
+    &Weights,
+    f64,
+    (&[Block], &[Block]),
+    (&mut [f64], &mut [f64]),
+) -> [f64; N];
 
 /// The velocity profiles `aω cosh(ks)/sinh(kd)`, `aω sinh(ks)/sinh(kd)`
 /// of the components `h` in depth `d` at the centre of the cell of height
