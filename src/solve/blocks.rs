@@ -270,6 +270,31 @@ impl BlockMatrix {
         }
     }
 
+    /// `self ← Σ w X` over the weighted `terms` (same structure), in one pass.
+    pub fn assign_sum<const N: usize>(&mut self, terms: [(f64, &BlockMatrix); N]) {
+        self.body = terms
+            .iter()
+            .fold(Matrix3::zeros(), |s, (w, x)| s + x.body * *w);
+        for (a, lb) in self.lines.iter_mut().enumerate() {
+            let sum = |pick: fn(&LineBlocks) -> &[Matrix2<f64>], k: usize| {
+                terms
+                    .iter()
+                    .fold(Matrix2::zeros(), |s, (w, x)| s + pick(&x.lines[a])[k] * *w)
+            };
+            for k in 0..lb.diag.len() {
+                lb.diag[k] = sum(|l| &l.diag, k);
+                lb.lower[k] = sum(|l| &l.lower, k);
+                lb.upper[k] = sum(|l| &l.upper, k);
+            }
+            lb.from_body = terms
+                .iter()
+                .fold(SMatrix::zeros(), |s, (w, x)| s + x.lines[a].from_body * *w);
+            lb.to_body = terms
+                .iter()
+                .fold(SMatrix::zeros(), |s, (w, x)| s + x.lines[a].to_body * *w);
+        }
+    }
+
     /// Adds `d[i]` to each diagonal entry.
     pub fn add_diagonal(&mut self, d: &[f64]) {
         for (i, di) in d.iter().take(3).enumerate() {
@@ -335,6 +360,25 @@ impl BlockMatrix {
         out[0] = ob.x;
         out[1] = ob.y;
         out[2] = ob.z;
+    }
+
+    /// `out = self · x` for a block-diagonal `self` (a mass matrix): the
+    /// body's block and each mass's own, the couplings taken as zero.
+    pub fn mul_block_diagonal(&self, x: &[f64], out: &mut [f64]) {
+        let body = self.body * Vector3::new(x[0], x[1], x[2]);
+        out[..3].copy_from_slice(body.as_slice());
+        for (lb, &off) in self.lines.iter().zip(&self.offsets) {
+            let (x, out) = (&x[off..off + 2 * lb.diag.len()], &mut out[off..]);
+            for ((block, xk), ok) in lb
+                .diag
+                .iter()
+                .zip(x.chunks_exact(2))
+                .zip(out.chunks_exact_mut(2))
+            {
+                let y = block * Vector2::new(xk[0], xk[1]);
+                ok.copy_from_slice(y.as_slice());
+            }
+        }
     }
 
     /// Solves `self · x = rhs`. With `hold_body` the body's unknowns are

@@ -12,9 +12,17 @@
 //! y' = y + Σ b_i k_i,   error = Σ (b_i − b̂_i) k_i
 //! ```
 //!
-//! For `q̇ = u, M u̇ = F(q, u)` with `J = [[0, I], [M⁻¹K, M⁻¹C]]`,
-//! `K = ∂F/∂q`, `C = ∂F/∂u`, a stage `(I − γhJ)[a; b] = [r1; r2]` reduces to
-//! `(M − γh C − γ²h² K) b = M r2 + γh K r1`, `a = r1 + γh b`: one
+//! The stages are taken in the transformed variables `u_i = Σ_j γ_ij k_j`
+//! (Hairer and Wanner, IV.7.25), which need no product with J:
+//!
+//! ```text
+//! (I/(γh) − J) u_i = f(t + α_i h, y + Σ_j a_ij u_j) + Σ_j (c_ij/h) u_j + γ_i h ∂f/∂t
+//! ```
+//!
+//! with `a = α Γ⁻¹`, `c = diag(1/γ) − Γ⁻¹`, and `y' = y + Σ m_i u_i`,
+//! `m = b Γ⁻¹`. For `q̇ = u, M u̇ = F(q, u)` with `J = [[0, I], [M⁻¹K, M⁻¹C]]`,
+//! `K = ∂F/∂q`, `C = ∂F/∂u`, a stage `(I/(γh) − J)[a; b] = [r1; r2]` reduces
+//! to `(M − γh C − γ²h² K) b = γh (M r2 + γh K r1)`, `a = γh (r1 + b)`: one
 //! [`BlockMatrix`] solve in O(masses). K and C are built by coloured finite
 //! differences and kept for several steps (the W-property makes that safe);
 //! they are rebuilt every few steps, after rejected steps, and whenever a
@@ -27,7 +35,7 @@
 //! explicit time dependence (prescribed motions, waves) enters through
 //! ∂f/∂t, by a forward difference.
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Matrix4, RowVector4};
 
 use super::blocks::{BlockFactors, BlockMatrix};
 use super::controller::StepController;
@@ -70,6 +78,48 @@ const B_HAT: [f64; 4] = [
     0.5,
     2.179_332_607_542_295e-1,
 ];
+
+/// The tableau in the transformed variables `u = Γ k` (Hairer and Wanner,
+/// IV.7.25): stage weights `a = α Γ⁻¹`, `c = diag(1/γ) − Γ⁻¹`, solution
+/// weights `m = b Γ⁻¹` and error weights `(b − b̂) Γ⁻¹`, with each stage's
+/// time `Σ_j α_ij` and `γ_i = γ + Σ_j γ_ij`.
+struct Transformed {
+    a: [[f64; 4]; 4],
+    c: [[f64; 4]; 4],
+    m: [f64; 4],
+    e: [f64; 4],
+    time: [f64; 4],
+    gamma: [f64; 4],
+}
+
+impl Transformed {
+    fn new() -> Self {
+        let pad = |row: &[f64; 3]| [row[0], row[1], row[2], 0.0];
+        let alpha = Matrix4::from_fn(|i, j| pad(&ALPHA[i])[j]);
+        let big_gamma = Matrix4::from_fn(|i, j| if i == j { GAMMA } else { pad(&GAMMA_OFF[i])[j] });
+        let inv = big_gamma
+            .try_inverse()
+            .expect("Γ is triangular with γ ≠ 0 on its diagonal");
+        let a = alpha * inv;
+        let c = Matrix4::from_diagonal_element(1.0 / GAMMA) - inv;
+        let weights = |w: [f64; 4]| -> [f64; 4] {
+            let row = RowVector4::from(w) * inv;
+            std::array::from_fn(|j| row[j])
+        };
+        Transformed {
+            a: std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)])),
+            // Strictly lower: the diagonal of c multiplies no earlier stage.
+            c: std::array::from_fn(|i| {
+                std::array::from_fn(|j| if j < i { c[(i, j)] } else { 0.0 })
+            }),
+            m: weights(B),
+            e: weights(std::array::from_fn(|i| B[i] - B_HAT[i])),
+            time: std::array::from_fn(|i| ALPHA[i].iter().sum()),
+            gamma: std::array::from_fn(|i| GAMMA + GAMMA_OFF[i].iter().sum::<f64>()),
+        }
+    }
+}
+
 /// Accepted steps between finite-difference rebuilds (the springs are analytic every step).
 const REFRESH: usize = 50;
 
@@ -90,20 +140,17 @@ pub struct RosenbrockW {
     stiffness: Option<BlockMatrix>,
     damping: Option<BlockMatrix>,
     mass: Option<BlockMatrix>,
-    /// M⁻¹, block by block (M is block diagonal).
-    mass_inverse: Option<BlockMatrix>,
     stage: Option<BlockMatrix>,
+    tableau: Transformed,
     since_jacobian: usize,
     topology: usize,
     rejected_in_a_row: usize,
     /// Jacobian rebuilds so far.
     pub jacobians: u64,
-    /// Stage increments k_i, stage state and slope, Σ γ_ij k_j and J·that, ∂f/∂t.
-    k: [Vec<f64>; 4],
+    /// Stage unknowns u_i, stage state and slope, ∂f/∂t.
+    u: [Vec<f64>; 4],
     ystage: Vec<f64>,
     fstage: Vec<f64>,
-    g: Vec<f64>,
-    jg: Vec<f64>,
     ft: Vec<f64>,
     f0: Vec<f64>,
     ynew: Vec<f64>,
@@ -187,17 +234,15 @@ impl RosenbrockW {
             stiffness: None,
             damping: None,
             mass: None,
-            mass_inverse: None,
             stage: None,
+            tableau: Transformed::new(),
             since_jacobian: usize::MAX,
             topology: usize::MAX,
             rejected_in_a_row: 0,
             jacobians: 0,
-            k: std::array::from_fn(|_| v()),
+            u: std::array::from_fn(|_| v()),
             ystage: v(),
             fstage: v(),
-            g: v(),
-            jg: v(),
             ft: v(),
             f0: v(),
             ynew: v(),
@@ -280,7 +325,6 @@ impl RosenbrockW {
         c.combine(1.0, &sc, -1.0);
         self.stiffness.get_or_insert_with(|| k.clone());
         self.damping.get_or_insert_with(|| c.clone());
-        self.mass_inverse.get_or_insert_with(|| mass.clone());
         self.stage.get_or_insert_with(|| mass.clone());
         self.rest_k = Some(k);
         self.rest_c = Some(c);
@@ -297,92 +341,100 @@ impl RosenbrockW {
         let (sk, sc) = (self.spring_k.as_mut()?, self.spring_c.as_mut()?);
         sk.fill_spring_jacobian(sc, sys, t, x);
         let (k, c) = (self.stiffness.as_mut()?, self.damping.as_mut()?);
-        k.copy_from(self.rest_k.as_ref()?);
-        k.combine(1.0, sk, 1.0);
-        c.copy_from(self.rest_c.as_ref()?);
-        c.combine(1.0, sc, 1.0);
-        let (mass, inverse) = (self.mass.as_mut()?, self.mass_inverse.as_mut()?);
-        for (i, (lb, ib)) in mass
-            .lines
-            .iter_mut()
-            .zip(inverse.lines.iter_mut())
-            .enumerate()
-        {
+        k.assign_sum([(1.0, self.rest_k.as_ref()?), (1.0, sk)]);
+        c.assign_sum([(1.0, self.rest_c.as_ref()?), (1.0, sc)]);
+        let mass = self.mass.as_mut()?;
+        for (i, lb) in mass.lines.iter_mut().enumerate() {
             lb.diag.copy_from_slice(&sys.line_loads(i).mass);
-            for (b, inv) in lb.diag.iter().zip(ib.diag.iter_mut()) {
-                *inv = b.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
-            }
         }
         if sys.body_is_prescribed() {
             // The body's motion is given: its rows and columns drop out.
             k.decouple_body(Matrix3::zeros());
             c.decouple_body(Matrix3::zeros());
             mass.decouple_body(Matrix3::identity());
-            inverse.decouple_body(Matrix3::identity());
-        } else {
-            inverse.body = mass.body.try_inverse().unwrap_or_else(Matrix3::identity);
         }
         Some(())
     }
 
-    /// Solves (I − γhJ) [a; b] = [r1; r2] for `r = [r1; r2]`, into `out`.
+    /// Solves (I/(γh) − J) [a; b] = [r1; r2] for `r = [r1; r2]`, into `out`.
     fn stage_solve(&mut self, h: f64, r: &[f64], out: &mut [f64], prescribed: bool) -> Option<()> {
         let m = r.len() / 2;
+        let gh = GAMMA * h;
         let (r1, r2) = r.split_at(m);
         let (k, mass, a) = (
             self.stiffness.as_ref()?,
             self.mass.as_ref()?,
             self.stage.as_ref()?,
         );
-        // rhs = M r2 + γh K r1
-        mass.mul(r2, &mut self.rhs[..m]);
+        // rhs = γh (M r2 + γh K r1)
+        mass.mul_block_diagonal(r2, &mut self.rhs[..m]);
         k.mul(r1, &mut self.tmp[..m]);
-        for i in 0..m {
-            self.rhs[i] += GAMMA * h * self.tmp[i];
+        for (rhs, kr) in self.rhs[..m].iter_mut().zip(&self.tmp[..m]) {
+            *rhs = gh * (*rhs + gh * kr);
         }
         if prescribed {
-            self.rhs[..3].copy_from_slice(&r2[..3]);
+            // A given motion: the body's rows of J are zero, and A's body block is I.
+            for (rhs, r2) in self.rhs[..3].iter_mut().zip(&r2[..3]) {
+                *rhs = gh * r2;
+            }
         }
         // A was factored by the step.
         a.solve_factored(&mut self.factors, &self.rhs[..m], &mut self.sol[..m])?;
         let (oa, ob) = out.split_at_mut(m);
         ob.copy_from_slice(&self.sol[..m]);
-        for i in 0..m {
-            oa[i] = r1[i] + GAMMA * h * ob[i];
+        for ((oa, r1), b) in oa.iter_mut().zip(r1).zip(ob.iter()) {
+            *oa = gh * (r1 + b);
         }
         if prescribed {
-            // A given motion: the body's rows of J are zero.
-            oa[..3].copy_from_slice(&r1[..3]);
+            for (oa, r1) in oa[..3].iter_mut().zip(&r1[..3]) {
+                *oa = gh * r1;
+            }
         }
         Some(())
     }
 }
 
 impl RosenbrockW {
-    /// `self.jg = J · self.g`: `[g_u; M⁻¹(K g_q + C g_u)]`.
-    fn jacobian_times_g(&mut self, prescribed: bool) -> Option<()> {
-        let m = self.g.len() / 2;
-        let (k, c, inverse) = (
-            self.stiffness.as_ref()?,
-            self.damping.as_ref()?,
-            self.mass_inverse.as_ref()?,
-        );
-        k.mul(&self.g[..m], &mut self.rhs[..m]);
-        c.mul(&self.g[m..], &mut self.tmp[..m]);
-        for i in 0..m {
-            self.rhs[i] += self.tmp[i];
+    /// Stage `i` of a step of `h` from `(t, x)`, with `self.f0 = f(t, x)`,
+    /// `self.ft = ∂f/∂t` and A factored: `self.u[i]`.
+    fn stage(
+        &mut self,
+        sys: &mut System,
+        t: f64,
+        x: &[f64],
+        h: f64,
+        i: usize,
+        prescribed: bool,
+    ) -> Option<()> {
+        let (a, c) = (self.tableau.a[i], self.tableau.c[i]);
+        if i == 0 {
+            self.fstage.copy_from_slice(&self.f0);
+        } else {
+            self.ystage.copy_from_slice(x);
+            for (&a, uj) in a.iter().zip(&self.u[..i]) {
+                for (y, uj) in self.ystage.iter_mut().zip(uj) {
+                    *y += a * uj;
+                }
+            }
+            let time = t + self.tableau.time[i] * h;
+            sys.derivatives(time, &self.ystage, &mut self.fstage);
         }
-        inverse.mul(&self.rhs[..m], &mut self.sol[..m]);
-        let (jq, ju) = self.jg.split_at_mut(m);
-        jq.copy_from_slice(&self.g[m..]);
-        ju.copy_from_slice(&self.sol[..m]);
-        if prescribed {
-            jq[..3]
-                .iter_mut()
-                .chain(ju[..3].iter_mut())
-                .for_each(|v| *v = 0.0);
+        // r = f_i + Σ_j (c_ij/h) u_j + γ_i h f_t
+        let gamma_h = self.tableau.gamma[i] * h;
+        for (f, ft) in self.fstage.iter_mut().zip(&self.ft) {
+            *f += gamma_h * ft;
         }
-        Some(())
+        for (&c, uj) in c.iter().zip(&self.u[..i]) {
+            for (f, uj) in self.fstage.iter_mut().zip(uj) {
+                *f += c / h * uj;
+            }
+        }
+        let rhs = std::mem::take(&mut self.fstage);
+        let mut ui = std::mem::take(&mut self.u[i]);
+        let solved = self.stage_solve(h, &rhs, &mut ui, prescribed);
+        self.fstage = rhs;
+        self.u[i] = ui;
+        solved
     }
 }
 
@@ -427,9 +479,7 @@ impl Integrator<System> for RosenbrockW {
                     self.stiffness.as_ref().expect("built"),
                 );
                 let a = self.stage.as_mut().expect("built");
-                a.copy_from(mass);
-                a.combine(1.0, c, -GAMMA * h);
-                a.combine(1.0, k, -GAMMA * GAMMA * h * h);
+                a.assign_sum([(1.0, mass), (-GAMMA * h, c), (-GAMMA * GAMMA * h * h, k)]);
             }
             let mut ok = self
                 .stage
@@ -440,56 +490,17 @@ impl Integrator<System> for RosenbrockW {
                 if !ok {
                     break;
                 }
-                // Stage state and slope.
-                if i == 0 {
-                    self.fstage.copy_from_slice(&self.f0);
-                } else {
-                    let c: f64 = ALPHA[i].iter().sum();
-                    self.ystage.copy_from_slice(x);
-                    for (&a, kj) in ALPHA[i].iter().zip(&self.k[..i]) {
-                        if a != 0.0 {
-                            for (y, kj) in self.ystage.iter_mut().zip(kj) {
-                                *y += a * kj;
-                            }
-                        }
-                    }
-                    sys.derivatives(*t + c * h, &self.ystage, &mut self.fstage);
-                }
-                // rhs = h f_i + hJ Σ γ_ij k_j + γ_i h² f_t, γ_i = γ + Σ_j γ_ij.
-                let gamma_i = GAMMA + GAMMA_OFF[i].iter().sum::<f64>();
-                self.g.iter_mut().for_each(|v| *v = 0.0);
-                for (&go, kj) in GAMMA_OFF[i].iter().zip(&self.k[..i]) {
-                    for (g, kj) in self.g.iter_mut().zip(kj) {
-                        *g += go * kj;
-                    }
-                }
-                if i > 0 && self.jacobian_times_g(prescribed).is_none() {
-                    ok = false;
-                    break;
-                }
-                let jg_weight = if i > 0 { h } else { 0.0 };
-                for ((f, ft), jg) in self.fstage.iter_mut().zip(&self.ft).zip(&self.jg) {
-                    *f = h * *f + gamma_i * h * h * ft + jg_weight * jg;
-                }
-                let rhs = std::mem::take(&mut self.fstage);
-                let mut ki = std::mem::take(&mut self.k[i]);
-                let solved = self.stage_solve(h, &rhs, &mut ki, prescribed);
-                self.fstage = rhs;
-                self.k[i] = ki;
-                if solved.is_none() {
-                    ok = false;
-                    break;
-                }
+                ok = self.stage(sys, *t, x, h, i, prescribed).is_some();
             }
             let mut err = f64::INFINITY;
             if ok {
+                let tab = &self.tableau;
                 let mut sum = 0.0;
                 for (v, &xv) in x.iter().enumerate() {
-                    let mut dy = 0.0;
-                    let mut e = 0.0;
-                    for ((b, b_hat), k) in B.iter().zip(&B_HAT).zip(&self.k) {
-                        dy += b * k[v];
-                        e += (b - b_hat) * k[v];
+                    let (mut dy, mut e) = (0.0, 0.0);
+                    for ((m, w), u) in tab.m.iter().zip(&tab.e).zip(&self.u) {
+                        dy += m * u[v];
+                        e += w * u[v];
                     }
                     let ynew = xv + dy;
                     let sc = self.atol + self.rtol * xv.abs().max(ynew.abs());
@@ -537,5 +548,51 @@ impl Stepper for RosenbrockW {
 
     fn strides_outputs(&self) -> bool {
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One step of the transformed method on `y' = λy` from `y = 1`, with
+    /// the exact Jacobian: the stability function R(z), z = hλ, and the
+    /// embedded solution's.
+    fn stability(z: f64) -> (f64, f64) {
+        let tab = Transformed::new();
+        let h = 1.0;
+        let mut u = [0.0; 4];
+        for i in 0..4 {
+            let y: f64 = 1.0 + (0..i).map(|j| tab.a[i][j] * u[j]).sum::<f64>();
+            let r = z * y + (0..i).map(|j| tab.c[i][j] / h * u[j]).sum::<f64>();
+            u[i] = r / (1.0 / (GAMMA * h) - z);
+        }
+        let y1 = 1.0 + (0..4).map(|i| tab.m[i] * u[i]).sum::<f64>();
+        let embedded = y1 - (0..4).map(|i| tab.e[i] * u[i]).sum::<f64>();
+        (y1, embedded)
+    }
+
+    #[test]
+    fn the_transformed_tableau_is_third_order_with_a_second_order_estimate() {
+        // Halving z divides the error by 2^(p+1): 16 for p = 3, 8 for p = 2.
+        let err = |z: f64| {
+            let (r, embedded) = stability(z);
+            ((r - z.exp()).abs(), (embedded - z.exp()).abs())
+        };
+        let (big, small) = (err(0.02), err(0.01));
+        let (ratio, embedded_ratio) = (big.0 / small.0, big.1 / small.1);
+        assert!((ratio - 16.0).abs() < 0.5, "ratio {ratio}");
+        assert!((embedded_ratio - 8.0).abs() < 0.5, "ratio {embedded_ratio}");
+    }
+
+    #[test]
+    fn the_transformed_tableau_is_l_stable() {
+        for z in [-1e2, -1e4, -1e8] {
+            let (r, _) = stability(z);
+            assert!(r.abs() < 20.0 / z.abs(), "R({z}) = {r}");
+        }
+        for z in [-0.1, -1.0, -10.0] {
+            assert!(stability(z).0.abs() < 1.0);
+        }
     }
 }
