@@ -24,6 +24,17 @@ pub struct LineBlocks {
     pub to_body: SMatrix<f64, 3, 2>,
 }
 
+impl LineBlocks {
+    /// The diagonal (0), lower (1) or upper (2) blocks.
+    fn band(&self, which: usize) -> &[Matrix2<f64>] {
+        match which {
+            0 => &self.diag,
+            1 => &self.lower,
+            _ => &self.upper,
+        }
+    }
+}
+
 /// A [`BlockMatrix`] factored for many right-hand sides: per line, block
 /// elimination along the band `T` (the inverted pivots and `T⁻¹`'s upper
 /// factors) and `Z = T⁻¹ C`, the line's response to the body; then the
@@ -240,51 +251,22 @@ impl BlockMatrix {
         }
     }
 
-    /// `self ← other` (same structure), without allocating.
-    pub fn copy_from(&mut self, other: &BlockMatrix) {
-        self.body = other.body;
-        for (a, b) in self.lines.iter_mut().zip(&other.lines) {
-            a.diag.copy_from_slice(&b.diag);
-            a.lower.copy_from_slice(&b.lower);
-            a.upper.copy_from_slice(&b.upper);
-            a.from_body = b.from_body;
-            a.to_body = b.to_body;
-        }
-    }
-
-    /// `self ← α self + β other` (same structure).
-    pub fn combine(&mut self, alpha: f64, other: &BlockMatrix, beta: f64) {
-        self.body = self.body * alpha + other.body * beta;
-        for (a, b) in self.lines.iter_mut().zip(&other.lines) {
-            for (x, y) in a
-                .diag
-                .iter_mut()
-                .zip(&b.diag)
-                .chain(a.lower.iter_mut().zip(&b.lower))
-                .chain(a.upper.iter_mut().zip(&b.upper))
-            {
-                *x = *x * alpha + y * beta;
-            }
-            a.from_body = a.from_body * alpha + b.from_body * beta;
-            a.to_body = a.to_body * alpha + b.to_body * beta;
-        }
-    }
-
-    /// `self ← Σ w X` over the weighted `terms` (same structure), in one pass.
-    pub fn assign_sum<const N: usize>(&mut self, terms: [(f64, &BlockMatrix); N]) {
+    /// `self ← Σ w X` over the weighted `terms` (same structure), in one
+    /// pass and without allocating.
+    pub fn assign_sum(&mut self, terms: &[(f64, &BlockMatrix)]) {
         self.body = terms
             .iter()
             .fold(Matrix3::zeros(), |s, (w, x)| s + x.body * *w);
         for (a, lb) in self.lines.iter_mut().enumerate() {
-            let sum = |pick: fn(&LineBlocks) -> &[Matrix2<f64>], k: usize| {
-                terms
-                    .iter()
-                    .fold(Matrix2::zeros(), |s, (w, x)| s + pick(&x.lines[a])[k] * *w)
-            };
-            for k in 0..lb.diag.len() {
-                lb.diag[k] = sum(|l| &l.diag, k);
-                lb.lower[k] = sum(|l| &l.lower, k);
-                lb.upper[k] = sum(|l| &l.upper, k);
+            for (p, blocks) in [&mut lb.diag, &mut lb.lower, &mut lb.upper]
+                .into_iter()
+                .enumerate()
+            {
+                for (k, block) in blocks.iter_mut().enumerate() {
+                    *block = terms
+                        .iter()
+                        .fold(Matrix2::zeros(), |s, (w, x)| s + x.lines[a].band(p)[k] * *w);
+                }
             }
             lb.from_body = terms
                 .iter()
@@ -605,7 +587,7 @@ mod tests {
         sys.generalized_forces(0.0, &x, &mut vec![0.0; m]);
         let (mut a, mut c) = (BlockMatrix::zeros(&sys), BlockMatrix::zeros(&sys));
         a.fill_spring_jacobian(&mut c, &sys, 0.0, &x);
-        a.combine(-1.0, &c, 0.0);
+        a.assign_sum(&[(-1.0, &c)]);
         a.add_diagonal(&vec![1e6; m]);
         for hold_body in [false, true] {
             let mut f = BlockFactors::default();

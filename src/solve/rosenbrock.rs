@@ -35,7 +35,7 @@
 //! explicit time dependence (prescribed motions, waves) enters through
 //! ∂f/∂t, by a forward difference.
 
-use nalgebra::{Matrix3, Matrix4, RowVector4};
+use nalgebra::Matrix3;
 
 use super::blocks::{BlockFactors, BlockMatrix};
 use super::controller::StepController;
@@ -93,32 +93,65 @@ struct Transformed {
 }
 
 impl Transformed {
-    fn new() -> Self {
-        let pad = |row: &[f64; 3]| [row[0], row[1], row[2], 0.0];
-        let alpha = Matrix4::from_fn(|i, j| pad(&ALPHA[i])[j]);
-        let big_gamma = Matrix4::from_fn(|i, j| if i == j { GAMMA } else { pad(&GAMMA_OFF[i])[j] });
-        let inv = big_gamma
-            .try_inverse()
-            .expect("Γ is triangular with γ ≠ 0 on its diagonal");
-        let a = alpha * inv;
-        let c = Matrix4::from_diagonal_element(1.0 / GAMMA) - inv;
-        let weights = |w: [f64; 4]| -> [f64; 4] {
-            let row = RowVector4::from(w) * inv;
-            std::array::from_fn(|j| row[j])
-        };
-        Transformed {
-            a: std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)])),
-            // Strictly lower: the diagonal of c multiplies no earlier stage.
-            c: std::array::from_fn(|i| {
-                std::array::from_fn(|j| if j < i { c[(i, j)] } else { 0.0 })
-            }),
-            m: weights(B),
-            e: weights(std::array::from_fn(|i| B[i] - B_HAT[i])),
-            time: std::array::from_fn(|i| ALPHA[i].iter().sum()),
-            gamma: std::array::from_fn(|i| GAMMA + GAMMA_OFF[i].iter().sum::<f64>()),
+    /// Computed at compile time (hence the `while` loops).
+    const fn new() -> Self {
+        // Γ⁻¹ by forward substitution: Γ is lower triangular, γ on its diagonal.
+        let mut inv = [[0.0; 4]; 4];
+        let mut col = 0;
+        while col < 4 {
+            let mut i = col;
+            while i < 4 {
+                let mut sum = if i == col { 1.0 } else { 0.0 };
+                let mut j = col;
+                while j < i {
+                    sum -= GAMMA_OFF[i][j] * inv[j][col];
+                    j += 1;
+                }
+                inv[i][col] = sum / GAMMA;
+                i += 1;
+            }
+            col += 1;
         }
+        let mut tab = Transformed {
+            a: [[0.0; 4]; 4],
+            c: [[0.0; 4]; 4],
+            m: [0.0; 4],
+            e: [0.0; 4],
+            time: [0.0; 4],
+            gamma: [GAMMA; 4],
+        };
+        let mut i = 0;
+        while i < 4 {
+            let mut j = 0;
+            while j < 4 {
+                // a = α Γ⁻¹ (α is strictly lower, of three columns).
+                let mut l = 0;
+                while l < 3 {
+                    tab.a[i][j] += ALPHA[i][l] * inv[l][j];
+                    l += 1;
+                }
+                // c, strictly lower: its diagonal multiplies no earlier stage.
+                if j < i {
+                    tab.c[i][j] = -inv[i][j];
+                }
+                tab.m[j] += B[i] * inv[i][j];
+                tab.e[j] += (B[i] - B_HAT[i]) * inv[i][j];
+                j += 1;
+            }
+            let mut l = 0;
+            while l < 3 {
+                tab.time[i] += ALPHA[i][l];
+                tab.gamma[i] += GAMMA_OFF[i][l];
+                l += 1;
+            }
+            i += 1;
+        }
+        tab
     }
 }
+
+/// The transformed tableau.
+const TABLEAU: Transformed = Transformed::new();
 
 /// Accepted steps between finite-difference rebuilds (the springs are analytic every step).
 const REFRESH: usize = 50;
@@ -141,7 +174,6 @@ pub struct RosenbrockW {
     damping: Option<BlockMatrix>,
     mass: Option<BlockMatrix>,
     stage: Option<BlockMatrix>,
-    tableau: Transformed,
     since_jacobian: usize,
     topology: usize,
     rejected_in_a_row: usize,
@@ -235,7 +267,6 @@ impl RosenbrockW {
             damping: None,
             mass: None,
             stage: None,
-            tableau: Transformed::new(),
             since_jacobian: usize::MAX,
             topology: usize::MAX,
             rejected_in_a_row: 0,
@@ -321,8 +352,9 @@ impl RosenbrockW {
             .take()
             .unwrap_or_else(|| BlockMatrix::zeros(sys));
         sk.fill_spring_jacobian(&mut sc, sys, t, x);
-        k.combine(1.0, &sk, -1.0);
-        c.combine(1.0, &sc, -1.0);
+        let (rest_k, rest_c) = (k.clone(), c.clone());
+        k.assign_sum(&[(1.0, &rest_k), (-1.0, &sk)]);
+        c.assign_sum(&[(1.0, &rest_c), (-1.0, &sc)]);
         self.stiffness.get_or_insert_with(|| k.clone());
         self.damping.get_or_insert_with(|| c.clone());
         self.stage.get_or_insert_with(|| mass.clone());
@@ -341,8 +373,8 @@ impl RosenbrockW {
         let (sk, sc) = (self.spring_k.as_mut()?, self.spring_c.as_mut()?);
         sk.fill_spring_jacobian(sc, sys, t, x);
         let (k, c) = (self.stiffness.as_mut()?, self.damping.as_mut()?);
-        k.assign_sum([(1.0, self.rest_k.as_ref()?), (1.0, sk)]);
-        c.assign_sum([(1.0, self.rest_c.as_ref()?), (1.0, sc)]);
+        k.assign_sum(&[(1.0, self.rest_k.as_ref()?), (1.0, sk)]);
+        c.assign_sum(&[(1.0, self.rest_c.as_ref()?), (1.0, sc)]);
         let mass = self.mass.as_mut()?;
         for (i, lb) in mass.lines.iter_mut().enumerate() {
             lb.diag.copy_from_slice(&sys.line_loads(i).mass);
@@ -406,7 +438,7 @@ impl RosenbrockW {
         i: usize,
         prescribed: bool,
     ) -> Option<()> {
-        let (a, c) = (self.tableau.a[i], self.tableau.c[i]);
+        let (a, c) = (TABLEAU.a[i], TABLEAU.c[i]);
         if i == 0 {
             self.fstage.copy_from_slice(&self.f0);
         } else {
@@ -416,11 +448,11 @@ impl RosenbrockW {
                     *y += a * uj;
                 }
             }
-            let time = t + self.tableau.time[i] * h;
+            let time = t + TABLEAU.time[i] * h;
             sys.derivatives(time, &self.ystage, &mut self.fstage);
         }
         // r = f_i + Σ_j (c_ij/h) u_j + γ_i h f_t
-        let gamma_h = self.tableau.gamma[i] * h;
+        let gamma_h = TABLEAU.gamma[i] * h;
         for (f, ft) in self.fstage.iter_mut().zip(&self.ft) {
             *f += gamma_h * ft;
         }
@@ -479,7 +511,7 @@ impl Integrator<System> for RosenbrockW {
                     self.stiffness.as_ref().expect("built"),
                 );
                 let a = self.stage.as_mut().expect("built");
-                a.assign_sum([(1.0, mass), (-GAMMA * h, c), (-GAMMA * GAMMA * h * h, k)]);
+                a.assign_sum(&[(1.0, mass), (-GAMMA * h, c), (-GAMMA * GAMMA * h * h, k)]);
             }
             let mut ok = self
                 .stage
@@ -494,7 +526,7 @@ impl Integrator<System> for RosenbrockW {
             }
             let mut err = f64::INFINITY;
             if ok {
-                let tab = &self.tableau;
+                let tab = &TABLEAU;
                 let mut sum = 0.0;
                 for (v, &xv) in x.iter().enumerate() {
                     let (mut dy, mut e) = (0.0, 0.0);
@@ -559,7 +591,7 @@ mod tests {
     /// the exact Jacobian: the stability function R(z), z = hλ, and the
     /// embedded solution's.
     fn stability(z: f64) -> (f64, f64) {
-        let tab = Transformed::new();
+        let tab = TABLEAU;
         let h = 1.0;
         let mut u = [0.0; 4];
         for i in 0..4 {

@@ -209,8 +209,9 @@ impl Solver<'_> {
                 .zip(&stiffness)
                 .for_each(|(l, k)| l.seg_stiffness = *k);
         }
-        parts.total.copy_from(&parts.rest);
-        parts.total.combine(1.0, &parts.springs, 1.0);
+        parts
+            .total
+            .assign_sum(&[(1.0, &parts.rest), (1.0, &parts.springs)]);
     }
 
     /// Which lumped masses are in the seabed at `q`: the kink of the
@@ -227,7 +228,7 @@ impl Solver<'_> {
     /// the soft transverse ones.
     fn solve(&self, jac: &BlockMatrix, r: &[f64], mu: f64) -> Option<Vec<f64>> {
         let mut a = jac.clone();
-        a.combine(-1.0, jac, 0.0);
+        a.assign_sum(&[(-1.0, jac)]);
         let d: Vec<f64> = self.scale.iter().map(|s| mu * s).collect();
         a.add_diagonal(&d);
         let mut delta = vec![0.0; r.len()];
