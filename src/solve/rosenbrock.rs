@@ -169,9 +169,8 @@ pub struct RosenbrockW {
     rest_c: Option<BlockMatrix>,
     spring_k: Option<BlockMatrix>,
     spring_c: Option<BlockMatrix>,
-    /// K, C, the mass matrix M, and the stage matrix A.
+    /// K, the mass matrix M, and the stage matrix A.
     stiffness: Option<BlockMatrix>,
-    damping: Option<BlockMatrix>,
     mass: Option<BlockMatrix>,
     stage: Option<BlockMatrix>,
     since_jacobian: usize,
@@ -242,6 +241,11 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
     (sum, count)
 }
 
+/// A matrix [`RosenbrockW::rebuild`] made.
+fn built(m: &Option<BlockMatrix>) -> &BlockMatrix {
+    m.as_ref().expect("built by rebuild")
+}
+
 impl RosenbrockW {
     /// Largest step, in radians of the slowest axial mode (ω1 h). Taut lines
     /// are forced near their axial modes; above about 5 rad the embedded
@@ -264,7 +268,6 @@ impl RosenbrockW {
             spring_k: None,
             spring_c: None,
             stiffness: None,
-            damping: None,
             mass: None,
             stage: None,
             since_jacobian: usize::MAX,
@@ -333,7 +336,7 @@ impl RosenbrockW {
         });
         scratch.copy_from_slice(x);
         let mut c = self
-            .damping
+            .rest_c
             .take()
             .unwrap_or_else(|| BlockMatrix::zeros(sys));
         c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, false, |u, out| {
@@ -356,7 +359,6 @@ impl RosenbrockW {
         k.assign_sum(&[(1.0, &rest_k), (-1.0, &sk)]);
         c.assign_sum(&[(1.0, &rest_c), (-1.0, &sc)]);
         self.stiffness.get_or_insert_with(|| k.clone());
-        self.damping.get_or_insert_with(|| c.clone());
         self.stage.get_or_insert_with(|| mass.clone());
         self.rest_k = Some(k);
         self.rest_c = Some(c);
@@ -367,14 +369,13 @@ impl RosenbrockW {
         self.jacobians += 1;
     }
 
-    /// K = rest + springs now, C likewise, and M, from the system's last
-    /// evaluation, which must be at (t, x).
+    /// K = rest + springs now, the springs' C, and M, from the system's
+    /// last evaluation, which must be at (t, x).
     fn update_linearisation(&mut self, sys: &System, t: f64, x: &[f64]) -> Option<()> {
         let (sk, sc) = (self.spring_k.as_mut()?, self.spring_c.as_mut()?);
         sk.fill_spring_jacobian(sc, sys, t, x);
-        let (k, c) = (self.stiffness.as_mut()?, self.damping.as_mut()?);
+        let k = self.stiffness.as_mut()?;
         k.assign_sum(&[(1.0, self.rest_k.as_ref()?), (1.0, sk)]);
-        c.assign_sum(&[(1.0, self.rest_c.as_ref()?), (1.0, sc)]);
         let mass = self.mass.as_mut()?;
         for (i, lb) in mass.lines.iter_mut().enumerate() {
             lb.diag.copy_from_slice(&sys.line_loads(i).mass);
@@ -382,7 +383,6 @@ impl RosenbrockW {
         if sys.body_is_prescribed() {
             // The body's motion is given: its rows and columns drop out.
             k.decouple_body(Matrix3::zeros());
-            c.decouple_body(Matrix3::zeros());
             mass.decouple_body(Matrix3::identity());
         }
         Some(())
@@ -503,15 +503,17 @@ impl Integrator<System> for RosenbrockW {
             for i in 0..n {
                 self.ft[i] = (self.ft[i] - self.f0[i]) / dt;
             }
-            // A = M − γh C − γ²h² K
+            // A = M − γh C − γ²h² K, C = rest + springs (a given motion:
+            // the body's block I, its couplings zero, as M's and K's).
             {
-                let (mass, c, k) = (
-                    self.mass.as_ref().expect("built"),
-                    self.damping.as_ref().expect("built"),
-                    self.stiffness.as_ref().expect("built"),
-                );
-                let a = self.stage.as_mut().expect("built");
-                a.assign_sum(&[(1.0, mass), (-GAMMA * h, c), (-GAMMA * GAMMA * h * h, k)]);
+                let (mass, k) = (built(&self.mass), built(&self.stiffness));
+                let (rest_c, spring_c) = (built(&self.rest_c), built(&self.spring_c));
+                let a = self.stage.as_mut().expect("built by rebuild");
+                let gh = GAMMA * h;
+                a.assign_sum(&[(1.0, mass), (-gh, rest_c), (-gh, spring_c), (-gh * gh, k)]);
+                if prescribed {
+                    a.decouple_body(Matrix3::identity());
+                }
             }
             let mut ok = self
                 .stage
