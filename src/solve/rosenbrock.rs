@@ -325,6 +325,8 @@ impl RosenbrockW {
         }
         let scratch = &mut self.scratch;
         scratch.copy_from_slice(x);
+        // K's and C's differences go into K's and A's space (both are
+        // rebuilt from the rest at every step), the rest into its own.
         let mut k = self
             .stiffness
             .take()
@@ -335,10 +337,7 @@ impl RosenbrockW {
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
-        let mut c = self
-            .rest_c
-            .take()
-            .unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut c = self.stage.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
         c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
@@ -355,13 +354,14 @@ impl RosenbrockW {
             .take()
             .unwrap_or_else(|| BlockMatrix::zeros(sys));
         sk.fill_spring_jacobian(&mut sc, sys, t, x);
-        let (rest_k, rest_c) = (k.clone(), c.clone());
-        k.assign_sum(&[(1.0, &rest_k), (-1.0, &sk)]);
-        c.assign_sum(&[(1.0, &rest_c), (-1.0, &sc)]);
-        self.stiffness.get_or_insert_with(|| k.clone());
-        self.stage.get_or_insert_with(|| mass.clone());
-        self.rest_k = Some(k);
-        self.rest_c = Some(c);
+        let rest = |m: Option<BlockMatrix>| m.unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let (mut rest_k, mut rest_c) = (rest(self.rest_k.take()), rest(self.rest_c.take()));
+        rest_k.assign_sum(&[(1.0, &k), (-1.0, &sk)]);
+        rest_c.assign_sum(&[(1.0, &c), (-1.0, &sc)]);
+        self.stiffness = Some(k);
+        self.stage = Some(c);
+        self.rest_k = Some(rest_k);
+        self.rest_c = Some(rest_c);
         self.spring_k = Some(sk);
         self.spring_c = Some(sc);
         self.mass = Some(mass);
