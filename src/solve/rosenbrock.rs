@@ -303,11 +303,12 @@ impl RosenbrockW {
     fn rebuild(&mut self, sys: &mut System, t: f64, x: &[f64]) {
         let m = sys.dof();
         let skip_body = sys.body_is_prescribed();
-        let mut base = vec![0.0; m];
-        sys.generalized_forces(t, x, &mut base);
+        // F at (t, x), in the space of the stage solves' products.
+        let base = &mut self.tmp[..m];
+        sys.generalized_forces(t, x, base);
         self.topology = Self::topology(sys);
         // Mass blocks at this state.
-        let mut mass = BlockMatrix::zeros(sys);
+        let mut mass = self.mass.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
         let b = &sys.body;
         mass.body = Matrix3::new(
             b.mass + b.added_mass[(0, 0)],
@@ -331,20 +332,20 @@ impl RosenbrockW {
             .stiffness
             .take()
             .unwrap_or_else(|| BlockMatrix::zeros(sys));
-        k.fill_finite_difference(&x[..m], &base, 1e-9, skip_body, false, |q, out| {
+        k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
         let mut c = self.stage.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
-        c.fill_finite_difference(&x[m..], &base, 1e-7, skip_body, false, |u, out| {
+        c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
             sys.generalized_forces(t, scratch, out);
         });
         // The springs' share, analytic, at the same state.
-        sys.generalized_forces(t, x, &mut base);
+        sys.generalized_forces(t, x, base);
         let mut sk = self
             .spring_k
             .take()
@@ -457,8 +458,9 @@ impl RosenbrockW {
             *f += gamma_h * ft;
         }
         for (&c, uj) in c.iter().zip(&self.u[..i]) {
+            let c_h = c / h;
             for (f, uj) in self.fstage.iter_mut().zip(uj) {
-                *f += c / h * uj;
+                *f += c_h * uj;
             }
         }
         let rhs = std::mem::take(&mut self.fstage);
