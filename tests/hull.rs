@@ -9,7 +9,7 @@ mod common;
 use moorlab::physics::body::BodyModel;
 use moorlab::physics::coefficients::Coefficients;
 use moorlab::physics::fluid::{CurrentProfile, Sea, WaveTrain};
-use moorlab::physics::hull::PressureHarmonic;
+use moorlab::physics::hull::{Excitation, PressureHarmonic, WettedHull};
 use moorlab::physics::spectrum::{IrregularSea, Spectrum};
 use moorlab::physics::system::sea_of;
 use moorlab::physics::waves::{wavenumber, StokesWave};
@@ -274,6 +274,62 @@ fn mirrored_seas_give_mirrored_hull_loads() {
 /// the surface, rolls with its slope and sways with the water's excursion
 /// (the long-wave limit, in which a body moves with the water around it);
 /// the report's model would not roll it at all.
+/// An irregular sea's pressure over the hull in one pass (its components'
+/// exponentials at once, their Bessel factors kept) equals the sum of
+/// `Excitation::add` over its harmonics, which the hull's unit tests check
+/// against quadrature: for a hull afloat in a crest and in a trough, deep,
+/// submerged to its top face, and clear of the water, at either direction.
+#[test]
+fn an_irregular_seas_hull_loads_in_one_pass_are_the_sum_over_its_harmonics() {
+    let depth = 50.0;
+    let hulls = [
+        (depth - 6.0, depth + 0.8, None),
+        (depth - 2.5, depth - 1.0, None),
+        (depth - 20.0, depth - 14.0, Some(depth - 14.0)),
+        (depth - 8.0, depth - 8.0 + 1e-9, None),
+        (depth + 3.0, depth + 3.0, None),
+    ];
+    let mut worst: f64 = 0.0;
+    for direction in [1.0, -1.0] {
+        let w = IrregularSea::new(
+            Spectrum::Jonswap { gamma: 3.3 },
+            3.0,
+            9.0,
+            depth,
+            G,
+            direction,
+            5,
+            61,
+        );
+        for (i, &(bottom, side_top, submerged_top)) in hulls.iter().enumerate() {
+            let (x, t) = (3.7 * i as f64 - 4.0, 25.0 + 1.3 * i as f64);
+            let hull = WettedHull {
+                x,
+                z_g: bottom + 2.0,
+                radius: 6.0,
+                bottom,
+                side_top,
+                submerged_top,
+            };
+            let mut summed = Excitation::default();
+            w.pressure_harmonics(x, t, |h| summed.add(&hull, RHO * G, h));
+            let at_once = w.excitation(&hull, RHO * G, x, t);
+            let scale = RHO * G * 3.0 * std::f64::consts::PI * 36.0;
+            let gap = [
+                (at_once.force.x - summed.force.x) / scale,
+                (at_once.force.y - summed.force.y) / scale,
+                (at_once.moment - summed.moment) / (scale * 6.0),
+            ];
+            for g in gap {
+                assert!(g.abs() < 1e-12, "hull {i}, direction {direction}: {gap:?}");
+                worst = worst.max(g.abs());
+            }
+            assert!(at_once.force.x.is_finite() && at_once.moment.is_finite());
+        }
+    }
+    println!("largest difference, in units of ρ g Hs πR² (and R for the moment): {worst:.1e}");
+}
+
 #[test]
 fn in_long_waves_a_small_buoy_moves_with_the_water() {
     let (depth, height, period) = (100.0, 0.2, 20.0);

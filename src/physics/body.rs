@@ -305,10 +305,10 @@ impl BodyModel {
         let (rho, g) = (sea.density, sea.gravity);
         let surface = q.y - self.gk + p.draft;
         let hull = self.wetted_hull(q, surface);
-        let mut excitation = Excitation::default();
-        if let Some(wave) = &sea.wave {
-            wave.pressure_harmonics(q.x, t, |h| excitation.add(&hull, rho * g, h));
-        }
+        let mut excitation = match &sea.wave {
+            Some(wave) => wave.excitation(&hull, rho * g, q.x, t),
+            None => Excitation::default(),
+        };
         // The buoyancy at the draft counts ρ g A η over the base; the pressure
         // integral has the wave's own head there instead.
         if hull.submerged_top.is_none() {

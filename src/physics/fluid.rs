@@ -7,7 +7,7 @@
 
 use nalgebra::Vector2;
 
-use super::hull::{PressureHarmonic, GAUSS_LEGENDRE_5};
+use super::hull::{Excitation, PressureHarmonic, WettedHull, GAUSS_LEGENDRE_5};
 use super::spectrum::IrregularSea;
 use super::waves::{doppler_wavenumber, wavenumber, Blocked, StokesWave, WaveField};
 
@@ -185,6 +185,22 @@ impl WaveTrain {
         match self {
             WaveTrain::Stokes(w) => w.pressure_harmonics(x, t).iter().for_each(f),
             WaveTrain::Irregular(w) => w.pressure_harmonics(x, t, f),
+        }
+    }
+
+    /// The waves' dynamic pressure integrated over `hull` with its axis at
+    /// `x`, time `t` (`rho_g` = ρ g): [`Excitation::add`] over
+    /// [`WaveTrain::pressure_harmonics`].
+    pub fn excitation(&self, hull: &WettedHull, rho_g: f64, x: f64, t: f64) -> Excitation {
+        match self {
+            WaveTrain::Stokes(w) => {
+                let mut e = Excitation::default();
+                w.pressure_harmonics(x, t)
+                    .iter()
+                    .for_each(|h| e.add(hull, rho_g, h));
+                e
+            }
+            WaveTrain::Irregular(w) => w.excitation(hull, rho_g, x, t),
         }
     }
 

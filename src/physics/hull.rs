@@ -21,6 +21,8 @@
 
 use nalgebra::Vector2;
 
+use super::harmonics::exp_in_place;
+
 /// Gauss–Legendre rules on [−1, 1], as (node, weight) pairs.
 pub const GAUSS_LEGENDRE_3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
@@ -292,6 +294,109 @@ impl Excitation {
             if let Some(top) = hull.submerged_top {
                 face(h.profile.at(top), 1.0);
             }
+        }
+    }
+}
+
+/// An irregular sea's components as a hull of one radius sees them, for
+/// the sum of [`Excitation::add`] over them all in one pass: each
+/// component's Bessel factors are fixed for the run, and its four
+/// exponentials (two terms at two ends of the side) are taken for all the
+/// components at once ([`super::harmonics`]). The same closed forms as
+/// [`Profile::over`] for the profile `cosh(ks)/cosh(kd)`, gathered by term.
+#[derive(Clone, Debug, Default)]
+pub struct HullHarmonics {
+    radius: f64,
+    /// k (rad/m), and `a/(1 + e^(−2kd))` (m), the head's factor.
+    k: Vec<f64>,
+    head: Vec<f64>,
+    /// `πR² · 2J1(κR)/(κR)` (m²), `2πR J1(κR)` (m) and `2πR² J2(κR)/κ` (m³).
+    disc: Vec<f64>,
+    ring: Vec<f64>,
+    base: Vec<f64>,
+    /// Room for the exponentials at the base and the side's top.
+    exps: [Vec<f64>; 4],
+}
+
+impl HullHarmonics {
+    /// For a hull of radius `radius` in water of depth `depth`, from each
+    /// component's `(k, κ, a)`; a component of no amplitude (a block's
+    /// padding) gives nothing.
+    pub fn new(radius: f64, depth: f64, components: impl Iterator<Item = (f64, f64, f64)>) -> Self {
+        let mut h = HullHarmonics {
+            radius,
+            ..HullHarmonics::default()
+        };
+        let area = std::f64::consts::PI * radius * radius;
+        for (k, kappa, amplitude) in components {
+            let (ratio, j1, j2_over) = bessel_factors_of(kappa * radius);
+            let finite = k > 0.0 && amplitude != 0.0;
+            h.k.push(if finite { k } else { 1.0 });
+            h.head.push(if finite {
+                amplitude * Profile::cosh_norm(k, depth)
+            } else {
+                0.0
+            });
+            h.disc.push(area * ratio);
+            h.ring.push(std::f64::consts::TAU * radius * j1);
+            h.base.push(kappa * radius.powi(4) * j2_over);
+        }
+        h.exps = std::array::from_fn(|_| vec![0.0; h.k.len()]);
+        h
+    }
+
+    /// The radius the factors are for (m).
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The components' pressure integrated over `hull` (Wheeler-stretched by
+    /// `stretch`, in water of depth `depth`), with `rho_g` = ρ g times the
+    /// sea's ramp and each component's `sin ψ`, `cos ψ` at the axis.
+    pub fn excitation(
+        &mut self,
+        hull: &WettedHull,
+        rho_g: f64,
+        (depth, stretch): (f64, f64),
+        (sin, cos): (&[f64], &[f64]),
+    ) -> Excitation {
+        let sigma = stretch;
+        // A side of no height (the hull out of the water) gives no ring
+        // terms: both ends are the base.
+        let (s1, s2) = (sigma * hull.bottom, sigma * hull.side_top.max(hull.bottom));
+        let sg = sigma * hull.z_g;
+        let [e1, e2, f1, f2] = &mut self.exps;
+        for (i, &k) in self.k.iter().enumerate() {
+            (e1[i], e2[i]) = (k * (s1 - depth), k * (s2 - depth));
+            (f1[i], f2[i]) = (-k * (s1 + depth), -k * (s2 + depth));
+        }
+        for v in [&mut *e1, &mut *e2, &mut *f1, &mut *f2] {
+            exp_in_place(v);
+        }
+        let top = if hull.submerged_top.is_some() {
+            1.0
+        } else {
+            0.0
+        };
+        let (mut fx, mut fz, mut m) = (0.0, 0.0, 0.0);
+        for i in 0..self.k.len().min(sin.len()).min(cos.len()) {
+            let k = self.k[i];
+            let (d1, d2) = (e1[i] + f1[i], e2[i] + f2[i]);
+            let zeroth = ((e2[i] - e1[i]) - (f2[i] - f1[i])) / (k * sigma);
+            let first = ((s2 - sg) * (e2[i] - f2[i]) - (s1 - sg) * (e1[i] - f1[i])) / k
+                - (d2 - d1) / (k * k);
+            let amp = rho_g * self.head[i];
+            // The base faces down, a submerged top up.
+            let faces = amp * (top * d2 - d1);
+            fz -= faces * cos[i] * self.disc[i];
+            m += faces * sin[i] * self.base[i];
+            let ring = amp * self.ring[i] * sin[i];
+            fx += ring * zeroth;
+            m -= ring * first / (sigma * sigma);
+        }
+        Excitation {
+            force: Vector2::new(fx, fz),
+            moment: m,
         }
     }
 }

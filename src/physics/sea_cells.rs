@@ -39,6 +39,7 @@ use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
 
 use super::harmonics::{exp_in_place, sin_cos_in_place};
+use super::hull::{Excitation, HullHarmonics, WettedHull};
 
 /// Four components' values.
 type Block = [f64; 4];
@@ -212,6 +213,8 @@ pub struct Memo {
     /// The last ramp asked for: the bits of `t` and the ramp time, its value.
     ramp_at: (u64, u64),
     ramp: (f64, f64),
+    /// The components as the last hull asked for saw them.
+    hull: Option<HullHarmonics>,
 }
 
 impl Memo {
@@ -234,6 +237,7 @@ impl Memo {
         sh: Vec::new(),
         ramp_at: (u64::MAX, u64::MAX),
         ramp: (0.0, 0.0),
+        hull: None,
     };
 
     /// Calls `f` with this thread's memo, made ready for the components
@@ -279,6 +283,7 @@ impl Memo {
         }
         self.ch = vec![0.0; 4 * blocks];
         self.sh = vec![0.0; 4 * blocks];
+        self.hull = None;
     }
 
     /// At `(x, t)`, before the ramp: the elevation `η = Σ a cos ψ` and its
@@ -334,6 +339,23 @@ impl Memo {
     /// Each component's `sin ψ`, `cos ψ` at the last point.
     pub fn phases(&self) -> (&[f64], &[f64]) {
         (self.sin.as_flattened(), self.cos.as_flattened())
+    }
+
+    /// At the last point: the components' dynamic pressure integrated over
+    /// `hull`, Wheeler-stretched by `stretch`, with `rho_g` = ρ g times the
+    /// ramp (see [`HullHarmonics`]).
+    pub fn hull_excitation(&mut self, hull: &WettedHull, rho_g: f64, stretch: f64) -> Excitation {
+        let (h, depth) = (&self.harmonics, self.depth);
+        let table = match &mut self.hull {
+            Some(t) if t.radius().to_bits() == hull.radius.to_bits() => t,
+            slot => slot.insert(HullHarmonics::new(
+                hull.radius,
+                depth,
+                h.iter().map(|h| (h.k, h.along, h.amplitude)),
+            )),
+        };
+        let phases = (self.sin.as_flattened(), self.cos.as_flattened());
+        table.excitation(hull, rho_g, (depth, stretch), phases)
     }
 
     /// At the last point, height `s`: the velocity's sums `Σ ch cos ψ`,

@@ -16,7 +16,7 @@ use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::fluid::CurrentProfile;
-use super::hull::{PressureHarmonic, Profile};
+use super::hull::{Excitation, PressureHarmonic, Profile, WettedHull};
 use super::sea_cells::{Harmonic, Memo, MemoKey};
 use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
@@ -350,6 +350,17 @@ impl IrregularSea {
                     profile: Profile::cosh_ratio_normed(c.k, d, stretch, c.cosh_norm),
                 });
             }
+        })
+    }
+
+    /// The components' dynamic pressure integrated over `hull` with its axis
+    /// at `x`, time `t` (`rho_g` = ρ g): the sum of [`super::hull::Excitation::add`]
+    /// over [`IrregularSea::pressure_harmonics`], in one pass.
+    pub fn excitation(&self, hull: &WettedHull, rho_g: f64, x: f64, t: f64) -> Excitation {
+        self.at_point(x, t, |b, p| {
+            let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
+            let stretch = d / (d + eta).max(1e-9 * d);
+            b.hull_excitation(hull, rho_g * r, stretch)
         })
     }
 
