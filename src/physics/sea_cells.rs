@@ -30,7 +30,12 @@
 //! operations in the same order, so two processors with FMA (every x86-64
 //! since 2013) give the same results to the bit; one without it rounds
 //! each product once more, a difference at round-off. The page's module
-//! has no FMA.
+//! has no FMA. With FMA, the sums themselves are written with AVX2 vectors
+//! (`vectors`), several sums in one pass over the components, each
+//! vector's lanes those of the dot product it replaces (the same results
+//! to the bit, tested): the compiler vectorises one dot product a loop,
+//! not several. Calling them from the clone for AVX2 and FMA is the
+//! crate's only `unsafe`.
 
 use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -496,6 +501,13 @@ fn rotate(
     }
     let (a, aw) = (flat(&w.amplitude, n), flat(&w.amplitude_omega, n));
     let ak = flat(&w.amplitude_along, n);
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        // SAFETY: `fused` holds only in the clone for AVX2 and FMA, which
+        // runs only on processors that have them.
+        #[allow(unused_unsafe)]
+        return unsafe { vectors::surface_sums([a, aw, ak], (sin, cos)) };
+    }
     [dot(fused, a, cos), dot(fused, aw, sin), dot(fused, ak, sin)]
 }
 
@@ -535,6 +547,12 @@ fn velocity_sums(
     let n = k.len();
     shift_profiles(fused, at_centre, k, ds, (&mut *buf.0, &mut *buf.1));
     let (sin, cos) = (flat(phases.0, n), flat(phases.1, n));
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        // SAFETY: as in `rotate`.
+        #[allow(unused_unsafe)]
+        return unsafe { vectors::velocity_sums((buf.0, buf.1), (sin, cos)) };
+    }
     [dot(fused, buf.0, cos), dot(fused, buf.1, sin)]
 }
 
@@ -553,6 +571,12 @@ fn field_sums(
     shift_profiles(fused, at_centre, k, ds, (&mut *buf.0, &mut *buf.1));
     let (sin, cos, om) = (flat(phases.0, n), flat(phases.1, n), &om[..n]);
     let (ch, sh) = (&mut buf.0[..n], &mut buf.1[..n]);
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        // SAFETY: as in `rotate`.
+        #[allow(unused_unsafe)]
+        return unsafe { vectors::field_sums((ch, sh), (sin, cos), (om, k)) };
+    }
     let (u, w) = (dot(fused, ch, cos), dot(fused, sh, sin));
     for i in 0..n {
         (ch[i], sh[i]) = (ch[i] * sin[i], sh[i] * cos[i]);
@@ -582,9 +606,142 @@ fn dot(fused: bool, a: &[f64], b: &[f64]) -> f64 {
     add_lanes(lanes)
 }
 
+/// The sums of [`rotate`], [`velocity_sums`] and [`field_sums`] with AVX2
+/// vectors and fused multiply–adds, several in one pass over the
+/// components: each vector is [`dot`]'s four lanes, and each lane adds the
+/// same products in the same order, so the results are those of the dot
+/// products to the bit. (The compiler vectorises one dot product a loop,
+/// not several.)
+#[cfg(target_arch = "x86_64")]
+mod vectors {
+    use std::arch::x86_64::{
+        __m256d, _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_mul_pd,
+        _mm256_setr_pd, _mm256_setzero_pd, _mm_cvtsd_f64, _mm_unpackhi_pd,
+    };
+
+    /// Four values of `v` from `i`.
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    fn at(v: &[f64], i: usize) -> __m256d {
+        let v = &v[i..i + 4];
+        _mm256_setr_pd(v[0], v[1], v[2], v[3])
+    }
+
+    /// The lanes added pairwise, as [`super::add_lanes`].
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    fn total(v: __m256d) -> f64 {
+        let (lo, hi) = (_mm256_castpd256_pd128(v), _mm256_extractf128_pd::<1>(v));
+        let (l0, l1) = (_mm_cvtsd_f64(lo), _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo)));
+        let (l2, l3) = (_mm_cvtsd_f64(hi), _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi)));
+        (l0 + l1) + (l2 + l3)
+    }
+
+    /// `Σ a cos ψ`, `Σ aω sin ψ`, `Σ ak sin ψ` (the weights in that order).
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    pub fn surface_sums([a, aw, ak]: [&[f64]; 3], (sin, cos): (&[f64], &[f64])) -> [f64; 3] {
+        let n = a.len() / 4 * 4;
+        let mut acc = [_mm256_setzero_pd(); 3];
+        for i in (0..n).step_by(4) {
+            let (s, c) = (at(sin, i), at(cos, i));
+            acc[0] = _mm256_fmadd_pd(at(a, i), c, acc[0]);
+            acc[1] = _mm256_fmadd_pd(at(aw, i), s, acc[1]);
+            acc[2] = _mm256_fmadd_pd(at(ak, i), s, acc[2]);
+        }
+        [total(acc[0]), total(acc[1]), total(acc[2])]
+    }
+
+    /// `Σ ch cos ψ`, `Σ sh sin ψ`.
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    pub fn velocity_sums((ch, sh): (&[f64], &[f64]), (sin, cos): (&[f64], &[f64])) -> [f64; 2] {
+        let n = ch.len() / 4 * 4;
+        let (mut u, mut w) = (_mm256_setzero_pd(), _mm256_setzero_pd());
+        for i in (0..n).step_by(4) {
+            u = _mm256_fmadd_pd(at(ch, i), at(cos, i), u);
+            w = _mm256_fmadd_pd(at(sh, i), at(sin, i), w);
+        }
+        [total(u), total(w)]
+    }
+
+    /// The two velocity sums and `Σ ω ch sin ψ`, `Σ k ch sin ψ`,
+    /// `Σ ω sh cos ψ`, `Σ k sh cos ψ`.
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    pub fn field_sums(
+        (ch, sh): (&[f64], &[f64]),
+        (sin, cos): (&[f64], &[f64]),
+        (om, k): (&[f64], &[f64]),
+    ) -> [f64; 6] {
+        let n = ch.len() / 4 * 4;
+        let mut acc = [_mm256_setzero_pd(); 6];
+        for i in (0..n).step_by(4) {
+            let (c, s, sn, cs) = (at(ch, i), at(sh, i), at(sin, i), at(cos, i));
+            let (o, kk) = (at(om, i), at(k, i));
+            let (chs, shc) = (_mm256_mul_pd(c, sn), _mm256_mul_pd(s, cs));
+            acc[0] = _mm256_fmadd_pd(c, cs, acc[0]);
+            acc[1] = _mm256_fmadd_pd(s, sn, acc[1]);
+            acc[2] = _mm256_fmadd_pd(o, chs, acc[2]);
+            acc[3] = _mm256_fmadd_pd(kk, chs, acc[3]);
+            acc[4] = _mm256_fmadd_pd(o, shc, acc[4]);
+            acc[5] = _mm256_fmadd_pd(kk, shc, acc[5]);
+        }
+        [0, 1, 2, 3, 4, 5].map(|j| total(acc[j]))
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::cell_width;
+    use super::{cell_width, dot};
+
+    /// The vector sums against the dot products they replace, to the bit
+    /// (where the processor has AVX2 and FMA; the dot products with FMA).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_vector_sums_are_the_dot_products_to_the_bit() {
+        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
+            println!("no AVX2 and FMA on this processor: the vector sums are not used");
+            return;
+        }
+        let v = |seed: f64| -> Vec<f64> {
+            (0..68)
+                .map(|i| ((i as f64 + seed) * 0.7368).sin() * (1.0 + seed))
+                .collect()
+        };
+        let [a, b, c, sin, cos, om] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0].map(v);
+        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        // SAFETY: the processor has AVX2 and FMA (checked above).
+        let surface = unsafe { super::vectors::surface_sums([&a, &b, &c], (&sin, &cos)) };
+        let want = [
+            dot(true, &a, &cos),
+            dot(true, &b, &sin),
+            dot(true, &c, &sin),
+        ];
+        assert_eq!(bits(&surface), bits(&want));
+        // SAFETY: as above.
+        let velocity = unsafe { super::vectors::velocity_sums((&a, &b), (&sin, &cos)) };
+        assert_eq!(bits(&velocity), bits(&want_velocity(&a, &b, &sin, &cos)));
+        // SAFETY: as above.
+        let field = unsafe { super::vectors::field_sums((&a, &b), (&sin, &cos), (&om, &c)) };
+        let chs: Vec<f64> = a.iter().zip(&sin).map(|(x, y)| x * y).collect();
+        let shc: Vec<f64> = b.iter().zip(&cos).map(|(x, y)| x * y).collect();
+        let [u, w] = want_velocity(&a, &b, &sin, &cos);
+        let want = [
+            u,
+            w,
+            dot(true, &om, &chs),
+            dot(true, &c, &chs),
+            dot(true, &om, &shc),
+            dot(true, &c, &shc),
+        ];
+        assert_eq!(bits(&field), bits(&want));
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    fn want_velocity(ch: &[f64], sh: &[f64], sin: &[f64], cos: &[f64]) -> [f64; 2] {
+        [dot(true, ch, cos), dot(true, sh, sin)]
+    }
 
     /// Cells are powers of two, as wide as the series allow and no wider.
     #[test]
