@@ -30,12 +30,13 @@
 //! operations in the same order, so two processors with FMA (every x86-64
 //! since 2013) give the same results to the bit; one without it rounds
 //! each product once more, a difference at round-off. The page's module
-//! has no FMA. With FMA, the sums themselves are written with AVX2 vectors
-//! (`vectors`), several sums in one pass over the components, each
-//! vector's lanes those of the dot product it replaces (the same results
-//! to the bit, tested): the compiler vectorises one dot product a loop,
-//! not several. Calling them from the clone for AVX2 and FMA is the
-//! crate's only `unsafe`.
+//! has no FMA. With FMA, the loops are written with AVX2 vectors
+//! (`vectors`), each kernel's rotation or profiles and all its sums in one
+//! pass over the components, each vector's lanes a block's four: the same
+//! operations in the same order as the scalar loops and dot products, so
+//! the same results to the bit (tested): the compiler vectorises the loops,
+//! but one dot product a loop, not several. Calling them from the clone
+//! for AVX2 and FMA is the crate's only `unsafe`.
 
 use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -448,22 +449,33 @@ fn madd(fused: bool, a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
+/// The series of [`small_sin_cos`] and [`small_sinh_cosh`]: the
+/// coefficients of `x³`, `x⁵` and of `x²`, `x⁴`, `x⁶`, highest first.
+const SIN_SERIES: [f64; 2] = [1.0 / 120.0, -1.0 / 6.0];
+const COS_SERIES: [f64; 3] = [-1.0 / 720.0, 1.0 / 24.0, -0.5];
+const SINH_SERIES: [f64; 2] = [1.0 / 120.0, 1.0 / 6.0];
+const COSH_SERIES: [f64; 3] = [1.0 / 720.0, 1.0 / 24.0, 0.5];
+
 /// `(sin δ, cos δ − 1)` for `|δ| ≤ 1/64` (first omitted terms below 9e-17
 /// and 7e-19).
 #[inline(always)]
 fn small_sin_cos(fused: bool, d: f64) -> (f64, f64) {
-    let z = d * d;
-    let s = madd(fused, d * z, madd(fused, z, 1.0 / 120.0, -1.0 / 6.0), d);
-    let c = z * madd(fused, z, madd(fused, z, -1.0 / 720.0, 1.0 / 24.0), -0.5);
-    (s, c)
+    small_series(fused, d, SIN_SERIES, COS_SERIES)
 }
 
 /// `(sinh ε, cosh ε − 1)` for `|ε| ≤ 1/64`, as [`small_sin_cos`].
 #[inline(always)]
 fn small_sinh_cosh(fused: bool, e: f64) -> (f64, f64) {
-    let z = e * e;
-    let s = madd(fused, e * z, madd(fused, z, 1.0 / 120.0, 1.0 / 6.0), e);
-    let c = z * madd(fused, z, madd(fused, z, 1.0 / 720.0, 1.0 / 24.0), 0.5);
+    small_series(fused, e, SINH_SERIES, COSH_SERIES)
+}
+
+/// `(x + a x³ + b x⁵, c x² + d x⁴ + e x⁶)` for `odd = [b, a]`,
+/// `even = [e, d, c]`, by Horner's rule in `x²`.
+#[inline(always)]
+fn small_series(fused: bool, x: f64, odd: [f64; 2], even: [f64; 3]) -> (f64, f64) {
+    let z = x * x;
+    let s = madd(fused, x * z, madd(fused, z, odd[0], odd[1]), x);
+    let c = z * madd(fused, z, madd(fused, z, even[0], even[1]), even[2]);
     (s, c)
 }
 
@@ -484,6 +496,26 @@ fn rotate(
     out: (&mut [Block], &mut [Block]),
 ) -> [f64; 3] {
     let fused = target_cfg_f!(target_feature = "fma");
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        // SAFETY: `fused` holds only in the clone for AVX2 and FMA, which
+        // runs only on processors that have them.
+        #[allow(unused_unsafe)]
+        return unsafe { vectors::rotate(at_centre, time, w, dx, out) };
+    }
+    rotate_with(fused, at_centre, time, w, dx, out)
+}
+
+/// [`rotate`]'s loops, with fused multiply–adds or without.
+#[inline(always)]
+fn rotate_with(
+    fused: bool,
+    at_centre: (&[Block], &[Block]),
+    time: (&[Block], &[Block]),
+    w: &Weights,
+    dx: f64,
+    out: (&mut [Block], &mut [Block]),
+) -> [f64; 3] {
     let n = 4 * w.along.len();
     let (s0, c0) = (flat(at_centre.0, n), flat(at_centre.1, n));
     let (st, ct, along) = (flat(time.0, n), flat(time.1, n), flat(&w.along, n));
@@ -501,13 +533,6 @@ fn rotate(
     }
     let (a, aw) = (flat(&w.amplitude, n), flat(&w.amplitude_omega, n));
     let ak = flat(&w.amplitude_along, n);
-    #[cfg(target_arch = "x86_64")]
-    if fused {
-        // SAFETY: `fused` holds only in the clone for AVX2 and FMA, which
-        // runs only on processors that have them.
-        #[allow(unused_unsafe)]
-        return unsafe { vectors::surface_sums([a, aw, ak], (sin, cos)) };
-    }
     [dot(fused, a, cos), dot(fused, aw, sin), dot(fused, ak, sin)]
 }
 
@@ -543,16 +568,29 @@ fn velocity_sums(
     buf: (&mut [f64], &mut [f64]),
 ) -> [f64; 2] {
     let fused = target_cfg_f!(target_feature = "fma");
-    let k = w.k.as_flattened();
-    let n = k.len();
-    shift_profiles(fused, at_centre, k, ds, (&mut *buf.0, &mut *buf.1));
-    let (sin, cos) = (flat(phases.0, n), flat(phases.1, n));
     #[cfg(target_arch = "x86_64")]
     if fused {
         // SAFETY: as in `rotate`.
         #[allow(unused_unsafe)]
-        return unsafe { vectors::velocity_sums((buf.0, buf.1), (sin, cos)) };
+        return unsafe { vectors::velocity_sums(at_centre, w, ds, phases) };
     }
+    velocity_sums_with(fused, at_centre, w, ds, phases, buf)
+}
+
+/// [`velocity_sums`]'s loops, as [`rotate_with`].
+#[inline(always)]
+fn velocity_sums_with(
+    fused: bool,
+    at_centre: (&[Block], &[Block]),
+    w: &Weights,
+    ds: f64,
+    phases: (&[Block], &[Block]),
+    buf: (&mut [f64], &mut [f64]),
+) -> [f64; 2] {
+    let k = w.k.as_flattened();
+    let n = k.len();
+    shift_profiles(fused, at_centre, k, ds, (&mut *buf.0, &mut *buf.1));
+    let (sin, cos) = (flat(phases.0, n), flat(phases.1, n));
     [dot(fused, buf.0, cos), dot(fused, buf.1, sin)]
 }
 
@@ -566,17 +604,30 @@ fn field_sums(
     buf: (&mut [f64], &mut [f64]),
 ) -> [f64; 6] {
     let fused = target_cfg_f!(target_feature = "fma");
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        // SAFETY: as in `rotate`.
+        #[allow(unused_unsafe)]
+        return unsafe { vectors::field_sums(at_centre, w, ds, phases) };
+    }
+    field_sums_with(fused, at_centre, w, ds, phases, buf)
+}
+
+/// [`field_sums`]'s loops, as [`rotate_with`].
+#[inline(always)]
+fn field_sums_with(
+    fused: bool,
+    at_centre: (&[Block], &[Block]),
+    w: &Weights,
+    ds: f64,
+    phases: (&[Block], &[Block]),
+    buf: (&mut [f64], &mut [f64]),
+) -> [f64; 6] {
     let (k, om) = (w.k.as_flattened(), w.omega.as_flattened());
     let n = k.len();
     shift_profiles(fused, at_centre, k, ds, (&mut *buf.0, &mut *buf.1));
     let (sin, cos, om) = (flat(phases.0, n), flat(phases.1, n), &om[..n]);
     let (ch, sh) = (&mut buf.0[..n], &mut buf.1[..n]);
-    #[cfg(target_arch = "x86_64")]
-    if fused {
-        // SAFETY: as in `rotate`.
-        #[allow(unused_unsafe)]
-        return unsafe { vectors::field_sums((ch, sh), (sin, cos), (om, k)) };
-    }
     let (u, w) = (dot(fused, ch, cos), dot(fused, sh, sin));
     for i in 0..n {
         (ch[i], sh[i]) = (ch[i] * sin[i], sh[i] * cos[i]);
@@ -606,26 +657,21 @@ fn dot(fused: bool, a: &[f64], b: &[f64]) -> f64 {
     add_lanes(lanes)
 }
 
-/// The sums of [`rotate`], [`velocity_sums`] and [`field_sums`] with AVX2
-/// vectors and fused multiply–adds, several in one pass over the
-/// components: each vector is [`dot`]'s four lanes, and each lane adds the
-/// same products in the same order, so the results are those of the dot
-/// products to the bit. (The compiler vectorises one dot product a loop,
-/// not several.)
+/// [`rotate`], [`velocity_sums`] and [`field_sums`] with AVX2 vectors and
+/// fused multiply–adds, each in one pass over the components: every
+/// vector is a block's four lanes, and each lane does the same operations
+/// in the same order as the loops and dot products it replaces, so the
+/// results are theirs to the bit (tested). The compiler vectorises the
+/// loops, but one dot product a loop, not several.
 #[cfg(target_arch = "x86_64")]
 mod vectors {
+    use super::{Block, Weights, COSH_SERIES, COS_SERIES, SINH_SERIES, SIN_SERIES};
+    use bytemuck::cast;
     use std::arch::x86_64::{
-        __m256d, _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_mul_pd,
-        _mm256_setr_pd, _mm256_setzero_pd, _mm_cvtsd_f64, _mm_unpackhi_pd,
+        __m256d, _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_fmsub_pd,
+        _mm256_fnmadd_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm_cvtsd_f64,
+        _mm_unpackhi_pd,
     };
-
-    /// Four values of `v` from `i`.
-    #[inline]
-    #[target_feature(enable = "avx,avx2,fma")]
-    fn at(v: &[f64], i: usize) -> __m256d {
-        let v = &v[i..i + 4];
-        _mm256_setr_pd(v[0], v[1], v[2], v[3])
-    }
 
     /// The lanes added pairwise, as [`super::add_lanes`].
     #[inline]
@@ -637,55 +683,121 @@ mod vectors {
         (l0 + l1) + (l2 + l3)
     }
 
-    /// `Σ a cos ψ`, `Σ aω sin ψ`, `Σ ak sin ψ` (the weights in that order).
+    /// [`super::small_series`] on four values.
     #[inline]
     #[target_feature(enable = "avx,avx2,fma")]
-    pub fn surface_sums([a, aw, ak]: [&[f64]; 3], (sin, cos): (&[f64], &[f64])) -> [f64; 3] {
-        let n = a.len() / 4 * 4;
+    fn small_series(x: __m256d, odd: [f64; 2], even: [f64; 3]) -> (__m256d, __m256d) {
+        let c = _mm256_set1_pd;
+        let z = _mm256_mul_pd(x, x);
+        let s = _mm256_fmadd_pd(
+            _mm256_mul_pd(x, z),
+            _mm256_fmadd_pd(z, c(odd[0]), c(odd[1])),
+            x,
+        );
+        let inner = _mm256_fmadd_pd(z, _mm256_fmadd_pd(z, c(even[0]), c(even[1])), c(even[2]));
+        (s, _mm256_mul_pd(z, inner))
+    }
+
+    /// [`super::shift_profiles`] for one block: `(ch, sh)` at `s₀ + ds`.
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    fn shift(c0: __m256d, s0: __m256d, k: __m256d, ds: __m256d) -> (__m256d, __m256d) {
+        let (se, ce) = small_series(_mm256_mul_pd(k, ds), SINH_SERIES, COSH_SERIES);
+        (
+            _mm256_fmadd_pd(s0, se, _mm256_fmadd_pd(c0, ce, c0)),
+            _mm256_fmadd_pd(c0, se, _mm256_fmadd_pd(s0, ce, s0)),
+        )
+    }
+
+    /// [`super::rotate`].
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    pub fn rotate(
+        at_centre: (&[Block], &[Block]),
+        time: (&[Block], &[Block]),
+        w: &Weights,
+        dx: f64,
+        out: (&mut [Block], &mut [Block]),
+    ) -> [f64; 3] {
+        let n = w.along.len();
+        let (s0, c0, st, ct) = (
+            &at_centre.0[..n],
+            &at_centre.1[..n],
+            &time.0[..n],
+            &time.1[..n],
+        );
+        let (a, aw, ak) = (
+            &w.amplitude[..n],
+            &w.amplitude_omega[..n],
+            &w.amplitude_along[..n],
+        );
+        let (sin, cos) = (&mut out.0[..n], &mut out.1[..n]);
+        let dx = _mm256_set1_pd(dx);
         let mut acc = [_mm256_setzero_pd(); 3];
-        for i in (0..n).step_by(4) {
-            let (s, c) = (at(sin, i), at(cos, i));
-            acc[0] = _mm256_fmadd_pd(at(a, i), c, acc[0]);
-            acc[1] = _mm256_fmadd_pd(at(aw, i), s, acc[1]);
-            acc[2] = _mm256_fmadd_pd(at(ak, i), s, acc[2]);
+        for b in 0..n {
+            let (s0, c0): (__m256d, __m256d) = (cast(s0[b]), cast(c0[b]));
+            let (st, ct): (__m256d, __m256d) = (cast(st[b]), cast(ct[b]));
+            let along = _mm256_mul_pd(cast(w.along[b]), dx);
+            let (sd, cd) = small_series(along, SIN_SERIES, COS_SERIES);
+            // e^(iσk x₀) e^(iδ), then e^(i(φ − ω t)).
+            let sx = _mm256_fmadd_pd(c0, sd, _mm256_fmadd_pd(s0, cd, s0));
+            let cx = _mm256_fnmadd_pd(s0, sd, _mm256_fmadd_pd(c0, cd, c0));
+            let s = _mm256_fmadd_pd(sx, ct, _mm256_mul_pd(cx, st));
+            let c = _mm256_fmsub_pd(cx, ct, _mm256_mul_pd(sx, st));
+            (sin[b], cos[b]) = (cast(s), cast(c));
+            acc[0] = _mm256_fmadd_pd(cast(a[b]), c, acc[0]);
+            acc[1] = _mm256_fmadd_pd(cast(aw[b]), s, acc[1]);
+            acc[2] = _mm256_fmadd_pd(cast(ak[b]), s, acc[2]);
         }
         [total(acc[0]), total(acc[1]), total(acc[2])]
     }
 
-    /// `Σ ch cos ψ`, `Σ sh sin ψ`.
+    /// [`super::velocity_sums`].
     #[inline]
     #[target_feature(enable = "avx,avx2,fma")]
-    pub fn velocity_sums((ch, sh): (&[f64], &[f64]), (sin, cos): (&[f64], &[f64])) -> [f64; 2] {
-        let n = ch.len() / 4 * 4;
-        let (mut u, mut w) = (_mm256_setzero_pd(), _mm256_setzero_pd());
-        for i in (0..n).step_by(4) {
-            u = _mm256_fmadd_pd(at(ch, i), at(cos, i), u);
-            w = _mm256_fmadd_pd(at(sh, i), at(sin, i), w);
+    pub fn velocity_sums(
+        at_centre: (&[Block], &[Block]),
+        w: &Weights,
+        ds: f64,
+        (sin, cos): (&[Block], &[Block]),
+    ) -> [f64; 2] {
+        let n = w.k.len();
+        let (c0, s0, sin, cos) = (&at_centre.0[..n], &at_centre.1[..n], &sin[..n], &cos[..n]);
+        let ds = _mm256_set1_pd(ds);
+        let (mut u, mut v) = (_mm256_setzero_pd(), _mm256_setzero_pd());
+        for b in 0..n {
+            let (ch, sh) = shift(cast(c0[b]), cast(s0[b]), cast(w.k[b]), ds);
+            u = _mm256_fmadd_pd(ch, cast(cos[b]), u);
+            v = _mm256_fmadd_pd(sh, cast(sin[b]), v);
         }
-        [total(u), total(w)]
+        [total(u), total(v)]
     }
 
-    /// The two velocity sums and `Σ ω ch sin ψ`, `Σ k ch sin ψ`,
-    /// `Σ ω sh cos ψ`, `Σ k sh cos ψ`.
+    /// [`super::field_sums`].
     #[inline]
     #[target_feature(enable = "avx,avx2,fma")]
     pub fn field_sums(
-        (ch, sh): (&[f64], &[f64]),
-        (sin, cos): (&[f64], &[f64]),
-        (om, k): (&[f64], &[f64]),
+        at_centre: (&[Block], &[Block]),
+        w: &Weights,
+        ds: f64,
+        (sin, cos): (&[Block], &[Block]),
     ) -> [f64; 6] {
-        let n = ch.len() / 4 * 4;
+        let n = w.k.len();
+        let (c0, s0, sin, cos) = (&at_centre.0[..n], &at_centre.1[..n], &sin[..n], &cos[..n]);
+        let (k, om) = (&w.k[..n], &w.omega[..n]);
+        let ds = _mm256_set1_pd(ds);
         let mut acc = [_mm256_setzero_pd(); 6];
-        for i in (0..n).step_by(4) {
-            let (c, s, sn, cs) = (at(ch, i), at(sh, i), at(sin, i), at(cos, i));
-            let (o, kk) = (at(om, i), at(k, i));
-            let (chs, shc) = (_mm256_mul_pd(c, sn), _mm256_mul_pd(s, cs));
-            acc[0] = _mm256_fmadd_pd(c, cs, acc[0]);
-            acc[1] = _mm256_fmadd_pd(s, sn, acc[1]);
-            acc[2] = _mm256_fmadd_pd(o, chs, acc[2]);
-            acc[3] = _mm256_fmadd_pd(kk, chs, acc[3]);
-            acc[4] = _mm256_fmadd_pd(o, shc, acc[4]);
-            acc[5] = _mm256_fmadd_pd(kk, shc, acc[5]);
+        for b in 0..n {
+            let (kb, ob): (__m256d, __m256d) = (cast(k[b]), cast(om[b]));
+            let (ch, sh) = shift(cast(c0[b]), cast(s0[b]), kb, ds);
+            let (sn, cs): (__m256d, __m256d) = (cast(sin[b]), cast(cos[b]));
+            let (chs, shc) = (_mm256_mul_pd(ch, sn), _mm256_mul_pd(sh, cs));
+            acc[0] = _mm256_fmadd_pd(ch, cs, acc[0]);
+            acc[1] = _mm256_fmadd_pd(sh, sn, acc[1]);
+            acc[2] = _mm256_fmadd_pd(ob, chs, acc[2]);
+            acc[3] = _mm256_fmadd_pd(kb, chs, acc[3]);
+            acc[4] = _mm256_fmadd_pd(ob, shc, acc[4]);
+            acc[5] = _mm256_fmadd_pd(kb, shc, acc[5]);
         }
         [0, 1, 2, 3, 4, 5].map(|j| total(acc[j]))
     }
@@ -693,54 +805,73 @@ mod vectors {
 
 #[cfg(test)]
 mod tests {
-    use super::{cell_width, dot};
+    use super::cell_width;
 
-    /// The vector sums against the dot products they replace, to the bit
-    /// (where the processor has AVX2 and FMA; the dot products with FMA).
+    /// The vector loops against the scalar ones they replace, with fused
+    /// multiply–adds, to the bit (where the processor has AVX2 and FMA).
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn the_vector_sums_are_the_dot_products_to_the_bit() {
+    fn the_vector_loops_are_the_scalar_loops_to_the_bit() {
+        use super::{field_sums_with, rotate_with, vectors, velocity_sums_with, Harmonic, Weights};
         if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
-            println!("no AVX2 and FMA on this processor: the vector sums are not used");
+            println!("no AVX2 and FMA on this processor: the vector loops are not used");
             return;
         }
-        let v = |seed: f64| -> Vec<f64> {
-            (0..68)
-                .map(|i| ((i as f64 + seed) * 0.7368).sin() * (1.0 + seed))
+        let value = |i: usize, seed: f64| ((i as f64 + seed) * 0.7368).sin() * (1.0 + seed);
+        // 67 components: the last block padded, as a sea's are.
+        let harmonics: Vec<Harmonic> = (0..67)
+            .map(|i| Harmonic {
+                along: -0.45 * value(i, 1.0).abs(),
+                k: 0.45 * value(i, 1.0).abs(),
+                omega: 2.0 * value(i, 2.0).abs(),
+                phase: value(i, 3.0),
+                velocity: value(i, 4.0),
+                amplitude: value(i, 5.0),
+            })
+            .collect();
+        let w = Weights::of(&harmonics);
+        let blocks = |seed: f64| -> Vec<[f64; 4]> {
+            (0..w.k.len())
+                .map(|b| std::array::from_fn(|l| value(4 * b + l, seed)))
                 .collect()
         };
-        let [a, b, c, sin, cos, om] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0].map(v);
+        let (c0, s0, st, ct) = (blocks(6.0), blocks(7.0), blocks(8.0), blocks(9.0));
         let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        let out = || (blocks(0.0), blocks(0.0));
+        let (mut vector, mut scalar) = (out(), out());
+        let dx = 0.03;
         // SAFETY: the processor has AVX2 and FMA (checked above).
-        let surface = unsafe { super::vectors::surface_sums([&a, &b, &c], (&sin, &cos)) };
-        let want = [
-            dot(true, &a, &cos),
-            dot(true, &b, &sin),
-            dot(true, &c, &sin),
-        ];
-        assert_eq!(bits(&surface), bits(&want));
+        let got = unsafe {
+            vectors::rotate(
+                (&s0, &c0),
+                (&st, &ct),
+                &w,
+                dx,
+                (&mut vector.0, &mut vector.1),
+            )
+        };
+        let want = rotate_with(
+            true,
+            (&s0, &c0),
+            (&st, &ct),
+            &w,
+            dx,
+            (&mut scalar.0, &mut scalar.1),
+        );
+        assert_eq!(bits(&got), bits(&want));
+        assert_eq!(bits(vector.0.as_flattened()), bits(scalar.0.as_flattened()));
+        assert_eq!(bits(vector.1.as_flattened()), bits(scalar.1.as_flattened()));
+        let phases = (&vector.0[..], &vector.1[..]);
+        let mut buf = (vec![0.0; 4 * w.k.len()], vec![0.0; 4 * w.k.len()]);
+        let ds = -0.02;
         // SAFETY: as above.
-        let velocity = unsafe { super::vectors::velocity_sums((&a, &b), (&sin, &cos)) };
-        assert_eq!(bits(&velocity), bits(&want_velocity(&a, &b, &sin, &cos)));
+        let got = unsafe { vectors::velocity_sums((&c0, &s0), &w, ds, phases) };
+        let want = velocity_sums_with(true, (&c0, &s0), &w, ds, phases, (&mut buf.0, &mut buf.1));
+        assert_eq!(bits(&got), bits(&want));
         // SAFETY: as above.
-        let field = unsafe { super::vectors::field_sums((&a, &b), (&sin, &cos), (&om, &c)) };
-        let chs: Vec<f64> = a.iter().zip(&sin).map(|(x, y)| x * y).collect();
-        let shc: Vec<f64> = b.iter().zip(&cos).map(|(x, y)| x * y).collect();
-        let [u, w] = want_velocity(&a, &b, &sin, &cos);
-        let want = [
-            u,
-            w,
-            dot(true, &om, &chs),
-            dot(true, &c, &chs),
-            dot(true, &om, &shc),
-            dot(true, &c, &shc),
-        ];
-        assert_eq!(bits(&field), bits(&want));
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    fn want_velocity(ch: &[f64], sh: &[f64], sin: &[f64], cos: &[f64]) -> [f64; 2] {
-        [dot(true, ch, cos), dot(true, sh, sin)]
+        let got = unsafe { vectors::field_sums((&c0, &s0), &w, ds, phases) };
+        let want = field_sums_with(true, (&c0, &s0), &w, ds, phases, (&mut buf.0, &mut buf.1));
+        assert_eq!(bits(&got), bits(&want));
     }
 
     /// Cells are powers of two, as wide as the series allow and no wider.
