@@ -266,7 +266,7 @@ impl IrregularSea {
         self.at_point(x, t, |b, p| {
             let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
             let top = d + eta;
-            let s = z.min(top).max(0.0) * (d / (d + eta).max(1e-9 * d));
+            let s = z.min(top).max(0.0) * self.stretch(eta);
             let [u, w] = b.velocity(s);
             ((r * self.direction * u, r * w), top)
         })
@@ -300,6 +300,14 @@ impl IrregularSea {
         })
     }
 
+    /// Wheeler stretching's factor `d/(d + η)` under the elevation `η`: a
+    /// height `z` above the seabed is evaluated at `s = z d/(d + η)` (kept
+    /// finite should a trough reach the seabed).
+    fn stretch(&self, eta: f64) -> f64 {
+        let d = self.depth;
+        d / (d + eta).max(1e-9 * d)
+    }
+
     /// Velocity and its derivatives at height `z` above the seabed, at the
     /// point `p` where `b` is. Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
@@ -308,7 +316,7 @@ impl IrregularSea {
         let d = self.depth;
         let (eta, eta_t, eta_x) = p.surface;
         let z = z.max(0.0);
-        let scale = d / (d + eta).max(1e-9 * d);
+        let scale = self.stretch(eta);
         let s = z * scale;
         // ∂s/∂z, ∂s/∂t, ∂s/∂x.
         let (s_z, s_t, s_x) = (scale, -s * eta_t / (d + eta), -s * eta_x / (d + eta));
@@ -339,7 +347,7 @@ impl IrregularSea {
     pub fn pressure_harmonics(&self, x: f64, t: f64, mut f: impl FnMut(&PressureHarmonic)) {
         self.at_point(x, t, |b, p| {
             let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
-            let stretch = d / (d + eta).max(1e-9 * d);
+            let stretch = self.stretch(eta);
             let (sin, cos) = b.phases();
             for (i, c) in self.components.iter().enumerate() {
                 f(&PressureHarmonic {
@@ -358,9 +366,8 @@ impl IrregularSea {
     /// over [`IrregularSea::pressure_harmonics`], in one pass.
     pub fn excitation(&self, hull: &WettedHull, rho_g: f64, x: f64, t: f64) -> Excitation {
         self.at_point(x, t, |b, p| {
-            let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
-            let stretch = d / (d + eta).max(1e-9 * d);
-            b.hull_excitation(hull, rho_g * r, stretch)
+            let stretch = self.stretch(p.surface.0);
+            b.hull_excitation(hull, rho_g * p.ramp.0, stretch)
         })
     }
 

@@ -246,6 +246,12 @@ fn built(m: &Option<BlockMatrix>) -> &BlockMatrix {
     m.as_ref().expect("built by rebuild")
 }
 
+/// The matrix in `slot`, taken for a rebuild to fill again, or a new one
+/// shaped for `sys` the first time.
+fn reuse(slot: &mut Option<BlockMatrix>, sys: &System) -> BlockMatrix {
+    slot.take().unwrap_or_else(|| BlockMatrix::zeros(sys))
+}
+
 impl RosenbrockW {
     /// Largest step, in radians of the slowest axial mode (ω1 h). Taut lines
     /// are forced near their axial modes; above about 5 rad the embedded
@@ -308,7 +314,7 @@ impl RosenbrockW {
         sys.generalized_forces(t, x, base);
         self.topology = Self::topology(sys);
         // Mass blocks at this state.
-        let mut mass = self.mass.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut mass = reuse(&mut self.mass, sys);
         let b = &sys.body;
         mass.body = Matrix3::new(
             b.mass + b.added_mass[(0, 0)],
@@ -328,17 +334,14 @@ impl RosenbrockW {
         scratch.copy_from_slice(x);
         // K's and C's differences go into K's and A's space (both are
         // rebuilt from the rest at every step), the rest into its own.
-        let mut k = self
-            .stiffness
-            .take()
-            .unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut k = reuse(&mut self.stiffness, sys);
         k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
-        let mut c = self.stage.take().unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let mut c = reuse(&mut self.stage, sys);
         c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
@@ -346,17 +349,12 @@ impl RosenbrockW {
         });
         // The springs' share, analytic, at the same state.
         sys.generalized_forces(t, x, base);
-        let mut sk = self
-            .spring_k
-            .take()
-            .unwrap_or_else(|| BlockMatrix::zeros(sys));
-        let mut sc = self
-            .spring_c
-            .take()
-            .unwrap_or_else(|| BlockMatrix::zeros(sys));
+        let (mut sk, mut sc) = (
+            reuse(&mut self.spring_k, sys),
+            reuse(&mut self.spring_c, sys),
+        );
         sk.fill_spring_jacobian(&mut sc, sys, t, x);
-        let rest = |m: Option<BlockMatrix>| m.unwrap_or_else(|| BlockMatrix::zeros(sys));
-        let (mut rest_k, mut rest_c) = (rest(self.rest_k.take()), rest(self.rest_c.take()));
+        let (mut rest_k, mut rest_c) = (reuse(&mut self.rest_k, sys), reuse(&mut self.rest_c, sys));
         rest_k.assign_sum(&[(1.0, &k), (-1.0, &sk)]);
         rest_c.assign_sum(&[(1.0, &c), (-1.0, &sc)]);
         self.stiffness = Some(k);
