@@ -207,3 +207,54 @@ fn the_default_keeps_dormand_prince_where_lines_touch_the_seabed() {
         assert_eq!(a.top_tension, d.top_tension);
     }
 }
+
+/// Rosenbrock–W's ∂f/∂t in a steady sea, `System::forcing_rate`, against
+/// a central difference in time of the right-hand side itself: a body
+/// driven in sway, heave and roll (the line 3.6 m off G) and a far end
+/// driven both ways pull a taut, moving line of three masses. Drag and added mass are off, the
+/// loads whose dependence on an end's motion the rate leaves out; so the
+/// two must agree in every row (the body's are its acceleration and jerk).
+#[test]
+fn the_forcing_rate_is_the_time_derivative_through_the_prescribed_motions() {
+    use moorlab::physics::System;
+    let mut s = heave_line();
+    s.buoy.motion.amplitude = [1.0, 1.5, 0.1];
+    s.buoy.motion.phase = 0.4;
+    let line = &mut s.lines[0];
+    (line.masses, line.length, line.attachment) = (3, 52.0, [2.0, -3.0]);
+    (line.cdn, line.cdt, line.can, line.cat) = (0.0, 0.0, 0.0, 0.0);
+    line.anchor_motion.amplitude = [0.6, 0.4];
+    line.anchor_motion.period = 5.0;
+    let mut sys = System::new(&s);
+    let m = sys.dof();
+    let t = 3.7;
+    // The line straight from its fairlead to its far end at t (58 m apart,
+    // 52 m long: every segment stretched), each mass moving.
+    let mut x = vec![0.0; 2 * m];
+    sys.derivatives(t, &x, &mut vec![0.0; 2 * m]);
+    let (p0, pe) = (sys.line_points(0)[0], sys.line_points(0)[4]);
+    for k in 0..3 {
+        let p = p0 + (pe - p0) * ((k + 1) as f64 / 4.0);
+        (x[3 + 2 * k], x[4 + 2 * k]) = (p.x, p.y);
+        (x[m + 3 + 2 * k], x[m + 4 + 2 * k]) = (0.3 - 0.2 * k as f64, 0.1 * k as f64 - 0.25);
+    }
+    let f = |sys: &mut System, t: f64| {
+        let mut out = vec![0.0; 2 * m];
+        sys.derivatives(t, &x, &mut out);
+        out
+    };
+    let dt = 1e-5;
+    let (ahead, behind) = (f(&mut sys, t + dt), f(&mut sys, t - dt));
+    f(&mut sys, t);
+    let mut rate = vec![0.0; 2 * m];
+    sys.forcing_rate(t, &mut rate);
+    let scale = rate.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(scale > 1.0, "the motions drive the line: {rate:?}");
+    for (i, r) in rate.iter().enumerate() {
+        let central = (ahead[i] - behind[i]) / (2.0 * dt);
+        assert!(
+            (r - central).abs() <= 1e-6 * scale,
+            "row {i}: {r} against {central} (scale {scale})"
+        );
+    }
+}

@@ -328,6 +328,70 @@ impl System {
         }
     }
 
+    /// True when the sea does not change with time (no waves; a current is
+    /// steady): then only prescribed motions make the forces depend on time.
+    pub fn sea_is_steady(&self) -> bool {
+        self.sea.wave.is_none()
+    }
+
+    /// `∂f/∂t` of [`System::derivatives`] at `(t, x)` through the prescribed
+    /// motions, into `rate` (length 2m): the body's rows when its motion is
+    /// given, and each line's end masses, pulled by the axial spring and
+    /// damper of the segment to a moving end (the body's attachment P0 under
+    /// a given motion, a moving far end): `∂F/∂t = S v_end + D a_end` with
+    /// `(S, D)` of [`LineModel::segment_jacobian`]. The fluid loads'
+    /// dependence on an end's motion is left out (the drag's on its velocity,
+    /// the added mass's on its direction; and, in waves, their own time
+    /// dependence): they are not stiff, and a Rosenbrock–W method keeps
+    /// its order with any approximation of this rate (docs/model.md,
+    /// "Equations of motion"). Reads the points of the last evaluation, which must be at
+    /// time `t`.
+    pub fn forcing_rate(&self, t: f64, rate: &mut [f64]) {
+        let m = self.dof;
+        rate.fill(0.0);
+        if self.frozen {
+            return;
+        }
+        let body = self.body.prescribed.as_ref().map(|motion| {
+            let [q, u, a] = motion.at(t);
+            let jerk = u * -(motion.omega * motion.omega);
+            for r in 0..3 {
+                rate[r] = a[r];
+                rate[m + r] = jerk[r];
+            }
+            (q, u, a)
+        });
+        for (i, line) in self.lines.iter().enumerate().filter(|(_, l)| l.n >= 1) {
+            let (pos, vel) = (&self.pos[i], &self.vel[i]);
+            let n = line.n;
+            let mut pull = |k: usize, end: usize, v_end: Vector2<f64>, a_end: Vector2<f64>| {
+                if line.broken == Some(k.max(end)) {
+                    return;
+                }
+                // segment_jacobian(a, b) is ∂F_a/∂b: the mass is a, the end b.
+                let (s, d, _) = line.segment_jacobian(pos[k], pos[end], vel[k], vel[end]);
+                let f = s * v_end + d * a_end;
+                let mb = self.loads[i].mass[k - 1];
+                let solved = mb.try_inverse().map_or(Vector2::zeros(), |inv| inv * f);
+                let row = m + self.offsets[i] + 2 * (k - 1);
+                rate[row] += solved.x;
+                rate[row + 1] += solved.y;
+            };
+            if let Some((q, u, a)) = body {
+                // P0 = G + R(θ) p: v = u_G + θ̇ ∂P0/∂θ, a = a_G + θ̈ ∂P0/∂θ − θ̇² (P0 − G).
+                let (p0, dp0) = BodyModel::point(&q, &line.attachment);
+                let arm = p0 - Vector2::new(q.x, q.y);
+                let v0 = Vector2::new(u.x, u.y) + dp0 * u.z;
+                let a0 = Vector2::new(a.x, a.y) + dp0 * a.z - arm * (u.z * u.z);
+                pull(1, 0, v0, a0);
+            }
+            if line.anchor_amplitude != Vector2::zeros() {
+                let (_, ve, ae) = line.far_end(t);
+                pull(n, n + 1, ve, ae);
+            }
+        }
+    }
+
     /// Breaks segment `segment` (1-based, S1 at the buoy) of line `i`.
     pub fn break_line(&mut self, i: usize, segment: usize) {
         self.lines[i].broken = Some(segment);

@@ -32,8 +32,10 @@
 //! ([`BlockMatrix::fill_spring_jacobian`]), and M is refreshed every step.
 //! Errors are measured on the state and on every segment's axial force,
 //! and the step is capped at a few radians of the slowest axial mode. The
-//! explicit time dependence (prescribed motions, waves) enters through
-//! ∂f/∂t, by a forward difference.
+//! explicit time dependence enters through ∂f/∂t: in a steady sea, where
+//! it comes from the prescribed motions alone, from the springs and dampers
+//! they pull on ([`System::forcing_rate`]); in waves, by a forward
+//! difference.
 
 use nalgebra::Matrix3;
 
@@ -497,11 +499,17 @@ impl Integrator<System> for RosenbrockW {
             }
             self.update_linearisation(sys, *t, x)
                 .expect("built by rebuild");
-            // ∂f/∂t by a forward difference.
-            let dt = 1e-7 * t.abs().max(1.0);
-            sys.derivatives(*t + dt, x, &mut self.ft);
-            for i in 0..n {
-                self.ft[i] = (self.ft[i] - self.f0[i]) / dt;
+            if sys.sea_is_steady() {
+                // ∂f/∂t through the prescribed motions, at f0's evaluation.
+                sys.forcing_rate(*t, &mut self.ft);
+            } else {
+                // Waves drive every segment and the hull: ∂f/∂t by a forward
+                // difference.
+                let dt = 1e-7 * t.abs().max(1.0);
+                sys.derivatives(*t + dt, x, &mut self.ft);
+                for i in 0..n {
+                    self.ft[i] = (self.ft[i] - self.f0[i]) / dt;
+                }
             }
             // A = M − γh C − γ²h² K, C = rest + springs (a given motion:
             // the body's block I, its couplings zero, as M's and K's).
