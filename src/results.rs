@@ -224,25 +224,18 @@ impl Results {
     /// Records the outputs at state `x`, or names the first that is not a
     /// finite number (and records nothing): no row of NaN or infinity, and
     /// no tension beyond what the frames' `f32` holds.
-    pub fn record(
-        &mut self,
-        system: &mut System,
-        t: f64,
-        x: &[f64],
-        scratch: &mut Vec<f64>,
-    ) -> Result<(), String> {
-        scratch.resize(system.dof(), 0.0);
-        system.generalized_forces(t, x, scratch);
+    pub fn record(&mut self, system: &mut System, t: f64, x: &[f64]) -> Result<(), String> {
+        system.line_outputs(t, x);
         let pose = system.body_pose(t, x);
         if !(pose.x.is_finite() && pose.y.is_finite() && pose.z.is_finite()) {
             return Err("the buoy's pose is not finite".into());
         }
         for i in 0..self.lines.len() {
             let loads = system.line_loads(i);
+            let (n, force) = (loads.tension.len() - 1, &loads.force);
             let finite = loads.top_tension.is_finite()
                 && loads.tension.iter().all(|v| v.abs() <= f32::MAX as f64)
-                && loads
-                    .force
+                && [force[0], force[n + 1]]
                     .iter()
                     .all(|f| f.x.is_finite() && f.y.is_finite());
             if !finite {

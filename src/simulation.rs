@@ -228,10 +228,7 @@ impl Simulation {
         if let Err((reason, hint)) = sim.check_state(&sim.x) {
             return Err(SimError::BadStart { reason, hint });
         }
-        if let Err(reason) = sim
-            .results
-            .record(&mut sim.system, 0.0, &sim.x, &mut sim.scratch)
-        {
+        if let Err(reason) = sim.results.record(&mut sim.system, 0.0, &sim.x) {
             return Err(SimError::BadStart {
                 reason,
                 hint: NON_FINITE_HINT.into(),
@@ -521,7 +518,7 @@ impl Simulation {
             self.check_state(x).map_err(|(r, h)| (t, r, h))?;
         }
         self.results
-            .record(&mut self.system, t, x, &mut self.scratch)
+            .record(&mut self.system, t, x)
             .map_err(|r| (t, r, NON_FINITE_HINT.into()))?;
         self.next_output += 1;
         Ok(())

@@ -259,7 +259,7 @@ impl Sea {
     /// Velocity and material acceleration at `(x, z)` when it is wet, else
     /// at the surface above `x` — so that they vary continuously as a point
     /// crosses the surface — and the surface's height above the seabed.
-    #[inline]
+    #[inline(always)]
     pub fn kinematics_clamped(&self, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
         match &self.wave {
             // Still water: the current alone, whose material acceleration
@@ -274,15 +274,20 @@ impl Sea {
                     self.depth,
                 )
             }
-            Some(w) => {
-                let (wf, top) = w.clamped_field(x, z, self.depth, t);
-                (self.with_current(&wf, z.min(top)), top)
-            }
+            Some(w) => self.wave_kinematics_clamped(w, x, z, t),
         }
     }
 
+    /// [`Sea::kinematics_clamped`] in waves `w`: kept out of line, so that
+    /// the still-water case inlines into the lines' loops small.
+    #[inline(never)]
+    fn wave_kinematics_clamped(&self, w: &WaveTrain, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
+        let (wf, top) = w.clamped_field(x, z, self.depth, t);
+        (self.with_current(&wf, z.min(top)), top)
+    }
+
     /// The fluid velocity of [`Sea::kinematics_clamped`] alone.
-    #[inline]
+    #[inline(always)]
     pub fn velocity_clamped(&self, x: f64, z: f64, t: f64) -> Vector2<f64> {
         match &self.wave {
             None => Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0),

@@ -204,120 +204,241 @@ impl LineModel {
         let n = self.n;
         debug_assert_eq!(pos.len(), n + 2);
         loads.reset(n);
-        let rho = sea.density;
-        let g = sea.gravity;
-        let l = self.seg_length;
-        let half_weight = 0.5 * self.mass_per_length * l * g;
-        let buoyancy = rho * self.area * l * g;
-        let seg_volume = self.area * l;
-
         // Fluid kinematics at each point (at the surface above it when it is
         // dry) and its depth below the surface.
-        for (k, p) in pos.iter().enumerate() {
+        for ((p, fluid), depth) in pos.iter().zip(&mut loads.fluid).zip(&mut loads.submergence) {
             let (kin, top) = sea.kinematics_clamped(p.x, p.y, t);
-            loads.fluid[k] = kin;
-            loads.submergence[k] = top - p.y;
+            *fluid = kin;
+            *depth = top - p.y;
         }
-
+        let shared = SegmentConstants::new(self, sea);
+        // Each point's force and mass block gather the halves of the
+        // segments on either side: the later half is carried to the next.
+        let (mut force_carry, mut mass_carry) = (Vector2::zeros(), Matrix2::zeros());
+        let node_mass = Matrix2::identity() * self.node_mass();
         for j in 1..=n + 1 {
-            let (a, b) = (pos[j - 1], pos[j]);
-            let (va, vb) = (vel[j - 1], vel[j]);
-            let d = b - a;
-            let len = d.norm();
-            // A zero-length segment has no direction; it is slack unless l = 0,
-            // which validation excludes.
-            let tangent = if len > 0.0 {
-                d / len
-            } else {
-                Vector2::new(0.0, -1.0)
+            let end = |k: usize| SegmentEnd {
+                pos: pos[k],
+                vel: vel[k],
+                fluid: loads.fluid[k],
+                depth: loads.submergence[k],
             };
-            let broken = self.broken == Some(j);
-            let stretch = if broken {
-                0.0
-            } else {
-                ramp(len - l, self.kink_rounding)
-            };
-            let tension = self.seg_stiffness * stretch;
-            let damping = if len > l && !broken {
-                self.damping * (vb - va).dot(&tangent)
-            } else {
-                0.0
-            };
-            // A line cannot be pushed: the damper only slows the spring's
-            // release, it never turns the segment's force compressive.
-            let axial = (tension + damping).max(0.0);
-            if len <= l && !broken {
-                loads.slack_segments += 1;
+            let ends = [end(j - 1), end(j)];
+            let seg = self.segment_loads(&shared, sea, t, self.broken == Some(j), &ends);
+            loads.slack_segments += seg.slack as usize;
+            loads.tension[j - 1] = seg.axial;
+            loads.force[j - 1] = force_carry + seg.on_a;
+            force_carry = seg.on_b;
+            if j >= 2 {
+                loads.mass[j - 2] = mass_carry + seg.added * 0.5 + node_mass;
             }
-            loads.tension[j - 1] = axial;
-            if j == 1 {
-                loads.top_tension = axial;
-            }
-            // Force 1–2: tension and structural damping pull the ends together.
-            let mut on_a = tangent * axial;
-            let mut on_b = -tangent * axial;
-
-            // The segment's wetted fraction under the instantaneous surface:
-            // every fluid load scales with it, so none jumps as a point
-            // crosses the surface.
-            let wet = wetted_fraction(loads.submergence[j - 1], loads.submergence[j]);
-
-            // Force 5: Morison drag on the segment, half to each end.
-            if wet > 0.0 && !broken {
-                let mid = (a + b) * 0.5;
-                let uf = sea.velocity_clamped(mid.x, mid.y, t);
-                let vr = uf - (va + vb) * 0.5;
-                let vt = tangent * vr.dot(&tangent);
-                let vn = vr - vt;
-                let drag = vt
-                    * (0.5
-                        * rho
-                        * std::f64::consts::PI
-                        * self.diameter
-                        * len
-                        * self.cdt
-                        * vt.norm())
-                    + vn * (0.5 * rho * self.diameter * len * self.cdn * vn.norm());
-                on_a += drag * (0.5 * wet);
-                on_b += drag * (0.5 * wet);
-
-                // Force 6: added mass AS = ρA0 Z3 (Can n nᵀ + Cat t tᵀ), and the
-                // fluid inertia ES aF with ES = ρ VS I + AS, half to each end.
-                let normal = Vector2::new(-tangent.y, tangent.x);
-                let ma = wet * rho * self.area * len;
-                let added = normal * normal.transpose() * (ma * self.can)
-                    + tangent * tangent.transpose() * (ma * self.cat);
-                let inertia = Matrix2::identity() * (wet * rho * seg_volume) + added;
-                on_a += inertia * loads.fluid[j - 1].acceleration * 0.5;
-                on_b += inertia * loads.fluid[j].acceleration * 0.5;
-                if j >= 2 {
-                    loads.mass[j - 2] += added * 0.5;
-                }
-                if j <= n {
-                    loads.mass[j - 1] += added * 0.5;
-                }
-            }
-
-            // Force 3: half the segment's weight per end, and the buoyancy of
-            // its wetted part shared by the lever rule.
-            let (share_a, share_b) =
-                buoyancy_shares(loads.submergence[j - 1], loads.submergence[j], wet);
-            on_a.y += buoyancy * share_a - half_weight;
-            on_b.y += buoyancy * share_b - half_weight;
-            loads.force[j - 1] += on_a;
-            loads.force[j] += on_b;
+            mass_carry = seg.added * 0.5;
         }
+        loads.force[n + 1] = force_carry;
+        loads.top_tension = loads.tension[0];
 
         // Force 4: seabed contact on the lumped masses.
-        let node_mass = self.node_mass();
-        for k in 1..=n {
-            if pos[k].y < 0.0 {
+        for (k, (p, v)) in pos.iter().zip(vel).enumerate().take(n + 1).skip(1) {
+            if p.y < 0.0 {
                 loads.seabed_nodes += 1;
             }
-            if pos[k].y < 0.0 || self.kink_rounding > 0.0 {
-                loads.force[k] += seabed.force(-ramp(-pos[k].y, self.kink_rounding), vel[k]);
+            if p.y < 0.0 || self.kink_rounding > 0.0 {
+                loads.force[k] += seabed.force(-ramp(-p.y, self.kink_rounding), *v);
             }
-            loads.mass[k - 1] += Matrix2::identity() * node_mass;
+        }
+    }
+
+    /// What the outputs record of the line at time `t`, without the forces
+    /// on its masses: every segment's axial force, the slack segments, the
+    /// masses on the seabed, and the whole force on each end (P0 and the far
+    /// end) as [`LineModel::evaluate`] gives it. The masses' forces, their
+    /// mass blocks and the fluid at them are left in `loads` as they were.
+    pub fn evaluate_ends(
+        &self,
+        sea: &Sea,
+        t: f64,
+        pos: &[Vector2<f64>],
+        vel: &[Vector2<f64>],
+        loads: &mut LineLoads,
+    ) {
+        let n = self.n;
+        debug_assert_eq!(pos.len(), n + 2);
+        loads.reset(n);
+        for j in 1..=n + 1 {
+            let (axial, slack, _, _) = self.axial(
+                [pos[j - 1], pos[j]],
+                [vel[j - 1], vel[j]],
+                self.broken == Some(j),
+            );
+            loads.tension[j - 1] = axial;
+            loads.slack_segments += slack as usize;
+        }
+        loads.top_tension = loads.tension[0];
+        loads.seabed_nodes = pos[1..=n].iter().filter(|p| p.y < 0.0).count();
+        let end = |k: usize| {
+            let (fluid, top) = sea.kinematics_clamped(pos[k].x, pos[k].y, t);
+            SegmentEnd {
+                pos: pos[k],
+                vel: vel[k],
+                fluid,
+                depth: top - pos[k].y,
+            }
+        };
+        let shared = SegmentConstants::new(self, sea);
+        let first = self.segment_loads(&shared, sea, t, self.broken == Some(1), &[end(0), end(1)]);
+        let last = self.segment_loads(
+            &shared,
+            sea,
+            t,
+            self.broken == Some(n + 1),
+            &[end(n), end(n + 1)],
+        );
+        loads.force[0] = first.on_a;
+        loads.force[n + 1] = last.on_b;
+    }
+
+    /// A segment's axial force (forces 1–2, N) from the positions and
+    /// velocities of its ends `a` and `b`, whether it is slack, its unit
+    /// tangent from `a` to `b` and its length (m).
+    fn axial(
+        &self,
+        [a, b]: [Vector2<f64>; 2],
+        [va, vb]: [Vector2<f64>; 2],
+        broken: bool,
+    ) -> (f64, bool, Vector2<f64>, f64) {
+        let l = self.seg_length;
+        let d = b - a;
+        let len = d.norm();
+        // A zero-length segment has no direction; it is slack unless l = 0,
+        // which validation excludes.
+        let tangent = if len > 0.0 {
+            d / len
+        } else {
+            Vector2::new(0.0, -1.0)
+        };
+        let stretch = if broken {
+            0.0
+        } else {
+            ramp(len - l, self.kink_rounding)
+        };
+        let tension = self.seg_stiffness * stretch;
+        let damping = if len > l && !broken {
+            self.damping * (vb - va).dot(&tangent)
+        } else {
+            0.0
+        };
+        // A line cannot be pushed: the damper only slows the spring's
+        // release, it never turns the segment's force compressive.
+        let axial = (tension + damping).max(0.0);
+        (axial, len <= l && !broken, tangent, len)
+    }
+
+    /// One segment's forces 1–3, 5 and 6 on its ends `a` and `b`, and its
+    /// added mass (nothing but its weight when it has `broken`). Inlined: it
+    /// is the body of [`LineModel::evaluate`]'s loop.
+    #[inline(always)]
+    fn segment_loads(
+        &self,
+        c: &SegmentConstants,
+        sea: &Sea,
+        t: f64,
+        broken: bool,
+        [a, b]: &[SegmentEnd; 2],
+    ) -> SegmentLoads {
+        let (axial, slack, tangent, len) = self.axial([a.pos, b.pos], [a.vel, b.vel], broken);
+        // Force 1–2: tension and structural damping pull the ends together.
+        let mut on_a = tangent * axial;
+        let mut on_b = -tangent * axial;
+        let mut added = Matrix2::zeros();
+
+        // The segment's wetted fraction under the instantaneous surface:
+        // every fluid load scales with it, so none jumps as a point
+        // crosses the surface.
+        let wet = wetted_fraction(a.depth, b.depth);
+        if wet > 0.0 && !broken {
+            // Force 5: Morison drag on the segment, half to each end.
+            let mid = (a.pos + b.pos) * 0.5;
+            let uf = sea.velocity_clamped(mid.x, mid.y, t);
+            let vr = uf - (a.vel + b.vel) * 0.5;
+            let vt = tangent * vr.dot(&tangent);
+            let vn = vr - vt;
+            let drag = vt * (c.tangential_drag * len * self.cdt * vt.norm())
+                + vn * (c.normal_drag * len * self.cdn * vn.norm());
+            on_a += drag * (0.5 * wet);
+            on_b += drag * (0.5 * wet);
+
+            // Force 6: added mass AS = ρA0 Z3 (Can n nᵀ + Cat t tᵀ), and the
+            // fluid inertia ES aF with ES = ρ VS I + AS, half to each end
+            // (nothing in a steady sea, whose material acceleration is zero).
+            let normal = Vector2::new(-tangent.y, tangent.x);
+            let ma = wet * c.rho * self.area * len;
+            added = normal * normal.transpose() * (ma * self.can)
+                + tangent * tangent.transpose() * (ma * self.cat);
+            if !c.steady {
+                let inertia = Matrix2::identity() * (wet * c.rho * c.seg_volume) + added;
+                on_a += inertia * a.fluid.acceleration * 0.5;
+                on_b += inertia * b.fluid.acceleration * 0.5;
+            }
+        }
+
+        // Force 3: half the segment's weight per end, and the buoyancy of
+        // its wetted part shared by the lever rule.
+        let (share_a, share_b) = buoyancy_shares(a.depth, b.depth, wet);
+        on_a.y += c.buoyancy * share_a - c.half_weight;
+        on_b.y += c.buoyancy * share_b - c.half_weight;
+        SegmentLoads {
+            axial,
+            slack,
+            on_a,
+            on_b,
+            added,
+        }
+    }
+}
+
+/// What [`LineModel::evaluate`] knows of one end of a segment.
+struct SegmentEnd {
+    pos: Vector2<f64>,
+    vel: Vector2<f64>,
+    fluid: Kinematics,
+    /// Depth below the instantaneous surface (m; negative above it).
+    depth: f64,
+}
+
+/// A segment's loads: its axial force (N), whether it is slack, the forces
+/// on its ends (N) and its added mass (kg), half to each end.
+struct SegmentLoads {
+    axial: f64,
+    slack: bool,
+    on_a: Vector2<f64>,
+    on_b: Vector2<f64>,
+    added: Matrix2<f64>,
+}
+
+/// The constants every segment of a line shares.
+struct SegmentConstants {
+    rho: f64,
+    half_weight: f64,
+    buoyancy: f64,
+    seg_volume: f64,
+    /// ½ ρ π d and ½ ρ d: the drag per length, per drag coefficient and
+    /// squared speed, along and across the segment.
+    tangential_drag: f64,
+    normal_drag: f64,
+    steady: bool,
+}
+
+impl SegmentConstants {
+    fn new(line: &LineModel, sea: &Sea) -> Self {
+        let (rho, g, l) = (sea.density, sea.gravity, line.seg_length);
+        SegmentConstants {
+            rho,
+            half_weight: 0.5 * line.mass_per_length * l * g,
+            buoyancy: rho * line.area * l * g,
+            seg_volume: line.area * l,
+            tangential_drag: 0.5 * rho * std::f64::consts::PI * line.diameter,
+            normal_drag: 0.5 * rho * line.diameter,
+            steady: sea.wave.is_none(),
         }
     }
 }
@@ -376,16 +497,13 @@ impl LineLoads {
         l
     }
 
+    /// Sizes every vector for `n` masses and zeroes the counts; the
+    /// vectors' values are [`LineModel::evaluate`]'s to overwrite.
     fn reset(&mut self, n: usize) {
-        self.force.clear();
         self.force.resize(n + 2, Vector2::zeros());
-        self.mass.clear();
         self.mass.resize(n, Matrix2::zeros());
-        self.fluid.clear();
         self.fluid.resize(n + 2, Kinematics::default());
-        self.submergence.clear();
         self.submergence.resize(n + 2, 0.0);
-        self.tension.clear();
         self.tension.resize(n + 1, 0.0);
         self.top_tension = 0.0;
         self.slack_segments = 0;

@@ -254,28 +254,65 @@ impl System {
         }
     }
 
+    /// Places line `i`'s points P0..P(n+1) and their velocities for state
+    /// `x` at time `t`, the body at `qb` moving at `ub`; returns ∂P0/∂θ.
+    fn place_points(
+        &mut self,
+        i: usize,
+        t: f64,
+        x: &[f64],
+        qb: &Vector3<f64>,
+        ub: &Vector3<f64>,
+    ) -> Vector2<f64> {
+        let (m, line, off) = (self.dof, &self.lines[i], self.offsets[i]);
+        let (pos, vel) = (&mut self.pos[i], &mut self.vel[i]);
+        let (p0, dp0) = BodyModel::point(qb, &line.attachment);
+        pos[0] = p0;
+        vel[0] = Vector2::new(ub.x, ub.y) + dp0 * ub.z;
+        let (q, u) = (&x[off..off + 2 * line.n], &x[m + off..m + off + 2 * line.n]);
+        let masses = pos[1..=line.n].iter_mut().zip(&mut vel[1..=line.n]);
+        for ((p, v), (q, u)) in masses.zip(q.chunks_exact(2).zip(u.chunks_exact(2))) {
+            *p = Vector2::new(q[0], q[1]);
+            *v = Vector2::new(u[0], u[1]);
+        }
+        let (pe, ve, _) = line.far_end(if self.frozen { 0.0 } else { t });
+        pos[line.n + 1] = pe;
+        vel[line.n + 1] = if self.frozen { Vector2::zeros() } else { ve };
+        dp0
+    }
+
+    /// What the outputs record of every line at `(t, x)`, read through
+    /// [`System::line_loads`] and [`System::line_points`]: each segment's
+    /// axial force, the slack segments, the masses on the seabed and the
+    /// forces on the ends ([`LineModel::evaluate_ends`]); the rest of the
+    /// loads is what the last [`System::generalized_forces`] left.
+    pub fn line_outputs(&mut self, t: f64, x: &[f64]) {
+        let (qb, ub, _) = self.body_state(t, x);
+        for i in 0..self.lines.len() {
+            self.place_points(i, t, x, &qb, &ub);
+            let loads = &mut self.loads[i];
+            self.lines[i].evaluate_ends(&self.sea, t, &self.pos[i], &self.vel[i], loads);
+        }
+    }
+
     /// Generalised active forces (everything but the inertia of the masses)
     /// into `f` (length m). Fills the scratch read by [`System::line_loads`].
     pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {
-        let m = self.dof;
         let (qb, ub, _) = self.body_state(t, x);
         self.body_loads = self.body.loads(&self.sea, t, &qb, &ub);
         let mut fb = self.body_loads.force;
-        for (i, line) in self.lines.iter().enumerate() {
-            let off = self.offsets[i];
-            let (pos, vel) = (&mut self.pos[i], &mut self.vel[i]);
-            let (p0, dp0) = BodyModel::point(&qb, &line.attachment);
-            pos[0] = p0;
-            vel[0] = Vector2::new(ub.x, ub.y) + dp0 * ub.z;
-            for k in 0..line.n {
-                pos[k + 1] = Vector2::new(x[off + 2 * k], x[off + 2 * k + 1]);
-                vel[k + 1] = Vector2::new(x[m + off + 2 * k], x[m + off + 2 * k + 1]);
-            }
-            let (pe, ve, _) = line.far_end(if self.frozen { 0.0 } else { t });
-            pos[line.n + 1] = pe;
-            vel[line.n + 1] = if self.frozen { Vector2::zeros() } else { ve };
+        for i in 0..self.lines.len() {
+            let dp0 = self.place_points(i, t, x, &qb, &ub);
+            let (line, off) = (&self.lines[i], self.offsets[i]);
             let loads = &mut self.loads[i];
-            line.evaluate(&self.sea, &self.seabed, t, pos, vel, loads);
+            line.evaluate(
+                &self.sea,
+                &self.seabed,
+                t,
+                &self.pos[i],
+                &self.vel[i],
+                loads,
+            );
             // Kane: F·v^P0_r for r = 1, 2, 3.
             let fp = loads.force[0];
             fb += Vector3::new(fp.x, fp.y, fp.dot(&dp0));
