@@ -262,10 +262,12 @@ impl BlockMatrix {
                 .into_iter()
                 .enumerate()
             {
-                for (k, block) in blocks.iter_mut().enumerate() {
-                    *block = terms
-                        .iter()
-                        .fold(Matrix2::zeros(), |s, (w, x)| s + x.lines[a].band(p)[k] * *w);
+                // Term by term over the whole band: the same sums, in the same order.
+                blocks.fill(Matrix2::zeros());
+                for (w, x) in terms {
+                    for (block, xk) in blocks.iter_mut().zip(x.lines[a].band(p)) {
+                        *block += xk * *w;
+                    }
                 }
             }
             lb.from_body = terms
