@@ -22,18 +22,11 @@
 //!   method retries from the same state).
 //!
 //! Rosenbrock–W runs at [`IMPLICIT_TOLERANCE`] times the requested
-//! tolerance (at most 1e-3): its embedded estimate is of second order and
-//! measures every segment's axial force as well, so at the same number it
-//! is far stricter than Dormand–Prince's (measured on the report's line in
-//! forced heave, 120 s: at 1e-3 the steady max and min tensions within
-//! 0.02% and 0.20% of Dormand–Prince at 1e-9, in 1 599 steps against 21 454
-//! for Dormand–Prince at 1e-6; at 1e-4, 0.003% and 0.11% in 2 436). A trial
-//! cut short because a segment went slack or a mass touched the seabed
-//! counts as failed, as one whose steps are too short does, and so does a
-//! kept implicit method that hands back: each makes the next trial wait
-//! twice as long, so that a line near slack is not tried again and again.
-//! The choice is made from the state and the step sizes alone, so a run is
-//! reproducible.
+//! tolerance: its embedded estimate is of second order and, at the same
+//! number, far stricter than Dormand–Prince's (measured on the report's
+//! line in forced heave: the peak tension within 0.02% of the converged one
+//! at 1e-4, in an eighth of Dormand–Prince's steps at 1e-6). The choice is
+//! made from the state and the step sizes alone, so a run is reproducible.
 
 use super::integrator::{DormandPrince, Integrator, IntegratorError, StepCounts, Stepper};
 use super::rosenbrock::RosenbrockW;
@@ -44,7 +37,7 @@ pub const TRIAL: usize = 30;
 /// How many times longer the implicit steps must be, on average.
 pub const GAIN: f64 = 3.0;
 /// Rosenbrock–W's tolerance, relative to the requested one (at most 1e-3).
-pub const IMPLICIT_TOLERANCE: f64 = 1000.0;
+pub const IMPLICIT_TOLERANCE: f64 = 100.0;
 /// Weight of the newest step in the running means of the step sizes.
 const MEAN_WEIGHT: f64 = 1.0 / 16.0;
 
@@ -132,11 +125,7 @@ impl Automatic {
     fn after_implicit(&mut self, sys: &System) {
         self.implicit_step = running_mean(self.implicit_step, self.implicit.step_size());
         if !smooth(sys) {
-            // A trial cut short by a slack segment or a seabed contact is a
-            // failed one: the next waits longer.
-            if self.trial.take().is_some() {
-                self.wait = self.wait.max(TRIAL).saturating_mul(2);
-            }
+            self.trial = None;
             self.hand_to_explicit();
             return;
         }
@@ -149,11 +138,7 @@ impl Automatic {
                 self.hand_to_explicit();
             }
             Some(_) => self.trial = None,
-            None if ratio < 0.5 * GAIN => {
-                // No longer paying: the next trial waits longer, as after a failed one.
-                self.wait = self.wait.max(TRIAL).saturating_mul(2);
-                self.hand_to_explicit();
-            }
+            None if ratio < 0.5 * GAIN => self.hand_to_explicit(),
             None => {}
         }
     }
