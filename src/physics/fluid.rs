@@ -259,7 +259,7 @@ impl Sea {
     /// Velocity and material acceleration at `(x, z)` when it is wet, else
     /// at the surface above `x` — so that they vary continuously as a point
     /// crosses the surface — and the surface's height above the seabed.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn kinematics_clamped(&self, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
         match &self.wave {
             // Still water: the current alone, whose material acceleration
@@ -287,7 +287,7 @@ impl Sea {
     }
 
     /// The fluid velocity of [`Sea::kinematics_clamped`] alone.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn velocity_clamped(&self, x: f64, z: f64, t: f64) -> Vector2<f64> {
         match &self.wave {
             None => Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0),

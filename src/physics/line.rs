@@ -334,9 +334,11 @@ impl LineModel {
     }
 
     /// One segment's forces 1–3, 5 and 6 on its ends `a` and `b`, and its
-    /// added mass (nothing but its weight when it has `broken`). Inlined: it
-    /// is the body of [`LineModel::evaluate`]'s loop.
-    #[inline(always)]
+    /// added mass (nothing but its weight when it has `broken`). Inlined
+    /// natively: it is the body of [`LineModel::evaluate`]'s loop; in the
+    /// page, whose module has a size limit, left to the compiler (inlined
+    /// always, the module grew by 2 KB gzipped).
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn segment_loads(
         &self,
         c: &SegmentConstants,

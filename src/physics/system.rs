@@ -9,7 +9,7 @@
 //! mass has its own 2×2 mass block, so `M u̇ = F` is solved block by block in
 //! O(total masses).
 
-use nalgebra::{Vector2, Vector3};
+use nalgebra::{Matrix2, Vector2, Vector3};
 
 use super::body::{BodyLoads, BodyModel};
 use super::coefficients::Coefficients;
@@ -19,6 +19,16 @@ use super::seabed::Seabed;
 use super::spectrum::{IrregularSea, Spectrum};
 use super::waves::{angular_frequency, Blocked, StokesWave};
 use crate::scenario::{CurrentKind, Scenario, WaveCurrent, WaveKind};
+
+/// `M⁻¹ f` for a lumped mass's 2×2 mass block `M`, by Cramer's rule: the
+/// block is symmetric positive definite.
+fn mass_solve(mb: &Matrix2<f64>, f: Vector2<f64>) -> Vector2<f64> {
+    let det = mb.m11 * mb.m22 - mb.m12 * mb.m21;
+    Vector2::new(
+        (mb.m22 * f.x - mb.m12 * f.y) / det,
+        (mb.m11 * f.y - mb.m21 * f.x) / det,
+    )
+}
 
 /// The current described by a scenario.
 pub fn current_of(s: &Scenario) -> CurrentProfile {
@@ -356,11 +366,9 @@ impl System {
             let loads = &self.loads[i];
             for k in 0..line.n {
                 let fk = Vector2::new(acc[off + 2 * k], acc[off + 2 * k + 1]);
-                let mb = loads.mass[k];
-                // 2×2 solve by Cramer's rule: the block is symmetric positive definite.
-                let det = mb.m11 * mb.m22 - mb.m12 * mb.m21;
-                acc[off + 2 * k] = (mb.m22 * fk.x - mb.m12 * fk.y) / det;
-                acc[off + 2 * k + 1] = (mb.m11 * fk.y - mb.m21 * fk.x) / det;
+                let a = mass_solve(&loads.mass[k], fk);
+                acc[off + 2 * k] = a.x;
+                acc[off + 2 * k + 1] = a.y;
             }
         }
     }
@@ -408,8 +416,7 @@ impl System {
                 // segment_jacobian(a, b) is ∂F_a/∂b: the mass is a, the end b.
                 let (s, d, _) = line.segment_jacobian(pos[k], pos[end], vel[k], vel[end]);
                 let f = s * v_end + d * a_end;
-                let mb = self.loads[i].mass[k - 1];
-                let solved = mb.try_inverse().map_or(Vector2::zeros(), |inv| inv * f);
+                let solved = mass_solve(&self.loads[i].mass[k - 1], f);
                 let row = m + self.offsets[i] + 2 * (k - 1);
                 rate[row] += solved.x;
                 rate[row + 1] += solved.y;
