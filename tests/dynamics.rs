@@ -1,7 +1,8 @@
 //! Dynamics against conservation laws and limits: mechanical energy is
 //! conserved without dissipation and never rises with structural damping; a
 //! run released from an offset settles onto the static equilibrium; the
-//! prescribed motions are followed exactly.
+//! prescribed motions are followed exactly; what the outputs record of the
+//! lines is what the whole evaluation gives.
 
 use moorlab::scenario::{preset, DampingKind, MotionKind, Scenario, StartKind};
 use moorlab::Simulation;
@@ -202,4 +203,73 @@ fn a_prescribed_buoy_follows_its_motion_exactly() {
         hi > 1.2 * lo,
         "heaving the fairlead varies the tension: {lo} .. {hi} N"
     );
+}
+
+/// The outputs' own evaluation of the lines (`System::line_outputs`, which
+/// skips the forces on the masses) gives exactly what the whole evaluation
+/// gives for what is recorded: every segment's axial force, the slack
+/// segments, the masses on the seabed and the forces on both ends. On
+/// Appendix B's mooring in its wave, one line crossing the surface, with
+/// slack segments and masses in the seabed, the other straight and taut;
+/// then with the first line's top segment and the second's bottom one
+/// broken.
+#[test]
+fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
+    use moorlab::physics::System;
+    let s = preset("report-appendix-b").unwrap();
+    let mut sys = System::new(&s);
+    let m = sys.dof();
+    let mut x = vec![0.0; 2 * m];
+    (x[0], x[1], x[2]) = (28.0, 49.5, 0.1);
+    (x[m], x[m + 1], x[m + 2]) = (0.4, -0.3, 0.05);
+    let crossing = [
+        (26.0, 51.5),
+        (23.0, 46.0),
+        (20.0, 40.0),
+        (19.5, 39.8),
+        (15.0, 30.0),
+        (11.0, 21.0),
+        (7.0, 12.0),
+        (4.0, 5.0),
+        (2.0, -0.05),
+        (1.0, -0.02),
+    ];
+    let taut = (1..=10).map(|k| {
+        let f = k as f64 / 11.0;
+        (28.0 + (20.0 - 28.0) * f, 49.5 * (1.0 - f))
+    });
+    for (k, (px, pz)) in crossing.into_iter().chain(taut).enumerate() {
+        (x[3 + 2 * k], x[4 + 2 * k]) = (px, pz);
+        (x[m + 3 + 2 * k], x[m + 4 + 2 * k]) = (0.3 * (k as f64).sin(), -0.2 * (k as f64).cos());
+    }
+    let t = 7.3;
+    let recorded = |sys: &System| {
+        (0..2)
+            .map(|i| {
+                let l = sys.line_loads(i);
+                let n = l.tension.len() - 1;
+                (
+                    l.tension.clone(),
+                    l.top_tension,
+                    l.slack_segments,
+                    l.seabed_nodes,
+                    l.force[0],
+                    l.force[n + 1],
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    for broken in [false, true] {
+        if broken {
+            sys.break_line(0, 1);
+            sys.break_line(1, 11);
+        }
+        sys.generalized_forces(t, &x, &mut vec![0.0; m]);
+        let whole = recorded(&sys);
+        sys.line_outputs(t, &x);
+        let outputs = recorded(&sys);
+        assert_eq!(outputs, whole, "broken: {broken}");
+        let (slack, seabed) = (whole[0].2 + whole[1].2, whole[0].3 + whole[1].3);
+        assert!(slack > 0 && seabed > 0, "slack {slack}, seabed {seabed}");
+    }
 }
