@@ -285,16 +285,17 @@ impl LineModel {
             }
         };
         let shared = SegmentConstants::new(self, sea);
-        let first = self.segment_loads(&shared, sea, t, self.broken == Some(1), &[end(0), end(1)]);
-        let last = self.segment_loads(
-            &shared,
-            sea,
-            t,
-            self.broken == Some(n + 1),
-            &[end(n), end(n + 1)],
-        );
-        loads.force[0] = first.on_a;
-        loads.force[n + 1] = last.on_b;
+        // The top segment's pull on P0, then the bottom one's on the far end
+        // (one call site: segment_loads is inlined).
+        for (j, top) in [(1, true), (n + 1, false)] {
+            let ends = [end(j - 1), end(j)];
+            let seg = self.segment_loads(&shared, sea, t, self.broken == Some(j), &ends);
+            if top {
+                loads.force[0] = seg.on_a;
+            } else {
+                loads.force[n + 1] = seg.on_b;
+            }
+        }
     }
 
     /// A segment's axial force (forces 1–2, N) from the positions and
@@ -334,11 +335,9 @@ impl LineModel {
     }
 
     /// One segment's forces 1–3, 5 and 6 on its ends `a` and `b`, and its
-    /// added mass (nothing but its weight when it has `broken`). Inlined
-    /// natively: it is the body of [`LineModel::evaluate`]'s loop; in the
-    /// page, whose module has a size limit, left to the compiler (inlined
-    /// always, the module grew by 2 KB gzipped).
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    /// added mass (nothing but its weight when it has `broken`). Inlined:
+    /// it is the body of [`LineModel::evaluate`]'s loop.
+    #[inline(always)]
     fn segment_loads(
         &self,
         c: &SegmentConstants,
