@@ -6,7 +6,7 @@
 //! static start, timed apart as `init_seconds`, is excluded, as MoorDyn's
 //! initialisation is on its side), steps, RHS evaluations, and the steady
 //! (second half of the run) max and min top-segment tension, read every
-//! 50 ms.
+//! 50 ms, and the most slack segments and masses on the seabed at any output.
 //!
 //! `cargo run --release --example heave_line -- [RUNS] [MASSES] [LINES] [DURATION] [auto|dopri5|rosenbrock] [TOL]`
 //! Without an integrator, the scenario format's default integrator and
@@ -91,6 +91,8 @@ fn main() {
             "simulated_seconds": duration,
             "max_tension": steady.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             "min_tension": steady.iter().copied().fold(f64::INFINITY, f64::min),
+            "slack_segments_max": r.lines[0].slack_segments.iter().copied().fold(0.0, f64::max),
+            "seabed_nodes_max": r.lines[0].seabed_nodes.iter().copied().fold(0.0, f64::max),
         })
     );
 }

@@ -22,11 +22,14 @@
 //!   method retries from the same state).
 //!
 //! Rosenbrock–W runs at [`IMPLICIT_TOLERANCE`] times the requested
-//! tolerance: its embedded estimate is of second order and, at the same
-//! number, far stricter than Dormand–Prince's (measured on the report's
-//! line in forced heave: the peak tension within 0.02% of the converged one
-//! at 1e-4, in an eighth of Dormand–Prince's steps at 1e-6). The choice is
-//! made from the state and the step sizes alone, so a run is reproducible.
+//! tolerance, at most 1e-3: its error is measured on every segment's axial
+//! force as well as the state, and at the same number is far stricter than
+//! Dormand–Prince's (measured on the report's line in forced heave, 300 s:
+//! at 1e-3 the peak and trough tensions within 0.01% and 0.2% of the
+//! converged ones, in 4 578 steps against Dormand–Prince's 46 987 at 1e-6;
+//! refined to 400 and 1 000 masses, within 0.5% through the slack waves of
+//! its start). The choice is made from the state and the step sizes alone,
+//! so a run is reproducible.
 
 use super::integrator::{DormandPrince, Integrator, IntegratorError, StepCounts, Stepper};
 use super::rosenbrock::RosenbrockW;
@@ -37,7 +40,7 @@ pub const TRIAL: usize = 30;
 /// How many times longer the implicit steps must be, on average.
 pub const GAIN: f64 = 3.0;
 /// Rosenbrock–W's tolerance, relative to the requested one (at most 1e-3).
-pub const IMPLICIT_TOLERANCE: f64 = 100.0;
+pub const IMPLICIT_TOLERANCE: f64 = 1000.0;
 /// Weight of the newest step in the running means of the step sizes.
 const MEAN_WEIGHT: f64 = 1.0 / 16.0;
 

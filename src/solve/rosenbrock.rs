@@ -30,8 +30,8 @@
 //! stiff part — the axial springs and dampers, whose direction turns with
 //! the line — is replaced every step by its analytic value
 //! ([`BlockMatrix::fill_spring_jacobian`]), and M is refreshed every step.
-//! Errors are measured on the state and on every segment's axial force,
-//! and the step is capped at a few radians of the slowest axial mode. The
+//! Errors are measured on the state (its root mean square) and on the
+//! worst segment's axial force ([`axial_error`]), and the step is capped at a few radians of the slowest axial mode. The
 //! explicit time dependence enters through ∂f/∂t: in a steady sea, where
 //! it comes from the prescribed motions alone, from the springs and dampers
 //! they pull on ([`System::forcing_rate`]); in waves, by a forward
@@ -196,15 +196,23 @@ pub struct RosenbrockW {
     factors: BlockFactors,
 }
 
-/// The error of the axial force in every taut segment, `Σ (δN / sc)²` and
-/// the number of terms, from the error `e` of the state: positions alone
-/// are a poor guide, since a millimetre of stretch is tens of kilonewtons.
-/// `δN = k t·(δb − δa) + c t·(δv_b − δv_a)` at the points and tensions of the
-/// system's last evaluation, scaled by `rtol (|N| + W)` with `W` the line's
-/// submerged weight, the natural scale of its tension.
-fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
+/// The largest error of any segment's axial force, `max |δN| / sc`, from
+/// the error `e` of the state: positions alone are a poor guide, since a
+/// millimetre of stretch is tens of kilonewtons. `δN = k t·(δb − δa) +
+/// c t·(δv_b − δv_a)` at the points and tensions of the system's last
+/// evaluation, scaled by `rtol (|N| + W)` with `W` the line's submerged
+/// weight, the natural scale of its tension.
+///
+/// The largest, not a mean: a mean over the segments lets a local error (a
+/// snap near the anchor, a mass meeting the seabed) shrink as the line is
+/// refined. Measured on the report's line in forced heave with 1 000 masses
+/// (5 s from its static start, whose first half second carries slack
+/// waves): at a tolerance of 1e-3 the root mean square let the peak tension
+/// reach 253 kN against 103.0 kN for Dormand–Prince at 1e-8; the largest
+/// keeps it within 0.3%.
+fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
     let m = sys.dof();
-    let (mut sum, mut count) = (0.0, 0);
+    let mut largest = 0.0f64;
     let g = sys.sea.gravity;
     for (i, line) in sys.lines.iter().enumerate() {
         let off = sys.line_offset(i);
@@ -236,11 +244,10 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> (f64, usize) {
             let t = d / len;
             let dn = line.seg_stiffness * t.dot(&(at(j, 0) - at(j - 1, 0)))
                 + line.damping * t.dot(&(at(j, m) - at(j - 1, m)));
-            sum += (dn / (rtol * (tension[j - 1].abs() + weight))).powi(2);
-            count += 1;
+            largest = largest.max((dn / (rtol * (tension[j - 1].abs() + weight))).abs());
         }
     }
-    (sum, count)
+    largest
 }
 
 /// A matrix [`RosenbrockW::rebuild`] made.
@@ -550,8 +557,10 @@ impl Integrator<System> for RosenbrockW {
                     self.ynew[v] = ynew;
                     self.error[v] = e;
                 }
-                let (axial, count) = axial_error(sys, &self.error, self.rtol);
-                err = ((sum + axial) / (n + count) as f64).sqrt();
+                // The state's root mean square, and the worst axial force.
+                err = (sum / n as f64)
+                    .sqrt()
+                    .max(axial_error(sys, &self.error, self.rtol));
             }
             if err <= 1.0 && self.ynew.iter().all(|v| v.is_finite()) {
                 x.copy_from_slice(&self.ynew);
