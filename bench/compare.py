@@ -14,7 +14,9 @@ each at its best honest setting, run by bench/compare.sh:
 3. Five rounds, interleaved: MoorDyn at that setting, then Moorlab's
    default (what a user gets), then Moorlab's Rosenbrock-W at 1e-4 and
    1e-3; each timed over its stepping loop only (initialisation apart).
-   Medians, and the ratio for the default first.
+   Medians, and the ratio for the default first; then how much of
+   MoorDyn's time is the Python loop that drives it (bench/moordyn_line.py,
+   `harness`), and the ratio without it.
 
 Prints tables; the ratios are printed, not asserted."""
 
@@ -84,17 +86,23 @@ def main():
         "Moorlab Rosenbrock-W 1e-3": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-3),
     }
     walls = {name: [] for name in sides}
+    harness = []
     last = {}
     for _ in range(ROUNDS):
         for name, side in sides.items():
             r = side()
             walls[name].append(r[0])
             last[name] = r
+        harness.append(md.harness(coupling))
     md_wall = statistics.median(walls[best])
     default = statistics.median(walls["Moorlab default"])
+    python = statistics.median(harness)
     print()
     print(f"Moorlab's default is {md_wall/default:.2f}x MoorDyn's speed at its best honest setting "
           f"({best}), stepping loops only, median of {ROUNDS} interleaved rounds.")
+    print(f"Of MoorDyn's {md_wall:.3f} s, {python:.3f} s is its Python loop alone (MoorDyn's calls "
+          f"replaced by functions that do nothing, median of {ROUNDS}, interleaved); without it "
+          f"the default is {(md_wall - python)/default:.2f}x.")
     print()
     print(f"{'':52}{'wall (s)':>10}{'range (s)':>16}{'vs MoorDyn':>12}{'max T (kN)':>12}{'min T (kN)':>12}{'error vs own converged':>24}")
     for name in sides:

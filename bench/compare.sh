@@ -33,9 +33,9 @@ a, b = (sorted(x)[2] for x in zip(*rounds))
 print(f"µs per right-hand side (median of 5 interleaved rounds, 30 s simulated): irregular {a:.2f}, regular (Stokes, H = Hs, T = Tp) {b:.2f}: {a / b:.1f}x")
 PY
 echo
-echo "==> Moorlab's cost against the size of the mooring (default integrator, Dormand-Prince 1e-6, Rosenbrock-W 1e-4)"
+echo "==> Moorlab's cost against the size of the mooring (default integrator, Dormand-Prince 1e-6, Rosenbrock-W 1e-3)"
 scaling=()
-for integrator in "" "dopri5 0.000001" "rosenbrock 0.0001"; do
+for integrator in "" "dopri5 0.000001" "rosenbrock 0.001"; do
   for n in 10 20 50 100 200 400 1000; do
     d=20; [ "$n" -ge 400 ] && d=5
     scaling+=("$("$ML" 1 "$n" 1 "$d" $integrator)")

@@ -52,6 +52,42 @@ END
 """
 
 
+def drive(system, line, step, read, coupling):
+    """The coupling loop, timed: the fairlead moved by the forced heave
+    every `coupling` seconds through `step` (MoorDyn's Step), its tension
+    read through `read` every SAMPLE seconds of the second half. Returns
+    (wall seconds, tensions); a RuntimeError from `step` is raised again
+    with the wall time so far as its last argument."""
+    omega = 2 * math.pi / PERIOD
+    steps = int(round(DURATION / coupling))
+    every = max(1, int(round(SAMPLE / coupling)))
+    x, z0 = FAIRLEAD[0], FAIRLEAD[2]
+    t = 0.0
+    tensions = []
+    start = time.perf_counter()
+    try:
+        for i in range(steps):
+            t_next = (i + 1) * coupling
+            z = z0 + AMPLITUDE * math.sin(omega * t_next)
+            vz = AMPLITUDE * omega * math.cos(omega * t_next)
+            step(system, [x, 0.0, z], [0.0, 0.0, vz], t, coupling)
+            t = t_next
+            if t > DURATION / 2 and (i + 1) % every == 0:
+                tensions.append(read(line))
+    except RuntimeError as e:
+        raise RuntimeError(*e.args, time.perf_counter() - start) from e
+    return time.perf_counter() - start, tensions
+
+
+def harness(coupling):
+    """The wall time of `drive`'s loop alone, MoorDyn's calls replaced by
+    Python functions that do nothing: the share of MoorDyn's timed loop
+    that is Python, not MoorDyn."""
+    def nothing(*_):
+        return 0.0
+    return drive(None, None, nothing, nothing, coupling)[0]
+
+
 def run(scheme, dt, coupling):
     """One run; (wall seconds of the stepping loop, max, min steady tension)."""
     with tempfile.TemporaryDirectory() as d:
@@ -65,25 +101,10 @@ def run(scheme, dt, coupling):
             system = moordyn.Create(path)
             moordyn.Init(system, list(FAIRLEAD), [0.0, 0.0, 0.0])
             line = moordyn.GetLine(system, 1)
-            omega = 2 * math.pi / PERIOD
-            steps = int(round(DURATION / coupling))
-            every = max(1, int(round(SAMPLE / coupling)))
-            x, z0 = FAIRLEAD[0], FAIRLEAD[2]
-            t = 0.0
-            tensions = []
-            start = time.perf_counter()
             try:
-                for i in range(steps):
-                    t_next = (i + 1) * coupling
-                    z = z0 + AMPLITUDE * math.sin(omega * t_next)
-                    vz = AMPLITUDE * omega * math.cos(omega * t_next)
-                    moordyn.Step(system, [x, 0.0, z], [0.0, 0.0, vz], t, coupling)
-                    t = t_next
-                    if t > DURATION / 2 and (i + 1) % every == 0:
-                        tensions.append(moordyn.GetLineFairTen(line))
-            except RuntimeError:  # unstable at this step: NaN in the nodes
-                tensions = [math.nan]
-            wall = time.perf_counter() - start
+                wall, tensions = drive(system, line, moordyn.Step, moordyn.GetLineFairTen, coupling)
+            except RuntimeError as e:  # unstable at this step: NaN in the nodes
+                wall, tensions = e.args[-1], [math.nan]
             moordyn.Close(system)
         finally:
             os.dup2(quiet, 1)

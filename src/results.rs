@@ -225,8 +225,7 @@ impl Results {
     /// finite number (and records nothing): no row of NaN or infinity, and
     /// no tension beyond what the frames' `f32` holds.
     pub fn record(&mut self, system: &mut System, t: f64, x: &[f64]) -> Result<(), String> {
-        system.line_outputs(t, x);
-        let pose = system.body_pose(t, x);
+        let pose = system.line_outputs(t, x);
         if !(pose.x.is_finite() && pose.y.is_finite() && pose.z.is_finite()) {
             return Err("the buoy's pose is not finite".into());
         }

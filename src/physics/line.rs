@@ -205,11 +205,20 @@ impl LineModel {
         debug_assert_eq!(pos.len(), n + 2);
         loads.reset(n);
         // Fluid kinematics at each point (at the surface above it when it is
-        // dry) and its depth below the surface.
-        for ((p, fluid), depth) in pos.iter().zip(&mut loads.fluid).zip(&mut loads.submergence) {
-            let (kin, top) = sea.kinematics_clamped(p.x, p.y, t);
-            *fluid = kin;
-            *depth = top - p.y;
+        // dry) and its depth below the surface; in still water only the
+        // depth, as the segments need no point's kinematics there (the
+        // current's material acceleration vanishes).
+        if sea.wave.is_none() {
+            for (p, depth) in pos.iter().zip(&mut loads.submergence) {
+                *depth = sea.depth - p.y;
+            }
+        } else {
+            for ((p, fluid), depth) in pos.iter().zip(&mut loads.fluid).zip(&mut loads.submergence)
+            {
+                let (kin, top) = sea.kinematics_clamped(p.x, p.y, t);
+                *fluid = kin;
+                *depth = top - p.y;
+            }
         }
         let shared = SegmentConstants::new(self, sea);
         // Each point's force and mass block gather the halves of the

@@ -131,6 +131,10 @@ pub fn sea_of(s: &Scenario) -> Sea {
     }
 }
 
+/// The body's coordinates and their rates at an instant, and its
+/// acceleration when its motion is prescribed.
+type BodyState = (Vector3<f64>, Vector3<f64>, Option<Vector3<f64>>);
+
 #[derive(Clone, Debug)]
 pub struct System {
     pub sea: Sea,
@@ -246,7 +250,7 @@ impl System {
     }
 
     /// Body pose, velocity and acceleration (if prescribed) at `t` in state `x`.
-    fn body_state(&self, t: f64, x: &[f64]) -> (Vector3<f64>, Vector3<f64>, Option<Vector3<f64>>) {
+    fn body_state(&self, t: f64, x: &[f64]) -> BodyState {
         match &self.body.prescribed {
             Some(m) if self.frozen => (m.at(0.0)[0], Vector3::zeros(), Some(Vector3::zeros())),
             Some(m) => {
@@ -295,24 +299,33 @@ impl System {
     /// [`System::line_loads`] and [`System::line_points`]: each segment's
     /// axial force, the slack segments, the masses on the seabed and the
     /// forces on the ends ([`LineModel::evaluate_ends`]); the rest of the
-    /// loads is what the last [`System::generalized_forces`] left.
-    pub fn line_outputs(&mut self, t: f64, x: &[f64]) {
+    /// loads is what the last [`System::generalized_forces`] left. Returns
+    /// the body's pose.
+    pub fn line_outputs(&mut self, t: f64, x: &[f64]) -> Vector3<f64> {
         let (qb, ub, _) = self.body_state(t, x);
         for i in 0..self.lines.len() {
             self.place_points(i, t, x, &qb, &ub);
             let loads = &mut self.loads[i];
             self.lines[i].evaluate_ends(&self.sea, t, &self.pos[i], &self.vel[i], loads);
         }
+        qb
     }
 
     /// Generalised active forces (everything but the inertia of the masses)
     /// into `f` (length m). Fills the scratch read by [`System::line_loads`].
     pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {
-        let (qb, ub, _) = self.body_state(t, x);
-        self.body_loads = self.body.loads(&self.sea, t, &qb, &ub);
+        let body = self.body_state(t, x);
+        self.forces_on(t, x, &body, f);
+    }
+
+    /// [`System::generalized_forces`] with the body's pose and velocity
+    /// (`body_state`) already known.
+    fn forces_on(&mut self, t: f64, x: &[f64], body: &BodyState, f: &mut [f64]) {
+        let (qb, ub) = (&body.0, &body.1);
+        self.body_loads = self.body.loads(&self.sea, t, qb, ub);
         let mut fb = self.body_loads.force;
         for i in 0..self.lines.len() {
-            let dp0 = self.place_points(i, t, x, &qb, &ub);
+            let dp0 = self.place_points(i, t, x, qb, ub);
             let (line, off) = (&self.lines[i], self.offsets[i]);
             let loads = &mut self.loads[i];
             line.evaluate(
@@ -342,9 +355,10 @@ impl System {
         let m = self.dof;
         let (head, acc) = dx.split_at_mut(m);
         head.copy_from_slice(&x[m..2 * m]);
-        self.generalized_forces(t, x, acc);
+        let body = self.body_state(t, x);
+        self.forces_on(t, x, &body, acc);
         // Body block: [M0 I + A, 0; 0, I3 + Ia].
-        let (_, ub, prescribed_acc) = self.body_state(t, x);
+        let (_, ub, prescribed_acc) = body;
         match prescribed_acc {
             Some(a) => {
                 head[0] = ub.x;
@@ -473,6 +487,13 @@ impl System {
     /// Body velocity at time `t` for state `x` (the prescribed one, if any).
     pub fn body_velocity(&self, t: f64, x: &[f64]) -> Vector3<f64> {
         self.body_state(t, x).1
+    }
+
+    /// Body pose and velocity at time `t` for state `x` (the prescribed
+    /// ones, if any).
+    pub fn body_motion(&self, t: f64, x: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
+        let (pose, velocity, _) = self.body_state(t, x);
+        (pose, velocity)
     }
 
     /// Body pose at time `t` for state `x` (the prescribed one, if any).

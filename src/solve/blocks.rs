@@ -45,8 +45,6 @@ pub struct BlockFactors {
     upper: Vec<Vec<Matrix2<f64>>>,
     body_response: Vec<Vec<SMatrix<f64, 2, 3>>>,
     schur_inverse: Option<Matrix3<f64>>,
-    /// Each line's forward and back substitution, reused.
-    band: Vec<Vector2<f64>>,
 }
 
 /// A square matrix over the system's generalised coordinates with the
@@ -190,7 +188,7 @@ impl BlockMatrix {
         t: f64,
         x: &[f64],
     ) {
-        let pose = sys.body_pose(t, x);
+        let (pose, velocity) = sys.body_motion(t, x);
         for m in [&mut *self, &mut *damping] {
             m.body = Matrix3::zeros();
         }
@@ -199,29 +197,38 @@ impl BlockMatrix {
             let n = line.n;
             let (kb, cb) = (&mut self.lines[i], &mut damping.lines[i]);
             for lb in [&mut *kb, &mut *cb] {
-                lb.diag
-                    .iter_mut()
-                    .chain(lb.lower.iter_mut())
-                    .chain(lb.upper.iter_mut())
-                    .for_each(|b| *b = Matrix2::zeros());
                 lb.from_body = SMatrix::zeros();
                 lb.to_body = SMatrix::zeros();
+                // The two blocks no segment couples: the first mass's lower, the last's upper.
+                if n >= 1 {
+                    lb.lower[0] = Matrix2::zeros();
+                    lb.upper[n - 1] = Matrix2::zeros();
+                }
             }
-            // Segment j joins P(j−1) to Pj; mass k (0-based) is P(k+1).
-            for j in (1..=n + 1).filter(|&j| line.broken != Some(j)) {
-                let (s, d, axial_force) =
-                    line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j]);
-                for (lb, s) in [(&mut *kb, s), (&mut *cb, d)] {
+            // Segment j joins P(j−1) to Pj; mass k (0-based) is P(k+1), between
+            // segments k + 1 and k + 2: each block is written once, when the
+            // segment below it is known (a broken segment has none).
+            let mut above = (Matrix2::zeros(), Matrix2::zeros());
+            for j in 1..=n + 1 {
+                let (s, d, axial_force) = if line.broken == Some(j) {
+                    (Matrix2::zeros(), Matrix2::zeros(), Vector2::zeros())
+                } else {
+                    line.segment_jacobian(pos[j - 1], pos[j], vel[j - 1], vel[j])
+                };
+                for (lb, s, above) in [(&mut *kb, s, above.0), (&mut *cb, d, above.1)] {
                     if j >= 2 {
-                        lb.diag[j - 2] -= s;
+                        lb.diag[j - 2] = -above - s;
+                        if j <= n {
+                            lb.upper[j - 2] = s;
+                        }
                     }
-                    if j <= n {
-                        lb.diag[j - 1] -= s;
+                    if (2..=n).contains(&j) {
+                        lb.lower[j - 1] = s;
                     }
-                    if j >= 2 && j <= n {
-                        lb.upper[j - 2] += s;
-                        lb.lower[j - 1] += s;
-                    }
+                }
+                above = (s, d);
+                if line.broken == Some(j) {
+                    continue;
                 }
                 if j == 1 {
                     // P0 moves with the body (the Kane terms, from the physics).
@@ -239,7 +246,7 @@ impl BlockMatrix {
                     }
                     // Q_θ = F·∂P0/∂θ, whose θ-derivative holds ∂²P0/∂θ²; and
                     // P0's velocity turns with the body.
-                    let turn = d * p0.velocity_theta_derivative(sys.body_velocity(t, x).z);
+                    let turn = d * p0.velocity_theta_derivative(velocity.z);
                     self.body[(2, 2)] += axial_force.dot(&p0.second_theta_derivative());
                     if n >= 1 {
                         kb.from_body.set_column(2, &(kb.from_body.column(2) + turn));
@@ -251,9 +258,10 @@ impl BlockMatrix {
         }
     }
 
-    /// `self ← Σ w X` over the weighted `terms` (same structure), in one
-    /// pass and without allocating.
-    pub fn assign_sum(&mut self, terms: &[(f64, &BlockMatrix)]) {
+    /// `self ← Σ w X` over the weighted `terms` (same structure), block by
+    /// block in one pass (the terms added in their order, from zero), and
+    /// without allocating.
+    pub fn assign_sum<const N: usize>(&mut self, terms: &[(f64, &BlockMatrix); N]) {
         self.body = terms
             .iter()
             .fold(Matrix3::zeros(), |s, (w, x)| s + x.body * *w);
@@ -262,12 +270,11 @@ impl BlockMatrix {
                 .into_iter()
                 .enumerate()
             {
-                // Term by term over the whole band: the same sums, in the same order.
-                blocks.fill(Matrix2::zeros());
-                for (w, x) in terms {
-                    for (block, xk) in blocks.iter_mut().zip(x.lines[a].band(p)) {
-                        *block += xk * *w;
-                    }
+                let n = blocks.len();
+                let bands: [&[Matrix2<f64>]; N] =
+                    std::array::from_fn(|i| &terms[i].1.lines[a].band(p)[..n]);
+                for (k, block) in blocks.iter_mut().enumerate() {
+                    *block = (0..N).fold(Matrix2::zeros(), |s, i| s + bands[i][k] * terms[i].0);
                 }
             }
             lb.from_body = terms
@@ -321,11 +328,11 @@ impl BlockMatrix {
     pub fn mul(&self, x: &[f64], out: &mut [f64]) {
         let xb = Vector3::new(x[0], x[1], x[2]);
         let mut ob = self.body * xb;
-        for (a, lb) in self.lines.iter().enumerate() {
-            let off = self.offsets[a];
+        for (lb, &off) in self.lines.iter().zip(&self.offsets) {
             let n = lb.diag.len();
-            let node = |k: usize| Vector2::new(x[off + 2 * k], x[off + 2 * k + 1]);
-            for k in 0..n {
+            let (x, out) = (&x[off..off + 2 * n], &mut out[off..off + 2 * n]);
+            let node = |k: usize| Vector2::new(x[2 * k], x[2 * k + 1]);
+            for (k, ok) in out.chunks_exact_mut(2).enumerate() {
                 let mut y = lb.diag[k] * node(k);
                 if k > 0 {
                     y += lb.lower[k] * node(k - 1);
@@ -337,8 +344,7 @@ impl BlockMatrix {
                     y += lb.from_body * xb;
                     ob += lb.to_body * node(0);
                 }
-                out[off + 2 * k] = y.x;
-                out[off + 2 * k + 1] = y.y;
+                ok.copy_from_slice(y.as_slice());
             }
         }
         out[0] = ob.x;
@@ -370,7 +376,7 @@ impl BlockMatrix {
     pub fn solve(&self, rhs: &[f64], hold_body: bool, x: &mut [f64]) -> Option<()> {
         let mut factors = BlockFactors::default();
         self.factor(hold_body, &mut factors)?;
-        self.solve_factored(&mut factors, rhs, x)
+        self.solve_factored(&factors, rhs, x)
     }
 
     /// Factors `self` into `f` (reusing its space) for
@@ -422,53 +428,64 @@ impl BlockMatrix {
 
     /// Solves `self · x = rhs` with `self`'s factors `f`
     /// ([`BlockMatrix::factor`]). `None` if the solution is not finite.
-    pub fn solve_factored(&self, f: &mut BlockFactors, rhs: &[f64], x: &mut [f64]) -> Option<()> {
+    pub fn solve_factored(&self, f: &BlockFactors, rhs: &[f64], x: &mut [f64]) -> Option<()> {
         let mut rhs_b = Vector3::new(rhs[0], rhs[1], rhs[2]);
         for (a, lb) in self.lines.iter().enumerate() {
-            let y = self.band_solve(f, a, rhs, lb);
-            rhs_b -= lb.to_body * y;
-            let off = self.offsets[a];
-            for (k, v) in f.band.iter().enumerate() {
-                x[off + 2 * k] = v.x;
-                x[off + 2 * k + 1] = v.y;
-            }
+            let span = self.offsets[a]..self.offsets[a] + 2 * lb.diag.len();
+            let first = band_solve(
+                &f.pivots[a],
+                &f.upper[a],
+                lb,
+                &rhs[span.clone()],
+                &mut x[span],
+            );
+            rhs_b -= lb.to_body * first;
         }
         let xb = f.schur_inverse.map_or(Vector3::zeros(), |s| s * rhs_b);
         x[..3].copy_from_slice(xb.as_slice());
         for (a, z) in f.body_response.iter().enumerate() {
             let off = self.offsets[a];
-            for (k, zk) in z.iter().enumerate() {
+            for (zk, xk) in z.iter().zip(x[off..off + 2 * z.len()].chunks_exact_mut(2)) {
                 let v = zk * xb;
-                x[off + 2 * k] -= v.x;
-                x[off + 2 * k + 1] -= v.y;
+                xk[0] -= v.x;
+                xk[1] -= v.y;
             }
         }
         x.iter().all(|v| v.is_finite()).then_some(())
     }
+}
 
-    /// `T⁻¹ g` for line `a` (its rows of `rhs`) into `f.band`; returns its first block.
-    fn band_solve(
-        &self,
-        f: &mut BlockFactors,
-        a: usize,
-        rhs: &[f64],
-        lb: &LineBlocks,
-    ) -> Vector2<f64> {
-        let off = self.offsets[a];
-        let (pivots, upper, y) = (&f.pivots[a], &f.upper[a], &mut f.band);
-        y.clear();
-        for (k, inv) in pivots.iter().enumerate() {
-            let mut g = Vector2::new(rhs[off + 2 * k], rhs[off + 2 * k + 1]);
-            if k > 0 {
-                g -= lb.lower[k] * y[k - 1];
-            }
-            y.push(inv * g);
+/// `T⁻¹ g` for one line's band `T` (its inverted pivots and `T⁻¹`'s upper
+/// factors) and its rows `g` of the right-hand side, into `y`; returns its
+/// first block.
+fn band_solve(
+    pivots: &[Matrix2<f64>],
+    upper: &[Matrix2<f64>],
+    lb: &LineBlocks,
+    g: &[f64],
+    y: &mut [f64],
+) -> Vector2<f64> {
+    let block = |v: &[f64]| Vector2::new(v[0], v[1]);
+    let mut prev = Vector2::zeros();
+    let rows = g.chunks_exact(2).zip(y.chunks_exact_mut(2));
+    for (k, ((inv, lower), (gk, yk))) in pivots.iter().zip(&lb.lower).zip(rows).enumerate() {
+        let mut gk = block(gk);
+        if k > 0 {
+            gk -= lower * prev;
         }
-        for k in (0..y.len().saturating_sub(1)).rev() {
-            let next = y[k + 1];
-            y[k] -= upper[k] * next;
-        }
-        y.first().copied().unwrap_or_else(Vector2::zeros)
+        prev = inv * gk;
+        yk.copy_from_slice(prev.as_slice());
+    }
+    // Back substitution, from the last block up: y_k −= U_k y_(k+1).
+    let mut next = prev;
+    for (uk, yk) in upper.iter().zip(y.chunks_exact_mut(2)).rev().skip(1) {
+        next = block(yk) - uk * next;
+        yk.copy_from_slice(next.as_slice());
+    }
+    if y.is_empty() {
+        Vector2::zeros()
+    } else {
+        block(y)
     }
 }
 
@@ -597,7 +614,7 @@ mod tests {
             for r in 0..3 {
                 let rhs: Vec<f64> = (0..m).map(|i| ((i * (r + 3)) % 7) as f64 - 3.0).collect();
                 let mut sol = vec![0.0; m];
-                a.solve_factored(&mut f, &rhs, &mut sol).expect("finite");
+                a.solve_factored(&f, &rhs, &mut sol).expect("finite");
                 let mut back = vec![0.0; m];
                 a.mul(&sol, &mut back);
                 let rows = if hold_body { 3 } else { 0 };

@@ -419,7 +419,7 @@ impl RosenbrockW {
             }
         }
         // A was factored by the step.
-        a.solve_factored(&mut self.factors, &self.rhs[..m], &mut self.sol[..m])?;
+        a.solve_factored(&self.factors, &self.rhs[..m], &mut self.sol[..m])?;
         let (oa, ob) = out.split_at_mut(m);
         ob.copy_from_slice(&self.sol[..m]);
         for ((oa, r1), b) in oa.iter_mut().zip(r1).zip(ob.iter()) {
