@@ -319,7 +319,9 @@ impl System {
     }
 
     /// [`System::generalized_forces`] with the body's pose and velocity
-    /// (`body_state`) already known.
+    /// (`body_state`) already known. Never inlined: both callers share one
+    /// copy (the page's module is held to 1 MB).
+    #[inline(never)]
     fn forces_on(&mut self, t: f64, x: &[f64], body: &BodyState, f: &mut [f64]) {
         let (qb, ub) = (&body.0, &body.1);
         self.body_loads = self.body.loads(&self.sea, t, qb, ub);

@@ -83,7 +83,8 @@ impl BlockMatrix {
     /// columns are left zero. With `to_body` false the body's rows in the
     /// lines' first-mass columns are left zero too, which lets every line's
     /// first mass share a colour: 9 evaluations of `f` instead of 9 + 2 per
-    /// line.
+    /// line. `f` is a trait object, so that one copy of this routine serves
+    /// its three callers (the page's module is held to 1 MB).
     pub fn fill_finite_difference(
         &mut self,
         v: &[f64],
@@ -91,7 +92,7 @@ impl BlockMatrix {
         rel: f64,
         skip_body: bool,
         to_body: bool,
-        mut f: impl FnMut(&[f64], &mut Vec<f64>),
+        f: &mut dyn FnMut(&[f64], &mut Vec<f64>),
     ) {
         let jac = self;
         jac.body = Matrix3::zeros();

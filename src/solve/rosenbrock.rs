@@ -344,14 +344,14 @@ impl RosenbrockW {
         // K's and C's differences go into K's and A's space (both are
         // rebuilt from the rest at every step), the rest into its own.
         let mut k = reuse(&mut self.stiffness, sys);
-        k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, |q, out| {
+        k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, &mut |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
         let mut c = reuse(&mut self.stage, sys);
-        c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, |u, out| {
+        c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, &mut |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
             sys.generalized_forces(t, scratch, out);

@@ -202,7 +202,9 @@ impl Solver<'_> {
             let hold = self.hold_body;
             parts
                 .rest
-                .fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
+                .fill_finite_difference(q, &r0, 1e-9, hold, true, &mut |v, out| {
+                    self.residual(v, out)
+                });
             self.sys
                 .lines
                 .iter_mut()
