@@ -13,7 +13,9 @@ each at its best honest setting, run by bench/compare.sh:
    these, timed once each here.
 3. Five rounds, interleaved: MoorDyn at that setting, then Moorlab's
    default (what a user gets), then Moorlab's Rosenbrock-W at 1e-4 and
-   1e-3; each timed over its stepping loop only (initialisation apart).
+   1e-3; each timed over its stepping loop only (initialisation apart),
+   each side's time in a round the median of three runs in one process
+   (MoorDyn's in this one, Moorlab's in its own).
    Medians, and the ratio for the default first; then how much of
    MoorDyn's time is the Python loop that drives it (bench/moordyn_line.py,
    `harness`), and the ratio without it.
@@ -31,10 +33,13 @@ import moordyn_line as md
 ML = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "release", "examples", "heave_line")
 TOLERANCE = 0.003
 ROUNDS = 5
+RUNS_PER_ROUND = 3
 
 
-def moorlab(*args):
-    out = subprocess.run([ML, "1", *map(str, args)], capture_output=True, text=True, check=True)
+def moorlab(*args, runs=1):
+    """One `heave_line` process of `runs` runs: its median wall time, max
+    and min steady tension, and its JSON."""
+    out = subprocess.run([ML, str(runs), *map(str, args)], capture_output=True, text=True, check=True)
     r = json.loads(out.stdout)
     return r["wall_seconds"], r["max_tension"], r["min_tension"], r
 
@@ -78,12 +83,17 @@ def main():
     print(f"cheapest: {best}")
 
     print(f"==> {ROUNDS} interleaved rounds", flush=True)
+    # Each side, each round: RUNS_PER_ROUND runs in one process, their
+    # median (MoorDyn's in this Python process, Moorlab's in its own).
+    def moordyn_side():
+        runs = [md.run(scheme, dt, coupling) for _ in range(RUNS_PER_ROUND)]
+        return sorted(runs, key=lambda r: r[0])[len(runs) // 2]
     sides = {
-        best: lambda: md.run(scheme, dt, coupling),
-        "Moorlab default": lambda: moorlab(10, 1, 300),
-        "Moorlab Dormand-Prince 1e-6 (the default before auto)": lambda: moorlab(10, 1, 300, "dopri5", 1e-6),
-        "Moorlab Rosenbrock-W 1e-4": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-4),
-        "Moorlab Rosenbrock-W 1e-3": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-3),
+        best: moordyn_side,
+        "Moorlab default": lambda: moorlab(10, 1, 300, runs=RUNS_PER_ROUND),
+        "Moorlab Dormand-Prince 1e-6 (the default before auto)": lambda: moorlab(10, 1, 300, "dopri5", 1e-6, runs=RUNS_PER_ROUND),
+        "Moorlab Rosenbrock-W 1e-4": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-4, runs=RUNS_PER_ROUND),
+        "Moorlab Rosenbrock-W 1e-3": lambda: moorlab(10, 1, 300, "rosenbrock", 1e-3, runs=RUNS_PER_ROUND),
     }
     walls = {name: [] for name in sides}
     harness = []
@@ -93,13 +103,14 @@ def main():
             r = side()
             walls[name].append(r[0])
             last[name] = r
-        harness.append(md.harness(coupling))
+        harness.append(statistics.median(md.harness(coupling) for _ in range(RUNS_PER_ROUND)))
     md_wall = statistics.median(walls[best])
     default = statistics.median(walls["Moorlab default"])
     python = statistics.median(harness)
     print()
     print(f"Moorlab's default is {md_wall/default:.2f}x MoorDyn's speed at its best honest setting "
-          f"({best}), stepping loops only, median of {ROUNDS} interleaved rounds.")
+          f"({best}), stepping loops only, median of {ROUNDS} interleaved rounds "
+          f"(each side's time in a round: the median of {RUNS_PER_ROUND} runs in one process).")
     print(f"Of MoorDyn's {md_wall:.3f} s, {python:.3f} s is its Python loop alone (MoorDyn's calls "
           f"replaced by functions that do nothing, median of {ROUNDS}, interleaved); without it "
           f"the default is {(md_wall - python)/default:.2f}x.")
