@@ -172,7 +172,7 @@ impl OuterModes {
 /// `∫ f ds` over `[lo, hi]` by five-point Gauss–Legendre on panels over
 /// which the fastest wavenumber `k` turns by at most one radian (where
 /// the rule is exact to about 1e-10 of the integrand's scale).
-fn integral(lo: f64, hi: f64, k: f64, f: impl Fn(f64) -> f64) -> f64 {
+fn integral(lo: f64, hi: f64, k: f64, f: &dyn Fn(f64) -> f64) -> f64 {
     let panels = ((k * (hi - lo)).ceil() as usize).clamp(4, MAX_PANELS);
     let width = (hi - lo) / panels as f64;
     (0..panels)
@@ -293,7 +293,7 @@ impl Problem {
     }
 
     fn outer_integral(&self, m: usize, lo: f64, hi: f64, f: impl Fn(f64) -> f64) -> f64 {
-        integral(lo, hi, self.fastest, |s| f(s) * self.modes.value(m, s))
+        integral(lo, hi, self.fastest, &|s| f(s) * self.modes.value(m, s))
     }
 
     fn solve(&self, mode: &Mode) -> Solution {
@@ -302,7 +302,7 @@ impl Problem {
         let slopes: Vec<f64> = (0..nn).map(|j| self.gap_slope(mode.order, j)).collect();
         let p: Vec<f64> = (0..nn)
             .map(|j| {
-                integral(0.0, b, self.fastest, |s| {
+                integral(0.0, b, self.fastest, &|s| {
                     (mode.particular)(s) * (self.lambda[j] * s).cos()
                 })
             })

@@ -155,8 +155,11 @@ impl Transformed {
 /// The transformed tableau.
 const TABLEAU: Transformed = Transformed::new();
 
-/// Accepted steps between finite-difference rebuilds (the springs are analytic every step).
-const REFRESH: usize = 50;
+/// Accepted steps between finite-difference rebuilds (the springs are
+/// analytic every step). 100 rather than 50: on the forced-heave line with
+/// 10, 400 and 1 000 masses and 8 × 100, the same steps within 1% and the
+/// same tensions within 2e-5, in 1.5% fewer instructions.
+const REFRESH: usize = 100;
 
 pub struct RosenbrockW {
     pub rtol: f64,
@@ -543,19 +546,21 @@ impl Integrator<System> for RosenbrockW {
             }
             let mut err = f64::INFINITY;
             if ok {
-                let tab = &TABLEAU;
+                let (m, w) = (TABLEAU.m, TABLEAU.e);
+                let [u0, u1, u2, u3] = &self.u;
+                let (u0, u1, u2, u3) = (&u0[..n], &u1[..n], &u2[..n], &u3[..n]);
+                let (ynew, error) = (&mut self.ynew[..n], &mut self.error[..n]);
+                // y' = y + Σ m_i u_i and the error Σ e_i u_i, the terms in
+                // the stages' order; then the error's norm.
+                for v in 0..n {
+                    ynew[v] =
+                        x[v] + (0.0 + m[0] * u0[v] + m[1] * u1[v] + m[2] * u2[v] + m[3] * u3[v]);
+                    error[v] = 0.0 + w[0] * u0[v] + w[1] * u1[v] + w[2] * u2[v] + w[3] * u3[v];
+                }
                 let mut sum = 0.0;
-                for (v, &xv) in x.iter().enumerate() {
-                    let (mut dy, mut e) = (0.0, 0.0);
-                    for ((m, w), u) in tab.m.iter().zip(&tab.e).zip(&self.u) {
-                        dy += m * u[v];
-                        e += w * u[v];
-                    }
-                    let ynew = xv + dy;
-                    let sc = self.atol + self.rtol * xv.abs().max(ynew.abs());
+                for ((&xv, &yv), &e) in x.iter().zip(ynew.iter()).zip(error.iter()) {
+                    let sc = self.atol + self.rtol * xv.abs().max(yv.abs());
                     sum += (e / sc).powi(2);
-                    self.ynew[v] = ynew;
-                    self.error[v] = e;
                 }
                 // The state's root mean square, and the worst axial force.
                 err = (sum / n as f64)
