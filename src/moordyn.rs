@@ -40,6 +40,40 @@ pub enum MoorDynError {
     File(String),
 }
 
+/// What a column holds.
+#[derive(Clone, Copy, PartialEq)]
+enum Column {
+    Number,
+    Whole,
+}
+
+/// Column `i` of file line `n`, named `what`: a finite number, or a whole
+/// one. Never inlined: its fifteen callers share one copy (the page's
+/// module is held to 1 MB).
+#[inline(never)]
+fn column(
+    words: &[&str],
+    n: usize,
+    i: usize,
+    what: &str,
+    kind: Column,
+) -> Result<f64, MoorDynError> {
+    let w = words
+        .get(i)
+        .ok_or_else(|| at(n, format!("missing {what}")))?;
+    match kind {
+        Column::Number => w
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| at(n, format!("{what} {w:?} is not a number"))),
+        Column::Whole => w
+            .parse::<usize>()
+            .map(|v| v as f64)
+            .map_err(|_| at(n, format!("{what} {w:?} is not a whole number"))),
+    }
+}
+
 fn at(line: usize, message: impl Into<String>) -> MoorDynError {
     MoorDynError::At {
         line,
@@ -326,22 +360,9 @@ pub fn import(
             continue;
         }
         let words: Vec<&str> = row.split_whitespace().collect();
-        let number = |i: usize, what: &str| -> Result<f64, MoorDynError> {
-            let w = words
-                .get(i)
-                .ok_or_else(|| at(n, format!("missing {what}")))?;
-            w.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| at(n, format!("{what} {w:?} is not a number")))
-        };
-        let index = |i: usize, what: &str| -> Result<usize, MoorDynError> {
-            let w = words
-                .get(i)
-                .ok_or_else(|| at(n, format!("missing {what}")))?;
-            w.parse::<usize>()
-                .map_err(|_| at(n, format!("{what} {w:?} is not a whole number")))
-        };
+        let number = |i: usize, what: &str| column(&words, n, i, what, Column::Number);
+        let index =
+            |i: usize, what: &str| column(&words, n, i, what, Column::Whole).map(|v| v as usize);
         match section {
             Section::Types | Section::Points | Section::Lines if header_rows < 2 => {
                 // The column names and the units under them.

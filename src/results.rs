@@ -5,12 +5,17 @@
 //! tension, the fairlead force (the total force the line exerts on the buoy),
 //! the anchor force (the total force the line exerts on its far end), the
 //! number of lumped masses on the seabed and of slack segments; and every
-//! point's position for animation.
+//! point's position for animation. Per line, between the outputs too: its
+//! tensions at the end of every step shorter than the outputs' interval
+//! ([`steps`], [`LineSeries::between`]).
 
 use serde::Serialize;
 
 use crate::physics::System;
 use crate::Scenario;
+
+mod steps;
+pub use steps::{StepStats, StepTensions, TensionPeak};
 
 /// One line's recorded series.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -23,6 +28,8 @@ pub struct LineSeries {
     pub anchor: [Vec<f64>; 3],
     pub seabed_nodes: Vec<f64>,
     pub slack_segments: Vec<f64>,
+    /// Its tensions between the outputs too ([`steps`]).
+    pub between: StepTensions,
 }
 
 /// The series a [`LineSeries`] records per output.
@@ -90,7 +97,8 @@ impl Column<'_> {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LineSummary {
     pub name: String,
-    /// Largest axial force of any segment at the outputs (N).
+    /// Largest axial force of any segment at the outputs and between them
+    /// (N; where and when: [`StepTensions::peak`]).
     pub max_tension: f64,
     pub breaking_load: Option<f64>,
     /// Breaking load over the largest tension.
@@ -101,8 +109,11 @@ pub struct LineSummary {
 /// One line's figures in a run's summary.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LineRun {
-    /// Tension of the top segment (N).
+    /// Tension of the top segment at the outputs (N).
     pub top_tension: Option<Stats>,
+    /// The same at the outputs and between them ([`LineSeries::between`]), its mean and deviation
+    /// over time (N): what the outputs' samples miss of a snap load.
+    pub top_tension_steps: Option<StepStats>,
     /// Magnitude of the force on the fairlead (N).
     pub fairlead_force: Option<Stats>,
     pub seabed_nodes_max: f64,
@@ -241,6 +252,7 @@ impl Results {
                 return Err(format!("line {}'s tensions are not finite", i + 1));
             }
         }
+        self.track(system, t);
         self.time.push(t);
         self.body[0].push(pose.x);
         self.body[1].push(pose.y);
@@ -280,6 +292,16 @@ impl Results {
         Ok(())
     }
 
+    /// Adds every line's segment tensions at `t`, as the system's last
+    /// evaluation left them, to its [`StepTensions`]. Never inlined (one
+    /// copy for its two callers).
+    #[inline(never)]
+    pub fn track(&mut self, system: &System, t: f64) {
+        for (i, series) in self.lines.iter_mut().enumerate() {
+            series.between.add(t, &system.line_loads(i).tension);
+        }
+    }
+
     /// Per line: its largest segment tension, breaking load, safety
     /// factor and break.
     pub fn line_summaries(&self, lines: &[crate::scenario::Line]) -> Vec<LineSummary> {
@@ -287,7 +309,8 @@ impl Results {
             .iter()
             .enumerate()
             .map(|(i, l)| {
-                let max = self.max_segment_tension(i);
+                let peak = self.lines.get(i).and_then(|s| s.between.peak());
+                let max = peak.map_or(0.0, |p| p.tension.max(0.0));
                 LineSummary {
                     name: l.name.clone(),
                     max_tension: max,
@@ -310,6 +333,7 @@ impl Results {
                 .zip(self.line_summaries(lines))
                 .map(|(l, safety)| LineRun {
                     top_tension: Stats::of(&l.top_tension),
+                    top_tension_steps: l.between.top(),
                     fairlead_force: Stats::of(&l.fairlead[2]),
                     seabed_nodes_max: max(&l.seabed_nodes),
                     slack_segments_max: max(&l.slack_segments),
@@ -330,14 +354,6 @@ impl Results {
             .iter()
             .find(|b| b.line == line && b.time <= t)
             .map(|b| b.segment)
-    }
-
-    /// The largest axial force any segment of line `line` carried at the
-    /// outputs (N).
-    pub fn max_segment_tension(&self, line: usize) -> f64 {
-        (0..self.len())
-            .flat_map(|i| self.segment_tensions(i, line).iter().map(|&v| f64::from(v)))
-            .fold(0.0, f64::max)
     }
 
     /// Positions (x, z) of line `line`'s points at output `index`.

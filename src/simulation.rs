@@ -8,7 +8,7 @@
 use nalgebra::Vector3;
 
 use crate::physics::System;
-use crate::results::{BreakCause, LineBreak, Results};
+use crate::results::{BreakCause, LineBreak, Results, StepTensions};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
 use crate::solve::{
     initial_guess, solve_static, Automatic, DormandPrince, Integrator, IntegratorError,
@@ -257,6 +257,17 @@ impl Simulation {
         self.results.tensions.clear();
     }
 
+    /// Leaves the tensions before `t0` (s) out of the record between the
+    /// outputs ([`crate::results::LineSeries::between`]), as a sweep's figures over t ≥ t0 do.
+    /// Before the run: the record of t = 0 goes too, when `t0 > 0`.
+    pub fn track_tensions_from(&mut self, t0: f64) {
+        if t0 > 0.0 {
+            for series in &mut self.results.lines {
+                series.between = StepTensions::starting_at(t0);
+            }
+        }
+    }
+
     pub fn results(&self) -> &Results {
         &self.results
     }
@@ -366,7 +377,7 @@ impl Simulation {
         // A break due at the start (break_time = 0); later ones are found
         // at the end of each step.
         if self.t == 0.0 {
-            self.break_lines();
+            self.break_lines(false);
         }
         let end = self.scenario.solver.duration;
         let strides = self.integrator.strides_outputs();
@@ -408,7 +419,14 @@ impl Simulation {
             self.status = Status::Failed(SimError::Diverged { t, reason, hint });
             return &self.status;
         }
-        self.break_lines();
+        // The tension record takes the denser instants: the outputs (taken
+        // as they are recorded) or, where the steps are shorter, their ends.
+        let finer = self.t - t_before < self.scenario.solver.output_interval;
+        if finer {
+            self.system.line_tensions(self.t, &self.x);
+            self.results.track(&self.system, self.t);
+        }
+        self.break_lines(finer);
         if self.t >= end {
             self.status = Status::Finished;
         }
@@ -428,8 +446,9 @@ impl Simulation {
 
     /// Breaks every whole line whose break time has come (at its top
     /// segment) or one of whose segments carries more than its breaking
-    /// load (there), at the state just reached; records each break.
-    fn break_lines(&mut self) {
+    /// load (there), at the state just reached; records each break. The
+    /// system's last evaluation holds that state's tensions if `evaluated`.
+    fn break_lines(&mut self, evaluated: bool) {
         let whole = |sim: &Self, i: usize| sim.system.lines[i].broken.is_none();
         let by_load = (0..self.scenario.lines.len())
             .any(|i| whole(self, i) && self.scenario.lines[i].breaking_load.is_some());
@@ -442,10 +461,9 @@ impl Simulation {
         if !by_load && !by_time {
             return;
         }
-        let m = self.system.dof();
-        self.scratch.resize(m, 0.0);
-        self.system
-            .generalized_forces(self.t, &self.x, &mut self.scratch);
+        if !evaluated {
+            self.system.line_tensions(self.t, &self.x);
+        }
         let mut any = false;
         for i in 0..self.scenario.lines.len() {
             if !whole(self, i) {

@@ -11,7 +11,7 @@
 use serde::Serialize;
 use serde_json::Value;
 
-use crate::results::Results;
+use crate::results::{LineSeries, Results};
 use crate::scenario::path::FieldPath;
 use crate::scenario::schema::{self, Kind};
 use crate::scenario::{Scenario, ScenarioError};
@@ -143,13 +143,16 @@ impl CaseResult {
         };
         let x0 = r.body[0].first().copied().unwrap_or(0.0);
         let (x, z) = (pick(&r.body[0]), pick(&r.body[1]));
+        // The top tension between the outputs too, where the run recorded
+        // two instants from `after`; else its samples.
+        let top = |l: &LineSeries| l.between.top();
         CaseResult {
             value,
-            max_tension: r.lines.iter().map(|l| max(&pick(&l.top_tension))).collect(),
-            mean_tension: r
-                .lines
-                .iter()
-                .map(|l| mean(&pick(&l.top_tension)))
+            max_tension: (r.lines.iter())
+                .map(|l| top(l).map_or_else(|| max(&pick(&l.top_tension)), |s| s.max))
+                .collect(),
+            mean_tension: (r.lines.iter())
+                .map(|l| top(l).map_or_else(|| mean(&pick(&l.top_tension)), |s| s.mean))
                 .collect(),
             max_offset: x.iter().fold(0.0, |a, &v| f64::max(a, (v - x0).abs())),
             heave_range: max(&z) - min(&z),
@@ -183,6 +186,7 @@ pub fn run_case(sweep: &Sweep, base: &Scenario, value: f64) -> CaseResult {
         Err(e) => CaseResult::failed(value, lines, e.to_string()),
         Ok(mut sim) => {
             sim.record_without_frames();
+            sim.track_tensions_from(sweep.after);
             let error = sim
                 .run()
                 .err()

@@ -1,30 +1,28 @@
 //! What a user gets (issue #12): on every preset as shipped, the default
 //! integrator and tolerances against Dormand–Prince at 1e-9, the converged
-//! reference. For every recorded motion and every line's top tension: the
-//! maximum, minimum and mean within 1% of the reference's scale (a
-//! tension's peak, a motion's range), the standard deviation within 1% of
-//! its own; the same lines broken at times within 1%. Prints each preset's
-//! largest difference and both runs' cost.
+//! reference. For every recorded motion: the maximum, minimum and mean
+//! within 1% of its range, the standard deviation within 1% of its own.
+//! For every line's tension, between the outputs too (`LineSeries::between`): the
+//! top segment's maximum, minimum and mean within 1% of its peak, its
+//! standard deviation within 1% of its own, and the largest tension of any
+//! segment within 1%. The same lines broken at times within 1%. Prints
+//! each preset's largest difference and both runs' cost.
+//!
+//! Why tensions at the steps and not at the outputs: `slack-chain`'s snap
+//! loads last about 40 ms, and its outputs are 0.1 s apart. Sampled there,
+//! the west chain's largest top tension was 87.7, 107.4, 110.5, 92.0 and
+//! 104.5 kN at Dormand–Prince 1e-6 to 1e-10 — wherever a millisecond's
+//! difference in a snap's timing put the samples. Sampled every
+//! millisecond it is 126.7, 126.2, 126.5 and 126.5 kN at 1e-6, 1e-8, 1e-9
+//! and 1e-10, and its standard deviation 12.91–12.92 kN (12.69–13.01 at
+//! the outputs). The motions agree to every digit shown at either spacing.
 
 use moorlab::results::{Results, Stats};
 use moorlab::scenario::{preset, preset_names, IntegratorKind, Scenario};
 use moorlab::Simulation;
 
-/// Issue #12's 1%, except where today's default does not reach it:
-/// `slack-chain`, whose snap loads are chaotic. Its largest top tension
-/// under Dormand–Prince at 1e-6, the default there, moves with changes at
-/// round-off in the hull's exponentials: 108.5, 108.7 and 106.5 kN from
-/// three builds of one model (110.9, 111.7 and 110.5 at 1e-8; 95.7, 108.8
-/// and 111.2 at 1e-7), against 110.7–110.9 kN for the reference, which
-/// itself moves by 0.2% in that peak and 1.2% in its standard deviation
-/// between 1e-9 and 1e-10 (110.90 and 110.67 kN, 12 750 and 12 902 N).
-/// The 5% holds what the default reaches there; the 1% is not met.
-fn tolerance(preset: &str) -> f64 {
-    match preset {
-        "slack-chain" => 0.05,
-        _ => 0.01,
-    }
-}
+/// Issue #12's 1%, on every preset.
+const TOLERANCE: f64 = 0.01;
 
 /// The run of `s` and its wall time (s).
 fn run(s: &Scenario) -> (Simulation, f64) {
@@ -34,64 +32,101 @@ fn run(s: &Scenario) -> (Simulation, f64) {
     (sim, start.elapsed().as_secs_f64())
 }
 
-/// The compared series: the motions and each line's top tension.
-fn compared(r: &Results) -> Vec<(String, Vec<f64>)> {
-    r.columns()
-        .into_iter()
-        .filter(|c| {
-            ["x", "z", "theta"].contains(&c.name.as_str()) || c.name.ends_with("_top_tension")
-        })
-        .map(|c| (c.name.clone(), c.values.to_vec()))
-        .collect()
+/// A compared figure: its name, and its four values (maximum, minimum,
+/// mean, standard deviation) or one (a peak).
+struct Figure {
+    name: String,
+    values: Vec<f64>,
+    is_force: bool,
 }
 
-/// The largest of the four differences of `got` from `want`, each as a
-/// fraction of its scale; a series that does not move (a still preset's
-/// motions) is measured against its size instead.
-fn worst_difference(got: &Stats, want: &Stats, is_force: bool) -> f64 {
-    let size = want.max.abs().max(want.min.abs());
-    let scale = if is_force { size } else { want.max - want.min };
+/// The compared figures: the motions at the outputs; per line, the top
+/// tension at every step and the largest tension of any segment.
+fn compared(r: &Results) -> Vec<Figure> {
+    let mut figures: Vec<Figure> = r
+        .columns()
+        .into_iter()
+        .filter(|c| ["x", "z", "theta"].contains(&c.name.as_str()))
+        .map(|c| {
+            let s = Stats::of(c.values).expect("recorded");
+            Figure {
+                name: c.name.clone(),
+                values: vec![s.max, s.min, s.mean, s.std],
+                is_force: false,
+            }
+        })
+        .collect();
+    for (i, line) in r.lines.iter().enumerate() {
+        let (steps, top) = (
+            &line.between,
+            line.between.top().expect("a run of many steps"),
+        );
+        figures.push(Figure {
+            name: format!("line{}_top_tension", i + 1),
+            values: vec![top.max, top.min, top.mean, top.std],
+            is_force: true,
+        });
+        figures.push(Figure {
+            name: format!("line{}_largest_tension", i + 1),
+            values: vec![steps.peak().expect("a run of many steps").tension],
+            is_force: true,
+        });
+    }
+    figures
+}
+
+/// The largest difference of `got` from `want`, each as a fraction of its
+/// scale: a force's size, a motion's range (its size if it does not move:
+/// a still preset's motions); a standard deviation, its own.
+fn worst_difference(got: &Figure, want: &Figure) -> f64 {
+    let w = &want.values;
+    let size = w[..w.len().min(2)]
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    let scale = if want.is_force || w.len() == 1 {
+        size
+    } else {
+        w[0] - w[1]
+    };
     let scale = if scale > 1e-9 * size.max(1.0) {
         scale
     } else {
         size.max(1.0)
     };
-    let spread = want.std.max(1e-3 * scale);
-    [
-        (got.max - want.max).abs() / scale,
-        (got.min - want.min).abs() / scale,
-        (got.mean - want.mean).abs() / scale,
-        (got.std - want.std).abs() / spread,
-    ]
-    .into_iter()
-    .fold(0.0, f64::max)
+    got.values
+        .iter()
+        .zip(w)
+        .enumerate()
+        .map(|(k, (g, w))| {
+            let own = if k == 3 { w.max(1e-3 * scale) } else { scale };
+            (g - w).abs() / own
+        })
+        .fold(0.0, f64::max)
 }
 
 #[test]
 fn the_default_integrator_matches_tight_dormand_prince_on_every_preset() {
     for &name in preset_names() {
-        let tol = tolerance(name);
         let shipped = preset(name).expect("a listed preset");
         let mut tight = shipped.clone();
         tight.solver.integrator = IntegratorKind::Dopri5;
         (tight.solver.rtol, tight.solver.atol) = (1e-9, 1e-9);
         let ((sim, wall), (reference, ref_wall)) = (run(&shipped), run(&tight));
         let (got, want) = (compared(sim.results()), compared(reference.results()));
-        assert_eq!(got.len(), want.len(), "{name}: the same series");
+        assert_eq!(got.len(), want.len(), "{name}: the same figures");
         let mut worst = (0.0, String::new());
-        for ((series, g), (_, w)) in got.iter().zip(&want) {
-            let (g, w) = (
-                Stats::of(g).expect("recorded"),
-                Stats::of(w).expect("recorded"),
-            );
-            let d = worst_difference(&g, &w, !["x", "z", "theta"].contains(&series.as_str()));
+        for (g, w) in got.iter().zip(&want) {
+            let d = worst_difference(g, w);
             assert!(
-                d <= tol,
-                "{name}: {series} differs by {:.3}% of its scale: {g:?} against {w:?}",
-                100.0 * d
+                d <= TOLERANCE,
+                "{name}: {} differs by {:.3}% of its scale: {:?} against {:?}",
+                g.name,
+                100.0 * d,
+                g.values,
+                w.values
             );
             if d > worst.0 {
-                worst = (d, series.clone());
+                worst = (d, g.name.clone());
             }
         }
         let (breaks, ref_breaks) = (&sim.results().breaks, &reference.results().breaks);
@@ -103,7 +138,7 @@ fn the_default_integrator_matches_tight_dormand_prince_on_every_preset() {
         for (b, r) in breaks.iter().zip(ref_breaks) {
             assert_eq!(b.line, r.line, "{name}: the same lines break");
             assert!(
-                (b.time - r.time).abs() <= tol * r.time,
+                (b.time - r.time).abs() <= TOLERANCE * r.time,
                 "{name}: break at {} s against {} s",
                 b.time,
                 r.time

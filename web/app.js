@@ -1110,7 +1110,8 @@ class App {
       const tr = document.createElement("tr");
       const name = this.scenario.lines[i]?.name || `line ${i + 1}`;
       const kn = (v) => fmt(v / 1000);
-      const t = l.top_tension ?? {};
+      // Extremes, mean and σ between the samples too (a snap falls between the plotted samples).
+      const t = { ...l.top_tension, ...l.top_tension_steps };
       const safety = l.safety_factor == null ? "–" : fmt(l.safety_factor, 2);
       const broke = l.broke ? `${fmt(l.broke.time, 2)} s, segment ${l.broke.segment} (${l.broke.cause === "overload" ? "overload" : "cut"})` : "–";
       for (const v of [name, kn(t.max), kn(t.min), kn(t.mean), kn(t.std), kn(t.peak_third), String(l.seabed_nodes_max), safety, broke]) {

@@ -373,11 +373,19 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
                 serde_json::to_value(stats).expect("numbers serialise"),
             );
         }
-        map.insert(
-            "lines".into(),
-            serde_json::to_value(results.line_summaries(&sim.scenario.lines))
-                .expect("numbers serialise"),
-        );
+        let mut lines = serde_json::to_value(results.run_summary(&sim.scenario.lines).lines)
+            .expect("numbers serialise");
+        // Where and when each line's largest tension was (the page has no
+        // use for it: kept out of its module).
+        for (line, series) in lines
+            .as_array_mut()
+            .into_iter()
+            .flatten()
+            .zip(&results.lines)
+        {
+            line["peak"] = serde_json::to_value(series.between.peak()).expect("numbers serialise");
+        }
+        map.insert("lines".into(), lines);
         map.insert("wall_seconds".into(), wall.into());
         map.insert("steps".into(), steps.into());
         map.insert("implicit_steps".into(), sim.implicit_steps().into());
@@ -686,6 +694,7 @@ fn compare(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let mut figures = |path: &str, s: &Scenario| -> Result<moorlab::sweep::CaseResult, String> {
         let mut sim = Simulation::new(s).map_err(|e| format!("{path}: {e}"))?;
         sim.record_without_frames();
+        sim.track_tensions_from(after);
         let error = run_reporting(&mut sim, &format!("{path}: "), &mut progress)
             .err()
             .map(|e| e.to_string())

@@ -271,19 +271,7 @@ impl LineModel {
         loads: &mut LineLoads,
     ) {
         let n = self.n;
-        debug_assert_eq!(pos.len(), n + 2);
-        loads.reset(n);
-        for j in 1..=n + 1 {
-            let (axial, slack, _, _) = self.axial(
-                [pos[j - 1], pos[j]],
-                [vel[j - 1], vel[j]],
-                self.broken == Some(j),
-            );
-            loads.tension[j - 1] = axial;
-            loads.slack_segments += slack as usize;
-        }
-        loads.top_tension = loads.tension[0];
-        loads.seabed_nodes = pos[1..=n].iter().filter(|p| p.y < 0.0).count();
+        self.evaluate_axial(pos, vel, loads);
         let end = |k: usize| {
             let (fluid, top) = sea.kinematics_clamped(pos[k].x, pos[k].y, t);
             SegmentEnd {
@@ -305,6 +293,34 @@ impl LineModel {
                 loads.force[n + 1] = seg.on_b;
             }
         }
+    }
+
+    /// Every segment's axial force, the slack segments and the masses on the
+    /// seabed (what the run checks at every step's end), as
+    /// [`LineModel::evaluate`] gives them; the rest of `loads` is left as
+    /// it was. Never inlined: its two callers share one copy (the page's
+    /// module is held to 1 MB).
+    #[inline(never)]
+    pub fn evaluate_axial(
+        &self,
+        pos: &[Vector2<f64>],
+        vel: &[Vector2<f64>],
+        loads: &mut LineLoads,
+    ) {
+        let n = self.n;
+        debug_assert_eq!(pos.len(), n + 2);
+        loads.reset(n);
+        for j in 1..=n + 1 {
+            let (axial, slack, _, _) = self.axial(
+                [pos[j - 1], pos[j]],
+                [vel[j - 1], vel[j]],
+                self.broken == Some(j),
+            );
+            loads.tension[j - 1] = axial;
+            loads.slack_segments += slack as usize;
+        }
+        loads.top_tension = loads.tension[0];
+        loads.seabed_nodes = pos[1..=n].iter().filter(|p| p.y < 0.0).count();
     }
 
     /// A segment's axial force (forces 1–2, N) from the positions and

@@ -311,6 +311,18 @@ impl System {
         qb
     }
 
+    /// Every line's segment tensions, slack segments and masses on the
+    /// seabed at `(t, x)` ([`LineModel::evaluate_axial`]), read through
+    /// [`System::line_loads`]; the rest of the loads is what the last
+    /// evaluation left.
+    pub fn line_tensions(&mut self, t: f64, x: &[f64]) {
+        let (qb, ub, _) = self.body_state(t, x);
+        for i in 0..self.lines.len() {
+            self.place_points(i, t, x, &qb, &ub);
+            self.lines[i].evaluate_axial(&self.pos[i], &self.vel[i], &mut self.loads[i]);
+        }
+    }
+
     /// Generalised active forces (everything but the inertia of the masses)
     /// into `f` (length m). Fills the scratch read by [`System::line_loads`].
     pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {

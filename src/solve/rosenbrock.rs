@@ -31,11 +31,11 @@
 //! the line — is replaced every step by its analytic value
 //! ([`BlockMatrix::fill_spring_jacobian`]), and M is refreshed every step.
 //! Errors are measured on the state (its root mean square) and on the
-//! worst segment's axial force ([`axial_error`]), and the step is capped at a few radians of the slowest axial mode. The
-//! explicit time dependence enters through ∂f/∂t: in a steady sea, where
-//! it comes from the prescribed motions alone, from the springs and dampers
-//! they pull on ([`System::forcing_rate`]); in waves, by a forward
-//! difference.
+//! worst segment's axial force ([`axial_error`]), and the step is capped
+//! at a few radians of the slowest axial mode. The explicit time
+//! dependence enters through ∂f/∂t: in a steady sea, where it comes from
+//! the prescribed motions alone, from the springs and dampers they pull on
+//! ([`System::forcing_rate`]); in waves, by a forward difference.
 
 use nalgebra::Matrix3;
 
@@ -439,7 +439,10 @@ impl RosenbrockW {
 
 impl RosenbrockW {
     /// Stage `i` of a step of `h` from `(t, x)`, with `self.f0 = f(t, x)`,
-    /// `self.ft = ∂f/∂t` and A factored: `self.u[i]`.
+    /// `self.ft = ∂f/∂t` and A factored: `self.u[i]`. Never inlined: one
+    /// copy for the four stages, not four (the page's module is held to
+    /// 1 MB; a call per stage is nothing beside its evaluation).
+    #[inline(never)]
     fn stage(
         &mut self,
         sys: &mut System,

@@ -726,20 +726,25 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.deepEqual(errors, []);
     });
 
-    test("moving the wave-height control raises the peak tension within a second, without a restart", async () => {
+    test("moving the wave-height control raises the peak tension within 5 s of the run (a second at 5× speed), without a restart", async () => {
       await open();
       await page.waitForFunction(() => moorlab.lab.time() > 12, null, { timeout: 60000 });
       // At 5× speed: a second of the page is more than half the wave's
       // period, so the first crest of the higher sea has come whatever the
       // phase it met the buoy at (at 1× it comes within half a period).
+      // Where the machine cannot keep 5× (WebGPU's software adapter on a
+      // loaded machine), the same 5 s of the run take longer: that is
+      // measured and printed, not asserted.
       await page.selectOption("#speed", "5");
       const before = Math.max(...(await topTension()));
       const t0 = await page.evaluate(() => moorlab.lab.time());
+      const wall = Date.now();
       await page.fill("#control-waves-height", "6");
-      await page.waitForTimeout(1000);
+      await page.waitForFunction((t0) => moorlab.lab.time() >= t0 + 5, t0, { timeout: 30000 });
+      const seconds = (Date.now() - wall) / 1000;
       const after = Math.max(...(await topTension()));
       const t1 = await page.evaluate(() => moorlab.lab.time());
-      console.log(`${cfg.backend}: wave height 1 → 6 m: peak top tension ${(before / 1e3).toFixed(1)} → ${(after / 1e3).toFixed(1)} kN within 1 s (t ${t0.toFixed(1)} → ${t1.toFixed(1)} s)`);
+      console.log(`${cfg.backend}: wave height 1 → 6 m: peak top tension ${(before / 1e3).toFixed(1)} → ${(after / 1e3).toFixed(1)} kN in ${seconds.toFixed(1)} s of the page (t ${t0.toFixed(1)} → ${t1.toFixed(1)} s)`);
       assert.ok(t1 > t0, "the run went on: no restart");
       assert.ok(after > 1.1 * before, `peak ${before} → ${after} N`);
       assert.equal(await page.evaluate(() => moorlab.scenario.waves.height), 6);

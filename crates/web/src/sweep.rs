@@ -65,7 +65,10 @@ impl SweepRun {
                     .map_err(|e| e.to_string())
                     .and_then(|s| Simulation::new(&s).map_err(|e| e.to_string()))
                 {
-                    Ok(sim) => self.current = Some(sim),
+                    Ok(mut sim) => {
+                        sim.track_tensions_from(self.spec.after);
+                        self.current = Some(sim);
+                    }
                     Err(e) => self
                         .cases
                         .push(CaseResult::failed(value, self.base.lines.len(), e)),
