@@ -507,3 +507,253 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         "heavy buoy",
     );
 }
+
+/// A fresh folder for one test's files.
+fn folder(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("moorlab-hostile-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `moorlab` with `args` and standard input from `stdin`.
+fn moorlab_reading(args: &[&str], stdin: &Path) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .stdin(std::fs::File::open(stdin).unwrap())
+        .output()
+        .unwrap()
+}
+
+/// `--out` never replaces what is not a regular file, nor an input: a
+/// character device and a FIFO are written as streams and stay what they
+/// were; a symbolic link is followed to its target (and the user told), a
+/// link to nowhere and a loop of links are refused; the scenario itself —
+/// by its name, through a link, a hard link or standard input — is refused
+/// and left as it was.
+#[test]
+fn an_output_that_is_a_device_a_fifo_a_link_or_an_input_is_never_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = folder("targets");
+    let s = dir.join("s.json");
+    std::fs::copy(scenario_file("targets", 2.0), &s).unwrap();
+    let scenario = std::fs::read_to_string(&s).unwrap();
+    let f = s.to_str().unwrap();
+    let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
+
+    // A character device, made here (mknod needs root; said when skipped).
+    let device = path("null");
+    let made = Command::new("mknod")
+        .args([&device, "c", "1", "3"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if made {
+        let out = moorlab(&["run", f, "--out", &device], None);
+        assert!(out.status.success(), "device: {}", text(&out.stderr));
+        let kind = std::fs::symlink_metadata(&device).unwrap().file_type();
+        assert!(kind.is_char_device(), "the device is still a device");
+    } else {
+        eprintln!("skipped the character device: mknod needs root");
+    }
+
+    // A FIFO, read by another thread: the CSV arrives through it.
+    let fifo = path("fifo");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
+    };
+    let out = moorlab(&["run", f, "--out", &fifo], None);
+    assert!(out.status.success(), "fifo: {}", text(&out.stderr));
+    let streamed = reader.join().unwrap();
+    assert!(streamed.starts_with("t [s],"), "{}", &streamed[..40]);
+    assert!(std::fs::symlink_metadata(&fifo)
+        .unwrap()
+        .file_type()
+        .is_fifo());
+
+    // A link to a file yet to be written: followed, the link kept.
+    let link = path("link.csv");
+    std::os::unix::fs::symlink("target.csv", &link).unwrap();
+    let out = moorlab(&["run", f, "--out", &link], None);
+    assert!(out.status.success(), "link: {}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("is a symbolic link: writing to its target"));
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read_to_string(path("target.csv"))
+        .unwrap()
+        .starts_with("t [s],"));
+
+    // Links into a missing folder, and a loop.
+    let dangling = path("dangling");
+    std::os::unix::fs::symlink("/no/such/folder/x.csv", &dangling).unwrap();
+    let out = moorlab(&["run", f, "--out", &dangling], None);
+    refused(
+        &out,
+        "cannot write /no/such/folder/x.csv",
+        "a dangling link",
+    );
+    std::os::unix::fs::symlink("loop-b", path("loop-a")).unwrap();
+    std::os::unix::fs::symlink("loop-a", path("loop-b")).unwrap();
+    let out = moorlab(&["run", f, "--out", &path("loop-a")], None);
+    refused(&out, "symbolic links in a chain", "a loop of links");
+
+    // The input itself, four ways, for run and for sweep.
+    std::os::unix::fs::symlink("s.json", path("s-link.json")).unwrap();
+    std::fs::hard_link(&s, path("s-hard.json")).unwrap();
+    let sweep = |out: &str| {
+        vec![
+            "sweep".to_string(),
+            f.to_string(),
+            "--param".into(),
+            "lines[0].length".into(),
+            "--from".into(),
+            "58".into(),
+            "--to".into(),
+            "62".into(),
+            "--steps".into(),
+            "2".into(),
+            "--out".into(),
+            out.to_string(),
+        ]
+    };
+    for target in [f.to_string(), path("s-link.json"), path("s-hard.json")] {
+        let run = moorlab(&["run", f, "--out", &target], None);
+        refused(&run, "writing it would destroy the input", &target);
+        let args = sweep(&target);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        refused(
+            &moorlab(&args, None),
+            "writing it would destroy the input",
+            &target,
+        );
+    }
+    let out = moorlab_reading(&["run", "-", "--out", f], &s);
+    refused(&out, "is the file standard input reads", "standard input");
+    assert_eq!(
+        std::fs::read_to_string(&s).unwrap(),
+        scenario,
+        "the scenario is intact"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// A directory as `--out` is refused before any work: before the run of a
+/// scenario that would diverge, and before a sweep whose every case would
+/// fail, each of which would otherwise answer with its own failure.
+#[test]
+fn an_output_that_is_a_directory_is_refused_before_the_work() {
+    let dir = folder("directory");
+    let d = dir.to_str().unwrap();
+    let diverging = r#"{"buoy":{"mass":1e-10},"solver":{"integrator":"dopri5","duration":5}}"#;
+    let out = moorlab(&["run", "-", "--out", d], Some(diverging));
+    refused(&out, "is a directory", "run");
+    assert!(
+        !text(&out.stderr).contains("diverged"),
+        "{}",
+        text(&out.stderr)
+    );
+    let sweep = [
+        "sweep",
+        "-",
+        "--param",
+        "buoy.mass",
+        "--from",
+        "1e-10",
+        "--to",
+        "2e-10",
+        "--steps",
+        "2",
+        "--out",
+        d,
+    ];
+    let out = moorlab(&sweep, Some(diverging));
+    refused(&out, "is a directory", "sweep");
+    assert!(
+        !text(&out.stderr).contains("failed"),
+        "{}",
+        text(&out.stderr)
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// A run that fails writes nothing to `--out`: an existing file keeps its
+/// content, a new one is not created, no temporary file stays; the message
+/// says so.
+#[test]
+fn a_failed_run_leaves_the_output_as_it_was() {
+    let dir = folder("failed");
+    let diverging = r#"{"buoy":{"mass":1e-10},"solver":{"integrator":"dopri5","duration":5}}"#;
+    let old = dir.join("old.csv");
+    std::fs::write(&old, "the previous run\n").unwrap();
+    let new = dir.join("new.csv");
+    for target in [&old, &new] {
+        let t = target.to_str().unwrap();
+        let out = moorlab(&["run", "-", "--out", t], Some(diverging));
+        refused(&out, &format!("Nothing was written to {t}"), t);
+        assert!(
+            text(&out.stderr).contains("diverged"),
+            "{}",
+            text(&out.stderr)
+        );
+    }
+    assert_eq!(std::fs::read_to_string(&old).unwrap(), "the previous run\n");
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, [std::ffi::OsString::from("old.csv")]);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// SIGINT, SIGTERM and SIGHUP during a run to `--out`: the temporary file
+/// is removed, no output appears, and the command dies of the signal (a
+/// shell's status 128 + its number). The signal is sent once the temporary
+/// file exists, that is, once the run is under way.
+#[test]
+fn a_signal_removes_the_temporary_file_and_ends_with_the_signal() {
+    use std::os::unix::process::ExitStatusExt;
+    let dir = folder("signals");
+    let s = dir.join("long.json");
+    let mut long = moorlab::scenario::preset("jonswap-sea").unwrap();
+    long.solver.duration = 20_000.0;
+    std::fs::write(&s, long.to_json()).unwrap();
+    for (name, number) in [("INT", 2), ("TERM", 15), ("HUP", 1)] {
+        let target = dir.join("out.csv");
+        let mut child = Command::new(BIN)
+            .args([
+                "run",
+                s.to_str().unwrap(),
+                "--out",
+                target.to_str().unwrap(),
+            ])
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let temporary = dir.join(format!(".out.csv.moorlab-{}.tmp", child.id()));
+        let start = std::time::Instant::now();
+        while !temporary.exists() {
+            assert!(start.elapsed().as_secs() < 120, "no temporary file (hung?)");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let sent = Command::new("kill")
+            .args([&format!("-{name}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let status = child.wait().unwrap();
+        assert_eq!(status.signal(), Some(number), "SIG{name}: {status:?}");
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(left, [std::ffi::OsString::from("long.json")], "SIG{name}");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}

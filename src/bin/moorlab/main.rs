@@ -1,13 +1,14 @@
 //! The `moorlab` command line: presets, validation, statics and batch runs.
 //! Every error is a message on stderr and a non-zero exit, never a panic.
 //! Every write goes through [`out`] (standard output), [`note`] (standard
-//! error) or an [`AtomicFile`]: a failed write is exit status 1, quietly for
-//! a closed pipe (as `moorlab presets | head -1` needs), with a message
+//! error) or an [`output::Output`]: a failed write is exit status 1, quietly
+//! for a closed pipe (as `moorlab presets | head -1` needs), with a message
 //! otherwise; an output file appears whole or not at all.
+
+mod output;
 
 use std::fmt::Display;
 use std::io::{Read, Write};
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -217,66 +218,6 @@ fn points_done(progress: &mut Progress, done: usize, steps: usize) {
     });
 }
 
-/// An output file written under a temporary name beside its target and
-/// renamed onto it once complete: a full disk or a failed run never leaves
-/// a partial file. Created before the work starts, so that a bad path is
-/// found at once.
-struct AtomicFile {
-    target: PathBuf,
-    temporary: PathBuf,
-    file: Option<std::io::BufWriter<std::fs::File>>,
-}
-
-impl AtomicFile {
-    fn create(target: &str) -> Result<AtomicFile, Failure> {
-        let target = PathBuf::from(target);
-        let name = target
-            .file_name()
-            .ok_or_else(|| format!("cannot write {}: not a file name", target.display()))?;
-        let temporary = target.with_file_name(format!(
-            ".{}.moorlab-{}.tmp",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
-        let file = std::fs::File::create(&temporary)
-            .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
-        Ok(AtomicFile {
-            target,
-            temporary,
-            file: Some(std::io::BufWriter::new(file)),
-        })
-    }
-
-    fn writer(&mut self) -> &mut std::io::BufWriter<std::fs::File> {
-        self.file.as_mut().expect("written only before commit")
-    }
-
-    /// Flushes and renames onto the target.
-    fn commit(mut self) -> Result<(), Failure> {
-        let what = self.target.display().to_string();
-        let file = self.file.take().expect("committed once");
-        let file = file
-            .into_inner()
-            .map_err(|e| write_failure(&what, e.into_error()))?;
-        file.sync_all().map_err(|e| write_failure(&what, e))?;
-        std::fs::rename(&self.temporary, &self.target).map_err(|e| write_failure(&what, e))
-    }
-}
-
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if self.file.is_some() || self.temporary.exists() {
-            self.file = None;
-            let _ = std::fs::remove_file(&self.temporary);
-        }
-    }
-}
-
-/// The file name for messages.
-fn shown(path: &Path) -> String {
-    path.display().to_string()
-}
-
 /// Largest scenario file read (bytes).
 const MAX_INPUT_BYTES: u64 = 1 << 20;
 
@@ -343,17 +284,26 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let file = needed(pos, 0, "run needs a scenario FILE")?;
     let out_path = option(args, "--out")?;
     let summary = args.iter().any(|a| a == "--summary");
+    // The output is checked, and a file exists under a temporary name,
+    // before the run starts.
+    let mut target = out_path
+        .map(|p| output::Output::create(p, &[file]))
+        .transpose()?;
     let scenario = load(file)?;
     warnings(&scenario);
-    // The output file exists (under a temporary name) before the run starts.
-    let mut target = out_path.map(AtomicFile::create).transpose()?;
     let start = Instant::now();
     let mut sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
     let outcome = run_reporting(&mut sim, "", &mut Progress::new(args));
     let wall = start.elapsed().as_secs_f64();
     let results = sim.results();
+    if let (Some(f), Err(e)) = (&target, &outcome) {
+        // A file is written whole or not at all: a failed run leaves none.
+        let e = e.to_string();
+        let stop = if e.ends_with('.') { "" } else { "." };
+        return Err(format!("{e}{stop} Nothing was written to {}.", f.shown()).into());
+    }
     if let Some(mut f) = target.take() {
-        let what = shown(&f.target);
+        let what = f.shown();
         results
             .write_csv(f.writer())
             .map_err(|e| csv_failure(&what, e))?;
@@ -393,7 +343,8 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         map.insert("simulated_seconds".into(), sim.time().into());
         out(to_json(&map))?;
     }
-    // A diverged run keeps what it recorded (written above) and fails.
+    // A diverged run keeps on standard output what it recorded (written
+    // above), and fails.
     outcome.map_err(|e| Failure::Message(e.to_string()))
 }
 
@@ -526,7 +477,9 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     spec.validate(&base).map_err(|e| e.to_string())?;
     let threads = sweep_threads(args, &spec, &base)?;
     // The output file exists (under a temporary name) before any case runs.
-    let target = option(args, "--out")?.map(AtomicFile::create).transpose()?;
+    let target = option(args, "--out")?
+        .map(|p| output::Output::create(p, &[file]))
+        .transpose()?;
     let values = spec.values();
     let next = std::sync::atomic::AtomicUsize::new(0);
     let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> =
@@ -582,7 +535,7 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
     match target {
         Some(mut f) => {
-            let what = shown(&f.target);
+            let what = f.shown();
             f.writer()
                 .write_all(csv.as_bytes())
                 .map_err(|e| write_failure(&what, e))?;
@@ -847,6 +800,7 @@ fn import(pos: &[&str], args: &[String]) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
+    output::clean_up_on_signals();
     let args: Vec<String> = std::env::args().skip(1).collect();
     match main_inner(&args) {
         Ok(()) => ExitCode::SUCCESS,
