@@ -328,7 +328,10 @@ pub fn import(
     let mut lines: Vec<(usize, String, usize, usize, f64, usize)> = Vec::new();
     let mut options: HashMap<String, (usize, f64)> = HashMap::new();
     let mut warnings = Vec::new();
-    let mut header_rows = 0;
+    // A section's header rows (the column names, the units under them) are
+    // those before its first data row that hold no number.
+    let mut data_seen = false;
+    let mut line_ids: HashMap<usize, usize> = HashMap::new();
     for (k, raw) in text.lines().enumerate() {
         let n = k + 1;
         let row = raw.trim();
@@ -356,18 +359,22 @@ pub fn import(
             } else {
                 Section::None
             };
-            header_rows = 0;
+            data_seen = false;
             continue;
         }
         let words: Vec<&str> = row.split_whitespace().collect();
+        let tabular = matches!(section, Section::Types | Section::Points | Section::Lines);
+        if tabular && words.iter().all(|w| w.parse::<f64>().is_err()) {
+            if data_seen {
+                return Err(at(n, format!("{row:?} holds no number: a row of column names among the section's data rows")));
+            }
+            continue;
+        }
+        data_seen |= tabular;
         let number = |i: usize, what: &str| column(&words, n, i, what, Column::Number);
         let index =
             |i: usize, what: &str| column(&words, n, i, what, Column::Whole).map(|v| v as usize);
         match section {
-            Section::Types | Section::Points | Section::Lines if header_rows < 2 => {
-                // The column names and the units under them.
-                header_rows += 1;
-            }
             Section::Types => {
                 if words.len() < 10 {
                     return Err(at(n, format!("a line type needs 10 columns (TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx), found {}", words.len())));
@@ -385,6 +392,15 @@ pub fn import(
                 };
                 if number(5, "EI")? != 0.0 {
                     warnings.push(format!("line {n}: bending stiffness EI is not modelled (Moorlab's lines have none); ignored"));
+                }
+                if let Some(first) = types.get(words[0]) {
+                    return Err(at(
+                        n,
+                        format!(
+                            "line type {:?} is defined again (first at line {})",
+                            words[0], first.row
+                        ),
+                    ));
                 }
                 types.insert(words[0].to_string(), t);
             }
@@ -414,6 +430,12 @@ pub fn import(
                         "line {n}: point {id}'s own mass is not modelled; ignored"
                     ));
                 }
+                if let Some(first) = points.get(&id) {
+                    return Err(at(
+                        n,
+                        format!("point {id} is defined again (first at line {})", first.row),
+                    ));
+                }
                 points.insert(id, Point { kind, x, z, row: n });
             }
             Section::Lines => {
@@ -421,6 +443,12 @@ pub fn import(
                     return Err(at(n, format!("a line needs ID LineType AttachA AttachB UnstrLen NumSegs, found {} columns", words.len())));
                 }
                 let id = index(0, "line ID")?;
+                if let Some(first) = line_ids.insert(id, n) {
+                    return Err(at(
+                        n,
+                        format!("line {id} is defined again (first at line {first})"),
+                    ));
+                }
                 let ty = words[1].to_string();
                 if !types.contains_key(&ty) {
                     return Err(at(n, format!("line {id} has type {ty:?}, which the LINE TYPES section does not define")));
@@ -589,6 +617,10 @@ pub fn import(
         let located: Vec<String> =
             p.0.iter()
                 .map(|problem| match source_row(&problem.path, &rows, &options) {
+                    // The modulus is derived: say from what the file gave.
+                    Some(row) if problem.path.ends_with("].modulus") => format!(
+                        "line {row}: {problem} (the modulus is the line type's EA / (π Diam²/4))"
+                    ),
                     Some(row) => format!("line {row}: {problem}"),
                     None => format!("(the base scenario) {problem}"),
                 })

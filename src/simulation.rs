@@ -7,9 +7,11 @@
 
 use nalgebra::Vector3;
 
+use crate::physics::seabed::MAX_SINK_FRACTION;
 use crate::physics::System;
 use crate::results::{BreakCause, LineBreak, Results, StepTensions};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
+use crate::solve::statics::MAX_STRETCH;
 use crate::solve::{
     initial_guess, solve_static, Automatic, DormandPrince, Integrator, IntegratorError,
     RosenbrockW, StaticError, StaticOptions,
@@ -344,7 +346,7 @@ impl Simulation {
         for (l, line) in self.system.lines.iter().enumerate() {
             let off = self.system.line_offset(l);
             let node = |k: usize| nalgebra::Vector2::new(q[off + 2 * k], q[off + 2 * k + 1]);
-            if let Some(k) = (0..line.n).find(|&k| node(k).y < -0.1 * depth) {
+            if let Some(k) = (0..line.n).find(|&k| node(k).y < -MAX_SINK_FRACTION * depth) {
                 return Err((
                     format!(
                         "{} sank {:.1} m into the seabed",
@@ -357,7 +359,8 @@ impl Simulation {
             }
             // Masses k − 1 and k (0-based) bound segment S(k+1); a broken one may part.
             if let Some(k) = (1..line.n).find(|&k| {
-                line.broken != Some(k + 1) && (node(k) - node(k - 1)).norm() > 2.0 * line.seg_length
+                line.broken != Some(k + 1)
+                    && (node(k) - node(k - 1)).norm() > MAX_STRETCH * line.seg_length
             }) {
                 return Err((
                     format!("line {} (\"{}\") stretched to more than twice its length between masses {k} and {}", l + 1, self.scenario.lines[l].name, k + 1),

@@ -500,6 +500,55 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         "the simulation diverged",
         "dopri5",
     );
+    // compare with a run that diverges has no figures to compare: refused,
+    // naming the file whose run failed.
+    let dir = folder("compare");
+    let (good, bad) = (dir.join("good.json"), dir.join("bad.json"));
+    std::fs::write(&good, massless).unwrap();
+    std::fs::write(&bad, &explicit).unwrap();
+    let (g, b) = (good.to_str().unwrap(), bad.to_str().unwrap());
+    for (x, y) in [(g, b), (b, g), (b, b)] {
+        let out = moorlab(&["compare", x, y], None);
+        refused(&out, &format!("{b}: the simulation diverged"), "compare");
+        assert!(out.stdout.is_empty(), "compare printed figures");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+    // A line 50 times stiffer than steel pulled 30 m: its linear spring
+    // would carry 1.3e12 N, a stress no material holds. Refused, naming the
+    // line and the stress; the offsets it can hold are still answered.
+    let stiff =
+        r#"{"lines":[{"diameter":1.1284,"modulus":1e13,"mass_per_length":2000,"masses":400}]}"#;
+    refused(
+        &moorlab(
+            &[
+                "restoring",
+                "-",
+                "--from",
+                "-30",
+                "--to",
+                "30",
+                "--steps",
+                "3",
+            ],
+            Some(stiff),
+        ),
+        "no material holds more than 1e10 Pa",
+        "restoring",
+    );
+    let out = moorlab(
+        &[
+            "restoring",
+            "-",
+            "--from",
+            "-1",
+            "--to",
+            "1",
+            "--steps",
+            "3",
+        ],
+        Some(stiff),
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
     // A buoy that cannot float, a line that cannot reach: refused by physics.
     refused(
         &moorlab(&["static", "-"], Some(r#"{"buoy":{"mass":1e6}}"#)),

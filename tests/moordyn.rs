@@ -112,10 +112,64 @@ fn what_moorlab_cannot_model_is_refused_with_its_line_number() {
             replace("150  78539816", "heavy  78539816"),
             "Mass/m \"heavy\" is not a number".to_string(),
         ),
+        // A point, a line type and a line defined twice: refused, naming
+        // both rows, never the second taken silently.
+        (
+            replace("2  Coupled  ", "2  Coupled  1 0 -50 0 0 0 0\n2  Coupled  "),
+            format!(
+                "line {}: point 2 is defined again (first at line {})",
+                row("2  Coupled") + 1,
+                row("2  Coupled")
+            ),
+        ),
+        (
+            replace("type1  0.1", "type1  0.2  1 1 -0.8 0 1 1 0 0\ntype1  0.1"),
+            format!(
+                "line {}: line type \"type1\" is defined again (first at line {})",
+                row("type1  0.1") + 1,
+                row("type1  0.1")
+            ),
+        ),
+        (
+            replace("1  type1  1  2  60  11", "1  type1  1  2  60  11\n1  type1  1  2  60  11"),
+            format!(
+                "line {}: line 1 is defined again (first at line {})",
+                row("1  type1  1  2") + 1,
+                row("1  type1  1  2")
+            ),
+        ),
+        (
+            replace("2  Coupled  ", "ID Attachment X\n2  Coupled  "),
+            format!(
+                "line {}: \"ID Attachment X\" holds no number: a row of column names among the section's data rows",
+                row("2  Coupled")
+            ),
+        ),
+        // A Coupled point far from where the base buoy's fairleads can be.
+        (
+            replace("2  Coupled  10", "2  Coupled  300"),
+            format!(
+                "line {}: lines[0].attachment = [290, ",
+                row("2  Coupled")
+            ),
+        ),
     ];
     for (bad, want) in cases {
         let e = import(&bad, &s, [10.0, 50.0]).unwrap_err().to_string();
         assert!(e.contains(&want), "{e}\n  wanted: {want}");
+    }
+    // Header rows are known by their content: a section with one header
+    // row, or none, loses no data row.
+    for header in ["(#)   (-)  (m)", "ID  Attachment  X  Y"] {
+        let one = text
+            .lines()
+            .filter(|l| !l.starts_with(header))
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert_eq!(one.lines().count() + 1, text.lines().count(), "{header}");
+        let (got, _) = import(&one, &s, [10.0, 50.0]).unwrap();
+        let (want, _) = import(&text, &s, [10.0, 50.0]).unwrap();
+        assert_eq!(got.lines, want.lines, "without the header row {header:?}");
     }
     assert!(import("just text", &s, [0.0, 0.0])
         .unwrap_err()
@@ -306,6 +360,19 @@ fn validation_problems_of_an_imported_file_name_its_line() {
         (
             text.replacen("1.674e9", "0.0", 1),
             format!("line {}: lines[0].modulus", row("chain      0.252")),
+        ),
+        // A diameter past every limit: the diameter is named, and the
+        // modulus derived from it says where it came from.
+        (
+            text.replacen("chain      0.252", "chain      1e308", 1),
+            format!(
+                "line {}: lines[0].diameter = 1e308",
+                row("chain      0.252")
+            ),
+        ),
+        (
+            text.replacen("chain      0.252", "chain      1e308", 1),
+            "(the modulus is the line type's EA / (π Diam²/4))".to_string(),
         ),
         (
             text.replacen("410       41", "0.0001    41", 1),

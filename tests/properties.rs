@@ -110,6 +110,13 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                 if moorlab::physics::system::waves_of(&s, &on).is_err() {
                     s.current.interaction = WaveCurrent::Superposed;
                 }
+                // A regular wave past its breaking height is refused: the
+                // steepest kept at 95% of it in the depth chosen.
+                if let Ok(Some(moorlab::physics::fluid::WaveTrain::Stokes(w))) =
+                    moorlab::physics::system::waves_of(&s, &on)
+                {
+                    s.waves.height = s.waves.height.min(0.95 * w.breaking_height());
+                }
                 s.solver.duration = 4.0;
                 s.solver.output_interval = 0.1;
                 s

@@ -188,3 +188,90 @@ fn appendix_a_h(w: f64, length: f64, z0: f64, d: f64) -> f64 {
     }
     0.5 * (lo + hi) * w * z0
 }
+
+/// A fairlead at the deck's edge, the buoy started 4 m beyond where the
+/// line reaches: the nearest stable equilibrium is upright, not the
+/// capsized one a Newton step can climb to (a cylinder balances upside down
+/// too). Released there, the buoy stays: the run's motion over 20 s is
+/// the check, independent of the static solver.
+#[test]
+fn statics_find_the_upright_equilibrium_nearest_the_start() {
+    let s = Scenario::from_json(
+        r#"{"buoy":{"hydrodynamics":"hull","position":{"x":28}},"lines":[{"attachment":[6,3]}],"solver":{"duration":20}}"#,
+    )
+    .unwrap();
+    let r = static_report(&s).unwrap();
+    assert!(r.body.theta.abs() < 0.5, "upright: θ = {}", r.body.theta);
+    let mut sim = moorlab::Simulation::new(&s).unwrap();
+    sim.run().unwrap();
+    let end = sim.results();
+    let last = |name: &str| {
+        let c = end.columns();
+        *c.iter()
+            .find(|c| c.header() == name)
+            .unwrap()
+            .values
+            .last()
+            .unwrap()
+    };
+    assert!(
+        (last("x [m]") - r.body.x).abs() < 0.01,
+        "x {} vs {}",
+        last("x [m]"),
+        r.body.x
+    );
+    assert!((last("theta [rad]") - r.body.theta).abs() < 1e-3);
+    // G raised to 0.5 m below the deck: with the line at the deck's edge
+    // the only balance is rolled over; with it at the keel the upright
+    // balance is unstable (released 0.05 rad off it, the buoy rolls past
+    // 4 rad within 60 s). Each is said, never returned.
+    let top_heavy = |attachment: &str| {
+        let s = Scenario::from_json(&format!(
+            r#"{{"buoy":{{"hydrodynamics":"hull","gk":5.5,"position":{{"x":28}}}},"lines":[{{"attachment":{attachment}}}]}}"#
+        ))
+        .unwrap();
+        static_report(&s).unwrap_err().to_string()
+    };
+    let e = top_heavy("[6,3]");
+    assert!(e.contains("the buoy capsizes"), "{e}");
+    let e = top_heavy("[0,-5.5]");
+    assert!(e.contains("the buoy is unstable"), "{e}");
+}
+
+/// An answer is balanced to the tolerance whatever the scale: a 99 km line
+/// either balances the buoy to within 1e-6 of its weight or is refused;
+/// never an answer a run then drifts from.
+#[test]
+fn a_static_answer_balances_the_buoy_whatever_the_scale() {
+    let s = Scenario::from_json(
+        r#"{"buoy":{"hydrodynamics":"report","position":{"x":99000}},"lines":[{"length":99100,"masses":1000}]}"#,
+    )
+    .unwrap();
+    let weight = s.buoy.mass * s.environment.gravity;
+    match static_report(&s) {
+        Ok(r) => assert!(r.residual < 1e-6 * weight, "residual {} N", r.residual),
+        Err(e) => assert!(e.to_string().contains("did not converge"), "{e}"),
+    }
+}
+
+/// A seabed too soft to hold the line: statics refuse the equilibrium by
+/// the same rule as the run (a mass deeper than 10% of the water depth),
+/// naming the field to change.
+#[test]
+fn a_seabed_too_soft_for_the_line_is_refused_by_statics_and_run_alike() {
+    let s = Scenario::from_json(
+        r#"{"environment":{"seabed":{"stiffness":1}},"lines":[{"length":150,"masses":1000}],"solver":{"duration":1}}"#,
+    )
+    .unwrap();
+    let e = static_report(&s).unwrap_err().to_string();
+    assert!(e.contains("too soft for the line"), "{e}");
+    assert!(e.contains("environment.seabed.stiffness"), "{e}");
+    let mut held = s.clone();
+    held.solver.start = moorlab::scenario::StartKind::Position;
+    held.buoy.position.z = Some(50.0);
+    let said = match moorlab::Simulation::new(&held).map(|mut sim| sim.run()) {
+        Err(e) | Ok(Err(e)) => e.to_string(),
+        Ok(Ok(())) => panic!("the run went on"),
+    };
+    assert!(said.contains("too soft for the line"), "{said}");
+}

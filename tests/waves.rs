@@ -161,15 +161,31 @@ fn current_profile_interpolates_and_holds_beyond_its_ends() {
     assert_eq!(c.speed_and_shear(60.0), (1.1, 0.0));
 }
 
+/// Miche's limit: a 6 s wave in 50 m of water (λ from the dispersion
+/// relation, computed here) breaks above 0.142·tanh(kd)·λ; the scenario
+/// is refused at its height beyond it, and runs just below it.
 #[test]
-fn validity_warnings_flag_steep_and_long_waves() {
+fn a_regular_wave_past_its_breaking_height_is_refused() {
+    let k = wavenumber(std::f64::consts::TAU / 6.0, 50.0, G);
+    let limit = 0.142 * (k * 50.0).tanh() * std::f64::consts::TAU / k;
+    let wave = |h: f64| StokesWave::new(h, std::f64::consts::TAU / 6.0, 50.0, G, 0.0, 1.0);
+    assert!((wave(1.0).breaking_height() - limit).abs() < 1e-9 * limit);
+    assert!(!wave(0.99 * limit).breaks() && wave(1.01 * limit).breaks());
+    let scenario = |h: f64| {
+        moorlab::Scenario::from_json(&format!(
+            r#"{{"waves":{{"kind":"stokes2","height":{h},"period":6}}}}"#
+        ))
+    };
+    assert!(scenario(0.99 * limit).is_ok());
+    let err = scenario(5.0 * limit).expect_err("breaks").to_string();
+    assert!(err.starts_with("waves.height = "), "{err}");
+    assert!(err.contains(&format!("breaks above {limit:.3} m")), "{err}");
+}
+
+#[test]
+fn validity_warnings_flag_long_waves() {
     let ok = StokesWave::new(3.0, std::f64::consts::TAU / 7.0, 50.0, G, 0.0, 1.0);
     assert!(ok.validity_warnings().is_empty());
-    let steep = StokesWave::new(12.0, std::f64::consts::TAU / 6.0, 50.0, G, 0.0, 1.0);
-    assert!(steep
-        .validity_warnings()
-        .iter()
-        .any(|w| w.contains("steepness")));
     let long = StokesWave::new(1.0, std::f64::consts::TAU / 20.0, 8.0, G, 0.0, 1.0);
     assert!(long
         .validity_warnings()
@@ -492,6 +508,38 @@ fn a_current_that_blocks_the_waves_is_refused_by_name() {
     );
     s.current.speed = -0.98 * limit;
     assert!(s.validate().is_ok());
+}
+
+/// A wave given by its wavelength keeps that wavelength on the current: it
+/// is blocked where the current opposes it faster than its energy travels
+/// through the water, its group velocity at that wavenumber (here in 50 m of
+/// water, computed in the test from the dispersion relation), and refused at
+/// the current's field; just slower, it runs.
+#[test]
+fn a_current_that_blocks_waves_given_by_their_wavelength_is_refused() {
+    let (depth, lambda) = (50.0, 76.4);
+    let k = std::f64::consts::TAU / lambda;
+    let th = (k * depth).tanh();
+    let sigma = (G * k * th).sqrt();
+    let group = G * (th + k * depth * (1.0 - th * th)) / (2.0 * sigma);
+    let scenario = |speed: f64| {
+        moorlab::Scenario::from_json(&format!(
+            r#"{{"waves":{{"kind":"stokes2","height":3,"wavelength":{lambda}}},"current":{{"speed":{speed},"interaction":"doppler"}}}}"#
+        ))
+    };
+    assert!(scenario(-0.99 * group).is_ok(), "just below the limit");
+    let err = scenario(-1.01 * group).expect_err("blocked").to_string();
+    assert!(err.contains("current.speed ="), "{err}");
+    assert!(
+        err.contains("waves of wavelength 76.400 m blocks them"),
+        "{err}"
+    );
+    assert!(
+        err.contains(&format!("{group:.3} m/s relative to the water")),
+        "{err}"
+    );
+    // A current along the waves never blocks them.
+    assert!(scenario(1.01 * group).is_ok());
 }
 
 /// In an irregular sea an opposing current blocks the shortest components

@@ -8,6 +8,11 @@ use nalgebra::Vector2;
 
 use crate::scenario;
 
+/// How deep a lumped mass may sink into the seabed, as a fraction of the
+/// water depth, before the seabed is taken as too soft to hold the line:
+/// the run stops there and statics refuse an equilibrium beyond it.
+pub const MAX_SINK_FRACTION: f64 = 0.1;
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Seabed {
     /// N/m per lumped mass.

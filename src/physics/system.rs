@@ -17,7 +17,7 @@ use super::fluid::{CurrentProfile, Sea, WaveTrain};
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
 use super::spectrum::{IrregularSea, Spectrum};
-use super::waves::{angular_frequency, Blocked, StokesWave};
+use super::waves::{angular_frequency, wavenumber_on_current, Blocked, StokesWave};
 use crate::scenario::{CurrentKind, Scenario, WaveCurrent, WaveKind};
 
 /// `M⁻¹ f` for a lumped mass's 2×2 mass block `M`, by Cramer's rule: the
@@ -77,6 +77,9 @@ pub fn waves_of(s: &Scenario, current: &CurrentProfile) -> Result<Option<WaveTra
                     } else {
                         0.0
                     };
+                    if doppler {
+                        wavenumber_on_current(k, sign * felt, depth, g)?;
+                    }
                     let still = StokesWave::new(
                         w.height,
                         intrinsic + sign * k * felt,

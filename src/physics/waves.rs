@@ -39,10 +39,20 @@ pub struct Blocked {
     pub opposing: f64,
     /// The largest opposing current this wave can travel against (m/s).
     pub limit: f64,
+    /// The wavelength (m), when the wave is given by it rather than by its
+    /// period.
+    pub wavelength: Option<f64>,
 }
 
 impl std::fmt::Display for Blocked {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(wavelength) = self.wavelength {
+            return write!(
+                f,
+                "a current of {:.3} m/s against waves of wavelength {wavelength:.3} m blocks them: their energy travels at {:.3} m/s relative to the water (their group velocity), slower than the current sweeps it back. Give a longer wavelength or a weaker current",
+                self.opposing, self.limit
+            );
+        }
         write!(
             f,
             "a current of {:.3} m/s against waves of period {:.3} s blocks them: they travel against at most {:.3} m/s (their group velocity relative to the water)",
@@ -100,9 +110,28 @@ pub fn doppler_wavenumber(
             omega,
             opposing,
             limit,
+            wavelength: None,
         });
     }
     Ok(bisect(still, turning, ahead))
+}
+
+/// A wave of wavenumber `k` (rad/m) on a current `along` its direction of
+/// travel (m/s): blocked when the current opposes it at least as fast as
+/// its energy travels through the water, as [`doppler_wavenumber`] refuses
+/// a wave given by its period.
+pub fn wavenumber_on_current(k: f64, along: f64, depth: f64, gravity: f64) -> Result<(), Blocked> {
+    let opposing = -along;
+    let speed = group_velocity(k, depth, gravity);
+    if opposing > 0.0 && speed <= opposing {
+        return Err(Blocked {
+            omega: angular_frequency(k, depth, gravity) - opposing * k,
+            opposing,
+            limit: speed,
+            wavelength: Some(std::f64::consts::TAU / k),
+        });
+    }
+    Ok(())
 }
 
 /// Where `holds` turns false between `lo` (true) and `hi` (false), by
@@ -410,19 +439,22 @@ impl StokesWave {
         ]
     }
 
-    /// Steepness limit of Stokes second-order theory, `H/λ > 0.142 tanh(k d)`,
-    /// and the Ursell number `H λ² / d³ > 26`: the reasons the wave lies
-    /// outside the theory's validity, if any.
+    /// The height at which a wave of this length breaks, Miche's limit
+    /// `H/λ = 0.142 tanh(k d)` (validation refuses a higher one).
+    pub fn breaking_height(&self) -> f64 {
+        0.142 * (self.k * self.depth).tanh() * self.wavelength()
+    }
+
+    /// Whether the wave is higher than [`StokesWave::breaking_height`].
+    pub fn breaks(&self) -> bool {
+        self.height > self.breaking_height()
+    }
+
+    /// The Ursell number `H λ² / d³ > 26`: the reason the wave lies outside
+    /// the theory's validity, if it does (a wave that breaks is refused).
     pub fn validity_warnings(&self) -> Vec<String> {
         let lambda = self.wavelength();
         let mut out = Vec::new();
-        let limit = 0.142 * (self.k * self.depth).tanh();
-        let steep = self.height / lambda;
-        if steep > limit {
-            out.push(format!(
-                "wave steepness H/λ = {steep:.4} exceeds the breaking limit 0.142·tanh(kd) = {limit:.4}: Stokes second-order theory does not hold"
-            ));
-        }
         let ursell = self.height * lambda * lambda / self.depth.powi(3);
         if ursell > 26.0 {
             out.push(format!(

@@ -209,6 +209,7 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
             );
         }
     }
+    attachments_on_the_hull(&mut c, s);
     recorded_outputs(&mut c, s);
     if c.problems.is_empty() {
         waves_travel_on_the_current(&mut c, s);
@@ -221,19 +222,37 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
     }
 }
 
-/// Waves the current blocks cannot be modelled (checked once every field is
-/// in range, since it builds the waves).
+/// Waves the current blocks, and a regular wave steeper than a wave can
+/// be, cannot be modelled (checked once every field is in range, since it
+/// builds the waves).
 fn waves_travel_on_the_current(c: &mut Checker, s: &Scenario) {
     let current = crate::physics::system::current_of(s);
-    if let Err(blocked) = crate::physics::system::waves_of(s, &current) {
-        let (path, value) = match s.current.kind {
-            CurrentKind::Uniform => ("current.speed", show(s.current.speed)),
-            CurrentKind::Profile => (
-                "current.profile",
-                format!("{} points", s.current.profile.len()),
-            ),
-        };
-        c.push(path, value, blocked.to_string());
+    match crate::physics::system::waves_of(s, &current) {
+        Err(blocked) => {
+            let (path, value) = match s.current.kind {
+                CurrentKind::Uniform => ("current.speed", show(s.current.speed)),
+                CurrentKind::Profile => (
+                    "current.profile",
+                    format!("{} points", s.current.profile.len()),
+                ),
+            };
+            c.push(path, value, blocked.to_string());
+        }
+        Ok(Some(crate::physics::fluid::WaveTrain::Stokes(w))) if w.breaks() => {
+            c.push(
+                "waves.height",
+                show(s.waves.height),
+                format!(
+                    "a wave {:.3} m long in {} m of water breaks above {:.3} m (steepness H/λ = 0.142·tanh(kd) = {:.4}; this one's is {:.4}): no regular wave is that steep. Lower the height or lengthen the wave",
+                    w.wavelength(),
+                    s.environment.depth,
+                    w.breaking_height(),
+                    w.breaking_height() / w.wavelength(),
+                    w.height / w.wavelength()
+                ),
+            );
+        }
+        Ok(_) => {}
     }
 }
 
@@ -377,6 +396,34 @@ fn line_counts(c: &mut Checker, s: &Scenario) {
             format!("{total} lumped masses in all"),
             format!("at most {MAX_TOTAL_MASSES} lumped masses over all lines"),
         );
+    }
+}
+
+/// A fairlead lies on the hull, or on a bracket no longer than the hull's
+/// largest dimension: further off it is a typing error (or a MoorDyn
+/// file's global point read against another buoy), not a buoy.
+fn attachments_on_the_hull(c: &mut Checker, s: &Scenario) {
+    let b = &s.buoy;
+    let gk = b.gk.unwrap_or(0.5 * b.height);
+    let reach = b.diameter.max(b.height);
+    for (i, l) in s.lines.iter().enumerate() {
+        let [p1, p2] = l.attachment;
+        let across = (p1.abs() - 0.5 * b.diameter).max(0.0);
+        let along = (-gk - p2).max(p2 - (b.height - gk)).max(0.0);
+        let off = across.hypot(along);
+        if off > reach {
+            c.push(
+                format!("lines[{i}].attachment"),
+                format!("[{}, {}]", show(p1), show(p2)),
+                format!(
+                    "the fairlead lies {off:.3} m outside the buoy's hull (a {} m × {} m cylinder with G {} m above its base): at most {} m, the hull's largest dimension. Attachments are in the body frame, from G",
+                    show(b.diameter),
+                    show(b.height),
+                    show(gk),
+                    show(reach)
+                ),
+            );
+        }
     }
 }
 

@@ -74,6 +74,35 @@ pub enum StaticError {
     )]
     Aground { needed: f64, depth: f64 },
     #[error(
+        "the buoy capsizes: with its lines' pull it settles no nearer its start (θ = {start:.3} rad) than θ = {theta:.3} rad, {:.0}° from it, its deck under water. Move the fairleads (lines[*].attachment) towards or below G, or lower G (buoy.gk)",
+        (theta - start).abs().to_degrees()
+    )]
+    Capsized { theta: f64, start: f64 },
+    #[error(
+        "the buoy is unstable where its lines hold it (θ = {theta:.3} rad): a small roll or offset from there grows, its restoring stiffness with the lines' pull being negative, so it would capsize or drift off. Lower G (buoy.gk), move the fairleads (lines[*].attachment) below G, or widen the buoy"
+    )]
+    Unstable { theta: f64 },
+    #[error(
+        "line {line}'s mass {mass} would rest {sunk:.3} m into the seabed, more than {:.0}% of the water depth ({limit:.3} m): the seabed is too soft for the line. Raise environment.seabed.stiffness",
+        100.0 * crate::physics::seabed::MAX_SINK_FRACTION
+    )]
+    SunkInSeabed {
+        line: usize,
+        mass: usize,
+        sunk: f64,
+        limit: f64,
+    },
+    #[error(
+        "line {line} would carry {tension:.3e} N in segment {segment}, a stress of {stress:.3e} Pa: no material holds more than {:.0e} Pa (the strongest fibres break below 7e9 Pa), so the line would have broken. Lengthen the line, move its anchor closer, or lower its modulus",
+        MAX_STRESS
+    )]
+    BeyondStrength {
+        line: usize,
+        segment: usize,
+        tension: f64,
+        stress: f64,
+    },
+    #[error(
         "line {line} would have to stretch {:.0}% to reach its anchor from the buoy ({where_}): it is far too short or too soft for the distance. Lengthen it, move its anchor closer, or raise its modulus",
         100.0 * (stretch - 1.0)
     )]
@@ -128,6 +157,15 @@ const STALL_FRACTION: f64 = 1e-3;
 
 /// How many past merits the line search compares with.
 const NONMONOTONE_MEMORY: usize = 6;
+
+/// How far from its start the buoy's roll may settle (rad): just short of a
+/// right angle, beyond which it has capsized.
+const MAX_ROLL: f64 = 0.49 * std::f64::consts::PI;
+
+/// An axial stress (Pa) that no mooring material holds: the strongest
+/// fibres (carbon, HMPE) break below 7 GPa, steel wire near 2 GPa. A static
+/// answer beyond it is a line that would have broken.
+pub const MAX_STRESS: f64 = 1e10;
 
 /// A stretch beyond which a line is refused (twice its length), as the
 /// dynamics refuse it.
@@ -326,82 +364,134 @@ fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f6
     (f, pull)
 }
 
+/// How a search for the buoy's pose weighs and bounds its moves.
+struct PoseSearch {
+    /// Each generalised force's scale (N, N, N·m).
+    scale: Vector3<f64>,
+    /// The largest move of each coordinate in one step (m, m, rad).
+    limit: Vector3<f64>,
+    /// The lowest z of G that keeps the hull clear of the seabed (m).
+    lowest_z: f64,
+    /// The roll it starts from (rad).
+    start_roll: f64,
+}
+
+impl PoseSearch {
+    fn of(system: &System, start: &Vector3<f64>) -> PoseSearch {
+        let body = &system.body;
+        let (rho, g) = (system.sea.density, system.sea.gravity);
+        let force = (rho * g * body.base_area() * body.height).max(body.mass * g);
+        PoseSearch {
+            scale: Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * force,
+            limit: Vector3::new(
+                0.25 * body.diameter.max(1.0),
+                0.25 * body.height.max(1.0),
+                0.2,
+            ),
+            lowest_z: body.gk + 1e-6,
+            start_roll: start.z,
+        }
+    }
+
+    fn merit(&self, r: &Vector3<f64>) -> f64 {
+        r.component_div(&self.scale).norm()
+    }
+
+    /// The hull clear of the seabed, and never rolled a right angle or more
+    /// from the start (upside down is an equilibrium of a cylinder too).
+    fn bound(&self, mut q: Vector3<f64>) -> Vector3<f64> {
+        q.y = q.y.max(self.lowest_z);
+        q.z =
+            q.z.clamp(self.start_roll - MAX_ROLL, self.start_roll + MAX_ROLL);
+        q
+    }
+
+    /// Damped Newton on (x, z, θ) from `start` until the scaled force is
+    /// below `tolerance` or no step helps: the pose, its force, and the
+    /// iterations. `force` may fail at a pose (`None`): that trial is
+    /// refused. The damped stiffness is kept positive definite, so that
+    /// every step goes where the forces push and the search ends at a
+    /// stable balance, not any (a Newton step can climb to one that rolls
+    /// the buoy over).
+    fn settle(
+        &self,
+        force: &mut impl FnMut(&Vector3<f64>) -> Option<Vector3<f64>>,
+        start: Vector3<f64>,
+        max_iterations: usize,
+        tolerance: f64,
+    ) -> Option<(Vector3<f64>, Vector3<f64>, usize)> {
+        let mut q = self.bound(start);
+        let mut r = force(&q)?;
+        let mut mu = 0.0f64;
+        let mut iterations = 0;
+        while iterations < max_iterations && self.merit(&r) > tolerance {
+            iterations += 1;
+            let Some(jac) = pose_jacobian(force, &q, &r) else {
+                break;
+            };
+            let mut accepted = false;
+            while !accepted && mu <= 1e12 {
+                let damped = -jac
+                    + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| {
+                        mu * jac[(i, i)].abs().max(self.scale[i] * 1e-3)
+                    }));
+                let symmetric = (damped + damped.transpose()) * 0.5;
+                let scaled = Matrix3::from_fn(|i, j| {
+                    symmetric[(i, j)] / (self.scale[i] * self.scale[j]).sqrt()
+                });
+                let delta = scaled.cholesky().and_then(|_| {
+                    damped
+                        .lu()
+                        .solve(&r)
+                        .filter(|d| d.iter().all(|v| v.is_finite()))
+                });
+                let Some(delta) = delta else {
+                    mu = (mu * 10.0).max(1e-6);
+                    continue;
+                };
+                let biggest = delta.component_div(&self.limit).abs().max();
+                let full = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
+                let mut alpha = full;
+                for _ in 0..30 {
+                    let trial = self.bound(q + delta * alpha);
+                    if let Some(rt) = force(&trial) {
+                        if self.merit(&rt) < self.merit(&r) * (1.0 - 1e-4 * alpha) {
+                            (q, r, accepted) = (trial, rt, true);
+                            break;
+                        }
+                    }
+                    alpha *= 0.5;
+                }
+                mu = match (accepted, alpha == full) {
+                    (true, true) => mu * 0.1,
+                    (true, false) => mu,
+                    (false, _) => (mu * 10.0).max(1e-6),
+                };
+                mu = if mu < 1e-9 { 0.0 } else { mu };
+            }
+            if !accepted {
+                break;
+            }
+        }
+        Some((q, r, iterations))
+    }
+}
+
 /// Step 1: the buoy's pose in equilibrium with its lines as catenaries,
-/// by damped Newton on (x, z, θ) from `start`. The hull is kept clear of the
-/// seabed; a buoy held there by a net downward force is dragged under.
+/// from `start`. The hull is kept clear of the seabed; a buoy held there
+/// by a net downward force is dragged under.
 fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, usize), StaticError> {
     let body = &system.body;
     let (rho, g) = (system.sea.density, system.sea.gravity);
     let buoyancy = rho * g * body.base_area() * body.height;
     let weight = body.mass * g;
-    let scale = Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * buoyancy.max(weight);
-    let lowest_z = body.gk + 1e-6;
-    let residual = |q: &Vector3<f64>| body_on_catenaries(system, q).0;
-    let merit = |r: &Vector3<f64>| r.component_div(&scale).norm();
-    let mut q = start;
-    q.y = q.y.max(lowest_z);
-    let mut r = residual(&q);
-    let mut mu = 0.0f64;
-    let mut iterations = 0;
-    while iterations < 200 && merit(&r) > 1e-12 {
-        iterations += 1;
-        let mut jac = Matrix3::zeros();
-        for j in 0..3 {
-            let h = if j == 2 {
-                1e-7
-            } else {
-                1e-7 * q[j].abs().max(1.0)
-            };
-            let mut qp = q;
-            qp[j] += h;
-            jac.set_column(j, &((residual(&qp) - r) / h));
-        }
-        let mut accepted = false;
-        while !accepted && mu <= 1e12 {
-            let damped = -jac
-                + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| {
-                    mu * jac[(i, i)].abs().max(scale[i] * 1e-3)
-                }));
-            let Some(delta) = damped
-                .lu()
-                .solve(&r)
-                .filter(|d| d.iter().all(|v| v.is_finite()))
-            else {
-                mu = (mu * 10.0).max(1e-6);
-                continue;
-            };
-            let limit = Vector3::new(
-                0.25 * body.diameter.max(1.0),
-                0.25 * body.height.max(1.0),
-                0.2,
-            );
-            let biggest = delta.component_div(&limit).abs().max();
-            let mut alpha = if biggest > 1.0 { 1.0 / biggest } else { 1.0 };
-            let full = alpha;
-            for _ in 0..30 {
-                let mut trial = q + delta * alpha;
-                trial.y = trial.y.max(lowest_z);
-                let rt = residual(&trial);
-                if merit(&rt) < merit(&r) * (1.0 - 1e-4 * alpha) {
-                    q = trial;
-                    r = rt;
-                    accepted = true;
-                    break;
-                }
-                alpha *= 0.5;
-            }
-            if accepted {
-                mu = if alpha == full { mu * 0.1 } else { mu };
-                mu = if mu < 1e-9 { 0.0 } else { mu };
-            } else {
-                mu = (mu * 10.0).max(1e-6);
-            }
-        }
-        if !accepted {
-            break;
-        }
-    }
+    let search = PoseSearch::of(system, &start);
+    let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
+    let (q, r, iterations) = search
+        .settle(&mut force, start, 200, 1e-12)
+        .expect("the catenaries' force exists at every pose");
     // Held on the seabed by a downward force: no floating equilibrium.
+    let lowest_z = search.lowest_z;
     if q.y <= lowest_z * (1.0 + 1e-9) + 1e-9 && r.y < 0.0 {
         let draft = system.sea.depth - q.y + body.gk;
         if draft < body.height {
@@ -423,6 +513,49 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
         });
     }
     Ok((q, iterations))
+}
+
+/// A balance that a small push moves away from is no answer: released
+/// there the buoy would capsize or drift off. Judged on the buoy's
+/// stiffness at `pose` with its lines as catenaries, whose sign the lumped
+/// lines share.
+fn check_stable(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+    let body = &system.body;
+    let (rho, g) = (system.sea.density, system.sea.gravity);
+    let force = (rho * g * body.base_area() * body.height).max(body.mass * g);
+    let scale = Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * force;
+    let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
+    let here = body_on_catenaries(system, pose).0;
+    let stiffness = -pose_jacobian(&mut force, pose, &here).expect("defined at every pose");
+    let scaled = Matrix3::from_fn(|i, j| {
+        0.5 * (stiffness[(i, j)] + stiffness[(j, i)]) / (scale[i] * scale[j]).sqrt()
+    });
+    let eigen = scaled.symmetric_eigenvalues();
+    if eigen.min() < -1e-6 * eigen.abs().max() {
+        return Err(StaticError::Unstable { theta: pose.z });
+    }
+    Ok(())
+}
+
+/// The Jacobian of the generalised force `residual` on the buoy at pose
+/// `q` (where it is `r`), by forward differences.
+fn pose_jacobian(
+    force: &mut impl FnMut(&Vector3<f64>) -> Option<Vector3<f64>>,
+    q: &Vector3<f64>,
+    r: &Vector3<f64>,
+) -> Option<Matrix3<f64>> {
+    let mut jac = Matrix3::zeros();
+    for j in 0..3 {
+        let h = if j == 2 {
+            1e-7
+        } else {
+            1e-7 * q[j].abs().max(1.0)
+        };
+        let mut qp = *q;
+        qp[j] += h;
+        jac.set_column(j, &((force(&qp)? - r) / h));
+    }
+    Some(jac)
 }
 
 impl Solver<'_> {
@@ -463,10 +596,14 @@ impl Solver<'_> {
             // already out of balance by less than STALL_FRACTION of each
             // row's scale (a mass's weight): that is the answer.
             history.push(merit);
+            // The buoy's own rows are held to the tolerance: a kink is in a
+            // line, and what the buoy is out of balance by would move it.
             let small = r
                 .iter()
                 .zip(&self.scale)
-                .all(|(v, s)| v.abs() <= STALL_FRACTION * s);
+                .zip(tol)
+                .enumerate()
+                .all(|(i, ((v, s), t))| v.abs() <= if i < 3 { *t } else { STALL_FRACTION * s });
             if iter >= STALL_WINDOW && merit > 0.5 * history[iter - STALL_WINDOW] && small {
                 return Ok(iter);
             }
@@ -558,6 +695,15 @@ pub fn solve_static(
     }
     let (mut q, iterations) = equilibrium(&sys, pose, hold_body, opts)?;
     check_physical(&sys, &q)?;
+    if !hold_body && (q[2] - pose.z).abs() >= 0.99 * MAX_ROLL {
+        return Err(StaticError::Capsized {
+            theta: q[2],
+            start: pose.z,
+        });
+    }
+    if !hold_body {
+        check_stable(&sys, &Vector3::new(q[0], q[1], q[2]))?;
+    }
     let mut r = Vec::new();
     let (scale, _) = scales(&sys);
     let mut sys = sys;
@@ -771,6 +917,7 @@ fn from_catenaries(
         ok
     };
     path.apply(&mut solver, 1.0);
+
     if converged {
         return Ok((q, iterations));
     }
@@ -933,6 +1080,32 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
         let mut points = vec![top];
         points.extend((0..line.n).map(|k| Vector2::new(q[off + 2 * k], q[off + 2 * k + 1])));
         points.push(line.far_end(0.0).0);
+        let limit = crate::physics::seabed::MAX_SINK_FRACTION * sys.sea.depth;
+        let deepest = (1..=line.n).min_by(|&a, &b| points[a].y.total_cmp(&points[b].y));
+        if let Some(k) = deepest.filter(|&k| points[k].y < -limit) {
+            return Err(StaticError::SunkInSeabed {
+                line: i + 1,
+                mass: k,
+                sunk: -points[k].y,
+                limit,
+            });
+        }
+        let tension = |p: &[Vector2<f64>]| {
+            line.seg_stiffness * ((p[1] - p[0]).norm() - line.seg_length).max(0.0)
+        };
+        if let Some((j, t)) = points
+            .windows(2)
+            .map(tension)
+            .enumerate()
+            .find(|(_, t)| *t > MAX_STRESS * line.area)
+        {
+            return Err(StaticError::BeyondStrength {
+                line: i + 1,
+                segment: j + 1,
+                tension: t,
+                stress: t / line.area,
+            });
+        }
         if let Some((j, pair)) = points
             .windows(2)
             .enumerate()

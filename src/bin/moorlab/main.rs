@@ -660,6 +660,20 @@ fn compare(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         ))
     };
     let (ra, rb) = (figures(a, &sa)?, figures(b, &sb)?);
+    // Differences between runs that did not finish would compare what
+    // each reached, not the scenarios.
+    let failed: Vec<String> = [(a, &ra), (b, &rb)]
+        .iter()
+        .filter(|(_, r)| !r.error.is_empty())
+        .map(|(path, r)| format!("{path}: {}", r.error))
+        .collect();
+    if !failed.is_empty() {
+        return Err(format!(
+            "compare needs both runs to reach their end; {}",
+            failed.join("; ")
+        )
+        .into());
+    }
     if ra.max_tension.len() != rb.max_tension.len() {
         return Err(format!(
             "{a} has {} lines and {b} {}: compare needs the same lines",
