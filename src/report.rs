@@ -42,7 +42,7 @@ pub struct StaticReport {
 /// Solves the scenario's static equilibrium (body free unless prescribed)
 /// and summarises it.
 pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
-    scenario.validate().map_err(SimError::Invalid)?;
+    scenario.validate_statics().map_err(SimError::Invalid)?;
     let system = System::new(scenario);
     let sol = solve_static(
         &system,

@@ -549,6 +549,17 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         Some(stiff),
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
+    // 16 lines of 250 masses: statics, which record nothing, answer; a run
+    // of the same file is refused for what it would record.
+    let line = r#"{"length":60,"masses":250}"#;
+    let many = format!(r#"{{"lines":[{}]}}"#, vec![line; 16].join(","));
+    let out = moorlab(&["static", "-"], Some(&many));
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    refused(
+        &moorlab(&["run", "-"], Some(&many)),
+        "solver.output_interval = 0.1: with these lines it records",
+        "a run of 16 × 250",
+    );
     // A buoy that cannot float, a line that cannot reach: refused by physics.
     refused(
         &moorlab(&["static", "-"], Some(r#"{"buoy":{"mass":1e6}}"#)),

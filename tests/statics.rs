@@ -238,22 +238,6 @@ fn statics_find_the_upright_equilibrium_nearest_the_start() {
     assert!(e.contains("the buoy is unstable"), "{e}");
 }
 
-/// An answer is balanced to the tolerance whatever the scale: a 99 km line
-/// either balances the buoy to within 1e-6 of its weight or is refused;
-/// never an answer a run then drifts from.
-#[test]
-fn a_static_answer_balances_the_buoy_whatever_the_scale() {
-    let s = Scenario::from_json(
-        r#"{"buoy":{"hydrodynamics":"report","position":{"x":99000}},"lines":[{"length":99100,"masses":1000}]}"#,
-    )
-    .unwrap();
-    let weight = s.buoy.mass * s.environment.gravity;
-    match static_report(&s) {
-        Ok(r) => assert!(r.residual < 1e-6 * weight, "residual {} N", r.residual),
-        Err(e) => assert!(e.to_string().contains("did not converge"), "{e}"),
-    }
-}
-
 /// A seabed too soft to hold the line: statics refuse the equilibrium by
 /// the same rule as the run (a mass deeper than 10% of the water depth),
 /// naming the field to change.

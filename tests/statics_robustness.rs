@@ -27,9 +27,9 @@ fn held_at(mut s: Scenario, x: f64, z: f64) -> Scenario {
 }
 
 fn with_masses(mut s: Scenario, n: usize) -> Scenario {
+    // Statics record nothing: the default outputs, whose recording a run
+    // of 4000 masses would refuse, stay.
     s.lines.iter_mut().for_each(|l| l.masses = n);
-    // Statics only: keep the recorded-data limit out of the way.
-    s.solver.output_interval = s.solver.duration;
     s
 }
 
@@ -302,4 +302,127 @@ fn anchors_below_the_seabed_and_underflowing_inputs_are_refused_by_validation() 
         problems.contains("lines[0].mass_per_length") && problems.contains("lines[0].length"),
         "{problems}"
     );
+}
+
+/// One row of the table for a mooring that is refused: its reason.
+fn refused_row(label: &str, s: &Scenario, want: &str) {
+    let start = Instant::now();
+    let message = refusal(s);
+    let seconds = start.elapsed().as_secs_f64();
+    // The sentence that gives the reason.
+    let reason = message
+        .split_inclusive(". ")
+        .find(|part| part.contains(want))
+        .unwrap_or(&message)
+        .trim_end();
+    println!("| {label} | refused: {reason} | | | | | | {seconds:.3} |");
+    assert!(message.contains(want), "{label}: {message}");
+}
+
+/// A MoorDyn test chain imported onto report-test, whose 1 m/s current
+/// sweeps the buoy past the anchor and streams the chain downstream of it.
+fn imported(name: &str) -> Scenario {
+    let base = preset("report-test").unwrap();
+    let pose = static_report(&base).unwrap().body;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/moordyn")
+        .join(name);
+    let text = std::fs::read_to_string(path).unwrap();
+    moorlab::moordyn::import(&text, &base, [pose.x, pose.z])
+        .unwrap()
+        .0
+}
+
+/// The hard moorings of a hostile-use attack, each solved or refused with
+/// its physical reason. A solved one is checked by the dynamics, not by the
+/// static solver: released at the answer, the buoy stays within 1 cm over
+/// 30 s.
+#[test]
+fn hard_moorings_are_solved_or_refused_with_their_physical_reason() {
+    let scenario = |json: &str| Scenario::from_json(json).unwrap();
+    let mut solved = vec![
+        (
+            "WD0050 chain swept past its anchor by 1 m/s",
+            imported("WD0050_Chain.txt"),
+        ),
+        (
+            "WD0200 chain swept past its anchor by 1 m/s",
+            imported("WD0200_Chain.txt"),
+        ),
+        (
+            "report-test in a 10 m/s current",
+            scenario(r#"{"current":{"speed":10}}"#),
+        ),
+        (
+            "report-test in a −10 m/s current",
+            scenario(r#"{"current":{"speed":-10}}"#),
+        ),
+        (
+            "fairlead at the deck's edge, started 4 m past the line's reach",
+            scenario(
+                r#"{"buoy":{"hydrodynamics":"hull","position":{"x":28}},"lines":[{"attachment":[6,3]}]}"#,
+            ),
+        ),
+    ];
+    for (label, s) in &mut solved {
+        let r = solve(label, s);
+        s.solver.duration = 30.0;
+        let mut sim = moorlab::Simulation::new(s).unwrap();
+        sim.run().unwrap_or_else(|e| panic!("{label}: {e}"));
+        let x = sim
+            .results()
+            .columns()
+            .into_iter()
+            .find(|c| c.header() == "x [m]")
+            .unwrap()
+            .values
+            .iter()
+            .fold(0.0f64, |a, v| a.max((v - r.body.x).abs()));
+        assert!(x < 0.01, "{label}: released at the answer, it moved {x} m");
+    }
+    let refused = [
+        (
+            "a 2 km chain in 50 m, 1 m/s current",
+            r#"{"lines":[{"length":2000,"masses":200}]}"#,
+            "drags line 1's part on the seabed",
+        ),
+        (
+            "a 99.1 km line, the buoy 99 km from its anchor",
+            r#"{"buoy":{"hydrodynamics":"report","position":{"x":99000}},"lines":[{"length":99100,"masses":1000}]}"#,
+            "drags line 1's part on the seabed",
+        ),
+        (
+            "a line lighter than water (50 kg/m, 0.5 m)",
+            r#"{"lines":[{"diameter":0.5,"mass_per_length":50,"length":100}]}"#,
+            "lighter than the water it displaces",
+        ),
+        (
+            "10 km of water, a 10.05 km line",
+            r#"{"environment":{"depth":10000},"lines":[{"length":10050,"anchor":[0,0],"masses":100}]}"#,
+            "the lines drag the buoy under",
+        ),
+        (
+            "a 12 m × 1 cm disc",
+            r#"{"buoy":{"diameter":12,"height":0.01,"mass":100}}"#,
+            "the lines drag the buoy under",
+        ),
+        (
+            "seabed stiffness 1 N/m, 1000 masses",
+            r#"{"environment":{"seabed":{"stiffness":1}},"lines":[{"length":150,"masses":1000}]}"#,
+            "the seabed is too soft for the line",
+        ),
+        (
+            "G 0.5 m below the deck, the line at the keel",
+            r#"{"buoy":{"hydrodynamics":"hull","gk":5.5,"position":{"x":28}},"lines":[{"attachment":[0,-5.5]}]}"#,
+            "the buoy is unstable",
+        ),
+        (
+            "G 0.5 m below the deck, the line at the deck's edge",
+            r#"{"buoy":{"hydrodynamics":"hull","gk":5.5,"position":{"x":28}},"lines":[{"attachment":[6,3]}]}"#,
+            "the buoy capsizes",
+        ),
+    ];
+    for (label, json, want) in refused {
+        refused_row(label, &scenario(json), want);
+    }
 }

@@ -55,6 +55,15 @@ impl Scenario {
         Ok(scenario)
     }
 
+    /// As [`Scenario::from_json`], validated by [`Scenario::validate_statics`].
+    pub fn from_json_statics(text: &str) -> Result<Scenario, ScenarioError> {
+        let scenario = parse::parse(text).map_err(ScenarioError::Parse)?;
+        scenario
+            .validate_statics()
+            .map_err(ScenarioError::Invalid)?;
+        Ok(scenario)
+    }
+
     pub fn to_json(&self) -> String {
         // Through a JSON value: one serialisation of the scenario's types in
         // the page's module, not one per output format.
@@ -64,7 +73,13 @@ impl Scenario {
 
     /// Every problem of the scenario, or `Ok` when it can be simulated.
     pub fn validate(&self) -> Result<(), Problems> {
-        validate::validate(self)
+        validate::validate(self, true)
+    }
+
+    /// As [`Scenario::validate`], for what records no run (statics, their
+    /// curves, export): the limits on a run's recorded outputs left out.
+    pub fn validate_statics(&self) -> Result<(), Problems> {
+        validate::validate(self, false)
     }
 
     /// Total number of lumped masses over all lines.

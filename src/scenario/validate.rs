@@ -165,7 +165,9 @@ fn unit_suffix(unit: &str) -> String {
     }
 }
 
-pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
+/// Every problem of `s`; with `records`, also what a run would record
+/// beyond its limits (statics record nothing).
+pub(super) fn validate(s: &Scenario, records: bool) -> Result<(), Problems> {
     let mut c = Checker {
         problems: Vec::new(),
     };
@@ -210,7 +212,9 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Problems> {
         }
     }
     attachments_on_the_hull(&mut c, s);
-    recorded_outputs(&mut c, s);
+    if records {
+        recorded_outputs(&mut c, s);
+    }
     if c.problems.is_empty() {
         waves_travel_on_the_current(&mut c, s);
     }

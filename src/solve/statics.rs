@@ -43,12 +43,14 @@ use crate::physics::System;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum StaticError {
     #[error(
-        "the static solver did not converge after {iterations} iterations: the largest out-of-balance force is {residual:.3e} N at {worst}"
+        "the static solver did not converge after {iterations} iterations (from the closed-form start, the largest out-of-balance force is {residual:.3e} N at {worst}). {why}"
     )]
     NotConverged {
         iterations: usize,
         residual: f64,
         worst: String,
+        /// The likely physical reason, in words, and what to change.
+        why: String,
     },
     #[error(
         "the buoy cannot float: it weighs {:.4} MN but displaces only {:.4} MN fully submerged. Lower buoy.mass, or enlarge the buoy (diameter, height)",
@@ -374,6 +376,13 @@ struct PoseSearch {
     lowest_z: f64,
     /// The roll it starts from (rad).
     start_roll: f64,
+    /// The Jacobian's relative difference step: the force's own rounding
+    /// (or its solver's tolerance) over it must stay far below the
+    /// stiffness.
+    step: f64,
+    /// How many past merits a step is measured against (1: it must
+    /// lower the last): more lets a kinked force be crossed.
+    memory: usize,
 }
 
 impl PoseSearch {
@@ -390,6 +399,8 @@ impl PoseSearch {
             ),
             lowest_z: body.gk + 1e-6,
             start_roll: start.z,
+            step: 1e-7,
+            memory: 1,
         }
     }
 
@@ -424,9 +435,10 @@ impl PoseSearch {
         let mut r = force(&q)?;
         let mut mu = 0.0f64;
         let mut iterations = 0;
+        let mut recent = std::collections::VecDeque::from([self.merit(&r)]);
         while iterations < max_iterations && self.merit(&r) > tolerance {
             iterations += 1;
-            let Some(jac) = pose_jacobian(force, &q, &r) else {
+            let Some(jac) = pose_jacobian(force, &q, &r, self.step) else {
                 break;
             };
             let mut accepted = false;
@@ -455,8 +467,13 @@ impl PoseSearch {
                 for _ in 0..30 {
                     let trial = self.bound(q + delta * alpha);
                     if let Some(rt) = force(&trial) {
-                        if self.merit(&rt) < self.merit(&r) * (1.0 - 1e-4 * alpha) {
+                        let reference = recent.iter().copied().fold(0.0, f64::max);
+                        if self.merit(&rt) < reference * (1.0 - 1e-4 * alpha) {
                             (q, r, accepted) = (trial, rt, true);
+                            recent.push_back(self.merit(&r));
+                            if recent.len() > self.memory {
+                                recent.pop_front();
+                            }
                             break;
                         }
                     }
@@ -490,6 +507,11 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
     let (q, r, iterations) = search
         .settle(&mut force, start, 200, 1e-12)
         .expect("the catenaries' force exists at every pose");
+    if search.merit(&r) > 1e-6 {
+        if let Some(e) = pulled_under(system, &q) {
+            return Err(e);
+        }
+    }
     // Held on the seabed by a downward force: no floating equilibrium.
     let lowest_z = search.lowest_z;
     if q.y <= lowest_z * (1.0 + 1e-9) + 1e-9 && r.y < 0.0 {
@@ -515,6 +537,30 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
     Ok((q, iterations))
 }
 
+/// The lines drag the buoy under when, just submerged, it is still pulled
+/// down wherever it is put: at `pose`'s x or above any anchor (where a line
+/// pulls least), at `pose`'s roll. The error that says so, if they do,
+/// with the least pull.
+fn pulled_under(system: &System, pose: &Vector3<f64>) -> Option<StaticError> {
+    let body = &system.body;
+    let g = system.sea.gravity;
+    let places = std::iter::once(pose.x).chain(system.lines.iter().map(|l| l.anchor.x));
+    let mut least: Option<f64> = None;
+    for x in places {
+        let submerged = Vector3::new(x, system.sea.depth + body.gk - body.height, pose.z);
+        let (force, pull) = body_on_catenaries(system, &submerged);
+        if force.y >= 0.0 {
+            return None;
+        }
+        least = Some(least.map_or(pull, |p| p.min(pull)));
+    }
+    least.map(|pull| StaticError::PulledUnder {
+        pull,
+        buoyancy: system.sea.density * g * body.base_area() * body.height,
+        weight: body.mass * g,
+    })
+}
+
 /// A balance that a small push moves away from is no answer: released
 /// there the buoy would capsize or drift off. Judged on the buoy's
 /// stiffness at `pose` with its lines as catenaries, whose sign the lumped
@@ -526,7 +572,7 @@ fn check_stable(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError>
     let scale = Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * force;
     let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
     let here = body_on_catenaries(system, pose).0;
-    let stiffness = -pose_jacobian(&mut force, pose, &here).expect("defined at every pose");
+    let stiffness = -pose_jacobian(&mut force, pose, &here, 1e-7).expect("defined at every pose");
     let scaled = Matrix3::from_fn(|i, j| {
         0.5 * (stiffness[(i, j)] + stiffness[(j, i)]) / (scale[i] * scale[j]).sqrt()
     });
@@ -539,17 +585,19 @@ fn check_stable(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError>
 
 /// The Jacobian of the generalised force `residual` on the buoy at pose
 /// `q` (where it is `r`), by forward differences.
+/// `step` is the relative difference step (an absolute one in radians).
 fn pose_jacobian(
     force: &mut impl FnMut(&Vector3<f64>) -> Option<Vector3<f64>>,
     q: &Vector3<f64>,
     r: &Vector3<f64>,
+    step: f64,
 ) -> Option<Matrix3<f64>> {
     let mut jac = Matrix3::zeros();
     for j in 0..3 {
         let h = if j == 2 {
-            1e-7
+            step
         } else {
-            1e-7 * q[j].abs().max(1.0)
+            step * q[j].abs().max(1.0)
         };
         let mut qp = *q;
         qp[j] += h;
@@ -694,7 +742,13 @@ pub fn solve_static(
         check_reach(&sys, &pose)?;
     }
     let (mut q, iterations) = equilibrium(&sys, pose, hold_body, opts)?;
-    check_physical(&sys, &q)?;
+    check_physical(&sys, &q).map_err(|e| match e {
+        // A free buoy on the seabed: say why it sank there.
+        StaticError::HullInSeabed { .. } if !hold_body => {
+            pulled_under(&sys, &Vector3::new(q[0], q[1], q[2])).unwrap_or(e)
+        }
+        e => e,
+    })?;
     if !hold_body && (q[2] - pose.z).abs() >= 0.99 * MAX_ROLL {
         return Err(StaticError::Capsized {
             theta: q[2],
@@ -921,6 +975,13 @@ fn from_catenaries(
     if converged {
         return Ok((q, iterations));
     }
+    if !hold_body {
+        let (found, it) = Condensed::new(solver.sys, opts).solve(pose);
+        iterations += it;
+        if let Some(found) = found {
+            return Ok((found, iterations));
+        }
+    }
     // Report the out-of-balance force of the closed-form start.
     place_lines(solver.sys, &pose, &mut q);
     let mut r = Vec::new();
@@ -930,7 +991,153 @@ fn from_catenaries(
         iterations,
         residual: worst * solver.scale[wi],
         worst: coordinate_name(solver.sys, wi),
+        why: diagnosis(solver.sys, &q, hold_body),
     })
+}
+
+/// Why a mooring may have no balance the solver can reach, in words, from
+/// its closed-form start `q`, and what to change.
+fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
+    let rho = sys.sea.density;
+    let advice = if hold_body {
+        ""
+    } else {
+        " To start a run anyway, set solver.start = \"position\": the buoy is held at buoy.position while its lines settle, and the run finds the rest."
+    };
+    if let Some((i, l)) = sys
+        .lines
+        .iter()
+        .enumerate()
+        .find(|(_, l)| l.mass_per_length < rho * l.area)
+    {
+        return format!(
+            "Line {} is lighter than the water it displaces ({:.4} kg/m against {:.4} kg/m): it floats up, and a floating line's balance at the surface is beyond the static solver.{advice}",
+            i + 1,
+            l.mass_per_length,
+            rho * l.area
+        );
+    }
+    let current = sys.sea.current.speed_and_shear(0.0).0;
+    let grounded = (0..sys.lines.len()).find(|&i| {
+        let off = sys.line_offset(i);
+        (0..sys.lines[i].n).any(|k| q[off + 2 * k + 1] <= 0.0)
+    });
+    if let (Some(i), true) = (grounded, current != 0.0) {
+        let length = sys.lines[i].seg_length * (sys.lines[i].n as f64 + 1.0);
+        return format!(
+            "The current ({current} m/s at the seabed) drags line {}'s part on the seabed, where nothing but its anchor holds it (statics have no friction): the buoy would drift until the line streams from its anchor, up to {length:.0} m away, and no balance was reached on the way.{advice}",
+            i + 1
+        );
+    }
+    format!(
+        "Newton's method, its homotopy and the search of the buoy's pose all stalled: a line may be near-inextensible and just taut, or sit on a kink of the seabed.{advice}"
+    )
+}
+
+/// The last resort for a free buoy: its pose searched as on the
+/// catenaries (a stable balance nearest the start), but with its lines'
+/// lumped masses solved around each pose it tries, the buoy held there
+/// (each from the last pose's lines). The lines then carry what no closed
+/// form has — the current's drag, a chain swept past its anchor and
+/// dragged along the seabed — and the buoy moves in steps it can be
+/// followed in, where Newton's method on the whole system stalls. The
+/// answer is polished by Newton on the whole system.
+struct Condensed {
+    sys: System,
+    opts: StaticOptions,
+    scale: Vec<f64>,
+    max_move: Vec<f64>,
+    /// The lines' last solution, the next pose's start.
+    last: Option<Vec<f64>>,
+    iterations: usize,
+}
+
+/// Pose steps allowed to [`Condensed`].
+const CONDENSED_STEPS: usize = 100;
+/// Newton iterations on the lines [`Condensed`] may spend, times the
+/// lumped masses: its cost bound, whatever the size of the mooring.
+const CONDENSED_WORK: usize = 500_000;
+
+impl Condensed {
+    fn new(sys: &System, opts: StaticOptions) -> Condensed {
+        let (scale, max_move) = scales(sys);
+        Condensed {
+            sys: sys.clone(),
+            opts,
+            scale,
+            max_move,
+            last: None,
+            iterations: 0,
+        }
+    }
+
+    fn solver(&mut self, hold_body: bool) -> Solver<'_> {
+        let m = self.sys.dof();
+        Solver {
+            sys: &mut self.sys,
+            hold_body,
+            scale: self.scale.clone(),
+            x: vec![0.0; 2 * m],
+        }
+    }
+
+    /// The lines balanced with the buoy held at `pose`; `None` once the
+    /// work allowed is spent.
+    fn lines_at(&mut self, pose: &Vector3<f64>) -> Option<Vec<f64>> {
+        let masses: usize = self.sys.lines.iter().map(|l| l.n).sum();
+        if self.iterations * masses.max(1) > CONDENSED_WORK {
+            return None;
+        }
+        if let Some(mut q) = self.last.clone() {
+            q[..3].copy_from_slice(pose.as_slice());
+            let max_move = self.max_move.clone();
+            let tolerance = self.opts.tolerance;
+            let mut solver = self.solver(true);
+            let tol = tolerances(&solver, &q, tolerance);
+            match solver.newton(&mut q, REFINE_ITERATIONS, &tol, &max_move) {
+                Ok(it) => {
+                    self.iterations += it;
+                    return Some(q);
+                }
+                Err(it) => self.iterations += it,
+            }
+        }
+        let (q, it) = equilibrium(&self.sys, *pose, true, self.opts).ok()?;
+        self.iterations += it;
+        Some(q)
+    }
+
+    /// The generalised force on the buoy at `pose`, its lines balanced.
+    fn force(&mut self, pose: &Vector3<f64>) -> Option<Vector3<f64>> {
+        let q = self.lines_at(pose)?;
+        let mut r = Vec::new();
+        self.solver(false).residual(&q, &mut r);
+        self.last = Some(q);
+        Some(Vector3::new(r[0], r[1], r[2]))
+    }
+
+    /// The whole system's equilibrium, and the iterations it took.
+    fn solve(mut self, pose: Vector3<f64>) -> (Option<Vec<f64>>, usize) {
+        let mut search = PoseSearch::of(&self.sys, &pose);
+        search.limit.x = search.limit.x.max(0.1 * self.sys.sea.depth);
+        search.step = 1e-5;
+        search.memory = NONMONOTONE_MEMORY;
+        let settled = search.settle(&mut |p| self.force(p), pose, CONDENSED_STEPS, 1e-9);
+        let Some((found, _, _)) = settled else {
+            return (None, self.iterations);
+        };
+        let Some(mut q) = self.lines_at(&found) else {
+            return (None, self.iterations);
+        };
+        let (max_move, tolerance) = (self.max_move.clone(), self.opts.tolerance);
+        let mut solver = self.solver(false);
+        let tol = tolerances(&solver, &q, tolerance);
+        let polished = solver.newton(&mut q, REFINE_ITERATIONS, &tol, &max_move);
+        let it = match polished {
+            Ok(it) | Err(it) => it,
+        };
+        (polished.is_ok().then_some(q), self.iterations + it)
+    }
 }
 
 /// A point on the homotopy from a soft, rounded mooring (λ = 0) to the

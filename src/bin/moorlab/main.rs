@@ -241,8 +241,21 @@ fn read_input(path: &str) -> Result<String, String> {
 }
 
 fn load(path: &str) -> Result<Scenario, String> {
+    load_with(path, Scenario::from_json)
+}
+
+/// A scenario for a command that records no run (statics, their curves,
+/// export): a run's recording limits do not apply.
+fn load_statics(path: &str) -> Result<Scenario, String> {
+    load_with(path, Scenario::from_json_statics)
+}
+
+fn load_with(
+    path: &str,
+    parse: fn(&str) -> Result<Scenario, ScenarioError>,
+) -> Result<Scenario, String> {
     let text = read_input(path)?;
-    Scenario::from_json(&text).map_err(|e| match e {
+    parse(&text).map_err(|e| match e {
         ScenarioError::Parse(_) => format!("{path}: {e}"),
         ScenarioError::Invalid(p) => format!("{path}: the scenario has problems:\n{p}"),
     })
@@ -687,7 +700,7 @@ fn compare(pos: &[&str], args: &[String]) -> Result<(), Failure> {
 
 fn restoring(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let file = needed(pos, 0, "restoring needs a scenario FILE")?;
-    let s = load(file)?;
+    let s = load_statics(file)?;
     let steps = whole(args, "--steps", 21)?;
     let mut progress = Progress::new(args);
     let curve = moorlab::quasistatic::restoring_curve_with(
@@ -715,7 +728,7 @@ fn restoring(pos: &[&str], args: &[String]) -> Result<(), Failure> {
 
 fn excursion(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let file = needed(pos, 0, "excursion needs a scenario FILE")?;
-    let s = load(file)?;
+    let s = load_statics(file)?;
     let line = whole(args, "--line", 1)?;
     if line == 0 {
         return Err("--line counts from 1".into());
@@ -771,7 +784,7 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
             ))
         }
         "static" => {
-            let s = load(needed(&pos, 0, "static needs a scenario FILE")?)?;
+            let s = load_statics(needed(&pos, 0, "static needs a scenario FILE")?)?;
             let report = static_report(&s).map_err(|e| e.to_string())?;
             out(to_json(&report))
         }
@@ -780,7 +793,7 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
         "restoring" => restoring(&pos, rest),
         "compare" => compare(&pos, rest),
         "export" => {
-            let s = load(needed(&pos, 0, "export needs a scenario FILE")?)?;
+            let s = load_statics(needed(&pos, 0, "export needs a scenario FILE")?)?;
             let r = static_report(&s).map_err(|e| e.to_string())?;
             let text = moorlab::moordyn::export(&s, [r.body.x, r.body.z, r.body.theta]);
             out(text.trim_end_matches('\n'))
