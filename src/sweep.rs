@@ -70,14 +70,28 @@ impl Sweep {
         set_path(&mut probe, &self.path, self.from).map_err(SweepError::Spec)
     }
 
-    /// The swept values, evenly spaced.
+    /// The swept values, evenly spaced; rounded to whole numbers for a
+    /// whole-number field (a count, a seed).
     pub fn values(&self) -> Vec<f64> {
-        if self.steps <= 1 {
-            return vec![self.from];
-        }
-        (0..self.steps)
-            .map(|i| self.from + (self.to - self.from) * i as f64 / (self.steps - 1) as f64)
+        let even = |i: usize| {
+            if self.steps <= 1 {
+                self.from
+            } else {
+                self.from + (self.to - self.from) * i as f64 / (self.steps - 1) as f64
+            }
+        };
+        let whole = self.is_whole();
+        (0..self.steps.max(1))
+            .map(|i| if whole { even(i).round() } else { even(i) })
             .collect()
+    }
+
+    /// Whether the field takes whole numbers only.
+    pub fn is_whole(&self) -> bool {
+        matches!(
+            schema::field_of(&self.path).map(|f| f.kind),
+            Some(Kind::Integer { .. })
+        )
     }
 
     /// The scenario of one case: `base` with the field set to `value`,
@@ -225,7 +239,7 @@ pub fn to_csv(sweep: &Sweep, lines: &[String], cases: &[CaseResult]) -> String {
     w.write_record(&header).expect("in memory");
     let num = |v: f64| {
         if v.is_finite() {
-            format!("{v}")
+            crate::scenario::number_text(v)
         } else {
             String::new()
         }

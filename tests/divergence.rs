@@ -97,12 +97,18 @@ fn a_massless_buoy_stays_at_rest_with_either_integrator_or_stops() {
             worst < 1e-6 * at_rest,
             "mass {mass}: top tension strays {worst} N from {at_rest} N"
         );
-        // Dormand–Prince cannot step this stiffly and says so.
-        s.solver.integrator = moorlab::scenario::IntegratorKind::Dopri5;
-        let message = diverges(&s);
-        assert!(
-            message.contains("step size fell") || message.contains("non-finite"),
-            "{message}"
-        );
+        // Dormand–Prince cannot step this stiffly: refused before the run,
+        // naming the mass and the integrator that can.
+        for explicit in [
+            moorlab::scenario::IntegratorKind::Dopri5,
+            moorlab::scenario::IntegratorKind::Auto,
+        ] {
+            s.solver.integrator = explicit;
+            let message = Simulation::new(&s).err().expect("refused").to_string();
+            assert!(
+                message.contains("buoy.mass") && message.contains("\"rosenbrock\""),
+                "{message}"
+            );
+        }
     }
 }

@@ -493,11 +493,12 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         !csv.contains("NaN") && !csv.contains("inf") && csv.lines().count() > 100,
         "a finite CSV"
     );
-    // With Dormand–Prince the same input stops, and says why.
+    // Dormand–Prince cannot step it: refused before the run, with the mass
+    // that would do.
     let explicit = massless.replace("rosenbrock", "dopri5");
     refused(
         &moorlab(&["run", "-", "--summary"], Some(&explicit)),
-        "the simulation diverged",
+        "buoy.mass = 1e-10: so light a buoy heaves with a period of",
         "dopri5",
     );
     // compare with a run that diverges has no figures to compare: refused,
@@ -505,7 +506,7 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
     let dir = folder("compare");
     let (good, bad) = (dir.join("good.json"), dir.join("bad.json"));
     std::fs::write(&good, massless).unwrap();
-    std::fs::write(&bad, &explicit).unwrap();
+    std::fs::write(&bad, DIVERGING).unwrap();
     let (g, b) = (good.to_str().unwrap(), bad.to_str().unwrap());
     for (x, y) in [(g, b), (b, g), (b, b)] {
         let out = moorlab(&["compare", x, y], None);
@@ -560,6 +561,64 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         "solver.output_interval = 0.1: with these lines it records",
         "a run of 16 × 250",
     );
+    // A whole-number field swept in fractional steps: the values rounded,
+    // and said; every case runs.
+    let file = scenario_file("whole", 2.0);
+    let out = moorlab(
+        &[
+            "sweep",
+            file.to_str().unwrap(),
+            "--param",
+            "lines[0].masses",
+            "--from",
+            "10",
+            "--to",
+            "20",
+            "--steps",
+            "4",
+        ],
+        None,
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("takes whole numbers: the cases are 10, 13, 17, 20"),
+        "{}",
+        text(&out.stderr)
+    );
+    let table = text(&out.stdout);
+    let firsts: Vec<&str> = table
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(firsts, ["10", "13", "17", "20"]);
+    assert!(
+        table.lines().skip(1).all(|l| l.ends_with(",0,")),
+        "no case failed: {table}"
+    );
+    std::fs::remove_file(file).unwrap();
+    // A share link, as the page copies it, wherever a FILE is taken; a
+    // garbled one is refused naming the link.
+    let mut shared = moorlab::scenario::preset("report-test").unwrap();
+    shared.solver.duration = 1.0;
+    let link = format!(
+        "http://localhost:8080/#s={}",
+        moorlab::scenario::share::encode(&shared)
+    );
+    let out = moorlab(&["check", &link], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let out = moorlab(&["run", &link, "--summary"], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    refused(
+        &moorlab(&["static", "http://localhost:8080/#s=e30*"], None),
+        "the share link \"http://localhost:8080/#s=e30*\": the link contains '*'",
+        "a garbled link",
+    );
+    // Numbers far from 1 are written in exponent form, never as hundreds
+    // of digits.
+    assert_eq!(moorlab::scenario::number_text(1e300), "1e300");
+    assert_eq!(moorlab::scenario::number_text(-5e-324), "-5e-324");
+    assert_eq!(moorlab::scenario::number_text(0.25), "0.25");
     // A buoy that cannot float, a line that cannot reach: refused by physics.
     refused(
         &moorlab(&["static", "-"], Some(r#"{"buoy":{"mass":1e6}}"#)),
@@ -567,6 +626,10 @@ fn runs_at_the_edge_of_physics_answer_right_or_stop_with_the_reason() {
         "heavy buoy",
     );
 }
+
+/// A run that diverges at 5.45 of 60 s: its buoy drags a soft line 200 m,
+/// beyond twice its length.
+const DIVERGING: &str = r#"{"current":{"speed":0},"lines":[{"modulus":1e8}],"buoy":{"motion":{"kind":"prescribed","amplitude":[200,0,0],"period":60}},"solver":{"duration":60}}"#;
 
 /// A fresh folder for one test's files.
 fn folder(tag: &str) -> PathBuf {
@@ -711,7 +774,7 @@ fn an_output_that_is_a_device_a_fifo_a_link_or_an_input_is_never_replaced() {
 fn an_output_that_is_a_directory_is_refused_before_the_work() {
     let dir = folder("directory");
     let d = dir.to_str().unwrap();
-    let diverging = r#"{"buoy":{"mass":1e-10},"solver":{"integrator":"dopri5","duration":5}}"#;
+    let diverging = DIVERGING;
     let out = moorlab(&["run", "-", "--out", d], Some(diverging));
     refused(&out, "is a directory", "run");
     assert!(
@@ -723,11 +786,11 @@ fn an_output_that_is_a_directory_is_refused_before_the_work() {
         "sweep",
         "-",
         "--param",
-        "buoy.mass",
+        "lines[0].length",
         "--from",
-        "1e-10",
+        "60",
         "--to",
-        "2e-10",
+        "61",
         "--steps",
         "2",
         "--out",
@@ -749,7 +812,7 @@ fn an_output_that_is_a_directory_is_refused_before_the_work() {
 #[test]
 fn a_failed_run_leaves_the_output_as_it_was() {
     let dir = folder("failed");
-    let diverging = r#"{"buoy":{"mass":1e-10},"solver":{"integrator":"dopri5","duration":5}}"#;
+    let diverging = DIVERGING;
     let old = dir.join("old.csv");
     std::fs::write(&old, "the previous run\n").unwrap();
     let new = dir.join("new.csv");

@@ -17,7 +17,7 @@ pub mod share;
 mod validate;
 
 pub use presets::{preset, preset_names};
-pub use validate::{Problem, Problems};
+pub use validate::{number_text, Problem, Problems};
 
 use serde::{Deserialize, Serialize};
 

@@ -74,8 +74,8 @@ struct Checker {
 }
 
 /// A number as the user would write it: plain, or in exponent form when
-/// far from 1 (5e-324, not 324 digits).
-fn show(v: f64) -> String {
+/// far from 1 (5e-324, not 324 digits) — for messages and tables alike.
+pub fn number_text(v: f64) -> String {
     if v.is_nan() {
         "NaN".into()
     } else if v != 0.0 && v.is_finite() && !(1e-6..1e15).contains(&v.abs()) {
@@ -105,7 +105,7 @@ impl Checker {
         } else {
             self.push(
                 path,
-                show(v),
+                number_text(v),
                 format!("must be a finite number{}", unit_suffix(unit)),
             );
             false
@@ -121,9 +121,17 @@ impl Checker {
         let below = if lo_open { v <= lo } else { v < lo };
         if below {
             let op = if lo_open { ">" } else { ">=" };
-            self.push(path, show(v), format!("must be {op} {}{u}", show(lo)));
+            self.push(
+                path,
+                number_text(v),
+                format!("must be {op} {}{u}", number_text(lo)),
+            );
         } else if v > hi {
-            self.push(path, show(v), format!("must be <= {}{u}", show(hi)));
+            self.push(
+                path,
+                number_text(v),
+                format!("must be <= {}{u}", number_text(hi)),
+            );
         }
     }
 
@@ -134,8 +142,8 @@ impl Checker {
         }
         let u = unit_suffix(unit);
         let limit = |b: Bound| match b.field {
-            Some(field) => format!("{}{u} ({field})", show(b.value)),
-            None => format!("{}{u}", show(b.value)),
+            Some(field) => format!("{}{u} ({field})", number_text(b.value)),
+            None => format!("{}{u}", number_text(b.value)),
         };
         let below = if min.strict {
             v <= min.value
@@ -149,10 +157,10 @@ impl Checker {
         };
         if below && min.value.is_finite() {
             let op = if min.strict { ">" } else { ">=" };
-            self.push(path, show(v), format!("must be {op} {}", limit(min)));
+            self.push(path, number_text(v), format!("must be {op} {}", limit(min)));
         } else if above && max.value.is_finite() {
             let op = if max.strict { "<" } else { "<=" };
-            self.push(path, show(v), format!("must be {op} {}", limit(max)));
+            self.push(path, number_text(v), format!("must be {op} {}", limit(max)));
         }
     }
 }
@@ -202,16 +210,17 @@ pub(super) fn validate(s: &Scenario, records: bool) -> Result<(), Problems> {
         if l.anchor[1] >= 0.0 && l.anchor[1] < reach {
             c.push(
                 format!("lines[{i}].anchor_motion.amplitude[1]"),
-                show(l.anchor_motion.amplitude[1]),
+                number_text(l.anchor_motion.amplitude[1]),
                 format!(
                     "the far end would move {:.3} m below the seabed: at most anchor[1] = {} m",
                     reach - l.anchor[1],
-                    show(l.anchor[1])
+                    number_text(l.anchor[1])
                 ),
             );
         }
     }
     attachments_on_the_hull(&mut c, s);
+    explicit_steps_resolve_the_heave(&mut c, s);
     if records {
         recorded_outputs(&mut c, s);
     }
@@ -234,7 +243,7 @@ fn waves_travel_on_the_current(c: &mut Checker, s: &Scenario) {
     match crate::physics::system::waves_of(s, &current) {
         Err(blocked) => {
             let (path, value) = match s.current.kind {
-                CurrentKind::Uniform => ("current.speed", show(s.current.speed)),
+                CurrentKind::Uniform => ("current.speed", number_text(s.current.speed)),
                 CurrentKind::Profile => (
                     "current.profile",
                     format!("{} points", s.current.profile.len()),
@@ -245,7 +254,7 @@ fn waves_travel_on_the_current(c: &mut Checker, s: &Scenario) {
         Ok(Some(crate::physics::fluid::WaveTrain::Stokes(w))) if w.breaks() => {
             c.push(
                 "waves.height",
-                show(s.waves.height),
+                number_text(s.waves.height),
                 format!(
                     "a wave {:.3} m long in {} m of water breaks above {:.3} m (steepness H/λ = 0.142·tanh(kd) = {:.4}; this one's is {:.4}): no regular wave is that steep. Lower the height or lengthen the wave",
                     w.wavelength(),
@@ -374,8 +383,8 @@ fn current_profile(c: &mut Checker, profile: &[super::CurrentPoint]) {
         if c.finite(&format!("{path}.z"), p.z, "m") && p.z <= last {
             c.push(
                 format!("{path}.z"),
-                show(p.z),
-                format!("heights must increase: must be > {} m", show(last)),
+                number_text(p.z),
+                format!("heights must increase: must be > {} m", number_text(last)),
             );
         }
         last = last.max(p.z);
@@ -403,6 +412,38 @@ fn line_counts(c: &mut Checker, s: &Scenario) {
     }
 }
 
+/// The shortest heave period Dormand–Prince is asked to step (s): a
+/// lighter buoy takes it millions of steps a simulated second, or none.
+const SHORTEST_EXPLICIT_HEAVE: f64 = 1e-3;
+
+/// A free buoy so light that it heaves faster than Dormand–Prince can
+/// step (in "auto" too, which starts with it) is refused, with the mass
+/// that would do and the integrator that steps it: period
+/// 2π √((M0 + Azz) / ρ g A_wp).
+fn explicit_steps_resolve_the_heave(c: &mut Checker, s: &Scenario) {
+    let b = &s.buoy;
+    let free = b.motion.kind == super::MotionKind::Free;
+    if !free || s.solver.integrator == super::IntegratorKind::Rosenbrock {
+        return;
+    }
+    let env = &s.environment;
+    let stiffness =
+        env.water_density * env.gravity * std::f64::consts::PI * b.diameter * b.diameter / 4.0;
+    let added = b.added_mass[1][1].unwrap_or(0.0).max(0.0);
+    let period = std::f64::consts::TAU * ((b.mass + added) / stiffness).sqrt();
+    if stiffness > 0.0 && period < SHORTEST_EXPLICIT_HEAVE {
+        let least = stiffness * (SHORTEST_EXPLICIT_HEAVE / std::f64::consts::TAU).powi(2) - added;
+        c.push(
+            "buoy.mass",
+            number_text(b.mass),
+            format!(
+                "so light a buoy heaves with a period of {period:.3e} s, shorter than Dormand–Prince (solver.integrator \"auto\" or \"dopri5\") can step ({SHORTEST_EXPLICIT_HEAVE} s): give at least {:.3} kg, or use solver.integrator = \"rosenbrock\"",
+                least.max(0.0)
+            ),
+        );
+    }
+}
+
 /// A fairlead lies on the hull, or on a bracket no longer than the hull's
 /// largest dimension: further off it is a typing error (or a MoorDyn
 /// file's global point read against another buoy), not a buoy.
@@ -418,13 +459,13 @@ fn attachments_on_the_hull(c: &mut Checker, s: &Scenario) {
         if off > reach {
             c.push(
                 format!("lines[{i}].attachment"),
-                format!("[{}, {}]", show(p1), show(p2)),
+                format!("[{}, {}]", number_text(p1), number_text(p2)),
                 format!(
                     "the fairlead lies {off:.3} m outside the buoy's hull (a {} m × {} m cylinder with G {} m above its base): at most {} m, the hull's largest dimension. Attachments are in the body frame, from G",
-                    show(b.diameter),
-                    show(b.height),
-                    show(gk),
-                    show(reach)
+                    number_text(b.diameter),
+                    number_text(b.height),
+                    number_text(gk),
+                    number_text(reach)
                 ),
             );
         }
@@ -447,13 +488,13 @@ fn recorded_outputs(c: &mut Checker, s: &Scenario) {
     if n > MAX_OUTPUTS {
         c.push(
             "solver.output_interval",
-            show(sv.output_interval),
+            number_text(sv.output_interval),
             format!("gives {n:.0} outputs over the duration: at most {MAX_OUTPUTS:.0}"),
         );
     } else if recorded > MAX_RECORDED {
         c.push(
             "solver.output_interval",
-            show(sv.output_interval),
+            number_text(sv.output_interval),
             format!("with these lines it records {recorded:.2e} numbers over the duration: at most {MAX_RECORDED:.1e}; lengthen the interval or shorten the duration"),
         );
     }
@@ -477,11 +518,11 @@ fn added_mass_is_physical(c: &mut Checker, b: &Buoy) {
         // Beside each of the two entries, naming the other.
         for ((i, j), (k, l)) in [((0, 1), (1, 0)), ((1, 0), (0, 1))] {
             let other = b.added_mass[k][l].map_or("blank (estimated as 0)".to_string(), |v| {
-                format!("{} kg", show(v))
+                format!("{} kg", number_text(v))
             });
             c.push(
                 format!("buoy.added_mass[{i}][{j}]"),
-                show(a[i][j]),
+                number_text(a[i][j]),
                 format!(
                     "must equal buoy.added_mass[{k}][{l}] = {other}: the added-mass matrix is symmetric"
                 ),

@@ -44,7 +44,7 @@ usage:
                                            line I's (1-based) load-excursion curve:
                                            Appendix A's closed form and the lumped
                                            line's statics, as CSV
-FILE may be - for standard input.";
+FILE may be - for standard input, or a share link copied from the page.";
 
 /// Why a command failed.
 enum Failure {
@@ -221,7 +221,17 @@ fn points_done(progress: &mut Progress, done: usize, steps: usize) {
 /// Largest scenario file read (bytes).
 const MAX_INPUT_BYTES: u64 = 1 << 20;
 
+/// The text of the scenario FILE `path`: a file, standard input (`-`), or
+/// a share link (`…#s=PAYLOAD`, as the page copies it) where no file has
+/// that name.
 fn read_input(path: &str) -> Result<String, String> {
+    if path != "-" && !std::path::Path::new(path).exists() {
+        if let Some((_, payload)) = path.split_once("#s=") {
+            let payload = payload.split('&').next().unwrap_or(payload);
+            return moorlab::scenario::share::decode_text(payload)
+                .map_err(|e| format!("the share link {path:?}: {e}"));
+        }
+    }
     let mut text = String::new();
     let result = if path == "-" {
         std::io::stdin()
@@ -494,6 +504,17 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         .map(|p| output::Output::create(p, &[file]))
         .transpose()?;
     let values = spec.values();
+    if spec.is_whole() && !args.iter().any(|a| a == "--quiet") {
+        let shown: Vec<String> = values
+            .iter()
+            .map(|&v| moorlab::scenario::number_text(v))
+            .collect();
+        note(format!(
+            "sweep: {} takes whole numbers: the cases are {}",
+            spec.path,
+            shown.join(", ")
+        ));
+    }
     let next = std::sync::atomic::AtomicUsize::new(0);
     let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> =
         values.iter().map(|_| std::sync::Mutex::new(None)).collect();
@@ -629,7 +650,7 @@ fn print_csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Result<
     let mut w = csv::Writer::from_writer(std::io::stdout().lock());
     w.write_record(header).map_err(|e| csv_failure(what, e))?;
     for row in rows {
-        w.write_record(row.iter().map(|v| v.to_string()))
+        w.write_record(row.iter().map(|&v| moorlab::scenario::number_text(v)))
             .map_err(|e| csv_failure(what, e))?;
     }
     w.flush().map_err(|e| write_failure(what, e))
