@@ -425,4 +425,13 @@ fn hard_moorings_are_solved_or_refused_with_their_physical_reason() {
     for (label, json, want) in refused {
         refused_row(label, &scenario(json), want);
     }
+    // slack-chain on a seabed of 1e-6 N/m: its chain's closed-form start
+    // put masses 1e17 N out of balance; the reason is the seabed.
+    let mut s = preset("slack-chain").unwrap();
+    s.environment.seabed.stiffness = 1e-6;
+    refused_row(
+        "slack-chain, seabed stiffness 1e-6 N/m",
+        &s,
+        "the seabed is too soft for the line",
+    );
 }

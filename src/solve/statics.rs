@@ -85,7 +85,8 @@ pub enum StaticError {
     )]
     Unstable { theta: f64 },
     #[error(
-        "line {line}'s mass {mass} would rest {sunk:.3} m into the seabed, more than {:.0}% of the water depth ({limit:.3} m): the seabed is too soft for the line. Raise environment.seabed.stiffness",
+        "line {line}'s mass {mass} would rest {} m into the seabed, more than {:.0}% of the water depth ({limit:.3} m): the seabed is too soft for the line. Raise environment.seabed.stiffness",
+        if *sunk < 1e4 { format!("{sunk:.3}") } else { format!("{sunk:.3e}") },
         100.0 * crate::physics::seabed::MAX_SINK_FRACTION
     )]
     SunkInSeabed {
@@ -348,6 +349,35 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
     }
 }
 
+/// A seabed too soft for the lines with the body at `pose`: a mass their
+/// catenaries lay on it would sink its weight in water over the seabed's
+/// stiffness, deeper than the run allows.
+fn check_grounded_sink(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+    let limit = crate::physics::seabed::MAX_SINK_FRACTION * system.sea.depth;
+    let g = system.sea.gravity;
+    for (i, line) in system.lines.iter().enumerate() {
+        let weight = (line.mass_per_length - system.sea.density * line.area) * g;
+        let sink = weight * line.seg_length / system.seabed.stiffness;
+        if sink <= limit {
+            continue;
+        }
+        let (shape, anchor, _) = line_shape(system, i, pose);
+        let length = line.seg_length * (line.n as f64 + 1.0);
+        let grounded = (0..line.n).find(|&k| {
+            anchor.y <= 0.0 && shape.point(length - (k + 1) as f64 * line.seg_length).1 <= 0.0
+        });
+        if let Some(k) = grounded {
+            return Err(StaticError::SunkInSeabed {
+                line: i + 1,
+                mass: k + 1,
+                sunk: sink,
+                limit,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The generalised force on the buoy at `pose` with every line replaced by
 /// its catenary, and the vertical pull of the lines alone.
 fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
@@ -408,6 +438,14 @@ impl PoseSearch {
         r.component_div(&self.scale).norm()
     }
 
+    /// The symmetric part of a stiffness, each row and column divided by
+    /// the root of its scale: definite exactly when the stiffness is.
+    fn symmetric_part(&self, k: &Matrix3<f64>) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| {
+            0.5 * (k[(i, j)] + k[(j, i)]) / (self.scale[i] * self.scale[j]).sqrt()
+        })
+    }
+
     /// The hull clear of the seabed, and never rolled a right angle or more
     /// from the start (upside down is an equilibrium of a cylinder too).
     fn bound(&self, mut q: Vector3<f64>) -> Vector3<f64> {
@@ -447,11 +485,7 @@ impl PoseSearch {
                     + Matrix3::from_diagonal(&Vector3::from_fn(|i, _| {
                         mu * jac[(i, i)].abs().max(self.scale[i] * 1e-3)
                     }));
-                let symmetric = (damped + damped.transpose()) * 0.5;
-                let scaled = Matrix3::from_fn(|i, j| {
-                    symmetric[(i, j)] / (self.scale[i] * self.scale[j]).sqrt()
-                });
-                let delta = scaled.cholesky().and_then(|_| {
+                let delta = self.symmetric_part(&damped).cholesky().and_then(|_| {
                     damped
                         .lu()
                         .solve(&r)
@@ -566,17 +600,12 @@ fn pulled_under(system: &System, pose: &Vector3<f64>) -> Option<StaticError> {
 /// stiffness at `pose` with its lines as catenaries, whose sign the lumped
 /// lines share.
 fn check_stable(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
-    let body = &system.body;
-    let (rho, g) = (system.sea.density, system.sea.gravity);
-    let force = (rho * g * body.base_area() * body.height).max(body.mass * g);
-    let scale = Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * force;
+    let search = PoseSearch::of(system, pose);
     let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
     let here = body_on_catenaries(system, pose).0;
-    let stiffness = -pose_jacobian(&mut force, pose, &here, 1e-7).expect("defined at every pose");
-    let scaled = Matrix3::from_fn(|i, j| {
-        0.5 * (stiffness[(i, j)] + stiffness[(j, i)]) / (scale[i] * scale[j]).sqrt()
-    });
-    let eigen = scaled.symmetric_eigenvalues();
+    let stiffness =
+        -pose_jacobian(&mut force, pose, &here, search.step).expect("defined at every pose");
+    let eigen = search.symmetric_part(&stiffness).symmetric_eigenvalues();
     if eigen.min() < -1e-6 * eigen.abs().max() {
         return Err(StaticError::Unstable { theta: pose.z });
     }
@@ -943,6 +972,7 @@ fn from_catenaries(
         pose = settled;
         iterations += it;
     }
+    check_grounded_sink(&sys, &pose)?;
     let (scale, max_move) = scales(&sys);
     let real: Vec<f64> = sys.lines.iter().map(|l| l.seg_stiffness).collect();
     let soft = soft_floors(&sys);
@@ -1011,10 +1041,13 @@ fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
         .find(|(_, l)| l.mass_per_length < rho * l.area)
     {
         return format!(
-            "Line {} is lighter than the water it displaces ({:.4} kg/m against {:.4} kg/m): it floats up, and a floating line's balance at the surface is beyond the static solver.{advice}",
+            "Line {} is lighter than the water it displaces ({:.4} kg/m against {:.4} kg/m): it floats up towards the surface, where the static solver could not balance it, the buoy free or held. Give lines[{}].mass_per_length above {:.4} kg/m, or a smaller lines[{}].diameter",
             i + 1,
             l.mass_per_length,
-            rho * l.area
+            rho * l.area,
+            i,
+            rho * l.area,
+            i
         );
     }
     let current = sys.sea.current.speed_and_shear(0.0).0;
