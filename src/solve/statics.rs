@@ -1041,7 +1041,7 @@ fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
         .find(|(_, l)| l.mass_per_length < rho * l.area)
     {
         return format!(
-            "Line {} is lighter than the water it displaces ({:.4} kg/m against {:.4} kg/m): it floats up towards the surface, where the static solver could not balance it, the buoy free or held. Give lines[{}].mass_per_length above {:.4} kg/m, or a smaller lines[{}].diameter",
+            "Line {} is lighter than the water it displaces ({:.4} kg/m against {:.4} kg/m): it floats up towards the surface, and a segment lying along the surface has, in this model, all its buoyancy just below it and none just above (its wetted fraction is taken from its ends' depths, not its cross-section), so the masses there find no balance, the buoy free or held. Give lines[{}].mass_per_length above {:.4} kg/m, or a smaller lines[{}].diameter",
             i + 1,
             l.mass_per_length,
             rho * l.area,
