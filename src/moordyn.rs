@@ -306,6 +306,24 @@ struct LineType {
     ca_ax: f64,
 }
 
+/// The scenario a MoorDyn file is read onto when none is given: the
+/// report's test buoy, its hydrodynamics and solver, in still water with
+/// no current (a MoorDyn file states neither), named after the file, with
+/// notes saying what came from where.
+pub fn import_base(file: &str) -> Scenario {
+    let mut s = crate::scenario::preset("report-test").expect("the preset exists");
+    s.current = crate::scenario::Current::default();
+    s.waves = crate::scenario::Waves::default();
+    let name = std::path::Path::new(file)
+        .file_stem()
+        .map_or("MoorDyn file".into(), |n| n.to_string_lossy().into_owned());
+    s.notes = format!(
+        "Imported from the MoorDyn file {file}: its lines, depth, water density, gravity and seabed. The buoy, its hydrodynamics and the solver are report-test's; still water and no current, which a MoorDyn file does not state."
+    );
+    s.name = name;
+    s
+}
+
 /// Reads a MoorDyn v2 file onto `base` (buoy, sea, solver from `base`; the
 /// lines, depth, density, gravity and seabed from the file). `base_pose` is
 /// where the buoy's G is (x, z) when the coupled points are where the file

@@ -7,6 +7,8 @@
 //! tension within 1%, both for Moorlab's exported files and for MoorDyn's
 //! own inputs.
 
+mod common;
+
 use moorlab::moordyn::{export, import};
 use moorlab::report::static_report;
 use moorlab::scenario::preset;
@@ -414,4 +416,30 @@ fn moordyn_solves_its_own_test_inputs_as_moorlab_does() {
         );
         assert!(e.abs() < 0.01, "{name}: {md} vs {ours}");
     }
+}
+
+/// `moorlab import` without `--onto` starts from still water with no
+/// current (a MoorDyn file states neither), named after the file, its notes
+/// saying where it came from; the static solve of the result converges.
+/// With `--onto`, the base's sea is kept.
+#[test]
+fn import_starts_from_a_neutral_base_and_onto_keeps_the_base() {
+    use common::cli::{moorlab, text};
+    let file = data("WD0050_Chain.txt");
+    let f = file.to_str().unwrap();
+    let out = moorlab(&["import", f], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let s = moorlab::Scenario::from_json(&text(&out.stdout)).unwrap();
+    assert_eq!(s.current.speed, 0.0);
+    assert_eq!(s.name, "WD0050_Chain");
+    assert!(s.notes.contains("WD0050_Chain.txt"), "{}", s.notes);
+    let solved = moorlab(&["static", "-"], Some(&text(&out.stdout)));
+    assert!(solved.status.success(), "{}", text(&solved.stderr));
+    let base = std::env::temp_dir().join(format!("moorlab-onto-{}.json", std::process::id()));
+    std::fs::write(&base, preset("report-test").unwrap().to_json()).unwrap();
+    let out = moorlab(&["import", f, "--onto", base.to_str().unwrap()], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let s = moorlab::Scenario::from_json(&text(&out.stdout)).unwrap();
+    assert_eq!(s.current.speed, 1.0, "the base's current");
+    std::fs::remove_file(base).unwrap();
 }

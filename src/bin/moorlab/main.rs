@@ -36,7 +36,8 @@ usage:
   moorlab export FILE                      the mooring as a MoorDyn v2 input file, the
                                            coupled points at the static equilibrium
   moorlab import MOORDYN [--onto FILE]     a MoorDyn v2 file (lines in the plane y = 0)
-                                           read onto FILE (default report-test) as JSON
+                                           read onto FILE (default: report-test's buoy in
+                                           still water, no current) as JSON
   moorlab restoring FILE --from A --to B --steps N
                                            mooring force on the buoy against its offset
                                            from equilibrium (static), as CSV
@@ -831,7 +832,7 @@ fn import(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let text = read_input(file)?;
     let base = match option(args, "--onto")? {
         Some(onto) => load(onto)?,
-        None => preset("report-test").expect("preset exists"),
+        None => moorlab::moordyn::import_base(file),
     };
     let pose = static_report(&base)
         .map(|r| [r.body.x, r.body.z])
