@@ -327,13 +327,25 @@ pub fn initial_guess(system: &System, pose: Vector3<f64>) -> Vec<f64> {
     x
 }
 
+/// How deep a lumped mass of `line` resting on the seabed sinks into it:
+/// its weight in water over the seabed's stiffness (m; negative for a
+/// buoyant line).
+fn resting_sink(system: &System, line: &crate::physics::line::LineModel) -> f64 {
+    let weight = (line.mass_per_length - system.sea.density * line.area) * system.sea.gravity;
+    weight * line.seg_length / system.seabed.stiffness
+}
+
+/// The buoy's buoyancy fully submerged (N).
+fn full_buoyancy(system: &System) -> f64 {
+    let body = &system.body;
+    system.sea.density * system.sea.gravity * body.base_area() * body.height
+}
+
 /// Puts every line's masses of `q` on its catenary with the body at `pose`.
 fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
-    let g = system.sea.gravity;
     for (i, line) in system.lines.iter().enumerate() {
         let (shape, anchor, sign) = line_shape(system, i, pose);
-        let weight = (line.mass_per_length - system.sea.density * line.area) * g;
-        let sink = (weight * line.seg_length / system.seabed.stiffness).max(0.0);
+        let sink = resting_sink(system, line).max(0.0);
         let length = line.seg_length * (line.n as f64 + 1.0);
         let off = system.line_offset(i);
         for k in 0..line.n {
@@ -354,10 +366,8 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
 /// stiffness, deeper than the run allows.
 fn check_grounded_sink(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
     let limit = crate::physics::seabed::MAX_SINK_FRACTION * system.sea.depth;
-    let g = system.sea.gravity;
     for (i, line) in system.lines.iter().enumerate() {
-        let weight = (line.mass_per_length - system.sea.density * line.area) * g;
-        let sink = weight * line.seg_length / system.seabed.stiffness;
+        let sink = resting_sink(system, line);
         if sink <= limit {
             continue;
         }
@@ -418,8 +428,8 @@ struct PoseSearch {
 impl PoseSearch {
     fn of(system: &System, start: &Vector3<f64>) -> PoseSearch {
         let body = &system.body;
-        let (rho, g) = (system.sea.density, system.sea.gravity);
-        let force = (rho * g * body.base_area() * body.height).max(body.mass * g);
+        let g = system.sea.gravity;
+        let force = full_buoyancy(system).max(body.mass * g);
         PoseSearch {
             scale: Vector3::new(1.0, 1.0, body.diameter.max(body.height)) * force,
             limit: Vector3::new(
@@ -534,7 +544,7 @@ impl PoseSearch {
 fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, usize), StaticError> {
     let body = &system.body;
     let (rho, g) = (system.sea.density, system.sea.gravity);
-    let buoyancy = rho * g * body.base_area() * body.height;
+    let buoyancy = full_buoyancy(system);
     let weight = body.mass * g;
     let search = PoseSearch::of(system, &start);
     let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
@@ -590,7 +600,7 @@ fn pulled_under(system: &System, pose: &Vector3<f64>) -> Option<StaticError> {
     }
     least.map(|pull| StaticError::PulledUnder {
         pull,
-        buoyancy: system.sea.density * g * body.base_area() * body.height,
+        buoyancy: full_buoyancy(system),
         weight: body.mass * g,
     })
 }
@@ -1291,7 +1301,7 @@ fn continuation(
 fn check_floats(sys: &System) -> Result<(), StaticError> {
     let body = &sys.body;
     let g = sys.sea.gravity;
-    let buoyancy = sys.sea.density * g * body.base_area() * body.height;
+    let buoyancy = full_buoyancy(sys);
     let weight = body.mass * g;
     // Buoyant lines or anchors above the buoy could hold it up; otherwise
     // the lines only add to its load.
@@ -1411,8 +1421,7 @@ fn coordinate_name(sys: &System, i: usize) -> String {
 /// largest move of its coordinate in one Newton step.
 fn scales(sys: &System) -> (Vec<f64>, Vec<f64>) {
     let g = sys.sea.gravity;
-    let body_weight = (sys.body.mass * g)
-        .max(sys.sea.density * g * sys.body.base_area() * sys.body.height * 1e-3);
+    let body_weight = (sys.body.mass * g).max(full_buoyancy(sys) * 1e-3);
     let mut scale = vec![
         body_weight,
         body_weight,
