@@ -10,7 +10,7 @@ import { fileURLToPath } from "node:url";
 import { execFileSync } from "node:child_process";
 import { createHash } from "node:crypto";
 import { existsSync, readdirSync } from "node:fs";
-import { brotliCompressSync } from "node:zlib";
+import { brotliCompressSync, gzipSync } from "node:zlib";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 
@@ -18,6 +18,10 @@ const here = fileURLToPath(new URL(".", import.meta.url));
 const dist = join(here, "..", "..", "dist");
 const artifacts = join(here, "..", "test-results");
 const TYPES = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
+
+// Tests wait on events and on simulated time, never on the clock: a wait
+// that lasts this long has hung (a loaded machine is slow, not wrong).
+const HANG = 5 * 60 * 1000;
 
 const COMMON = ["--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"];
 const MODES = {
@@ -28,6 +32,7 @@ const MODES = {
 let server;
 let base;
 const requests = [];
+const gzipped = new Map();
 before(async () => {
   server = createServer(async (req, res) => {
     requests.push(req.url);
@@ -35,8 +40,17 @@ before(async () => {
     const file = join(dist, path.endsWith("/") ? path + "index.html" : path);
     try {
       const body = await readFile(file);
-      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
-      res.end(body);
+      const headers = { "content-type": TYPES[extname(file)] ?? "application/octet-stream" };
+      // Compressed, as any real host serves it (gzip at its default level).
+      if (/\bgzip\b/.test(req.headers["accept-encoding"] ?? "")) {
+        headers["content-encoding"] = "gzip";
+        res.writeHead(200, headers);
+        if (!gzipped.has(file)) gzipped.set(file, gzipSync(body));
+        res.end(gzipped.get(file));
+      } else {
+        res.writeHead(200, headers);
+        res.end(body);
+      }
     } catch {
       res.writeHead(404);
       res.end();
@@ -66,6 +80,18 @@ function colouredPixels(png) {
   for (let i = 0; i < png.data.length; i += 4) if (Math.abs(png.data[i] - png.data[i + 2]) > 60) n++;
   return n;
 }
+/** Waits until the page's frame loop has run `n` more times. */
+async function frames(page, n = 3) {
+  const f0 = await page.evaluate(() => moorlab.stats.frames);
+  await page.waitForFunction((f) => moorlab.stats.frames >= f, f0 + n);
+}
+/** Waits until the plots and the summary have been drawn since the last change of state. */
+const plotted = (page) => page.waitForFunction(() => moorlab.plotsStale === false);
+/** Waits until the simulation has run `dt` seconds further (simulated time). */
+async function simulated(page, dt) {
+  const t0 = await page.evaluate(() => moorlab.lab.time());
+  await page.waitForFunction((t) => moorlab.lab.time() > t, t0 + dt);
+}
 const isBlueWater = ([r, g, b]) => b > 80 && b > r + 40 && b > g;
 const isSand = ([r, g, b]) => r > 150 && r > b + 40 && g > 110;
 const isSky = ([r, g, b]) => b > 200 && g > 180 && r > 140;
@@ -80,6 +106,35 @@ test("the page's module is at most 1.2 MB gzipped", async () => {
   assert.ok(gz <= 1_200_000, `${gz} bytes gzipped: more than 1.2 MB`);
 });
 
+// The visitor's figure: a first visit over a 10 Mbit/s link with 40 ms of
+// latency (Chrome DevTools Protocol), nothing cached, the files served
+// gzipped. Printed, not asserted: speed is the benchmarks' to judge.
+for (const cfg of Object.values(MODES)) {
+  test(`first moving frame on a 10 Mbit/s, 40 ms network (${cfg.backend})`, async () => {
+    const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
+    try {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      page.setDefaultTimeout(HANG);
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send("Network.enable");
+      await cdp.send("Network.setCacheDisabled", { cacheDisabled: true });
+      const bytesPerSecond = 10e6 / 8;
+      await cdp.send("Network.emulateNetworkConditions", { offline: false, latency: 40, downloadThroughput: bytesPerSecond, uploadThroughput: bytesPerSecond });
+      let transferred = 0;
+      cdp.on("Network.loadingFinished", (e) => (transferred += e.encodedDataLength));
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
+      const first = await page.evaluate(() => moorlab.stats.firstFrameMs);
+      const t0 = await page.evaluate(() => moorlab.lab.time());
+      await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
+      console.log(`${cfg.backend}: first frame ${first.toFixed(0)} ms after navigation on a 10 Mbit/s, 40 ms link (target: 2000 ms), ${(transferred / 1e6).toFixed(2)} MB transferred`);
+      assert.ok(Number.isFinite(first) && first > 0, `first frame at ${first} ms`);
+    } finally {
+      await browser.close();
+    }
+  });
+}
+
 for (const [mode, cfg] of Object.entries(MODES)) {
   describe(`page on ${cfg.backend}`, () => {
     let browser;
@@ -89,13 +144,14 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     before(async () => {
       browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
       page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true });
+      page.setDefaultTimeout(HANG);
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
       page.on("request", (r) => !r.url().startsWith(base) && !/^(data|blob):/.test(r.url()) && foreign.push(r.url()));
       // This suite is the engineer's page: expert mode (learn mode has its own suite).
       await page.addInitScript(() => localStorage.getItem("moorlab.mode") || localStorage.setItem("moorlab.mode", "expert"));
       await page.goto(base);
-      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
     });
     after(async () => browser?.close());
 
@@ -149,7 +205,9 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         div.setAttribute("style", "color: red");
         const img = new Image();
         img.src = "http://example.invalid/x.png";
-        await new Promise((r) => setTimeout(r, 300));
+        // The reports arrive as events: wait for all four (a hang fails the test).
+        const hung = performance.now() + 120000;
+        while (!["script-src-elem", "style-src-elem", "style-src-attr", "img-src"].every((d) => seen.includes(d)) && performance.now() < hung) await new Promise((r) => setTimeout(r, 20));
         document.removeEventListener("securitypolicyviolation", listener);
         const attr = getComputedStyle(div).color;
         [st, s, div].forEach((e) => e.remove());
@@ -165,7 +223,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
 
     test("the canvas shows sky, sea, seabed, buoy and lines where they are", async () => {
       await pause();
-      await page.waitForTimeout(200);
+      await frames(page);
       const png = await shot();
       const at = (x, z) => page.evaluate(([x, z]) => moorlab.scene.pixel(x, z), [x, z]);
       const [gx, gz] = await page.evaluate(() => moorlab.lab.pose());
@@ -191,15 +249,16 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     test("the picture moves while playing and stops on pause", async () => {
       await play();
       const a = await shot();
-      await page.waitForTimeout(600);
+      await simulated(page, 0.5);
+      await frames(page);
       const b = await shot();
       const moving = changed(a, b);
       assert.ok(moving > 0.005, `playing: the frames differ (${(moving * 100).toFixed(2)}% of pixels)`);
       await pause();
       // Let the last playing frame reach the screen, even on a loaded machine.
-      await page.waitForTimeout(500);
+      await frames(page, 10);
       const c = await shot();
-      await page.waitForTimeout(400);
+      await frames(page, 10);
       const d = await shot();
       // The overlays' anti-aliased corners over the canvas may flicker by a
       // pixel or two in software compositing; the scene itself must not move.
@@ -220,8 +279,8 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.ok(await page.isDisabled("#apply"));
       await page.fill("#f-buoy-mass", "-5");
       assert.match(await page.textContent("#f-buoy-mass-err"), /must be >= 1e-100 kg/);
-      await page.waitForTimeout(500);
-      assert.ok((await page.evaluate(() => moorlab.lab.time())) > t0, "the last good scenario keeps running");
+      // The last good scenario keeps running (a hang fails here).
+      await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
       await page.fill("#f-environment-depth", "50");
       await page.fill("#f-buoy-mass", "300000");
       assert.equal(await page.textContent("#f-environment-depth-err"), "");
@@ -275,6 +334,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const url = page.url();
       assert.match(url, /#s=[A-Za-z0-9_-]+$/);
       const other = await browser.newPage();
+      other.setDefaultTimeout(HANG);
       await other.goto(url);
       await other.waitForFunction(() => window.moorlab?.lab);
       const length = await other.evaluate(() => moorlab.scenario.lines[0].length);
@@ -468,7 +528,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#speed", "max");
       await play();
       await page.click("#apply");
-      await page.waitForFunction(() => moorlab.lab.failed(), null, { timeout: 30000 });
+      await page.waitForFunction(() => moorlab.lab.failed());
       await page.selectOption("#speed", "1");
       assert.match(await page.textContent("#message"), /the buoy's hull reached into the seabed.*lower buoy\.mass/);
       assert.equal(await page.inputValue("#f-buoy-mass"), heavy, "the edit survives the failed run");
@@ -484,10 +544,10 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#speed", "max");
       await play();
       await page.click("#apply");
-      await page.waitForFunction(() => moorlab.lab.time() > 15, null, { timeout: 30000 });
+      await page.waitForFunction(() => moorlab.lab.time() > 15);
       await page.selectOption("#speed", "1");
       await pause();
-      await page.waitForTimeout(400);
+      await plotted(page);
       const row = await page.evaluate(() => [...document.querySelector("#summary tbody tr").cells].map((c) => c.textContent));
       assert.match(row[8], /^\d+\.\d\d s, segment \d+ \(overload\)$/, row.join(" | "));
       assert.ok(Number(row[7]) <= 1.0, `safety factor ${row[7]}`);
@@ -515,7 +575,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.fill("#sweep-after", "10");
       const t0 = Date.now();
       await page.click("#sweep-run");
-      await page.waitForFunction(() => /4 cases done/.test(document.getElementById("sweep-state").textContent), null, { timeout: 60000 });
+      await page.waitForFunction(() => /4 cases done/.test(document.getElementById("sweep-state").textContent));
       console.log(`${cfg.backend}: a 4-case sweep of 30 s runs took ${((Date.now() - t0) / 1000).toFixed(1)} s in the page`);
       assert.equal(await page.evaluate(() => document.getElementById("sweep-progress").value), 1);
       const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sweep-csv")]);
@@ -570,16 +630,16 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#speed", "max");
       await play();
       await page.click("#apply");
-      await page.waitForFunction(() => moorlab.lab.status() === "finished", null, { timeout: 30000 });
+      await page.waitForFunction(() => moorlab.lab.status() === "finished");
       await page.click("#pin");
       // Longer lines, the same sea.
       await page.fill("#f-lines-0-length", "64");
       await page.fill("#f-lines-1-length", "64");
       await play();
       await page.click("#apply");
-      await page.waitForFunction(() => moorlab.lab.status() === "finished", null, { timeout: 30000 });
+      await page.waitForFunction(() => moorlab.lab.status() === "finished");
       await page.selectOption("#speed", "1");
-      await page.waitForFunction(() => /Against the pinned run/.test(document.getElementById("comparison").textContent), null, { timeout: 10000 });
+      await page.waitForFunction(() => /Against the pinned run/.test(document.getElementById("comparison").textContent));
       const text = await page.textContent("#comparison");
       assert.match(text, /^Against the pinned run "report-appendix-b" \(grey in the plots, pale in the scene\): line 1 max tension [+−]\d+\.\d kN \([+−]\d+\.\d%\), mean [+−]\d+\.\d kN; line 2 .*; largest offset [+−]\d+\.\d\d m; heave range [+−]\d+\.\d\d m\.$/, text);
       assert.match(text, /line 1 max tension [+−][\d.]+ kN \([+−][\d.]+%\), mean −/, "longer lines: lower mean tension on line 1");
@@ -623,10 +683,10 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       // The buoy heaves in it: its z ranges over more than a metre in a minute.
       await page.selectOption("#speed", "max");
       await play();
-      await page.waitForFunction(() => moorlab.lab.time() > 60, null, { timeout: 60000 });
+      await page.waitForFunction(() => moorlab.lab.time() > 60);
       await page.selectOption("#speed", "1");
       await pause();
-      await page.waitForTimeout(400);
+      await plotted(page);
       const heave = await page.evaluate(() => moorlab.lab.summary().heave_range);
       assert.ok(heave > 1.0, `heave range ${heave} m`);
       const row = await page.evaluate(() => [...document.querySelector("#summary tbody tr").cells].map((c) => c.textContent));
@@ -667,10 +727,11 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     const open = async (viewport = { width: 1280, height: 800 }) => {
       await page?.close();
       page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
+      page.setDefaultTimeout(HANG);
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
       await page.goto(base);
-      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
     };
     /** Page coordinates of a world point (m) on the scene. */
     const onScreen = (x, z) => page.evaluate(([x, z]) => {
@@ -687,11 +748,11 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.match(s.name, /lesson/);
       assert.ok(s.controls >= 1 && s.controls <= 6, `${s.controls} controls`);
       assert.equal(s.form, false, "the expert form is one click away, not shown");
-      await page.waitForTimeout(1500);
-      assert.ok((await page.evaluate(() => moorlab.lab.time())) > s.t, "it opens moving");
+      // It opens moving (a hang fails here).
+      await page.waitForFunction((t) => moorlab.lab.time() > t, s.t);
       await page.screenshot({ path: join(artifacts, `learn-desktop-${mode}.png`) });
       await page.setViewportSize({ width: 390, height: 844 });
-      await page.waitForTimeout(800);
+      await frames(page);
       // The whole mooring fits the phone's width: both anchors are on the canvas.
       const fits = await page.evaluate(() => {
         const c = document.getElementById("scene");
@@ -719,7 +780,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       // One interaction: the wave-height slider pushed to its end with the pointer.
       const box = await page.locator("#control-waves-height").boundingBox();
       await page.mouse.click(box.x + box.width - 2, box.y + box.height / 2);
-      const caption = await page.waitForSelector(".caption[data-kind=slack]", { timeout: 60000 });
+      const caption = await page.waitForSelector(".caption[data-kind=slack]");
       const text = await caption.textContent();
       console.log(`${cfg.backend}: after 1 interaction, at t = ${(await page.evaluate(() => moorlab.lab.time())).toFixed(1)} s: "${text}"`);
       assert.match(text, /went slack/);
@@ -728,7 +789,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
 
     test("moving the wave-height control raises the peak tension within 5 s of the run (a second at 5× speed), without a restart", async () => {
       await open();
-      await page.waitForFunction(() => moorlab.lab.time() > 12, null, { timeout: 60000 });
+      await page.waitForFunction(() => moorlab.lab.time() > 12);
       // At 5× speed: a second of the page is more than half the wave's
       // period, so the first crest of the higher sea has come whatever the
       // phase it met the buoy at (at 1× it comes within half a period).
@@ -740,7 +801,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const t0 = await page.evaluate(() => moorlab.lab.time());
       const wall = Date.now();
       await page.fill("#control-waves-height", "6");
-      await page.waitForFunction((t0) => moorlab.lab.time() >= t0 + 5, t0, { timeout: 30000 });
+      await page.waitForFunction((t0) => moorlab.lab.time() >= t0 + 5, t0);
       const seconds = (Date.now() - wall) / 1000;
       const after = Math.max(...(await topTension()));
       const t1 = await page.evaluate(() => moorlab.lab.time());
@@ -762,7 +823,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.mouse.down();
       await page.mouse.move((px + qx) / 2, py, { steps: 3 });
       await page.mouse.move(qx, qy, { steps: 3 });
-      await page.waitForTimeout(300);
+      await frames(page);
       await page.mouse.up();
       const [x1] = await page.evaluate(() => moorlab.lab.pose());
       // Held where it was let go — or where the west chain would be pulled straight.
@@ -770,7 +831,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.ok(await page.evaluate(() => moorlab.playing), "let go, it plays");
       await page.selectOption("#speed", "5");
       // It swings back: within 40 s of release it has come at least halfway home.
-      await page.waitForFunction(([x0, x1]) => Math.abs(moorlab.lab.pose()[0] - x0) < 0.5 * Math.abs(x1 - x0) || moorlab.lab.time() > 40, [x0, x1], { timeout: 60000 });
+      await page.waitForFunction(([x0, x1]) => Math.abs(moorlab.lab.pose()[0] - x0) < 0.5 * Math.abs(x1 - x0) || moorlab.lab.time() > 40, [x0, x1]);
       const [x2] = await page.evaluate(() => moorlab.lab.pose());
       const t2 = await page.evaluate(() => moorlab.lab.time());
       console.log(`${cfg.backend}: buoy dragged from x = ${x0.toFixed(2)} to ${x1.toFixed(2)} m; ${t2.toFixed(1)} s after release at ${x2.toFixed(2)} m`);
@@ -803,7 +864,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.check("#show-weight");
       await page.check("#show-lines");
       await page.click("#play");
-      await page.waitForTimeout(300);
+      await frames(page);
       const a = await page.evaluate(() => {
         moorlab.dirty = true;
         moorlab.drawArrows();
@@ -837,8 +898,9 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       // axe is injected as a script: this context alone bypasses the page's CSP.
       const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, bypassCSP: true });
       page = await context.newPage();
+      page.setDefaultTimeout(HANG);
       await page.goto(base);
-      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
       await page.addScriptTag({ path: join(here, "..", "node_modules", "axe-core", "axe.min.js") });
       const audit = () => page.evaluate(async () => (await axe.run(document)).violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`));
       const learn = await audit();
@@ -856,6 +918,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     test("a lesson link opens that lesson in learn mode, and Reset all restores it", async () => {
       await page?.close();
       page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      page.setDefaultTimeout(HANG);
       await page.goto(base + "#lesson=storm");
       await page.waitForFunction(() => window.moorlab?.lab);
       assert.equal(await page.evaluate(() => moorlab.lesson.id), "storm");
@@ -876,17 +939,18 @@ for (const [mode, cfg] of Object.entries(MODES)) {
 // (scripts/test.sh: 600).
 const SOAK_SECONDS = Number(process.env.MOORLAB_SOAK_SECONDS ?? 60);
 describe("soak", () => {
-  test(`${SOAK_SECONDS} s of hard play keeps the page sound and its memory bounded`, { timeout: (SOAK_SECONDS + 120) * 1000 }, async () => {
+  test(`${SOAK_SECONDS} s of hard play keeps the page sound and its memory bounded`, { timeout: SOAK_SECONDS * 1000 + HANG }, async () => {
     const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: MODES.webgl.args });
     try {
       const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      page.setDefaultTimeout(HANG);
       const errors = [];
       page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
       page.on("pageerror", (e) => errors.push(e.message));
       // The soak plays the expert page: presets, edits, applies.
       await page.addInitScript(() => localStorage.getItem("moorlab.mode") || localStorage.setItem("moorlab.mode", "expert"));
       await page.goto(base);
-      await page.waitForFunction(() => window.moorlab?.lab, null, { timeout: 60000 });
+      await page.waitForFunction(() => window.moorlab?.lab);
       const cdp = await page.context().newCDPSession(page);
       const memory = async () => {
         await cdp.send("HeapProfiler.collectGarbage");

@@ -13,6 +13,8 @@ import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 
 const root = join(fileURLToPath(new URL(".", import.meta.url)), "..", "..");
+// Waits end on events; one that lasts this long has hung.
+const HANG = 5 * 60 * 1000;
 const ARGS = ["--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--disable-gpu"];
 
 /** A loopback port nobody listens on now. */
@@ -53,19 +55,19 @@ after(async () => {
   if (dist) await rm(dist, { recursive: true, force: true });
 });
 
-test("the page served by scripts/serve.sh opens moving with zero console errors", { timeout: 120000 }, async () => {
+test("the page served by scripts/serve.sh opens moving with zero console errors", { timeout: 2 * HANG }, async () => {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ARGS });
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    page.setDefaultTimeout(HANG);
     const errors = [];
     page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
     page.on("pageerror", (e) => errors.push(e.message));
     await page.goto(base);
-    await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null, null, { timeout: 60000 });
+    await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
+    // The simulation runs (a hang fails here).
     const t0 = await page.evaluate(() => moorlab.lab.time());
-    await page.waitForTimeout(1500);
-    const t1 = await page.evaluate(() => moorlab.lab.time());
-    assert.ok(t1 > t0, `the simulation runs: t ${t0} then ${t1}`);
+    await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
     const inline = await page.$$eval("script:not([src])", (s) => s.length);
     assert.equal(inline, 1, "one inline script: the build's own loader, allowed by hash");
     assert.deepEqual(errors, []);
