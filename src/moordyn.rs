@@ -48,9 +48,7 @@ enum Column {
 }
 
 /// Column `i` of file line `n`, named `what`: a finite number, or a whole
-/// one. Never inlined: its fifteen callers share one copy (the page's
-/// module is held to 1 MB).
-#[inline(never)]
+/// one.
 fn column(
     words: &[&str],
     n: usize,

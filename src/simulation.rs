@@ -8,7 +8,7 @@
 use nalgebra::Vector3;
 
 use crate::physics::seabed::MAX_SINK_FRACTION;
-use crate::physics::System;
+use crate::physics::{Coordinate, System};
 use crate::results::{BreakCause, LineBreak, Results, StepTensions};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
 use crate::solve::statics::MAX_STRETCH;
@@ -298,21 +298,15 @@ impl Simulation {
         (i as f64 * self.scenario.solver.output_interval).min(self.scenario.solver.duration)
     }
 
-    /// The line and mass (1-based) of coordinate `i` of q, for messages.
+    /// What coordinate `i` of q (or u) belongs to, for messages: the buoy,
+    /// or a lumped mass with its line's name.
     fn coordinate_owner(&self, i: usize) -> String {
-        if i < 3 {
-            return "the buoy".into();
+        match self.system.layout().coordinate(i) {
+            Coordinate::Body(_) => "the buoy".into(),
+            mass @ Coordinate::Mass { line, .. } => {
+                format!("{mass} (\"{}\")", self.scenario.lines[line].name)
+            }
         }
-        let line = (0..self.system.lines.len())
-            .rev()
-            .find(|&l| self.system.line_offset(l) <= i)
-            .unwrap_or(0);
-        let k = (i - self.system.line_offset(line)) / 2 + 1;
-        format!(
-            "mass {k} of line {} (\"{}\")",
-            line + 1,
-            self.scenario.lines[line].name
-        )
     }
 
     /// Stops a run whose state has left physics: a runaway position or
@@ -343,14 +337,14 @@ impl Simulation {
                 "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.".into(),
             ));
         }
+        let layout = self.system.layout();
         for (l, line) in self.system.lines.iter().enumerate() {
-            let off = self.system.line_offset(l);
-            let node = |k: usize| nalgebra::Vector2::new(q[off + 2 * k], q[off + 2 * k + 1]);
+            let node = |k: usize| layout.node(q, l, k);
             if let Some(k) = (0..line.n).find(|&k| node(k).y < -MAX_SINK_FRACTION * depth) {
                 return Err((
                     format!(
                         "{} sank {:.1} m into the seabed",
-                        self.coordinate_owner(off + 2 * k),
+                        self.coordinate_owner(layout.index(l, k)),
                         -node(k).y
                     ),
                     "The seabed is too soft for the line: raise environment.seabed.stiffness."

@@ -6,6 +6,7 @@
 
 use moorlab::scenario::{preset, DampingKind, MotionKind, Scenario, StartKind};
 use moorlab::Simulation;
+use nalgebra::Vector2;
 
 /// The report's buoy on its line, with every dissipative and
 /// velocity-dependent force removed and the added mass of the line off (its
@@ -58,8 +59,8 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
         b.height * b.height / 2.0 + b.height * (dk - b.height)
     };
     let mut potential = b.mass * g * x[1] + rho * g * area * f;
-    let mut off = 3;
-    for l in &s.lines {
+    let layout = sim.system().layout();
+    for (i, l) in s.lines.iter().enumerate() {
         let n = l.masses;
         let seg = l.length / (n as f64 + 1.0);
         let a0 = l.area();
@@ -81,8 +82,8 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
         potential += 0.5 * node_mass * g * x[1];
         let mut prev = (x[0], x[1]);
         for j in 0..n {
-            let (px, pz) = (x[off + 2 * j], x[off + 2 * j + 1]);
-            let (vx, vz) = (x[m + off + 2 * j], x[m + off + 2 * j + 1]);
+            let (p, v) = (layout.node(x, i, j), layout.node(&x[m..], i, j));
+            let (px, pz, vx, vz) = (p.x, p.y, v.x, v.y);
             kinetic += 0.5 * node_mass * (vx * vx + vz * vz);
             potential += node_mass * g * pz + buoyancy * wet_integral(prev.1, pz);
             if pz < 0.0 {
@@ -95,7 +96,6 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
         let len = ((l.anchor[0] - prev.0).powi(2) + (l.anchor[1] - prev.1).powi(2)).sqrt();
         potential +=
             0.5 * k * (len - seg).max(0.0).powi(2) + buoyancy * wet_integral(prev.1, l.anchor[1]);
-        off += 2 * n;
     }
     (kinetic, kinetic + potential)
 }
@@ -239,8 +239,10 @@ fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
         (28.0 + (20.0 - 28.0) * f, 49.5 * (1.0 - f))
     });
     for (k, (px, pz)) in crossing.into_iter().chain(taut).enumerate() {
-        (x[3 + 2 * k], x[4 + 2 * k]) = (px, pz);
-        (x[m + 3 + 2 * k], x[m + 4 + 2 * k]) = (0.3 * (k as f64).sin(), -0.2 * (k as f64).cos());
+        let layout = sys.layout();
+        layout.set_node(&mut x, 0, k, Vector2::new(px, pz));
+        let v = Vector2::new(0.3 * (k as f64).sin(), -0.2 * (k as f64).cos());
+        layout.set_node(&mut x[m..], 0, k, v);
     }
     let t = 7.3;
     let recorded = |sys: &System| {

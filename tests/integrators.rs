@@ -5,6 +5,7 @@
 
 use moorlab::scenario::{preset, IntegratorKind, MotionKind, Pose, Scenario, StartKind};
 use moorlab::Simulation;
+use nalgebra::Vector2;
 
 fn heave_line() -> Scenario {
     let mut s = preset("report-test").unwrap();
@@ -279,8 +280,10 @@ fn the_forcing_rate_is_the_time_derivative_through_the_prescribed_motions() {
     let (p0, pe) = (sys.line_points(0)[0], sys.line_points(0)[4]);
     for k in 0..3 {
         let p = p0 + (pe - p0) * ((k + 1) as f64 / 4.0);
-        (x[3 + 2 * k], x[4 + 2 * k]) = (p.x, p.y);
-        (x[m + 3 + 2 * k], x[m + 4 + 2 * k]) = (0.3 - 0.2 * k as f64, 0.1 * k as f64 - 0.25);
+        let layout = sys.layout();
+        layout.set_node(&mut x, 0, k, p);
+        let v = Vector2::new(0.3 - 0.2 * k as f64, 0.1 * k as f64 - 0.25);
+        layout.set_node(&mut x[m..], 0, k, v);
     }
     let f = |sys: &mut System, t: f64| {
         let mut out = vec![0.0; 2 * m];

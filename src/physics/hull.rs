@@ -216,38 +216,11 @@ fn bessel_integral(n: u32, x: f64) -> f64 {
 
 /// `2 J1(x)/x`, `J1(x)` and `2π J2(x)/x²` (Bessel functions of the first
 /// kind): from the power series, which has no quotient to lose digits at
-/// small x, up to |x| = 12, from Bessel's integral beyond. Written here, not
-/// taken from `libm`, whose J0/J1 bring their own copy of the trigonometric
-/// functions into the page (5 KB gzipped); the tests compare with `libm`.
+/// small x, up to |x| = 12, from Bessel's integral beyond. Not from `libm`:
+/// it has J0 and J1 but no J2, and the recurrence J2 = 2 J1/x − J0 loses
+/// digits as x → 0, where a buoy small against the wavelength puts it (the
+/// tests compare with `libm` where the recurrence holds).
 fn bessel_factors(x: f64) -> (f64, f64, f64) {
-    /// Slots of the memo: an irregular sea's components each keep one κR
-    /// for the whole run, and the hull asks for them at every evaluation;
-    /// 4096 slots leave one pair of 64 components sharing a slot, on
-    /// average, and 500 components most in slots of their own.
-    const SLOTS: usize = 4096;
-    type Memo = [(u64, (f64, f64, f64)); SLOTS];
-    thread_local! {
-        static MEMO: std::cell::RefCell<Memo> =
-            const { std::cell::RefCell::new([(u64::MAX, (0.0, 0.0, 0.0)); SLOTS]) };
-    }
-    if x.is_nan() {
-        return bessel_factors_of(x);
-    }
-    // Fibonacci hashing of the bits to a slot; u64::MAX, a NaN's bits,
-    // marks an empty one.
-    let key = x.to_bits();
-    let slot = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 52) as usize;
-    MEMO.with(|memo| {
-        let memo = &mut *memo.borrow_mut();
-        if memo[slot].0 != key {
-            memo[slot] = (key, bessel_factors_of(x));
-        }
-        memo[slot].1
-    })
-}
-
-/// [`bessel_factors`], computed.
-fn bessel_factors_of(x: f64) -> (f64, f64, f64) {
     if x.abs() <= SERIES_LIMIT {
         let s1 = bessel_series(1, x);
         (
@@ -329,7 +302,7 @@ impl HullHarmonics {
         };
         let area = std::f64::consts::PI * radius * radius;
         for (k, kappa, amplitude) in components {
-            let (ratio, j1, j2_over) = bessel_factors_of(kappa * radius);
+            let (ratio, j1, j2_over) = bessel_factors(kappa * radius);
             let finite = k > 0.0 && amplitude != 0.0;
             h.k.push(if finite { k } else { 1.0 });
             h.head.push(if finite {

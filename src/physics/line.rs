@@ -298,9 +298,7 @@ impl LineModel {
     /// Every segment's axial force, the slack segments and the masses on the
     /// seabed (what the run checks at every step's end), as
     /// [`LineModel::evaluate`] gives them; the rest of `loads` is left as
-    /// it was. Never inlined: its two callers share one copy (the page's
-    /// module is held to 1 MB).
-    #[inline(never)]
+    /// it was.
     pub fn evaluate_axial(
         &self,
         pos: &[Vector2<f64>],

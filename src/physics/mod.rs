@@ -11,6 +11,7 @@
 //! - [`hull`]: the wave's pressure integrated over the wetted hull;
 //! - [`radiation`]: the hull's added mass and wave damping, by eigenfunction matching;
 //! - [`coefficients`]: the buoy's coefficients, given or estimated by [`radiation`];
+//! - [`layout`]: where each coordinate sits in the state vector;
 //! - [`system`]: the coupled state, Kane's generalised forces, `M u̇ = F`.
 
 pub mod body;
@@ -18,6 +19,7 @@ pub mod coefficients;
 pub mod fluid;
 pub mod harmonics;
 pub mod hull;
+pub mod layout;
 pub mod line;
 pub mod radiation;
 pub mod sea_cells;
@@ -26,4 +28,5 @@ pub mod spectrum;
 pub mod system;
 pub mod waves;
 
+pub use layout::{Coordinate, Layout};
 pub use system::System;

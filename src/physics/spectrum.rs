@@ -273,17 +273,8 @@ impl IrregularSea {
     }
 
     /// Calls `f` with this thread's memo at the point `(x, t)`, and the
-    /// surface and ramp there. Never inlined, as `visit_point`.
-    #[inline(never)]
+    /// surface and ramp there.
     fn at_point<R>(&self, x: f64, t: f64, f: impl FnOnce(&mut Memo, Point) -> R) -> R {
-        let (mut f, mut out) = (Some(f), None);
-        self.visit_point(x, t, &mut |b, p| out = f.take().map(|f| f(b, p)));
-        out.expect("visit_point calls its function once")
-    }
-
-    /// [`IrregularSea::at_point`]'s work, once for all its callers (the
-    /// page's module is held to 1 MB): calls `f` once.
-    fn visit_point(&self, x: f64, t: f64, f: &mut dyn FnMut(&mut Memo, Point)) {
         let harmonics = || {
             let each = |c: &Component| Harmonic {
                 along: c.along,

@@ -14,6 +14,7 @@ use nalgebra::{Matrix2, Vector2, Vector3};
 use super::body::{BodyLoads, BodyModel};
 use super::coefficients::Coefficients;
 use super::fluid::{CurrentProfile, Sea, WaveTrain};
+use super::layout::Layout;
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
 use super::spectrum::{IrregularSea, Spectrum};
@@ -144,9 +145,7 @@ pub struct System {
     pub seabed: Seabed,
     pub body: BodyModel,
     pub lines: Vec<LineModel>,
-    /// Index in q of each line's first lumped mass.
-    offsets: Vec<usize>,
-    dof: usize,
+    layout: Layout,
     // Scratch filled by every evaluation, read by the recorder.
     pos: Vec<Vec<Vector2<f64>>>,
     vel: Vec<Vec<Vector2<f64>>>,
@@ -183,8 +182,7 @@ impl System {
             vel: Vec::new(),
             loads: Vec::new(),
             lines,
-            offsets: Vec::new(),
-            dof: 3,
+            layout: Layout::default(),
             body_loads: BodyLoads::default(),
             evaluations: 0,
             frozen: false,
@@ -196,12 +194,7 @@ impl System {
 
     /// The state layout and scratch for the current lines.
     fn lay_out(&mut self) {
-        self.offsets.clear();
-        self.dof = 3;
-        for l in &self.lines {
-            self.offsets.push(self.dof);
-            self.dof += 2 * l.n;
-        }
+        self.layout = Layout::new(self.lines.iter().map(|l| l.n));
         self.pos = self
             .lines
             .iter()
@@ -231,12 +224,12 @@ impl System {
 
     /// Number of degrees of freedom m = 3 + 2 Σ n.
     pub fn dof(&self) -> usize {
-        self.dof
+        self.layout.dof()
     }
 
-    /// Index in q of line `i`'s first lumped mass.
-    pub fn line_offset(&self, i: usize) -> usize {
-        self.offsets[i]
+    /// Where each coordinate sits in the state vector.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
     }
 
     pub fn body_is_prescribed(&self) -> bool {
@@ -261,7 +254,7 @@ impl System {
                 (q, u, Some(a))
             }
             None => {
-                let m = self.dof;
+                let m = self.dof();
                 (
                     Vector3::new(x[0], x[1], x[2]),
                     Vector3::new(x[m], x[m + 1], x[m + 2]),
@@ -281,12 +274,12 @@ impl System {
         qb: &Vector3<f64>,
         ub: &Vector3<f64>,
     ) -> Vector2<f64> {
-        let (m, line, off) = (self.dof, &self.lines[i], self.offsets[i]);
+        let (m, line, range) = (self.dof(), &self.lines[i], self.layout.range(i));
         let (pos, vel) = (&mut self.pos[i], &mut self.vel[i]);
         let (p0, dp0) = BodyModel::point(qb, &line.attachment);
         pos[0] = p0;
         vel[0] = Vector2::new(ub.x, ub.y) + dp0 * ub.z;
-        let (q, u) = (&x[off..off + 2 * line.n], &x[m + off..m + off + 2 * line.n]);
+        let (q, u) = (&x[range.clone()], &x[m + range.start..m + range.end]);
         let masses = pos[1..=line.n].iter_mut().zip(&mut vel[1..=line.n]);
         for ((p, v), (q, u)) in masses.zip(q.chunks_exact(2).zip(u.chunks_exact(2))) {
             *p = Vector2::new(q[0], q[1]);
@@ -334,16 +327,14 @@ impl System {
     }
 
     /// [`System::generalized_forces`] with the body's pose and velocity
-    /// (`body_state`) already known. Never inlined: both callers share one
-    /// copy (the page's module is held to 1 MB).
-    #[inline(never)]
+    /// (`body_state`) already known.
     fn forces_on(&mut self, t: f64, x: &[f64], body: &BodyState, f: &mut [f64]) {
         let (qb, ub) = (&body.0, &body.1);
         self.body_loads = self.body.loads(&self.sea, t, qb, ub);
         let mut fb = self.body_loads.force;
         for i in 0..self.lines.len() {
             let dp0 = self.place_points(i, t, x, qb, ub);
-            let (line, off) = (&self.lines[i], self.offsets[i]);
+            let line = &self.lines[i];
             let loads = &mut self.loads[i];
             line.evaluate(
                 &self.sea,
@@ -357,8 +348,7 @@ impl System {
             let fp = loads.force[0];
             fb += Vector3::new(fp.x, fp.y, fp.dot(&dp0));
             for k in 0..line.n {
-                f[off + 2 * k] = loads.force[k + 1].x;
-                f[off + 2 * k + 1] = loads.force[k + 1].y;
+                self.layout.set_node(f, i, k, loads.force[k + 1]);
             }
         }
         f[0] = fb.x;
@@ -369,7 +359,7 @@ impl System {
     /// `dx/dt` for the state `x = [q, u]`: `q̇ = u`, `M u̇ = F`.
     pub fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         self.evaluations += 1;
-        let m = self.dof;
+        let m = self.dof();
         let (head, acc) = dx.split_at_mut(m);
         head.copy_from_slice(&x[m..2 * m]);
         let body = self.body_state(t, x);
@@ -393,13 +383,10 @@ impl System {
             }
         }
         for (i, line) in self.lines.iter().enumerate() {
-            let off = self.offsets[i];
             let loads = &self.loads[i];
             for k in 0..line.n {
-                let fk = Vector2::new(acc[off + 2 * k], acc[off + 2 * k + 1]);
-                let a = mass_solve(&loads.mass[k], fk);
-                acc[off + 2 * k] = a.x;
-                acc[off + 2 * k + 1] = a.y;
+                let a = mass_solve(&loads.mass[k], self.layout.node(acc, i, k));
+                self.layout.set_node(acc, i, k, a);
             }
         }
     }
@@ -423,7 +410,7 @@ impl System {
     /// "Equations of motion"). Reads the points of the last evaluation, which must be at
     /// time `t`.
     pub fn forcing_rate(&self, t: f64, rate: &mut [f64]) {
-        let m = self.dof;
+        let m = self.dof();
         rate.fill(0.0);
         if self.frozen {
             return;
@@ -448,7 +435,7 @@ impl System {
                 let (s, d, _) = line.segment_jacobian(pos[k], pos[end], vel[k], vel[end]);
                 let f = s * v_end + d * a_end;
                 let solved = mass_solve(&self.loads[i].mass[k - 1], f);
-                let row = m + self.offsets[i] + 2 * (k - 1);
+                let row = m + self.layout.index(i, k - 1);
                 rate[row] += solved.x;
                 rate[row + 1] += solved.y;
             };

@@ -10,7 +10,7 @@
 use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3};
 
 use crate::physics::body::BodyModel;
-use crate::physics::System;
+use crate::physics::{Layout, System};
 
 /// One line's blocks.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,8 +53,7 @@ pub struct BlockFactors {
 pub struct BlockMatrix {
     pub body: Matrix3<f64>,
     pub lines: Vec<LineBlocks>,
-    offsets: Vec<usize>,
-    dof: usize,
+    layout: Layout,
 }
 
 impl BlockMatrix {
@@ -72,8 +71,7 @@ impl BlockMatrix {
                     to_body: SMatrix::zeros(),
                 })
                 .collect(),
-            offsets: (0..sys.lines.len()).map(|i| sys.line_offset(i)).collect(),
-            dof: sys.dof(),
+            layout: sys.layout().clone(),
         }
     }
 
@@ -83,8 +81,7 @@ impl BlockMatrix {
     /// columns are left zero. With `to_body` false the body's rows in the
     /// lines' first-mass columns are left zero too, which lets every line's
     /// first mass share a colour: 9 evaluations of `f` instead of 9 + 2 per
-    /// line. `f` is a trait object, so that one copy of this routine serves
-    /// its three callers (the page's module is held to 1 MB).
+    /// line.
     pub fn fill_finite_difference(
         &mut self,
         v: &[f64],
@@ -92,7 +89,7 @@ impl BlockMatrix {
         rel: f64,
         skip_body: bool,
         to_body: bool,
-        f: &mut dyn FnMut(&[f64], &mut Vec<f64>),
+        mut f: impl FnMut(&[f64], &mut Vec<f64>),
     ) {
         let jac = self;
         jac.body = Matrix3::zeros();
@@ -101,11 +98,10 @@ impl BlockMatrix {
             lb.to_body = SMatrix::zeros();
         }
         let ns: Vec<usize> = jac.lines.iter().map(|l| l.diag.len()).collect();
-        let offs = jac.offsets.clone();
+        let layout = jac.layout.clone();
         let mut vp = v.to_vec();
         let mut f1 = Vec::new();
-        let row =
-            |r: &[f64], off: usize, k: usize| Vector2::new(r[off + 2 * k], r[off + 2 * k + 1]);
+        let row = |r: &[f64], a: usize, k: usize| layout.node(r, a, k);
         let step = |x: f64| rel * x.abs().max(1.0);
         if !skip_body {
             for j in 0..3 {
@@ -118,7 +114,7 @@ impl BlockMatrix {
                 }
                 for (a, lb) in jac.lines.iter_mut().enumerate() {
                     lb.from_body
-                        .set_column(j, &((row(&f1, offs[a], 0) - row(f0, offs[a], 0)) / h));
+                        .set_column(j, &((row(&f1, a, 0) - row(f0, a, 0)) / h));
                 }
             }
         }
@@ -126,14 +122,14 @@ impl BlockMatrix {
         let first = if to_body { 1 } else { 0 };
         for (a, lb) in jac.lines.iter_mut().enumerate().filter(|_| to_body) {
             for c in 0..2 {
-                let idx = offs[a] + c;
+                let idx = layout.index(a, 0) + c;
                 let h = step(v[idx]);
                 vp[idx] = v[idx] + h;
                 f(&vp, &mut f1);
                 vp[idx] = v[idx];
-                lb.diag[0].set_column(c, &((row(&f1, offs[a], 0) - row(f0, offs[a], 0)) / h));
+                lb.diag[0].set_column(c, &((row(&f1, a, 0) - row(f0, a, 0)) / h));
                 if ns[a] > 1 {
-                    lb.lower[1].set_column(c, &((row(&f1, offs[a], 1) - row(f0, offs[a], 1)) / h));
+                    lb.lower[1].set_column(c, &((row(&f1, a, 1) - row(f0, a, 1)) / h));
                 }
                 lb.to_body.set_column(
                     c,
@@ -146,9 +142,9 @@ impl BlockMatrix {
         for colour in 0..3 {
             for c in 0..2 {
                 let mut any = false;
-                for a in 0..ns.len() {
-                    for k in (first..ns[a]).filter(|k| k % 3 == colour) {
-                        let idx = offs[a] + 2 * k + c;
+                for (a, &n) in ns.iter().enumerate() {
+                    for k in (first..n).filter(|k| k % 3 == colour) {
+                        let idx = layout.index(a, k) + c;
                         hs[idx] = step(v[idx]);
                         vp[idx] = v[idx] + hs[idx];
                         any = true;
@@ -160,10 +156,10 @@ impl BlockMatrix {
                 f(&vp, &mut f1);
                 for (a, lb) in jac.lines.iter_mut().enumerate() {
                     for k in (first..ns[a]).filter(|k| k % 3 == colour) {
-                        let idx = offs[a] + 2 * k + c;
+                        let idx = layout.index(a, k) + c;
                         vp[idx] = v[idx];
                         let h = hs[idx];
-                        let d = |kk: usize| (row(&f1, offs[a], kk) - row(f0, offs[a], kk)) / h;
+                        let d = |kk: usize| (row(&f1, a, kk) - row(f0, a, kk)) / h;
                         lb.diag[k].set_column(c, &d(k));
                         if k > 0 {
                             lb.upper[k - 1].set_column(c, &d(k - 1));
@@ -295,7 +291,7 @@ impl BlockMatrix {
         for (a, lb) in self.lines.iter_mut().enumerate() {
             for (k, b) in lb.diag.iter_mut().enumerate() {
                 for c in 0..2 {
-                    b[(c, c)] += d[self.offsets[a] + 2 * k + c];
+                    b[(c, c)] += d[self.layout.index(a, k) + c];
                 }
             }
         }
@@ -303,14 +299,14 @@ impl BlockMatrix {
 
     /// The diagonal entries.
     pub fn diagonal(&self) -> Vec<f64> {
-        let mut d = vec![0.0; self.dof];
+        let mut d = vec![0.0; self.layout.dof()];
         for (i, di) in d.iter_mut().take(3).enumerate() {
             *di = self.body[(i, i)];
         }
         for (a, lb) in self.lines.iter().enumerate() {
             for (k, b) in lb.diag.iter().enumerate() {
-                d[self.offsets[a] + 2 * k] = b[(0, 0)];
-                d[self.offsets[a] + 2 * k + 1] = b[(1, 1)];
+                let i = self.layout.index(a, k);
+                (d[i], d[i + 1]) = (b[(0, 0)], b[(1, 1)]);
             }
         }
         d
@@ -329,10 +325,10 @@ impl BlockMatrix {
     pub fn mul(&self, x: &[f64], out: &mut [f64]) {
         let xb = Vector3::new(x[0], x[1], x[2]);
         let mut ob = self.body * xb;
-        for (lb, &off) in self.lines.iter().zip(&self.offsets) {
+        for (a, lb) in self.lines.iter().enumerate() {
             let n = lb.diag.len();
-            let (x, out) = (&x[off..off + 2 * n], &mut out[off..off + 2 * n]);
-            let node = |k: usize| Vector2::new(x[2 * k], x[2 * k + 1]);
+            let out = &mut out[self.layout.range(a)];
+            let node = |k: usize| self.layout.node(x, a, k);
             for (k, ok) in out.chunks_exact_mut(2).enumerate() {
                 let mut y = lb.diag[k] * node(k);
                 if k > 0 {
@@ -358,8 +354,9 @@ impl BlockMatrix {
     pub fn mul_block_diagonal(&self, x: &[f64], out: &mut [f64]) {
         let body = self.body * Vector3::new(x[0], x[1], x[2]);
         out[..3].copy_from_slice(body.as_slice());
-        for (lb, &off) in self.lines.iter().zip(&self.offsets) {
-            let (x, out) = (&x[off..off + 2 * lb.diag.len()], &mut out[off..]);
+        for (a, lb) in self.lines.iter().enumerate() {
+            let span = self.layout.range(a);
+            let (x, out) = (&x[span.clone()], &mut out[span]);
             for ((block, xk), ok) in lb
                 .diag
                 .iter()
@@ -432,7 +429,7 @@ impl BlockMatrix {
     pub fn solve_factored(&self, f: &BlockFactors, rhs: &[f64], x: &mut [f64]) -> Option<()> {
         let mut rhs_b = Vector3::new(rhs[0], rhs[1], rhs[2]);
         for (a, lb) in self.lines.iter().enumerate() {
-            let span = self.offsets[a]..self.offsets[a] + 2 * lb.diag.len();
+            let span = self.layout.range(a);
             let first = band_solve(
                 &f.pivots[a],
                 &f.upper[a],
@@ -445,8 +442,7 @@ impl BlockMatrix {
         let xb = f.schur_inverse.map_or(Vector3::zeros(), |s| s * rhs_b);
         x[..3].copy_from_slice(xb.as_slice());
         for (a, z) in f.body_response.iter().enumerate() {
-            let off = self.offsets[a];
-            for (zk, xk) in z.iter().zip(x[off..off + 2 * z.len()].chunks_exact_mut(2)) {
+            for (zk, xk) in z.iter().zip(x[self.layout.range(a)].chunks_exact_mut(2)) {
                 let v = zk * xb;
                 xk[0] -= v.x;
                 xk[1] -= v.y;
@@ -521,7 +517,7 @@ mod tests {
         (x[0], x[1], x[2]) = (g.x, g.y, theta);
         for k in 0..4 {
             let p = p0 + (anchor - p0) * ((k + 1) as f64 / 5.0);
-            (x[3 + 2 * k], x[4 + 2 * k]) = (p.x, p.y);
+            sys.layout().set_node(&mut x, 0, k, p);
         }
         for (i, v) in x[m..].iter_mut().enumerate() {
             *v = 0.01 * ((i * 7 % 5) as f64 - 2.0);

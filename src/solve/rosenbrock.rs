@@ -217,8 +217,8 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
     let m = sys.dof();
     let mut largest = 0.0f64;
     let g = sys.sea.gravity;
+    let layout = sys.layout();
     for (i, line) in sys.lines.iter().enumerate() {
-        let off = sys.line_offset(i);
         let (pos, tension) = (sys.line_points(i), &sys.line_loads(i).tension);
         let weight = ((line.mass_per_length - sys.sea.density * line.area)
             * g
@@ -230,10 +230,7 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
         let at = |p: usize, shift: usize| -> nalgebra::Vector2<f64> {
             match p {
                 0 => nalgebra::Vector2::new(e[shift], e[shift + 1]),
-                p if p <= line.n => nalgebra::Vector2::new(
-                    e[shift + off + 2 * (p - 1)],
-                    e[shift + off + 2 * (p - 1) + 1],
-                ),
+                p if p <= line.n => layout.node(&e[shift..], i, p - 1),
                 _ => nalgebra::Vector2::zeros(),
             }
         };
@@ -347,14 +344,14 @@ impl RosenbrockW {
         // K's and C's differences go into K's and A's space (both are
         // rebuilt from the rest at every step), the rest into its own.
         let mut k = reuse(&mut self.stiffness, sys);
-        k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, &mut |q, out| {
+        k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
         let mut c = reuse(&mut self.stage, sys);
-        c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, &mut |u, out| {
+        c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
             sys.generalized_forces(t, scratch, out);
@@ -439,10 +436,7 @@ impl RosenbrockW {
 
 impl RosenbrockW {
     /// Stage `i` of a step of `h` from `(t, x)`, with `self.f0 = f(t, x)`,
-    /// `self.ft = ∂f/∂t` and A factored: `self.u[i]`. Never inlined: one
-    /// copy for the four stages, not four (the page's module is held to
-    /// 1 MB; a call per stage is nothing beside its evaluation).
-    #[inline(never)]
+    /// `self.ft = ∂f/∂t` and A factored: `self.u[i]`.
     fn stage(
         &mut self,
         sys: &mut System,

@@ -243,9 +243,7 @@ impl Solver<'_> {
             let hold = self.hold_body;
             parts
                 .rest
-                .fill_finite_difference(q, &r0, 1e-9, hold, true, &mut |v, out| {
-                    self.residual(v, out)
-                });
+                .fill_finite_difference(q, &r0, 1e-9, hold, true, |v, out| self.residual(v, out));
             self.sys
                 .lines
                 .iter_mut()
@@ -260,9 +258,9 @@ impl Solver<'_> {
     /// Which lumped masses are in the seabed at `q`: the kink of the
     /// contact force that the finite-difference part of the Jacobian holds.
     fn contacts(&self, q: &[f64]) -> Vec<bool> {
-        let sys = &*self.sys;
-        (0..sys.lines.len())
-            .flat_map(|i| (0..sys.lines[i].n).map(move |k| q[sys.line_offset(i) + 2 * k + 1] < 0.0))
+        let layout = self.sys.layout();
+        (0..layout.lines())
+            .flat_map(|i| (0..layout.masses(i)).map(move |k| layout.node(q, i, k).y < 0.0))
             .collect()
     }
 
@@ -347,7 +345,6 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
         let (shape, anchor, sign) = line_shape(system, i, pose);
         let sink = resting_sink(system, line).max(0.0);
         let length = line.seg_length * (line.n as f64 + 1.0);
-        let off = system.line_offset(i);
         for k in 0..line.n {
             let (x, z) = shape.point(length - (k + 1) as f64 * line.seg_length);
             let z = if z <= 0.0 && anchor.y <= 0.0 {
@@ -355,8 +352,8 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
             } else {
                 z
             };
-            q[off + 2 * k] = anchor.x + sign * x;
-            q[off + 2 * k + 1] = anchor.y + z;
+            let at = Vector2::new(anchor.x + sign * x, anchor.y + z);
+            system.layout().set_node(q, i, k, at);
         }
     }
 }
@@ -924,12 +921,11 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
         pose
     };
     for (i, (cl, fl)) in coarse.lines.iter().zip(&fine.lines).enumerate() {
-        let (off_c, off_f) = (coarse.line_offset(i), fine.line_offset(i));
         let point = |j: usize| -> Vector2<f64> {
             match j {
                 0 => BodyModel::point(&pose, &cl.attachment).0,
                 j if j > cl.n => cl.far_end(0.0).0,
-                j => Vector2::new(qc[off_c + 2 * (j - 1)], qc[off_c + 2 * (j - 1) + 1]),
+                j => coarse.layout().node(qc, i, j - 1),
             }
         };
         // Catmull–Rom through the coarse points (mirrored past the ends):
@@ -953,14 +949,14 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
                 + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3) * (t * t)
                 + (p1 * 3.0 - p0 - p2 * 3.0 + p3) * (t * t * t))
                 * 0.5;
-            q[off_f + 2 * k] = p.x;
             // A mass resting on the seabed sinks in by its weight over the
             // per-mass stiffness: a finer mass sinks in proportionally less.
-            q[off_f + 2 * k + 1] = if p.y < 0.0 {
+            let z = if p.y < 0.0 {
                 p.y * fl.seg_length / cl.seg_length
             } else {
                 p.y
             };
+            fine.layout().set_node(&mut q, i, k, Vector2::new(p.x, z));
         }
     }
     q
@@ -1030,7 +1026,7 @@ fn from_catenaries(
     Err(StaticError::NotConverged {
         iterations,
         residual: worst * solver.scale[wi],
-        worst: coordinate_name(solver.sys, wi),
+        worst: solver.sys.layout().coordinate(wi).to_string(),
         why: diagnosis(solver.sys, &q, hold_body),
     })
 }
@@ -1061,10 +1057,9 @@ fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
         );
     }
     let current = sys.sea.current.speed_and_shear(0.0).0;
-    let grounded = (0..sys.lines.len()).find(|&i| {
-        let off = sys.line_offset(i);
-        (0..sys.lines[i].n).any(|k| q[off + 2 * k + 1] <= 0.0)
-    });
+    let layout = sys.layout();
+    let grounded =
+        (0..layout.lines()).find(|&i| (0..layout.masses(i)).any(|k| layout.node(q, i, k).y <= 0.0));
     if let (Some(i), true) = (grounded, current != 0.0) {
         let length = sys.lines[i].seg_length * (sys.lines[i].n as f64 + 1.0);
         return format!(
@@ -1325,10 +1320,9 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
     };
     check_hull(sys, &pose)?;
     for (i, line) in sys.lines.iter().enumerate() {
-        let off = sys.line_offset(i);
         let (top, _) = BodyModel::point(&pose, &line.attachment);
         let mut points = vec![top];
-        points.extend((0..line.n).map(|k| Vector2::new(q[off + 2 * k], q[off + 2 * k + 1])));
+        points.extend((0..line.n).map(|k| sys.layout().node(q, i, k)));
         points.push(line.far_end(0.0).0);
         let limit = crate::physics::seabed::MAX_SINK_FRACTION * sys.sea.depth;
         let deepest = (1..=line.n).min_by(|&a, &b| points[a].y.total_cmp(&points[b].y));
@@ -1399,22 +1393,6 @@ fn check_reach(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
         }
     }
     Ok(())
-}
-
-/// The name of coordinate `i` of q, for messages.
-fn coordinate_name(sys: &System, i: usize) -> String {
-    if i < 3 {
-        return ["the buoy (x)", "the buoy (z)", "the buoy (roll)"][i].to_string();
-    }
-    let line = (0..sys.lines.len())
-        .rev()
-        .find(|&a| sys.line_offset(a) <= i)
-        .unwrap_or(0);
-    format!(
-        "line {} mass {}",
-        line + 1,
-        (i - sys.line_offset(line)) / 2 + 1
-    )
 }
 
 /// Each row's force scale (a lumped mass's weight, the buoy's) and the
