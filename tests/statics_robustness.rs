@@ -6,7 +6,7 @@
 //! equilibria that cannot exist refused with their physical reason.
 //!
 //! `cargo test --release --test statics_robustness -- --nocapture` prints
-//! the README's robustness table.
+//! the robustness tables of docs/validation.md.
 
 mod common;
 

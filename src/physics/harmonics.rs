@@ -28,8 +28,8 @@ use std::f64::consts::{FRAC_2_PI, LOG2_E};
 
 use multiversion::multiversion;
 
-/// The polynomials natively; the library's functions in the page, where
-/// the module's size is held to 1 MB and the loops are not vectorised.
+/// The polynomials natively; the library's functions in the page, whose
+/// module has no vector instructions for the polynomials' loops to use.
 const FAST: bool = cfg!(not(target_arch = "wasm32"));
 
 /// Largest |phase| (rad) reduced here: `|q| < 2²⁰` keeps `q · PIO2_1` exact.
@@ -79,7 +79,7 @@ fn nearest(x: f64) -> (f64, u64) {
 fn sin_cos_reduced(r: f64) -> (f64, f64) {
     let z = r * r;
     let c = &INV_FACTORIAL;
-    let sign = |j: usize| if j % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = |j: usize| if j.is_multiple_of(2) { 1.0 } else { -1.0 };
     // sin r = r + r z Σ_{j=1..7} (−1)ʲ z^(j−1)/(2j+1)!,
     // cos r = 1 + z Σ_{j=1..8} (−1)ʲ z^(j−1)/(2j)!, by Horner's rule.
     let mut s = sign(7) * c[15];

@@ -150,7 +150,7 @@ impl OuterModes {
     /// `∫₀ᵇ Z_m cos(λ s) ds` with `λ b = jπ`.
     fn gap_overlap(&self, m: usize, lambda: f64, j: usize, b: f64) -> f64 {
         let k = self.k[m];
-        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if j.is_multiple_of(2) { 1.0 } else { -1.0 };
         if m == 0 {
             let h = self.depth;
             let sinh_ratio =

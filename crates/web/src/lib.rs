@@ -283,7 +283,7 @@ impl Lab {
         while *self.sim.status() == Status::Running && self.sim.time() < target {
             self.sim.step();
             steps += 1;
-            if steps % 16 == 0 && now_ms() - start > budget_ms {
+            if steps.is_multiple_of(16) && now_ms() - start > budget_ms {
                 break;
             }
         }
