@@ -3,6 +3,11 @@
 # are left alone.
 
 TRUNK_VERSION=0.21.14
+# binaryen's wasm-opt, built natively by the wasm-opt crate (Trunk.toml names
+# its version): three times faster than the JavaScript build on npm, and
+# Debian's binaryen (108) writes modules this rustc's output cannot load.
+WASM_OPT_CRATE=0.116.1
+WASM_OPT_VERSION=116
 # The wasm-bindgen CLI must match the wasm-bindgen crate in Cargo.lock.
 WASM_BINDGEN_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/[^0-9.]/, ""); print; exit}' Cargo.lock)
 
@@ -30,12 +35,18 @@ ensure_wasm_bindgen() {
   fi
 }
 
+ensure_wasm_opt() {
+  if ! wasm-opt --version 2>/dev/null | grep -q "version $WASM_OPT_VERSION "; then
+    say "installing binaryen's wasm-opt $WASM_OPT_VERSION (cargo install wasm-opt: it compiles binaryen's C++, about 10 minutes on 2 cores, once)"
+    cargo install wasm-opt --version "$WASM_OPT_CRATE" --locked
+  fi
+}
+
 ensure_npm_packages() {
-  if [ ! -x web/node_modules/.bin/wasm-opt ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
-    say "installing the page's npm packages (binaryen's wasm-opt, playwright-core, pngjs)"
+  if [ ! -d web/node_modules/playwright-core ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+    say "installing the page's test packages from npm (playwright-core, pngjs, axe-core)"
     (cd web && npm ci --no-audit --no-fund)
   fi
-  export PATH="$PWD/web/node_modules/.bin:$PATH"
 }
 
 ensure_chromium() {
@@ -51,5 +62,6 @@ ensure_web_tools() {
   ensure_wasm_target
   ensure_trunk
   ensure_wasm_bindgen
+  ensure_wasm_opt
   ensure_npm_packages
 }
