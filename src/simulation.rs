@@ -590,11 +590,7 @@ impl Simulation {
         self.system
             .generalized_forces(self.t, &self.x, &mut self.scratch);
         let pose = self.system.body_pose(self.t, &self.x);
-        let velocity = self.system.body_velocity(self.t, &self.x);
-        let parts = self
-            .system
-            .body
-            .force_parts(&self.system.sea, self.t, &pose, &velocity);
+        let parts = self.system.body_force_parts(self.t, &self.x);
         let at = |v: nalgebra::Vector2<f64>| [v.x, v.y];
         let lines = (0..self.system.lines.len())
             .map(|i| {

@@ -8,7 +8,7 @@ mod common;
 
 use moorlab::physics::body::BodyModel;
 use moorlab::physics::coefficients::Coefficients;
-use moorlab::physics::fluid::{CurrentProfile, Sea, WaveTrain};
+use moorlab::physics::fluid::{CurrentProfile, Sea, SeaMemo, WaveTrain};
 use moorlab::physics::hull::{Excitation, PressureHarmonic, WettedHull};
 use moorlab::physics::spectrum::{IrregularSea, Spectrum};
 use moorlab::physics::system::sea_of;
@@ -44,9 +44,10 @@ fn stokes(height: f64, period: f64, depth: f64, direction: f64) -> WaveTrain {
 /// The total pressure (Pa) at `(x, z)`: hydrostatic about the mean level
 /// plus the wave's harmonics evaluated at `x` itself.
 fn pressure(s: &Sea, x: f64, z: f64, t: f64) -> f64 {
+    let memo = &mut SeaMemo::default();
     let mut head = s.depth - z;
     if let Some(w) = &s.wave {
-        w.pressure_harmonics(x, t, |h: &PressureHarmonic| {
+        w.pressure_harmonics(memo, x, t, |h: &PressureHarmonic| {
             head += h.head * h.profile.at(z) * h.cos
         });
     }
@@ -58,14 +59,15 @@ fn pressure(s: &Sea, x: f64, z: f64, t: f64) -> f64 {
 /// about eight.
 #[test]
 fn the_stokes_pressure_vanishes_on_the_free_surface_to_third_order() {
+    let memo = &mut SeaMemo::default();
     for (period, depth) in [(7.0, 50.0), (9.0, 12.0)] {
-        let worst = |height: f64| {
+        let mut worst = |height: f64| {
             let s = sea(Some(stokes(height, period, depth, 1.0)), depth, 0.0);
             let w = s.wave.as_ref().unwrap();
             (0..64)
                 .map(|i| {
                     let x = i as f64 * 1.37;
-                    (pressure(&s, x, depth + w.elevation(x, 0.0), 0.0) / (RHO * G)).abs()
+                    (pressure(&s, x, depth + w.elevation(memo, x, 0.0), 0.0) / (RHO * G)).abs()
                 })
                 .fold(0.0, f64::max)
         };
@@ -85,12 +87,13 @@ fn the_stokes_pressure_vanishes_on_the_free_surface_to_third_order() {
 /// second-order theory is O(H³); for a linear sea it is O(H²).
 #[test]
 fn the_pressure_gradient_balances_the_fluid_acceleration() {
-    let residue = |s: &Sea, points: &[(f64, f64, f64)]| {
+    let memo = &mut SeaMemo::default();
+    let mut residue = |s: &Sea, points: &[(f64, f64, f64)]| {
         let dh = 1e-3;
         points
             .iter()
             .map(|&(x, z, t)| {
-                let k = s.kinematics(x, z, t).expect("a wet point");
+                let k = s.kinematics(memo, x, z, t).expect("a wet point");
                 let px = (pressure(s, x + dh, z, t) - pressure(s, x - dh, z, t)) / (2.0 * dh);
                 let pz = (pressure(s, x, z + dh, t) - pressure(s, x, z - dh, t)) / (2.0 * dh);
                 let rx = px + RHO * k.acceleration.x;
@@ -181,6 +184,7 @@ fn buoy(hydrodynamics: Hydrodynamics) -> scenario::Buoy {
 /// whatever the draft and the heel.
 #[test]
 fn in_still_water_the_hull_model_is_the_reports_hydrostatics() {
+    let memo = &mut SeaMemo::default();
     let still = sea(None, 50.0, 0.0);
     let report = body(&buoy(Hydrodynamics::Report));
     let hull = body(&buoy(Hydrodynamics::Hull));
@@ -191,8 +195,8 @@ fn in_still_water_the_hull_model_is_the_reports_hydrostatics() {
         Vector3::new(0.0, 44.0, 0.1),
     ] {
         let (a, b) = (
-            report.force_parts(&still, 3.0, &q, &Vector3::zeros()),
-            hull.force_parts(&still, 3.0, &q, &Vector3::zeros()),
+            report.force_parts(&still, memo, 3.0, &q, &Vector3::zeros()),
+            hull.force_parts(&still, memo, 3.0, &q, &Vector3::zeros()),
         );
         assert_eq!(
             (a.buoyancy, a.restoring_couple, a.weight),
@@ -209,8 +213,8 @@ fn in_still_water_the_hull_model_is_the_reports_hydrostatics() {
             (0.0, 0.0, 0.0, 0.0)
         );
         assert_eq!(
-            report.loads(&still, 3.0, &q, &Vector3::zeros()).force,
-            hull.loads(&still, 3.0, &q, &Vector3::zeros()).force
+            report.loads(&still, memo, 3.0, &q, &Vector3::zeros()).force,
+            hull.loads(&still, memo, 3.0, &q, &Vector3::zeros()).force
         );
     }
 }
@@ -219,6 +223,7 @@ fn in_still_water_the_hull_model_is_the_reports_hydrostatics() {
 /// loads: sway force and moment change sign, heave force stays, to round-off.
 #[test]
 fn mirrored_seas_give_mirrored_hull_loads() {
+    let memo = &mut SeaMemo::default();
     let hull = body(&buoy(Hydrodynamics::Hull));
     let irregular = |direction: f64| {
         WaveTrain::Irregular(IrregularSea::new(
@@ -247,11 +252,12 @@ fn mirrored_seas_give_mirrored_hull_loads() {
             let u = Vector3::new(0.4, -0.2, 0.03);
             let mirror = |v: &Vector3<f64>| Vector3::new(-v.x, v.y, -v.z);
             let a = hull
-                .loads(&sea(Some(wave(1.0)), 50.0, 0.8), t, &q, &u)
+                .loads(&sea(Some(wave(1.0)), 50.0, 0.8), memo, t, &q, &u)
                 .force;
             let b = hull
                 .loads(
                     &sea(Some(wave(-1.0)), 50.0, -0.8),
+                    memo,
                     t,
                     &mirror(&q),
                     &mirror(&u),
@@ -281,6 +287,7 @@ fn mirrored_seas_give_mirrored_hull_loads() {
 /// submerged to its top face, and clear of the water, at either direction.
 #[test]
 fn an_irregular_seas_hull_loads_in_one_pass_are_the_sum_over_its_harmonics() {
+    let memo = &mut SeaMemo::default();
     let depth = 50.0;
     let hulls = [
         (depth - 6.0, depth + 0.8, None),
@@ -312,8 +319,8 @@ fn an_irregular_seas_hull_loads_in_one_pass_are_the_sum_over_its_harmonics() {
                 submerged_top,
             };
             let mut summed = Excitation::default();
-            w.pressure_harmonics(x, t, |h| summed.add(&hull, RHO * G, h));
-            let at_once = w.excitation(&hull, RHO * G, x, t);
+            w.pressure_harmonics(memo, x, t, |h| summed.add(&hull, RHO * G, h));
+            let at_once = w.excitation(memo, &hull, RHO * G, x, t);
             let scale = RHO * G * 3.0 * std::f64::consts::PI * 36.0;
             let gap = [
                 (at_once.force.x - summed.force.x) / scale,

@@ -4,7 +4,7 @@
 //! instantaneous surface.
 
 use moorlab::physics::fluid::WaveTrain;
-use moorlab::physics::fluid::{CurrentProfile, Sea};
+use moorlab::physics::fluid::{CurrentProfile, Sea, SeaMemo};
 use moorlab::physics::spectrum::{IrregularSea, Spectrum};
 use moorlab::physics::waves::{wavenumber, StokesWave};
 
@@ -101,6 +101,7 @@ fn a_wave_towards_minus_x_is_the_mirror_image() {
 
 #[test]
 fn material_acceleration_matches_finite_difference_along_a_particle_path() {
+    let memo = &mut SeaMemo::default();
     let mut sea = appendix_b_sea();
     sea.current = CurrentProfile::piecewise(vec![(0.0, 0.2), (50.0, 1.0)]);
     let h = 1e-5;
@@ -115,15 +116,15 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
         (&sea, &(-7.0, 46.0, 5.0)),
         (&ramped, &(4.0, 44.0, 6.0)),
     ] {
-        let k = sea.kinematics(x, z, t).unwrap();
+        let k = sea.kinematics(memo, x, z, t).unwrap();
         let v = k.velocity;
         // DU/Dt ≈ [U(x + U h, z + W h, t + h) − U(x − U h, z − W h, t − h)] / 2h
         let fwd = sea
-            .kinematics(x + v.x * h, z + v.y * h, t + h)
+            .kinematics(memo, x + v.x * h, z + v.y * h, t + h)
             .unwrap()
             .velocity;
         let bwd = sea
-            .kinematics(x - v.x * h, z - v.y * h, t - h)
+            .kinematics(memo, x - v.x * h, z - v.y * h, t - h)
             .unwrap()
             .velocity;
         let fd = (fwd - bwd) / (2.0 * h);
@@ -137,19 +138,20 @@ fn material_acceleration_matches_finite_difference_along_a_particle_path() {
 
 #[test]
 fn there_is_no_fluid_above_the_instantaneous_surface() {
+    let memo = &mut SeaMemo::default();
     let sea = appendix_b_sea();
     let w = stokes(&sea);
     for i in 0..50 {
         let x = i as f64 * 1.7;
         let t = i as f64 * 0.31;
         let surface = 50.0 + w.elevation(x, t);
-        assert!(sea.kinematics(x, surface + 1e-6, t).is_none());
-        assert!(sea.kinematics(x, surface - 1e-6, t).is_some());
+        assert!(sea.kinematics(memo, x, surface + 1e-6, t).is_none());
+        assert!(sea.kinematics(memo, x, surface - 1e-6, t).is_some());
     }
     // Trough: MSL itself is dry under a trough.
     let trough_t = 3.5; // half a period after the crest at x = 0
     assert!(50.0 + w.elevation(0.0, trough_t) < 50.0);
-    assert!(sea.kinematics(0.0, 49.9, trough_t).is_none());
+    assert!(sea.kinematics(memo, 0.0, 49.9, trough_t).is_none());
 }
 
 #[test]
@@ -263,6 +265,7 @@ fn both_spectra_carry_the_energy_of_their_significant_height() {
 
 #[test]
 fn a_realised_sea_has_the_spectrum_variance_and_its_seed_fixes_it() {
+    let memo = &mut SeaMemo::default();
     let sea = jonswap_sea(7);
     let w = irregular(&sea);
     let wp = std::f64::consts::TAU / 9.0;
@@ -285,7 +288,7 @@ fn a_realised_sea_has_the_spectrum_variance_and_its_seed_fixes_it() {
     );
     // Three hours at one point: the sample variance of the elevation.
     let samples: Vec<f64> = (0..43_200)
-        .map(|i| w.elevation(0.0, i as f64 * 0.25))
+        .map(|i| w.elevation(memo, 0.0, i as f64 * 0.25))
         .collect();
     let mean = samples.iter().sum::<f64>() / samples.len() as f64;
     let var = samples.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / samples.len() as f64;
@@ -301,18 +304,21 @@ fn a_realised_sea_has_the_spectrum_variance_and_its_seed_fixes_it() {
     // Same seed, same sea; another seed, another sea.
     assert_eq!(jonswap_sea(7), sea);
     assert!(
-        (irregular(&jonswap_sea(8)).elevation(3.0, 10.0) - w.elevation(3.0, 10.0)).abs() > 1e-6
+        (irregular(&jonswap_sea(8)).elevation(memo, 3.0, 10.0) - w.elevation(memo, 3.0, 10.0))
+            .abs()
+            > 1e-6
     );
 }
 
 #[test]
 fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_path() {
+    let memo = &mut SeaMemo::default();
     let sea = jonswap_sea(3);
     let w = irregular(&sea);
     // Deep below the surface the stretching hardly matters: compare with
     // linear theory summed by hand, at the stretched height.
     let (x, z, t) = (5.0, 10.0, 40.0);
-    let surface = w.surface(x, t);
+    let surface = w.surface(memo, x, t);
     let s = z * 50.0 / (50.0 + surface.0);
     let u: f64 = w
         .components()
@@ -322,21 +328,21 @@ fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_pat
                 * (c.k * x - c.omega * t + c.phase).cos()
         })
         .sum();
-    let f = sea.kinematics(x, z, t).unwrap();
+    let f = sea.kinematics(memo, x, z, t).unwrap();
     assert!((f.velocity.x - u).abs() < 1e-10, "{} vs {u}", f.velocity.x);
     // Material derivative against central differences along the particle's
     // path, near the surface where the stretching acts.
     let h = 1e-5;
     for &(x, t) in &[(0.0, 12.0), (17.0, 33.3), (-25.0, 71.0)] {
-        let z = 50.0 + w.elevation(x, t) - 0.8;
-        let k = sea.kinematics(x, z, t).unwrap();
+        let z = 50.0 + w.elevation(memo, x, t) - 0.8;
+        let k = sea.kinematics(memo, x, z, t).unwrap();
         let v = k.velocity;
         let fwd = sea
-            .kinematics(x + v.x * h, z + v.y * h, t + h)
+            .kinematics(memo, x + v.x * h, z + v.y * h, t + h)
             .unwrap()
             .velocity;
         let bwd = sea
-            .kinematics(x - v.x * h, z - v.y * h, t - h)
+            .kinematics(memo, x - v.x * h, z - v.y * h, t - h)
             .unwrap()
             .velocity;
         let fd = (fwd - bwd) / (2.0 * h);
@@ -345,9 +351,9 @@ fn irregular_kinematics_are_airy_at_depth_and_their_derivatives_hold_along_a_pat
             "at ({x}, {z}, {t}): {:?} vs {fd:?}",
             k.acceleration
         );
+        let surface = 50.0 + w.elevation(memo, x, t);
         assert!(
-            sea.kinematics(x, 50.0 + w.elevation(x, t) + 1e-6, t)
-                .is_none(),
+            sea.kinematics(memo, x, surface + 1e-6, t).is_none(),
             "no fluid above the surface"
         );
     }
@@ -418,6 +424,7 @@ fn on_current(height: f64, period: f64, depth: f64, direction: f64, u: f64, dopp
 /// `∂η/∂t + (U + u) ∂η/∂x = w` on `z = d + η`, by central differences of the
 /// elevation: the largest residue over a wavelength (m/s).
 fn kinematic_residue(sea: &Sea) -> f64 {
+    let memo = &mut SeaMemo::default();
     let w = stokes(sea);
     let (dx, dt) = (1e-4, 1e-5);
     (0..48)
@@ -427,7 +434,7 @@ fn kinematic_residue(sea: &Sea) -> f64 {
             let eta_t = (eta(x, t + dt) - eta(x, t - dt)) / (2.0 * dt);
             let eta_x = (eta(x + dx, t) - eta(x - dx, t)) / (2.0 * dx);
             let k = sea
-                .kinematics(x, sea.depth + eta(x, t) - 1e-12, t)
+                .kinematics(memo, x, sea.depth + eta(x, t) - 1e-12, t)
                 .expect("wet at the surface");
             (eta_t + k.velocity.x * eta_x - k.velocity.y).abs()
         })

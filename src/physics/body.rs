@@ -13,7 +13,7 @@
 use nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
 
 use super::coefficients::Coefficients;
-use super::fluid::{Kinematics, Sea};
+use super::fluid::{Kinematics, Sea, SeaMemo};
 use super::hull::{Excitation, WettedHull, GAUSS_LEGENDRE_3, GAUSS_LEGENDRE_5};
 use crate::scenario::{self, Hydrodynamics};
 
@@ -199,8 +199,15 @@ impl BodyModel {
     }
 
     /// The body's loads at `q` = (x, z, θ) moving at `u`, time `t`.
-    pub fn loads(&self, sea: &Sea, t: f64, q: &Vector3<f64>, u: &Vector3<f64>) -> BodyLoads {
-        let p = self.force_parts(sea, t, q, u);
+    pub fn loads(
+        &self,
+        sea: &Sea,
+        memo: &mut SeaMemo,
+        t: f64,
+        q: &Vector3<f64>,
+        u: &Vector3<f64>,
+    ) -> BodyLoads {
+        let p = self.force_parts(sea, memo, t, q, u);
         // Summed in the order of the model's terms (buoyancy, weight,
         // damping, drag, inertia), so that the sums are those of before.
         let hydrostatic = p.buoyancy.y + p.weight.y - self.heave_damping * u.y;
@@ -217,11 +224,18 @@ impl BodyModel {
 
     /// The body's loads one by one (docs/model.md, "Forces on the buoy"),
     /// as the page draws them; [`BodyModel::loads`] is their sum.
-    pub fn force_parts(&self, sea: &Sea, t: f64, q: &Vector3<f64>, u: &Vector3<f64>) -> ForceParts {
+    pub fn force_parts(
+        &self,
+        sea: &Sea,
+        memo: &mut SeaMemo,
+        t: f64,
+        q: &Vector3<f64>,
+        u: &Vector3<f64>,
+    ) -> ForceParts {
         let rho = sea.density;
         let g = sea.gravity;
         // Force 8: draft of the base below the instantaneous surface at G.
-        let dk = sea.surface(q.x, t) - q.y + self.gk;
+        let dk = sea.surface(memo, q.x, t) - q.y + self.gk;
         let wet_depth = dk.clamp(0.0, self.height);
         let vs = self.base_area() * wet_depth;
         let cb_z = q.y - self.gk + wet_depth / 2.0;
@@ -236,10 +250,10 @@ impl BodyModel {
         if vs > 0.0 {
             p.restoring_couple = -self.metacentric_height(dk) * rho * vs * g * q.z.sin();
             // Force 11: fluid kinematics at the centre of the submerged draft.
-            if let Some(k) = sea.kinematics(q.x, cb_z, t) {
+            if let Some(k) = sea.kinematics(memo, q.x, cb_z, t) {
                 match self.hydrodynamics {
                     Hydrodynamics::Report => self.report_fluid_loads(&mut p, rho, &k, u, wet_depth),
-                    Hydrodynamics::Hull => self.hull_fluid_loads(&mut p, sea, t, q, u, &k),
+                    Hydrodynamics::Hull => self.hull_fluid_loads(&mut p, (sea, memo), t, q, u, &k),
                 }
             }
         }
@@ -296,7 +310,7 @@ impl BodyModel {
     fn hull_fluid_loads(
         &self,
         p: &mut ForceParts,
-        sea: &Sea,
+        (sea, memo): (&Sea, &mut SeaMemo),
         t: f64,
         q: &Vector3<f64>,
         u: &Vector3<f64>,
@@ -306,7 +320,7 @@ impl BodyModel {
         let surface = q.y - self.gk + p.draft;
         let hull = self.wetted_hull(q, surface);
         let mut excitation = match &sea.wave {
-            Some(wave) => wave.excitation(&hull, rho * g, q.x, t),
+            Some(wave) => wave.excitation(memo, &hull, rho * g, q.x, t),
             None => Excitation::default(),
         };
         // The buoyancy at the draft counts ρ g A η over the base; the pressure
@@ -324,7 +338,7 @@ impl BodyModel {
             let arm = z - q.y;
             // The strips lie below the waterline at the axis: the velocity
             // alone, continuous should rounding put one above the surface.
-            let flow = sea.velocity_clamped(q.x, z, t).x;
+            let flow = sea.velocity_clamped(memo, q.x, z, t).x;
             let vr = flow - (u.x - u.z * arm);
             let f = 0.5 * rho * self.drag[0] * self.diameter * w * half * vr * vr.abs();
             p.drag.x += f;
@@ -335,7 +349,7 @@ impl BodyModel {
         // and the fluid's vertical acceleration averaged over the base.
         let mut base_acceleration = 0.0;
         for (xi, area) in base_strips(0.5 * self.diameter) {
-            let k = sea.kinematics(q.x + xi, hull.bottom, t);
+            let k = sea.kinematics(memo, q.x + xi, hull.bottom, t);
             let (flow, rate) = k.map_or((0.0, 0.0), |k| (k.velocity.y, k.acceleration.y));
             base_acceleration += area * rate;
             let vr = flow - (u.y + u.z * xi);

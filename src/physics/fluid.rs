@@ -8,6 +8,7 @@
 use nalgebra::Vector2;
 
 use super::hull::{Excitation, PressureHarmonic, WettedHull, GAUSS_LEGENDRE_5};
+pub use super::sea_cells::SeaMemo;
 use super::spectrum::IrregularSea;
 use super::waves::{doppler_wavenumber, wavenumber, Blocked, StokesWave, WaveField};
 
@@ -148,50 +149,77 @@ impl WaveTrain {
     /// Free-surface elevation above mean sea level (m). Not inlined: the
     /// picture's many callers would each get a copy of both waves' sums.
     #[inline(never)]
-    pub fn elevation(&self, x: f64, t: f64) -> f64 {
+    pub fn elevation(&self, memo: &mut SeaMemo, x: f64, t: f64) -> f64 {
         match self {
             WaveTrain::Stokes(w) => w.elevation(x, t),
-            WaveTrain::Irregular(w) => w.elevation(x, t),
+            WaveTrain::Irregular(w) => w.elevation(memo, x, t),
         }
     }
 
     /// The wave field at `(x, z)`, `None` above the surface.
-    fn wet_field(&self, x: f64, z: f64, depth: f64, t: f64) -> Option<WaveField> {
+    fn wet_field(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        z: f64,
+        depth: f64,
+        t: f64,
+    ) -> Option<WaveField> {
         match self {
             WaveTrain::Stokes(w) => {
                 let p = w.phase_at(x, t);
                 (z <= depth + w.elevation_at(&p)).then(|| w.field_at(&p, z))
             }
-            WaveTrain::Irregular(w) => w.wet_field(x, z, t),
+            WaveTrain::Irregular(w) => w.wet_field(memo, x, z, t),
         }
     }
 
     /// The wave field at `(x, z)`, or at the surface above `x` where `z` lies
     /// above it, and the surface's height above the seabed.
-    fn clamped_field(&self, x: f64, z: f64, depth: f64, t: f64) -> (WaveField, f64) {
+    fn clamped_field(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        z: f64,
+        depth: f64,
+        t: f64,
+    ) -> (WaveField, f64) {
         match self {
             WaveTrain::Stokes(w) => {
                 let p = w.phase_at(x, t);
                 let top = depth + w.elevation_at(&p);
                 (w.field_at(&p, z.min(top)), top)
             }
-            WaveTrain::Irregular(w) => w.clamped_field(x, z, t),
+            WaveTrain::Irregular(w) => w.clamped_field(memo, x, z, t),
         }
     }
 
     /// Calls `f` with each harmonic of the waves' dynamic pressure at `x`,
     /// time `t` (see [`super::hull`]).
-    pub fn pressure_harmonics(&self, x: f64, t: f64, f: impl FnMut(&PressureHarmonic)) {
+    pub fn pressure_harmonics(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        t: f64,
+        f: impl FnMut(&PressureHarmonic),
+    ) {
         match self {
             WaveTrain::Stokes(w) => w.pressure_harmonics(x, t).iter().for_each(f),
-            WaveTrain::Irregular(w) => w.pressure_harmonics(x, t, f),
+            WaveTrain::Irregular(w) => w.pressure_harmonics(memo, x, t, f),
         }
     }
 
     /// The waves' dynamic pressure integrated over `hull` with its axis at
     /// `x`, time `t` (`rho_g` = ρ g): [`Excitation::add`] over
     /// [`WaveTrain::pressure_harmonics`].
-    pub fn excitation(&self, hull: &WettedHull, rho_g: f64, x: f64, t: f64) -> Excitation {
+    pub fn excitation(
+        &self,
+        memo: &mut SeaMemo,
+        hull: &WettedHull,
+        rho_g: f64,
+        x: f64,
+        t: f64,
+    ) -> Excitation {
         match self {
             WaveTrain::Stokes(w) => {
                 let mut e = Excitation::default();
@@ -200,7 +228,7 @@ impl WaveTrain {
                     .for_each(|h| e.add(hull, rho_g, h));
                 e
             }
-            WaveTrain::Irregular(w) => w.excitation(hull, rho_g, x, t),
+            WaveTrain::Irregular(w) => w.excitation(memo, hull, rho_g, x, t),
         }
     }
 
@@ -225,33 +253,28 @@ pub struct Sea {
 
 impl Sea {
     /// Height of the free surface above the seabed (m).
-    pub fn surface(&self, x: f64, t: f64) -> f64 {
-        self.depth + self.wave.as_ref().map_or(0.0, |w| w.elevation(x, t))
-    }
-
-    /// True where `(x, z)` lies in the water at time `t`.
-    pub fn is_wet(&self, x: f64, z: f64, t: f64) -> bool {
-        z <= self.surface(x, t)
+    pub fn surface(&self, memo: &mut SeaMemo, x: f64, t: f64) -> f64 {
+        self.depth + self.wave.as_ref().map_or(0.0, |w| w.elevation(memo, x, t))
     }
 
     /// Fluid velocity alone, `None` above the surface.
-    pub fn velocity(&self, x: f64, z: f64, t: f64) -> Option<Vector2<f64>> {
+    pub fn velocity(&self, memo: &mut SeaMemo, x: f64, z: f64, t: f64) -> Option<Vector2<f64>> {
         let (uc, _) = self.current.speed_and_shear(z);
         match &self.wave {
             None => (z <= self.depth).then(|| Vector2::new(uc, 0.0)),
             Some(w) => w
-                .wet_field(x, z, self.depth, t)
+                .wet_field(memo, x, z, self.depth, t)
                 .map(|f| Vector2::new(f.u + uc, f.w)),
         }
     }
 
     /// Velocity and material acceleration at `(x, z)`, `None` above the
     /// instantaneous free surface.
-    pub fn kinematics(&self, x: f64, z: f64, t: f64) -> Option<Kinematics> {
+    pub fn kinematics(&self, memo: &mut SeaMemo, x: f64, z: f64, t: f64) -> Option<Kinematics> {
         let wf = match &self.wave {
             None if z > self.depth => return None,
             None => WaveField::default(),
-            Some(w) => w.wet_field(x, z, self.depth, t)?,
+            Some(w) => w.wet_field(memo, x, z, self.depth, t)?,
         };
         Some(self.with_current(&wf, z))
     }
@@ -260,7 +283,13 @@ impl Sea {
     /// at the surface above `x` — so that they vary continuously as a point
     /// crosses the surface — and the surface's height above the seabed.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
-    pub fn kinematics_clamped(&self, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
+    pub fn kinematics_clamped(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        z: f64,
+        t: f64,
+    ) -> (Kinematics, f64) {
         match &self.wave {
             // Still water: the current alone, whose material acceleration
             // vanishes (it is horizontal and varies only with height).
@@ -274,28 +303,35 @@ impl Sea {
                     self.depth,
                 )
             }
-            Some(w) => self.wave_kinematics_clamped(w, x, z, t),
+            Some(w) => self.wave_kinematics_clamped(memo, w, x, z, t),
         }
     }
 
     /// [`Sea::kinematics_clamped`] in waves `w`: kept out of line, so that
     /// the still-water case inlines into the lines' loops small.
     #[inline(never)]
-    fn wave_kinematics_clamped(&self, w: &WaveTrain, x: f64, z: f64, t: f64) -> (Kinematics, f64) {
-        let (wf, top) = w.clamped_field(x, z, self.depth, t);
+    fn wave_kinematics_clamped(
+        &self,
+        memo: &mut SeaMemo,
+        w: &WaveTrain,
+        x: f64,
+        z: f64,
+        t: f64,
+    ) -> (Kinematics, f64) {
+        let (wf, top) = w.clamped_field(memo, x, z, self.depth, t);
         (self.with_current(&wf, z.min(top)), top)
     }
 
     /// The fluid velocity of [`Sea::kinematics_clamped`] alone.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
-    pub fn velocity_clamped(&self, x: f64, z: f64, t: f64) -> Vector2<f64> {
+    pub fn velocity_clamped(&self, memo: &mut SeaMemo, x: f64, z: f64, t: f64) -> Vector2<f64> {
         match &self.wave {
             None => Vector2::new(self.current.speed_and_shear(z.min(self.depth)).0, 0.0),
             Some(WaveTrain::Irregular(sea)) => {
-                let ((u, w), top) = sea.clamped_velocity(x, z, t);
+                let ((u, w), top) = sea.clamped_velocity(memo, x, z, t);
                 Vector2::new(u + self.current.speed_and_shear(z.min(top)).0, w)
             }
-            Some(_) => self.kinematics_clamped(x, z, t).0.velocity,
+            Some(_) => self.kinematics_clamped(memo, x, z, t).0.velocity,
         }
     }
 

@@ -15,7 +15,7 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use super::fluid::{Kinematics, Sea};
+use super::fluid::{Kinematics, Sea, SeaMemo};
 use super::seabed::Seabed;
 use crate::scenario;
 
@@ -191,10 +191,11 @@ impl LineModel {
     }
 
     /// Adds every force of the line at time `t` into `loads`, from the
-    /// positions and velocities of its points `P0..P(n+1)` (length n + 2).
+    /// positions and velocities of its points `P0..P(n+1)` (length n + 2),
+    /// in `sea` evaluated through `memo`.
     pub fn evaluate(
         &self,
-        sea: &Sea,
+        (sea, memo): (&Sea, &mut SeaMemo),
         seabed: &Seabed,
         t: f64,
         pos: &[Vector2<f64>],
@@ -215,7 +216,7 @@ impl LineModel {
         } else {
             for ((p, fluid), depth) in pos.iter().zip(&mut loads.fluid).zip(&mut loads.submergence)
             {
-                let (kin, top) = sea.kinematics_clamped(p.x, p.y, t);
+                let (kin, top) = sea.kinematics_clamped(memo, p.x, p.y, t);
                 *fluid = kin;
                 *depth = top - p.y;
             }
@@ -233,7 +234,7 @@ impl LineModel {
                 depth: loads.submergence[k],
             };
             let ends = [end(j - 1), end(j)];
-            let seg = self.segment_loads(&shared, sea, t, self.broken == Some(j), &ends);
+            let seg = self.segment_loads(&shared, (sea, memo), t, self.broken == Some(j), &ends);
             loads.slack_segments += seg.slack as usize;
             loads.tension[j - 1] = seg.axial;
             loads.force[j - 1] = force_carry + seg.on_a;
@@ -264,7 +265,7 @@ impl LineModel {
     /// mass blocks and the fluid at them are left in `loads` as they were.
     pub fn evaluate_ends(
         &self,
-        sea: &Sea,
+        (sea, memo): (&Sea, &mut SeaMemo),
         t: f64,
         pos: &[Vector2<f64>],
         vel: &[Vector2<f64>],
@@ -272,21 +273,20 @@ impl LineModel {
     ) {
         let n = self.n;
         self.evaluate_axial(pos, vel, loads);
-        let end = |k: usize| {
-            let (fluid, top) = sea.kinematics_clamped(pos[k].x, pos[k].y, t);
-            SegmentEnd {
-                pos: pos[k],
-                vel: vel[k],
-                fluid,
-                depth: top - pos[k].y,
-            }
-        };
         let shared = SegmentConstants::new(self, sea);
         // The top segment's pull on P0, then the bottom one's on the far end
         // (one call site: segment_loads is inlined).
         for (j, top) in [(1, true), (n + 1, false)] {
-            let ends = [end(j - 1), end(j)];
-            let seg = self.segment_loads(&shared, sea, t, self.broken == Some(j), &ends);
+            let ends = [j - 1, j].map(|k| {
+                let (fluid, top) = sea.kinematics_clamped(memo, pos[k].x, pos[k].y, t);
+                SegmentEnd {
+                    pos: pos[k],
+                    vel: vel[k],
+                    fluid,
+                    depth: top - pos[k].y,
+                }
+            });
+            let seg = self.segment_loads(&shared, (sea, memo), t, self.broken == Some(j), &ends);
             if top {
                 loads.force[0] = seg.on_a;
             } else {
@@ -364,7 +364,7 @@ impl LineModel {
     fn segment_loads(
         &self,
         c: &SegmentConstants,
-        sea: &Sea,
+        (sea, memo): (&Sea, &mut SeaMemo),
         t: f64,
         broken: bool,
         [a, b]: &[SegmentEnd; 2],
@@ -382,7 +382,7 @@ impl LineModel {
         if wet > 0.0 && !broken {
             // Force 5: Morison drag on the segment, half to each end.
             let mid = (a.pos + b.pos) * 0.5;
-            let uf = sea.velocity_clamped(mid.x, mid.y, t);
+            let uf = sea.velocity_clamped(memo, mid.x, mid.y, t);
             let vr = uf - (a.vel + b.vel) * 0.5;
             let vt = tangent * vr.dot(&tangent);
             let vn = vr - vt;

@@ -38,7 +38,6 @@
 //! but one dot product a loop, not several. Calling them from the clone
 //! for AVX2 and FMA is the crate's only `unsafe`.
 
-use std::cell::RefCell;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use multiversion::multiversion;
@@ -57,8 +56,7 @@ const HALF_CELL_PHASE: f64 = 1.0 / 64.0;
 const TABLE_VALUES: usize = 1 << 17;
 
 /// An identity for a set of components, so that a memo filled for one sea
-/// is never read for another. It takes no part in comparisons: two seas of
-/// the same components are equal whatever their keys.
+/// is never read for another (clones of a sea share it).
 #[derive(Clone, Debug)]
 pub struct MemoKey(u64);
 
@@ -67,12 +65,6 @@ impl MemoKey {
     pub fn fresh() -> Self {
         static NEXT: AtomicU64 = AtomicU64::new(1);
         MemoKey(NEXT.fetch_add(1, Ordering::Relaxed))
-    }
-}
-
-impl PartialEq for MemoKey {
-    fn eq(&self, _: &Self) -> bool {
-        true
     }
 }
 
@@ -194,8 +186,11 @@ impl Cells {
     }
 }
 
-/// One thread's memo and the buffers of one point's harmonics.
-pub struct Memo {
+/// An irregular sea's memo of cells and the buffers of one point's
+/// harmonics: the scratch its evaluations fill, owned by whoever evaluates
+/// (the coupled system, the page's picture, a test). It only caches: a
+/// fresh one gives the same values to the bit.
+pub struct SeaMemo {
     key: u64,
     width: f64,
     depth: f64,
@@ -208,7 +203,7 @@ pub struct Memo {
     time_sin: Vec<Block>,
     time_cos: Vec<Block>,
     /// The last point's `x`, and there each component's `sin ψ`, `cos ψ`
-    /// and the sums of [`Memo::surface`].
+    /// and the sums of [`SeaMemo::surface`].
     x: f64,
     sin: Vec<Block>,
     cos: Vec<Block>,
@@ -223,8 +218,29 @@ pub struct Memo {
     hull: Option<HullHarmonics>,
 }
 
-impl Memo {
-    const EMPTY: Memo = Memo {
+impl Default for SeaMemo {
+    fn default() -> Self {
+        SeaMemo::EMPTY
+    }
+}
+
+/// A copy starts empty: a cache needs none of what the original holds.
+impl Clone for SeaMemo {
+    fn clone(&self) -> Self {
+        SeaMemo::default()
+    }
+}
+
+impl std::fmt::Debug for SeaMemo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SeaMemo")
+            .field("components", &self.harmonics.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl SeaMemo {
+    const EMPTY: SeaMemo = SeaMemo {
         key: 0,
         width: 1.0,
         depth: 0.0,
@@ -246,25 +262,19 @@ impl Memo {
         hull: None,
     };
 
-    /// Calls `f` with this thread's memo, made ready for the components
-    /// `key` names (`harmonics` makes them, in a sea of depth `depth`) if it
-    /// was filled for others.
-    pub fn with<R>(
+    /// The memo made ready for the components `key` names (`harmonics`
+    /// makes them, in a sea of depth `depth`), emptied first if it was
+    /// filled for others.
+    pub fn ready(
+        &mut self,
         key: &MemoKey,
         depth: f64,
         harmonics: impl FnOnce() -> Vec<Harmonic>,
-        f: impl FnOnce(&mut Memo) -> R,
-    ) -> R {
-        thread_local! {
-            static MEMO: RefCell<Memo> = const { RefCell::new(Memo::EMPTY) };
+    ) -> &mut SeaMemo {
+        if self.key != key.0 {
+            self.prepare(key.0, depth, harmonics());
         }
-        MEMO.with(|cell| {
-            let memo = &mut *cell.borrow_mut();
-            if memo.key != key.0 {
-                memo.prepare(key.0, depth, harmonics());
-            }
-            f(memo)
-        })
+        self
     }
 
     fn prepare(&mut self, key: u64, depth: f64, mut harmonics: Vec<Harmonic>) {
@@ -486,7 +496,7 @@ fn flat(v: &[Block], n: usize) -> &[f64] {
 }
 
 /// `(sin, cos) ψ` into `out` from `(sin, cos)(σk x₀)` (`at_centre`) and
-/// `(sin, cos)(φ − ω t)` (`time`), and the sums of [`Memo::surface`].
+/// `(sin, cos)(φ − ω t)` (`time`), and the sums of [`SeaMemo::surface`].
 #[multiversion(targets("x86_64+avx+avx2+fma", "x86_64+avx+avx2"))]
 fn rotate(
     at_centre: (&[Block], &[Block]),
@@ -556,7 +566,7 @@ fn shift_profiles(
     }
 }
 
-/// [`Memo::velocity`]'s sums, with the profiles from those at the cell's
+/// [`SeaMemo::velocity`]'s sums, with the profiles from those at the cell's
 /// centre (`at_centre`, cosh and sinh) and the offset `ds`; `buf` is room
 /// for the profiles.
 #[multiversion(targets("x86_64+avx+avx2+fma", "x86_64+avx+avx2"))]
@@ -594,7 +604,7 @@ fn velocity_sums_with(
     [dot(fused, buf.0, cos), dot(fused, buf.1, sin)]
 }
 
-/// [`Memo::field`]'s sums, as [`velocity_sums`].
+/// [`SeaMemo::field`]'s sums, as [`velocity_sums`].
 #[multiversion(targets("x86_64+avx+avx2+fma", "x86_64+avx+avx2"))]
 fn field_sums(
     at_centre: (&[Block], &[Block]),

@@ -17,7 +17,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::fluid::CurrentProfile;
 use super::hull::{Excitation, PressureHarmonic, Profile, WettedHull};
-use super::sea_cells::{Harmonic, Memo, MemoKey};
+use super::sea_cells::{Harmonic, MemoKey, SeaMemo};
 use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
 /// Most components a sea may have (the scenario's limit).
@@ -114,7 +114,7 @@ struct Point {
 }
 
 /// A realised irregular sea.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct IrregularSea {
     pub spectrum: Spectrum,
     pub significant_height: f64,
@@ -126,8 +126,36 @@ pub struct IrregularSea {
     components: Vec<Component>,
     /// The components a current blocks, left out.
     pub blocked: BlockedComponents,
-    /// The components' identity in this thread's memo of their harmonics.
+    /// The components' identity in a [`SeaMemo`] of their harmonics.
     memo: MemoKey,
+}
+
+/// Two seas are equal when their components are, whatever their memos'
+/// keys: the key names a set of components for a memo, no property of the
+/// sea.
+impl PartialEq for IrregularSea {
+    fn eq(&self, other: &Self) -> bool {
+        // Destructured, so that a field added later is not forgotten here.
+        let IrregularSea {
+            spectrum,
+            significant_height,
+            peak_period,
+            depth,
+            direction,
+            ramp_time,
+            components,
+            blocked,
+            memo: _,
+        } = self;
+        *spectrum == other.spectrum
+            && *significant_height == other.significant_height
+            && *peak_period == other.peak_period
+            && *depth == other.depth
+            && *direction == other.direction
+            && *ramp_time == other.ramp_time
+            && *components == other.components
+            && *blocked == other.blocked
+    }
 }
 
 /// The components of a sea that an opposing current blocks.
@@ -233,27 +261,27 @@ impl IrregularSea {
     }
 
     /// Free-surface elevation above mean sea level (m).
-    pub fn elevation(&self, x: f64, t: f64) -> f64 {
-        self.surface(x, t).0
+    pub fn elevation(&self, memo: &mut SeaMemo, x: f64, t: f64) -> f64 {
+        self.surface(memo, x, t).0
     }
 
     /// The elevation η (m) and its rates ∂η/∂t (m/s) and ∂η/∂x.
-    pub fn surface(&self, x: f64, t: f64) -> (f64, f64, f64) {
-        self.at_point(x, t, |_, p| p.surface)
+    pub fn surface(&self, memo: &mut SeaMemo, x: f64, t: f64) -> (f64, f64, f64) {
+        self.at_point(memo, x, t, |_, p| p.surface)
     }
 
     /// The field at `(x, z)` and time `t`, `None` above the surface: the
     /// phases are evaluated once for both.
-    pub fn wet_field(&self, x: f64, z: f64, t: f64) -> Option<WaveField> {
-        self.at_point(x, t, |b, p| {
+    pub fn wet_field(&self, memo: &mut SeaMemo, x: f64, z: f64, t: f64) -> Option<WaveField> {
+        self.at_point(memo, x, t, |b, p| {
             (z <= self.depth + p.surface.0).then(|| self.field_with(z, &p, b))
         })
     }
 
     /// The field at `(x, z)`, or at the surface above `x` where `z` lies above
     /// it, and the surface's height above the seabed.
-    pub fn clamped_field(&self, x: f64, z: f64, t: f64) -> (WaveField, f64) {
-        self.at_point(x, t, |b, p| {
+    pub fn clamped_field(&self, memo: &mut SeaMemo, x: f64, z: f64, t: f64) -> (WaveField, f64) {
+        self.at_point(memo, x, t, |b, p| {
             let top = self.depth + p.surface.0;
             (self.field_with(z.min(top), &p, b), top)
         })
@@ -262,8 +290,14 @@ impl IrregularSea {
     /// The velocity `(u, w)` alone of [`IrregularSea::clamped_field`], and the
     /// surface's height above the seabed: the same sums without the
     /// velocity's derivatives (a line segment's drag needs no more).
-    pub fn clamped_velocity(&self, x: f64, z: f64, t: f64) -> ((f64, f64), f64) {
-        self.at_point(x, t, |b, p| {
+    pub fn clamped_velocity(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        z: f64,
+        t: f64,
+    ) -> ((f64, f64), f64) {
+        self.at_point(memo, x, t, |b, p| {
             let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
             let top = d + eta;
             let s = z.min(top).max(0.0) * self.stretch(eta);
@@ -272,9 +306,15 @@ impl IrregularSea {
         })
     }
 
-    /// Calls `f` with this thread's memo at the point `(x, t)`, and the
+    /// Calls `f` with `memo`, ready at the point `(x, t)`, and the
     /// surface and ramp there.
-    fn at_point<R>(&self, x: f64, t: f64, f: impl FnOnce(&mut Memo, Point) -> R) -> R {
+    fn at_point<R>(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        t: f64,
+        f: impl FnOnce(&mut SeaMemo, Point) -> R,
+    ) -> R {
         let harmonics = || {
             let each = |c: &Component| Harmonic {
                 along: c.along,
@@ -286,18 +326,17 @@ impl IrregularSea {
             };
             self.components.iter().map(each).collect()
         };
-        Memo::with(&self.memo, self.depth, harmonics, |b| {
-            let [eta, eta_t, eta_x] = b.surface(x, t);
-            let (r, rdot) = b.ramp(t, self.ramp_time, ramp);
-            let surface = (r * eta, r * eta_t + rdot * eta, r * eta_x);
-            f(
-                b,
-                Point {
-                    surface,
-                    ramp: (r, rdot),
-                },
-            )
-        })
+        let b = memo.ready(&self.memo, self.depth, harmonics);
+        let [eta, eta_t, eta_x] = b.surface(x, t);
+        let (r, rdot) = b.ramp(t, self.ramp_time, ramp);
+        let surface = (r * eta, r * eta_t + rdot * eta, r * eta_x);
+        f(
+            b,
+            Point {
+                surface,
+                ramp: (r, rdot),
+            },
+        )
     }
 
     /// Wheeler stretching's factor `d/(d + η)` under the elevation `η`: a
@@ -312,7 +351,7 @@ impl IrregularSea {
     /// point `p` where `b` is. Wheeler stretching:
     /// `u(x, z, t) = U(x, s, t)` with `s = z d/(d + η)`, and the chain rule
     /// through `s` for every derivative.
-    fn field_with(&self, z: f64, p: &Point, b: &mut Memo) -> WaveField {
+    fn field_with(&self, z: f64, p: &Point, b: &mut SeaMemo) -> WaveField {
         let d = self.depth;
         let (eta, eta_t, eta_x) = p.surface;
         let z = z.max(0.0);
@@ -344,8 +383,14 @@ impl IrregularSea {
     /// Calls `f` with each component's harmonic of the dynamic pressure at
     /// `x`, time `t`: `p/ρg = a cosh(ks)/cosh(kd) cos ψ`, Wheeler-stretched
     /// with the elevation at `x` (docs/model.md, "Wave loads on the hull").
-    pub fn pressure_harmonics(&self, x: f64, t: f64, mut f: impl FnMut(&PressureHarmonic)) {
-        self.at_point(x, t, |b, p| {
+    pub fn pressure_harmonics(
+        &self,
+        memo: &mut SeaMemo,
+        x: f64,
+        t: f64,
+        mut f: impl FnMut(&PressureHarmonic),
+    ) {
+        self.at_point(memo, x, t, |b, p| {
             let (d, eta, r) = (self.depth, p.surface.0, p.ramp.0);
             let stretch = self.stretch(eta);
             let (sin, cos) = b.phases();
@@ -364,8 +409,15 @@ impl IrregularSea {
     /// The components' dynamic pressure integrated over `hull` with its axis
     /// at `x`, time `t` (`rho_g` = ρ g): the sum of [`super::hull::Excitation::add`]
     /// over [`IrregularSea::pressure_harmonics`], in one pass.
-    pub fn excitation(&self, hull: &WettedHull, rho_g: f64, x: f64, t: f64) -> Excitation {
-        self.at_point(x, t, |b, p| {
+    pub fn excitation(
+        &self,
+        memo: &mut SeaMemo,
+        hull: &WettedHull,
+        rho_g: f64,
+        x: f64,
+        t: f64,
+    ) -> Excitation {
+        self.at_point(memo, x, t, |b, p| {
             let stretch = self.stretch(p.surface.0);
             b.hull_excitation(hull, rho_g * p.ramp.0, stretch)
         })
@@ -421,6 +473,7 @@ impl IrregularSea {
 #[cfg(test)]
 mod tests {
     use super::super::sea_cells::cell_width;
+    use super::super::sea_cells::SeaMemo;
     use super::{Component, IrregularSea, Spectrum, WaveField};
 
     /// The elevation and the Wheeler-stretched field at `(x, z, t)` summed
@@ -498,19 +551,20 @@ mod tests {
     /// 64 in both directions, and of 500 (the limit).
     #[test]
     fn the_memo_of_cells_gives_the_direct_sums() {
+        let memo = &mut SeaMemo::default();
         for sea in seas() {
             let width = cell_width(sea.components.iter().map(|c| c.k).fold(0.0, f64::max));
             for (x, z, t) in points(width) {
                 let (eta, want) = direct(&sea, x, z, t);
-                let got = sea.wet_field(x, z, t).expect("below the surface");
+                let got = sea.wet_field(memo, x, z, t).expect("below the surface");
                 let at = format!("at ({x}, {z}, {t}), {} components", sea.components.len());
                 // The direct phases round at the scale of |σk x| + |ω t|.
                 let phase = |c: &Component| (c.along * x).abs() + (c.omega * t).abs();
                 let tol = 1e-13 + 1e-15 * sea.components.iter().map(phase).fold(0.0, f64::max);
                 assert!(
-                    (sea.elevation(x, t) - eta).abs() <= tol,
+                    (sea.elevation(memo, x, t) - eta).abs() <= tol,
                     "η {at}: {} vs {eta}, tol {tol}",
-                    sea.elevation(x, t)
+                    sea.elevation(memo, x, t)
                 );
                 let pairs = [
                     (got.u, want.u),
@@ -539,15 +593,18 @@ mod tests {
         let seas = seas();
         let width = cell_width(seas[1].components.iter().map(|c| c.k).fold(0.0, f64::max));
         let pts = points(width);
+        let fresh = &mut SeaMemo::default();
         let first: Vec<_> = pts
             .iter()
-            .map(|&(x, z, t)| seas[1].clamped_field(x, z, t))
+            .map(|&(x, z, t)| seas[1].clamped_field(fresh, x, z, t))
             .collect();
+        // Another memo, shared with another sea in between.
+        let memo = &mut SeaMemo::default();
         for (i, &(x, z, t)) in pts.iter().enumerate().rev() {
-            let _ = seas[0].clamped_field(x + 0.1, z, t);
-            let _ = seas[1].clamped_velocity(x + 3.0, z, t + 1.0);
+            let _ = seas[0].clamped_field(memo, x + 0.1, z, t);
+            let _ = seas[1].clamped_velocity(memo, x + 3.0, z, t + 1.0);
             assert_eq!(
-                seas[1].clamped_field(x, z, t),
+                seas[1].clamped_field(memo, x, z, t),
                 first[i],
                 "at ({x}, {z}, {t})"
             );
@@ -569,14 +626,15 @@ mod tests {
             64,
         );
         sea.ramp_time = 20.0;
+        let memo = &mut SeaMemo::default();
         for (x, z, t) in [
             (0.0, 10.0, 3.0),
             (37.5, 49.0, 12.25),
             (-80.0, 53.5, 40.0),
             (5.0, 0.0, 0.5),
         ] {
-            let ((u, w), top) = sea.clamped_velocity(x, z, t);
-            let (field, top_field) = sea.clamped_field(x, z, t);
+            let ((u, w), top) = sea.clamped_velocity(memo, x, z, t);
+            let (field, top_field) = sea.clamped_field(memo, x, z, t);
             assert_eq!(
                 (u, w, top),
                 (field.u, field.w, top_field),

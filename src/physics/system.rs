@@ -11,9 +11,9 @@
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
-use super::body::{BodyLoads, BodyModel};
+use super::body::{BodyLoads, BodyModel, ForceParts};
 use super::coefficients::Coefficients;
-use super::fluid::{CurrentProfile, Sea, WaveTrain};
+use super::fluid::{CurrentProfile, Sea, SeaMemo, WaveTrain};
 use super::layout::Layout;
 use super::line::{LineLoads, LineModel};
 use super::seabed::Seabed;
@@ -151,6 +151,8 @@ pub struct System {
     vel: Vec<Vec<Vector2<f64>>>,
     loads: Vec<LineLoads>,
     body_loads: BodyLoads,
+    /// The irregular sea's memo, filled by every evaluation.
+    memo: SeaMemo,
     /// Number of right-hand-side evaluations so far.
     pub evaluations: u64,
     /// Statics: prescribed motions hold their pose at t = 0, at rest.
@@ -184,6 +186,7 @@ impl System {
             lines,
             layout: Layout::default(),
             body_loads: BodyLoads::default(),
+            memo: SeaMemo::default(),
             evaluations: 0,
             frozen: false,
             nominal,
@@ -302,7 +305,8 @@ impl System {
         for i in 0..self.lines.len() {
             self.place_points(i, t, x, &qb, &ub);
             let loads = &mut self.loads[i];
-            self.lines[i].evaluate_ends(&self.sea, t, &self.pos[i], &self.vel[i], loads);
+            let water = (&self.sea, &mut self.memo);
+            self.lines[i].evaluate_ends(water, t, &self.pos[i], &self.vel[i], loads);
         }
         qb
     }
@@ -330,14 +334,14 @@ impl System {
     /// (`body_state`) already known.
     fn forces_on(&mut self, t: f64, x: &[f64], body: &BodyState, f: &mut [f64]) {
         let (qb, ub) = (&body.0, &body.1);
-        self.body_loads = self.body.loads(&self.sea, t, qb, ub);
+        self.body_loads = self.body.loads(&self.sea, &mut self.memo, t, qb, ub);
         let mut fb = self.body_loads.force;
         for i in 0..self.lines.len() {
             let dp0 = self.place_points(i, t, x, qb, ub);
             let line = &self.lines[i];
             let loads = &mut self.loads[i];
             line.evaluate(
-                &self.sea,
+                (&self.sea, &mut self.memo),
                 &self.seabed,
                 t,
                 &self.pos[i],
@@ -498,6 +502,14 @@ impl System {
     pub fn body_motion(&self, t: f64, x: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         let (pose, velocity, _) = self.body_state(t, x);
         (pose, velocity)
+    }
+
+    /// The body's loads one by one at time `t` in state `x`
+    /// ([`BodyModel::force_parts`]), as the page draws them.
+    pub fn body_force_parts(&mut self, t: f64, x: &[f64]) -> ForceParts {
+        let (pose, velocity, _) = self.body_state(t, x);
+        self.body
+            .force_parts(&self.sea, &mut self.memo, t, &pose, &velocity)
     }
 
     /// Body pose at time `t` for state `x` (the prescribed one, if any).

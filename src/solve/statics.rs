@@ -37,6 +37,7 @@ use super::blocks::BlockMatrix;
 
 use crate::catenary::{LineShape, MooringCatenary};
 use crate::physics::body::BodyModel;
+use crate::physics::fluid::SeaMemo;
 use crate::physics::System;
 
 /// Why no equilibrium was found.
@@ -386,11 +387,13 @@ fn check_grounded_sink(system: &System, pose: &Vector3<f64>) -> Result<(), Stati
 }
 
 /// The generalised force on the buoy at `pose` with every line replaced by
-/// its catenary, and the vertical pull of the lines alone.
+/// its catenary, and the vertical pull of the lines alone (in still water,
+/// which needs no sea memo).
 fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let memo = &mut SeaMemo::default();
     let mut f = system
         .body
-        .loads(&system.sea, 0.0, pose, &Vector3::zeros())
+        .loads(&system.sea, memo, 0.0, pose, &Vector3::zeros())
         .force;
     let mut pull = 0.0;
     for (i, line) in system.lines.iter().enumerate() {

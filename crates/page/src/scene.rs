@@ -6,7 +6,7 @@
 //! No GPU types here: the renderer (wasm only) uploads [`Vertex`] lists as
 //! they are. Coordinates go straight to clip space through a [`View`].
 
-use moorlab::physics::fluid::Sea;
+use moorlab::physics::fluid::{Sea, SeaMemo};
 use moorlab::simulation::Frame;
 
 /// One vertex: clip-space position and straight (non-premultiplied) RGBA colour.
@@ -320,7 +320,7 @@ impl Mesh<'_> {
 }
 
 /// The whole picture for one frame, as a triangle list in clip space.
-pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
+pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<Vertex>) {
     out.clear();
     let mut mesh = Mesh { view, out };
     let (lo, hi) = view.bounds();
@@ -347,10 +347,10 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
         let a = (z / sea.depth).clamp(0.0, 1.0) as f32;
         [0, 1, 2, 3].map(|i| WATER_DEEP[i] + a * (WATER_TOP[i] - WATER_DEEP[i]))
     };
-    let mut prev = (lo[0], sea.surface(lo[0], t));
+    let mut prev = (lo[0], sea.surface(memo, lo[0], t));
     for i in 1..=strips {
         let x = lo[0] + (hi[0] - lo[0]) * i as f64 / strips as f64;
-        let z = sea.surface(x, t);
+        let z = sea.surface(memo, x, t);
         mesh.quad(
             [[prev.0, 0.0], [x, 0.0], [x, z], [prev.0, prev.1]],
             [shade(0.0), shade(0.0), shade(z), shade(prev.1)],
@@ -477,7 +477,7 @@ pub fn build(input: &SceneInput, view: &View, out: &mut Vec<Vertex>) {
     );
     // The waterline: where the horizontal surface at G, world height z_s,
     // crosses each side bx = ±r of the hull: gz + bx sin θ + bz cos θ = z_s.
-    let zw = sea.surface(gx, t) - gz;
+    let zw = sea.surface(memo, gx, t) - gz;
     if c > 0.2 {
         let (left, right) = ((zw + r * s) / c, (zw - r * s) / c);
         if left > base && left < lid && right > base && right < lid {

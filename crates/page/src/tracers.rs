@@ -5,7 +5,7 @@
 
 use nalgebra::Vector2;
 
-use moorlab::physics::fluid::Sea;
+use moorlab::physics::fluid::{Sea, SeaMemo};
 
 /// The longest step of the particles' integration (s).
 pub const MAX_STEP: f64 = 0.05;
@@ -42,7 +42,7 @@ impl Tracers {
     /// Carries the particles on to time `t` (midpoint steps of at most
     /// [`MAX_STEP`]); a particle that leaves the span comes back at its
     /// other end. A jump back in time (a new run) leaves them where they are.
-    pub fn advance(&mut self, sea: &Sea, t: f64) {
+    pub fn advance(&mut self, sea: &Sea, memo: &mut SeaMemo, t: f64) {
         if t <= self.t {
             self.t = t;
             return;
@@ -53,13 +53,15 @@ impl Tracers {
         for k in 0..steps {
             let t0 = self.t + k as f64 * h;
             for p in &mut self.points {
-                let v =
-                    |q: Vector2<f64>, t| sea.velocity_clamped(q.x, q.y.min(sea.surface(q.x, t)), t);
+                let mut v = |q: Vector2<f64>, t| {
+                    let z = q.y.min(sea.surface(memo, q.x, t));
+                    sea.velocity_clamped(memo, q.x, z, t)
+                };
                 let q = Vector2::new(p[0], p[1]);
                 let mid = q + v(q, t0) * (h / 2.0);
                 let next = q + v(mid, t0 + h / 2.0) * h;
                 p[0] = self.x_min + (next.x - self.x_min).rem_euclid(span);
-                p[1] = next.y.clamp(0.0, sea.surface(p[0], t0 + h));
+                p[1] = next.y.clamp(0.0, sea.surface(memo, p[0], t0 + h));
             }
         }
         self.t = t;
@@ -79,12 +81,13 @@ mod tests {
         s.current.speed = 0.0;
         let sea = sea_of(&s);
         let mut tr = Tracers::seed(&sea, -50.0, 50.0, 4, 2, 0.0);
+        let mut memo = SeaMemo::default();
         let start = tr.points.clone();
-        tr.advance(&sea, 10.0);
+        tr.advance(&sea, &mut memo, 10.0);
         assert_eq!(tr.points, start);
         s.current.speed = 1.0;
         let sea = sea_of(&s);
-        tr.advance(&sea, 20.0);
+        tr.advance(&sea, &mut memo, 20.0);
         // 10 s at 1 m/s: 10 m along, wrapped within the 100 m span.
         let moved = tr.points[0][0] - start[0][0];
         assert!((moved - 10.0).abs() < 1e-9, "{moved}");
@@ -104,11 +107,12 @@ mod tests {
         let sea = sea_of(&s);
         let z0 = 40.0;
         let mut tr = Tracers::seed(&sea, -200.0, 200.0, 1, 1, 0.0);
+        let mut memo = SeaMemo::default();
         tr.points[0] = [0.0, z0];
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         let period = 7.0;
         for k in 1..=700 {
-            tr.advance(&sea, k as f64 * period / 350.0);
+            tr.advance(&sea, &mut memo, k as f64 * period / 350.0);
             lo = lo.min(tr.points[0][0]);
             hi = hi.max(tr.points[0][0]);
         }

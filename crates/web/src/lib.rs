@@ -18,6 +18,7 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use moorlab::physics::fluid::SeaMemo;
 use moorlab::scenario::check::Checked;
 use moorlab::scenario::{self, share, Scenario};
 use moorlab::simulation::{Frame, Simulation, Status};
@@ -536,6 +537,8 @@ pub struct Scene {
     view: Option<View>,
     vertices: Vec<scene::Vertex>,
     pixel_ratio: f64,
+    /// The irregular sea's memo for the picture's surface and particles.
+    memo: SeaMemo,
 }
 
 #[wasm_bindgen]
@@ -548,6 +551,7 @@ impl Scene {
             view: None,
             vertices: Vec::new(),
             pixel_ratio: 1.0,
+            memo: SeaMemo::default(),
         })
     }
 
@@ -638,7 +642,7 @@ impl Scene {
 
     /// The water particles of `lab` ([`moorlab_page::tracers`]) carried on to its
     /// time, in device pixels, flattened `[px0, py0, px1, py1, …]`.
-    pub fn water(&self, lab: &mut Lab) -> Vec<f64> {
+    pub fn water(&mut self, lab: &mut Lab) -> Vec<f64> {
         let Some(view) = self.view else {
             return Vec::new();
         };
@@ -653,7 +657,7 @@ impl Scene {
         let Some(tracers) = lab.tracers.as_mut() else {
             return Vec::new();
         };
-        tracers.advance(sea, t);
+        tracers.advance(sea, &mut self.memo, t);
         tracers
             .points
             .iter()
@@ -706,7 +710,7 @@ impl Scene {
             pixel_ratio: self.pixel_ratio,
             ghost: ghost.as_ref(),
         };
-        scene::build(&input, &view, &mut self.vertices);
+        scene::build(&input, &mut self.memo, &view, &mut self.vertices);
         self.renderer.draw(&self.vertices)
     }
 }
