@@ -88,29 +88,35 @@ fn type_name(i: usize) -> String {
 /// are where the attachments lie with the buoy at `pose` (x, z, θ), e.g.
 /// its static equilibrium.
 pub fn export(s: &Scenario, pose: [f64; 3]) -> String {
-    let depth = s.environment.depth;
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "--------------------- MoorDyn Input File ------------------------------------"
-    );
+    out.push_str("--------------------- MoorDyn Input File ------------------------------------\n");
     let _ = writeln!(
         out,
         "Exported by Moorlab from scenario {:?} (2D: every point in the plane y = 0)",
         s.name
     );
-    let _ = writeln!(
-        out,
-        "----------------------- LINE TYPES ------------------------------------------"
+    write_line_types(&mut out, s);
+    write_points(&mut out, s, pose);
+    write_lines(&mut out, s);
+    write_options(&mut out, s);
+    out.push_str("----------------------- OUTPUTS -----------------------------------------\n");
+    for i in 0..s.lines.len() {
+        let _ = writeln!(out, "FairTen{}", i + 1);
+    }
+    out.push_str("END\n");
+    out.push_str(
+        "------------------------- need this line -------------------------------------\n",
     );
-    let _ = writeln!(
-        out,
-        "TypeName   Diam    Mass/m     EA        BA/-zeta   EI    Cd    Ca    CdAx   CaAx"
-    );
-    let _ = writeln!(
-        out,
-        "(name)     (m)     (kg/m)     (N)       (N-s/-)    (-)   (-)   (-)   (-)    (-)"
-    );
+    out
+}
+
+/// One line type per line, named by [`type_name`].
+fn write_line_types(out: &mut String, s: &Scenario) {
+    out.push_str(concat!(
+        "----------------------- LINE TYPES ------------------------------------------\n",
+        "TypeName   Diam    Mass/m     EA        BA/-zeta   EI    Cd    Ca    CdAx   CaAx\n",
+        "(name)     (m)     (kg/m)     (N)       (N-s/-)    (-)   (-)   (-)   (-)    (-)\n",
+    ));
     for (i, l) in s.lines.iter().enumerate() {
         let seg = l.length / (l.masses as f64 + 1.0);
         let ba = match l.damping.kind {
@@ -131,12 +137,17 @@ pub fn export(s: &Scenario, pose: [f64; 3]) -> String {
             l.cat
         );
     }
-    let _ = writeln!(
-        out,
-        "---------------------- POINTS --------------------------------"
-    );
-    let _ = writeln!(out, "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca");
-    let _ = writeln!(out, "(#)   (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)");
+}
+
+/// Each line's anchor (a fixed point) and fairlead (a coupled point, where
+/// the attachment lies with the buoy at `pose`), z from the mean sea level.
+fn write_points(out: &mut String, s: &Scenario, pose: [f64; 3]) {
+    out.push_str(concat!(
+        "---------------------- POINTS --------------------------------\n",
+        "ID  Attachment  X  Y  Z  Mass  Volume  CdA  Ca\n",
+        "(#)   (-)  (m)  (m)  (m)  (kg)  (m^3)  (m^2)  (-)\n",
+    ));
+    let depth = s.environment.depth;
     let (sn, cs) = pose[2].sin_cos();
     for (i, l) in s.lines.iter().enumerate() {
         let (ax, az) = (l.attachment[0], l.attachment[1]);
@@ -156,20 +167,17 @@ pub fn export(s: &Scenario, pose: [f64; 3]) -> String {
             pz - depth
         );
     }
-    let _ = writeln!(
-        out,
-        "---------------------- LINES --------------------------------------"
-    );
-    let _ = writeln!(
-        out,
-        "ID   LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs"
-    );
-    let _ = writeln!(
-        out,
-        "(#)   (name)    (#)      (#)       (m)       (-)     (-)"
-    );
+}
+
+/// Each line from its anchor (end A) to its fairlead (end B), as MoorDyn's
+/// FairTen expects.
+fn write_lines(out: &mut String, s: &Scenario) {
+    out.push_str(concat!(
+        "---------------------- LINES --------------------------------------\n",
+        "ID   LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs\n",
+        "(#)   (name)    (#)      (#)       (m)       (-)     (-)\n",
+    ));
     for (i, l) in s.lines.iter().enumerate() {
-        // End A the anchor, end B the fairlead, as MoorDyn's FairTen expects.
         let _ = writeln!(
             out,
             "{}  {}  {}  {}  {}  {}  -",
@@ -181,44 +189,34 @@ pub fn export(s: &Scenario, pose: [f64; 3]) -> String {
             l.masses + 1
         );
     }
+}
+
+/// The sea and the seabed (per area: Moorlab's are per lumped mass, of the
+/// first line's segment area), and MoorDyn's own time step and start.
+fn write_options(out: &mut String, s: &Scenario) {
+    let env = &s.environment;
     let first = &s.lines[0];
     let area_per_node = first.diameter * first.length / (first.masses as f64 + 1.0);
-    let _ = writeln!(
-        out,
-        "---------------------- OPTIONS -----------------------------------------"
-    );
-    let _ = writeln!(out, "0.0005  dtM      - time step (s)");
+    out.push_str("---------------------- OPTIONS -----------------------------------------\n");
+    out.push_str("0.0005  dtM      - time step (s)\n");
     let _ = writeln!(
         out,
         "{}  rho      - water density (kg/m^3)",
-        s.environment.water_density
+        env.water_density
     );
-    let _ = writeln!(out, "{}  g        - gravity (m/s^2)", s.environment.gravity);
-    let _ = writeln!(out, "{depth}  WtrDpth  - water depth (m)");
+    let _ = writeln!(out, "{}  g        - gravity (m/s^2)", env.gravity);
+    let _ = writeln!(out, "{}  WtrDpth  - water depth (m)", env.depth);
     let _ = writeln!(
         out,
         "{}  kbot     - seabed stiffness (Pa/m)",
-        s.environment.seabed.stiffness / area_per_node
+        env.seabed.stiffness / area_per_node
     );
     let _ = writeln!(
         out,
         "{}  cbot     - seabed damping (Pa-s/m)",
-        s.environment.seabed.damping / area_per_node
+        env.seabed.damping / area_per_node
     );
-    let _ = writeln!(out, "60  TmaxIC   - initial-condition relaxation time (s)");
-    let _ = writeln!(
-        out,
-        "----------------------- OUTPUTS -----------------------------------------"
-    );
-    for i in 0..s.lines.len() {
-        let _ = writeln!(out, "FairTen{}", i + 1);
-    }
-    let _ = writeln!(out, "END");
-    let _ = writeln!(
-        out,
-        "------------------------- need this line -------------------------------------"
-    );
-    out
+    out.push_str("60  TmaxIC   - initial-condition relaxation time (s)\n");
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -322,6 +320,368 @@ pub fn import_base(file: &str) -> Scenario {
     s
 }
 
+/// Options that have a Moorlab equivalent, by MoorDyn's spellings.
+const DEPTH: &[&str] = &["wtrdpth", "depth", "waterdepth"];
+const DENSITY: &[&str] = &["rho", "wtrdnsty"];
+const GRAVITY: &[&str] = &["g", "gravity"];
+const SEABED: &[&str] = &["kbot", "cbot", "frictioncoefficient"];
+
+/// A row of the LINES section.
+struct LineRow {
+    /// The file's line that holds it.
+    row: usize,
+    line_type: String,
+    attach_a: usize,
+    attach_b: usize,
+    length: f64,
+    segments: usize,
+}
+
+/// What a MoorDyn file's sections hold, read row by row.
+#[derive(Default)]
+struct FileContents {
+    types: HashMap<String, LineType>,
+    points: HashMap<usize, Point>,
+    lines: Vec<LineRow>,
+    /// Each line ID and the file's line that defines it.
+    line_ids: HashMap<usize, usize>,
+    /// Each option (lower case) with its value and the file's line.
+    options: HashMap<String, (usize, f64)>,
+    warnings: Vec<String>,
+}
+
+/// The section a `---` row opens: every spelling MoorDyn reads (POINTS,
+/// POINT PROPERTIES, CONNECTION PROPERTIES, NODE PROPERTIES; LINE TYPES,
+/// LINE DICTIONARY; LINES, LINE PROPERTIES), or an error for the sections
+/// out of Moorlab's scope.
+fn section_of(row: &str, n: usize) -> Result<Section, MoorDynError> {
+    let upper = row.to_ascii_uppercase();
+    let named = |w: &[&str]| w.iter().any(|w| upper.contains(w));
+    Ok(if named(&["LINE TYPES", "LINE DICTIONARY"]) {
+        Section::Types
+    } else if named(&["POINT", "CONNECTION", "NODE"]) {
+        Section::Points
+    } else if named(&["LINES", "LINE PROPERTIES"]) {
+        Section::Lines
+    } else if named(&["OPTIONS", "SOLVER"]) {
+        Section::Options
+    } else if named(&["OUTPUT"]) {
+        Section::Outputs
+    } else if named(&["ROD", "BODIES", "BODY", "FAILURE", "EXTERNAL"]) {
+        return Err(at(n, format!("section {:?} is out of Moorlab's scope (one buoy, lines between fixed anchors and the buoy)", row.trim_matches('-').trim())));
+    } else {
+        Section::None
+    })
+}
+
+impl FileContents {
+    /// Reads every section of `text`.
+    fn read(text: &str) -> Result<FileContents, MoorDynError> {
+        let mut file = FileContents::default();
+        let mut section = Section::None;
+        // A section's header rows (the column names, the units under them)
+        // are those before its first data row that hold no number.
+        let mut data_seen = false;
+        for (k, raw) in text.lines().enumerate() {
+            let n = k + 1;
+            let row = raw.trim();
+            if row.is_empty() {
+                continue;
+            }
+            if row.starts_with("---") {
+                section = section_of(row, n)?;
+                data_seen = false;
+                continue;
+            }
+            let words: Vec<&str> = row.split_whitespace().collect();
+            let tabular = matches!(section, Section::Types | Section::Points | Section::Lines);
+            if tabular && words.iter().all(|w| w.parse::<f64>().is_err()) {
+                if data_seen {
+                    return Err(at(n, format!("{row:?} holds no number: a row of column names among the section's data rows")));
+                }
+                continue;
+            }
+            data_seen |= tabular;
+            match section {
+                Section::Types => file.type_row(n, &words)?,
+                Section::Points => file.point_row(n, &words)?,
+                Section::Lines => file.line_row(n, &words)?,
+                Section::Options => file.option_row(n, &words),
+                Section::Outputs | Section::None => {}
+            }
+        }
+        Ok(file)
+    }
+
+    /// A LINE TYPES row: TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx.
+    fn type_row(&mut self, n: usize, words: &[&str]) -> Result<(), MoorDynError> {
+        if words.len() < 10 {
+            return Err(at(n, format!("a line type needs 10 columns (TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx), found {}", words.len())));
+        }
+        let number = |i: usize, what: &str| column(words, n, i, what, Column::Number);
+        let t = LineType {
+            row: n,
+            d: number(1, "Diam")?,
+            mass: number(2, "Mass/m")?,
+            ea: number(3, "EA")?,
+            ba: number(4, "BA/-zeta")?,
+            cd: number(6, "Cd")?,
+            ca: number(7, "Ca")?,
+            cd_ax: number(8, "CdAx")?,
+            ca_ax: number(9, "CaAx")?,
+        };
+        if number(5, "EI")? != 0.0 {
+            self.warnings.push(format!(
+                "line {n}: bending stiffness EI is not modelled (Moorlab's lines have none); ignored"
+            ));
+        }
+        if let Some(first) = self.types.get(words[0]) {
+            return Err(at(
+                n,
+                format!(
+                    "line type {:?} is defined again (first at line {})",
+                    words[0], first.row
+                ),
+            ));
+        }
+        self.types.insert(words[0].to_string(), t);
+        Ok(())
+    }
+
+    /// A POINTS row: ID Attachment X Y Z [Mass …].
+    fn point_row(&mut self, n: usize, words: &[&str]) -> Result<(), MoorDynError> {
+        if words.len() < 5 {
+            return Err(at(
+                n,
+                format!(
+                    "a point needs at least ID Attachment X Y Z, found {} columns",
+                    words.len()
+                ),
+            ));
+        }
+        let number = |i: usize, what: &str| column(words, n, i, what, Column::Number);
+        let id = column(words, n, 0, "point ID", Column::Whole)? as usize;
+        let kind = match words[1].to_ascii_lowercase().as_str() {
+            "fixed" | "fix" | "anchor" => PointKind::Anchor,
+            "coupled" | "cpld" => PointKind::Coupled,
+            "vessel" | "vesfix" | "fairlead" | "ves" => PointKind::Vessel,
+            other => return Err(at(n, format!("point {id} is {other:?}: Moorlab has only fixed points (anchors) and points coupled to its buoy"))),
+        };
+        let (x, y, z) = (number(2, "X")?, number(3, "Y")?, number(4, "Z")?);
+        if y.abs() > 1e-9 {
+            return Err(at(n, format!("point {id} has Y = {y} m: Moorlab is two-dimensional, every point must lie in the plane y = 0")));
+        }
+        if words.len() >= 6 && number(5, "Mass")? != 0.0 {
+            self.warnings.push(format!(
+                "line {n}: point {id}'s own mass is not modelled; ignored"
+            ));
+        }
+        if let Some(first) = self.points.get(&id) {
+            return Err(at(
+                n,
+                format!("point {id} is defined again (first at line {})", first.row),
+            ));
+        }
+        self.points.insert(id, Point { kind, x, z, row: n });
+        Ok(())
+    }
+
+    /// A LINES row: ID LineType AttachA AttachB UnstrLen NumSegs.
+    fn line_row(&mut self, n: usize, words: &[&str]) -> Result<(), MoorDynError> {
+        if words.len() < 6 {
+            return Err(at(
+                n,
+                format!(
+                    "a line needs ID LineType AttachA AttachB UnstrLen NumSegs, found {} columns",
+                    words.len()
+                ),
+            ));
+        }
+        let index =
+            |i: usize, what: &str| column(words, n, i, what, Column::Whole).map(|v| v as usize);
+        let id = index(0, "line ID")?;
+        if let Some(first) = self.line_ids.insert(id, n) {
+            return Err(at(
+                n,
+                format!("line {id} is defined again (first at line {first})"),
+            ));
+        }
+        let line_type = words[1].to_string();
+        if !self.types.contains_key(&line_type) {
+            return Err(at(n, format!("line {id} has type {line_type:?}, which the LINE TYPES section does not define")));
+        }
+        self.lines.push(LineRow {
+            row: n,
+            line_type,
+            attach_a: index(2, "AttachA")?,
+            attach_b: index(3, "AttachB")?,
+            length: column(words, n, 4, "UnstrLen", Column::Number)?,
+            segments: index(5, "NumSegs")?,
+        });
+        Ok(())
+    }
+
+    /// An OPTIONS row: value name.
+    fn option_row(&mut self, n: usize, words: &[&str]) {
+        let name = words
+            .get(1)
+            .map(|w| w.to_ascii_lowercase())
+            .unwrap_or_default();
+        match words[0].parse::<f64>() {
+            Ok(v) if v.is_finite() => {
+                self.options.insert(name, (n, v));
+            }
+            _ => self.warnings.push(format!(
+                "line {n}: option {:?} = {:?} not read",
+                name, words[0]
+            )),
+        }
+    }
+
+    /// The value of the first of `names` the file sets.
+    fn option(&self, names: &[&str]) -> Option<f64> {
+        names.iter().find_map(|k| self.options.get(*k).map(|o| o.1))
+    }
+
+    /// Warnings for the options Moorlab has no use for, in the file's order.
+    fn unused_options(&self) -> Vec<String> {
+        let mut unused: Vec<(&String, &usize)> = self
+            .options
+            .iter()
+            .map(|(name, (n, _))| (name, n))
+            .collect();
+        unused.sort_by_key(|(_, n)| **n);
+        let known = [DEPTH, DENSITY, GRAVITY, SEABED].concat();
+        unused
+            .into_iter()
+            .filter(|(name, _)| !known.contains(&name.as_str()))
+            .map(|(name, n)| format!("line {n}: option {name:?} has no Moorlab equivalent (Moorlab chooses its own steps and start); ignored"))
+            .collect()
+    }
+}
+
+/// The imported lines, where each came from, and the file's line of its
+/// first Vessel point, if any.
+struct ImportedLines {
+    lines: Vec<Line>,
+    rows: Vec<LineRows>,
+    vessel: Option<usize>,
+}
+
+/// A line type's properties as a Moorlab line of `segments` segments of
+/// `length` in all, between `anchor` and `attachment`.
+fn line_of(
+    t: &LineType,
+    length: f64,
+    segments: usize,
+    anchor: [f64; 2],
+    attachment: [f64; 2],
+) -> Line {
+    let seg = length / segments as f64;
+    let area = std::f64::consts::PI * t.d * t.d / 4.0;
+    let damping = if t.ba < 0.0 {
+        StructuralDamping {
+            kind: DampingKind::Ratio,
+            value: -t.ba,
+        }
+    } else {
+        StructuralDamping {
+            kind: DampingKind::Coefficient,
+            value: t.ba / seg,
+        }
+    };
+    Line {
+        attachment,
+        anchor,
+        length,
+        diameter: t.d,
+        mass_per_length: t.mass,
+        modulus: if area > 0.0 { t.ea / area } else { 0.0 },
+        masses: segments - 1,
+        damping,
+        cdn: t.cd,
+        cdt: t.cd_ax,
+        can: t.ca,
+        cat: t.ca_ax,
+        ..Line::default()
+    }
+}
+
+impl FileContents {
+    /// Every LINES row as a Moorlab line from its anchor to the buoy, in a
+    /// sea of `depth`; attachments relative to G, which is at `base_pose`
+    /// when the coupled points are where the file puts them, the
+    /// still-water line `waterline_above_g` above it.
+    fn imported_lines(
+        &self,
+        depth: f64,
+        base_pose: [f64; 2],
+        waterline_above_g: f64,
+    ) -> Result<ImportedLines, MoorDynError> {
+        let (mut vessel, mut coupled) = (None, None);
+        let mut out = ImportedLines {
+            lines: Vec::new(),
+            rows: Vec::new(),
+            vessel: None,
+        };
+        for l in &self.lines {
+            let n = l.row;
+            let point = |id: usize| {
+                self.points
+                    .get(&id)
+                    .copied()
+                    .ok_or_else(|| at(n, format!("point {id} is not in the POINTS section")))
+            };
+            let (pa, pb) = (point(l.attach_a)?, point(l.attach_b)?);
+            let (anchor, fairlead) =
+                match (pa.kind == PointKind::Anchor, pb.kind == PointKind::Anchor) {
+                    (true, false) => (pa, pb),
+                    (false, true) => (pb, pa),
+                    _ => return Err(at(
+                        n,
+                        "a line must join one fixed point (its anchor) to one coupled point (on the buoy)",
+                    )),
+                };
+            let attachment = match fairlead.kind {
+                PointKind::Vessel => {
+                    vessel.get_or_insert(fairlead.row);
+                    [fairlead.x, fairlead.z + waterline_above_g]
+                }
+                _ => {
+                    coupled.get_or_insert(fairlead.row);
+                    [fairlead.x - base_pose[0], fairlead.z + waterline_above_g]
+                }
+            };
+            if let (Some(v), Some(c)) = (vessel, coupled) {
+                return Err(at(v.max(c), "the file mixes Vessel points (relative to the vessel) and Coupled points (global): use one kind for all fairleads"));
+            }
+            if l.segments < 2 {
+                return Err(at(
+                    n,
+                    format!(
+                        "NumSegs = {}: Moorlab needs at least 2 segments (1 lumped mass)",
+                        l.segments
+                    ),
+                ));
+            }
+            let t = &self.types[&l.line_type];
+            out.rows.push(LineRows {
+                line: n,
+                kind: t.row,
+                anchor: anchor.row,
+                fairlead: fairlead.row,
+            });
+            let anchor = [anchor.x, anchor.z + depth];
+            out.lines.push(Line {
+                name: format!("line {}", out.lines.len() + 1),
+                ..line_of(t, l.length, l.segments, anchor, attachment)
+            });
+        }
+        out.vessel = vessel;
+        Ok(out)
+    }
+}
+
 /// Reads a MoorDyn v2 file onto `base` (buoy, sea, solver from `base`; the
 /// lines, depth, density, gravity and seabed from the file). `base_pose` is
 /// where the buoy's G is (x, z) when the coupled points are where the file
@@ -338,313 +698,67 @@ pub fn import(
             MAX_FILE_BYTES / 1024
         )));
     }
-    let mut section = Section::None;
-    let mut types: HashMap<String, LineType> = HashMap::new();
-    let mut points: HashMap<usize, Point> = HashMap::new();
-    let mut lines: Vec<(usize, String, usize, usize, f64, usize)> = Vec::new();
-    let mut options: HashMap<String, (usize, f64)> = HashMap::new();
-    let mut warnings = Vec::new();
-    // A section's header rows (the column names, the units under them) are
-    // those before its first data row that hold no number.
-    let mut data_seen = false;
-    let mut line_ids: HashMap<usize, usize> = HashMap::new();
-    for (k, raw) in text.lines().enumerate() {
-        let n = k + 1;
-        let row = raw.trim();
-        if row.is_empty() {
-            continue;
-        }
-        if row.starts_with("---") {
-            let upper = row.to_ascii_uppercase();
-            let named = |w: &[&str]| w.iter().any(|w| upper.contains(w));
-            // Every spelling MoorDyn reads: POINTS, POINT PROPERTIES,
-            // CONNECTION PROPERTIES, NODE PROPERTIES; LINE TYPES, LINE
-            // DICTIONARY; LINES, LINE PROPERTIES.
-            section = if named(&["LINE TYPES", "LINE DICTIONARY"]) {
-                Section::Types
-            } else if named(&["POINT", "CONNECTION", "NODE"]) {
-                Section::Points
-            } else if named(&["LINES", "LINE PROPERTIES"]) {
-                Section::Lines
-            } else if named(&["OPTIONS", "SOLVER"]) {
-                Section::Options
-            } else if named(&["OUTPUT"]) {
-                Section::Outputs
-            } else if named(&["ROD", "BODIES", "BODY", "FAILURE", "EXTERNAL"]) {
-                return Err(at(n, format!("section {:?} is out of Moorlab's scope (one buoy, lines between fixed anchors and the buoy)", row.trim_matches('-').trim())));
-            } else {
-                Section::None
-            };
-            data_seen = false;
-            continue;
-        }
-        let words: Vec<&str> = row.split_whitespace().collect();
-        let tabular = matches!(section, Section::Types | Section::Points | Section::Lines);
-        if tabular && words.iter().all(|w| w.parse::<f64>().is_err()) {
-            if data_seen {
-                return Err(at(n, format!("{row:?} holds no number: a row of column names among the section's data rows")));
-            }
-            continue;
-        }
-        data_seen |= tabular;
-        let number = |i: usize, what: &str| column(&words, n, i, what, Column::Number);
-        let index =
-            |i: usize, what: &str| column(&words, n, i, what, Column::Whole).map(|v| v as usize);
-        match section {
-            Section::Types => {
-                if words.len() < 10 {
-                    return Err(at(n, format!("a line type needs 10 columns (TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx), found {}", words.len())));
-                }
-                let t = LineType {
-                    row: n,
-                    d: number(1, "Diam")?,
-                    mass: number(2, "Mass/m")?,
-                    ea: number(3, "EA")?,
-                    ba: number(4, "BA/-zeta")?,
-                    cd: number(6, "Cd")?,
-                    ca: number(7, "Ca")?,
-                    cd_ax: number(8, "CdAx")?,
-                    ca_ax: number(9, "CaAx")?,
-                };
-                if number(5, "EI")? != 0.0 {
-                    warnings.push(format!("line {n}: bending stiffness EI is not modelled (Moorlab's lines have none); ignored"));
-                }
-                if let Some(first) = types.get(words[0]) {
-                    return Err(at(
-                        n,
-                        format!(
-                            "line type {:?} is defined again (first at line {})",
-                            words[0], first.row
-                        ),
-                    ));
-                }
-                types.insert(words[0].to_string(), t);
-            }
-            Section::Points => {
-                if words.len() < 5 {
-                    return Err(at(
-                        n,
-                        format!(
-                            "a point needs at least ID Attachment X Y Z, found {} columns",
-                            words.len()
-                        ),
-                    ));
-                }
-                let id = index(0, "point ID")?;
-                let kind = match words[1].to_ascii_lowercase().as_str() {
-                    "fixed" | "fix" | "anchor" => PointKind::Anchor,
-                    "coupled" | "cpld" => PointKind::Coupled,
-                    "vessel" | "vesfix" | "fairlead" | "ves" => PointKind::Vessel,
-                    other => return Err(at(n, format!("point {id} is {other:?}: Moorlab has only fixed points (anchors) and points coupled to its buoy"))),
-                };
-                let (x, y, z) = (number(2, "X")?, number(3, "Y")?, number(4, "Z")?);
-                if y.abs() > 1e-9 {
-                    return Err(at(n, format!("point {id} has Y = {y} m: Moorlab is two-dimensional, every point must lie in the plane y = 0")));
-                }
-                if words.len() >= 6 && number(5, "Mass")? != 0.0 {
-                    warnings.push(format!(
-                        "line {n}: point {id}'s own mass is not modelled; ignored"
-                    ));
-                }
-                if let Some(first) = points.get(&id) {
-                    return Err(at(
-                        n,
-                        format!("point {id} is defined again (first at line {})", first.row),
-                    ));
-                }
-                points.insert(id, Point { kind, x, z, row: n });
-            }
-            Section::Lines => {
-                if words.len() < 6 {
-                    return Err(at(n, format!("a line needs ID LineType AttachA AttachB UnstrLen NumSegs, found {} columns", words.len())));
-                }
-                let id = index(0, "line ID")?;
-                if let Some(first) = line_ids.insert(id, n) {
-                    return Err(at(
-                        n,
-                        format!("line {id} is defined again (first at line {first})"),
-                    ));
-                }
-                let ty = words[1].to_string();
-                if !types.contains_key(&ty) {
-                    return Err(at(n, format!("line {id} has type {ty:?}, which the LINE TYPES section does not define")));
-                }
-                let (a, b) = (index(2, "AttachA")?, index(3, "AttachB")?);
-                lines.push((n, ty, a, b, number(4, "UnstrLen")?, index(5, "NumSegs")?));
-            }
-            Section::Options => {
-                let value = words[0].parse::<f64>();
-                let name = words
-                    .get(1)
-                    .map(|w| w.to_ascii_lowercase())
-                    .unwrap_or_default();
-                match value {
-                    Ok(v) if v.is_finite() => {
-                        options.insert(name, (n, v));
-                    }
-                    _ => warnings.push(format!(
-                        "line {n}: option {:?} = {:?} not read",
-                        name, words[0]
-                    )),
-                }
-            }
-            Section::Outputs | Section::None => {}
-        }
-    }
-    if lines.is_empty() {
+    let file = FileContents::read(text)?;
+    if file.lines.is_empty() {
         return Err(MoorDynError::File(
             "the file has no LINES section with a line in it".into(),
         ));
     }
-    let option = |names: &[&str]| names.iter().find_map(|k| options.get(*k).copied());
     let mut s = base.clone();
-    if let Some((_, depth)) = option(&["wtrdpth", "depth", "waterdepth"]) {
-        s.environment.depth = depth;
-    }
-    if let Some((_, rho)) = option(&["rho", "wtrdnsty"]) {
-        s.environment.water_density = rho;
-    }
-    if let Some((_, g)) = option(&["g", "gravity"]) {
-        s.environment.gravity = g;
-    }
-    let mut unused: Vec<(&String, &usize)> =
-        options.iter().map(|(name, (n, _))| (name, n)).collect();
-    unused.sort_by_key(|(_, n)| **n);
-    for (name, n) in unused {
-        if ![
-            "wtrdpth",
-            "depth",
-            "waterdepth",
-            "rho",
-            "wtrdnsty",
-            "g",
-            "gravity",
-            "kbot",
-            "cbot",
-            "frictioncoefficient",
-        ]
-        .contains(&name.as_str())
-        {
-            warnings.push(format!("line {n}: option {name:?} has no Moorlab equivalent (Moorlab chooses its own steps and start); ignored"));
-        }
-    }
+    let env = &mut s.environment;
+    env.depth = file.option(DEPTH).unwrap_or(env.depth);
+    env.water_density = file.option(DENSITY).unwrap_or(env.water_density);
+    env.gravity = file.option(GRAVITY).unwrap_or(env.gravity);
+    let mut warnings = file.warnings.clone();
+    warnings.extend(file.unused_options());
     // Attachments are relative to G. The buoy floats as in `base`, so its
     // still-water line lies `base depth − base G height` above G whatever
     // the file's depth.
     let waterline_above_g = base.environment.depth - base_pose[1];
-    let depth = s.environment.depth;
-    let mut vessel: Option<usize> = None;
-    let mut coupled: Option<usize> = None;
-    let mut out = Vec::new();
-    // Where each line's fields came from, for validation messages.
-    let mut rows = Vec::new();
-    for (n, ty, a, b, length, segs) in lines {
-        let t = &types[&ty];
-        let point = |id: usize| {
-            points
-                .get(&id)
-                .copied()
-                .ok_or_else(|| at(n, format!("point {id} is not in the POINTS section")))
-        };
-        let (pa, pb) = (point(a)?, point(b)?);
-        let (anchor, fairlead) = match (pa.kind == PointKind::Anchor, pb.kind == PointKind::Anchor)
-        {
-            (true, false) => (pa, pb),
-            (false, true) => (pb, pa),
-            _ => return Err(at(
-                n,
-                "a line must join one fixed point (its anchor) to one coupled point (on the buoy)",
-            )),
-        };
-        let attachment = match fairlead.kind {
-            PointKind::Vessel => {
-                vessel.get_or_insert(fairlead.row);
-                [fairlead.x, fairlead.z + waterline_above_g]
-            }
-            _ => {
-                coupled.get_or_insert(fairlead.row);
-                [fairlead.x - base_pose[0], fairlead.z + waterline_above_g]
-            }
-        };
-        if let (Some(v), Some(c)) = (vessel, coupled) {
-            return Err(at(v.max(c), "the file mixes Vessel points (relative to the vessel) and Coupled points (global): use one kind for all fairleads"));
-        }
-        if segs < 2 {
-            return Err(at(
-                n,
-                format!("NumSegs = {segs}: Moorlab needs at least 2 segments (1 lumped mass)"),
-            ));
-        }
-        let masses = segs - 1;
-        let seg = length / segs as f64;
-        let area = std::f64::consts::PI * t.d * t.d / 4.0;
-        let damping = if t.ba < 0.0 {
-            StructuralDamping {
-                kind: DampingKind::Ratio,
-                value: -t.ba,
-            }
-        } else {
-            StructuralDamping {
-                kind: DampingKind::Coefficient,
-                value: t.ba / seg,
-            }
-        };
-        rows.push(LineRows {
-            line: n,
-            kind: t.row,
-            anchor: anchor.row,
-            fairlead: fairlead.row,
-        });
-        out.push(Line {
-            name: format!("line {}", out.len() + 1),
-            attachment,
-            anchor: [anchor.x, anchor.z + depth],
-            length,
-            diameter: t.d,
-            mass_per_length: t.mass,
-            modulus: if area > 0.0 { t.ea / area } else { 0.0 },
-            masses,
-            damping,
-            cdn: t.cd,
-            cdt: t.cd_ax,
-            can: t.ca,
-            cat: t.ca_ax,
-            ..Line::default()
-        });
-    }
-    if let Some(row) = vessel {
+    let imported = file.imported_lines(s.environment.depth, base_pose, waterline_above_g)?;
+    if let Some(row) = imported.vessel {
         // The vessel's reference point rests at the origin: so does G.
         s.buoy.position.x = 0.0;
         warnings.push(format!("line {row}: Vessel points are read relative to the vessel's reference point, on the buoy's axis at its still-water line; the buoy starts at x = 0 m"));
     }
-    s.lines = out;
+    s.lines = imported.lines;
     let first = &s.lines[0];
     let area_per_node = first.diameter * first.length / (first.masses as f64 + 1.0);
-    if let Some((_, k)) = option(&["kbot"]) {
-        s.environment.seabed.stiffness = k * area_per_node;
+    let seabed = &mut s.environment.seabed;
+    if let Some(k) = file.option(&["kbot"]) {
+        seabed.stiffness = k * area_per_node;
     }
-    if let Some((_, c)) = option(&["cbot"]) {
-        s.environment.seabed.damping = c * area_per_node;
+    if let Some(c) = file.option(&["cbot"]) {
+        seabed.damping = c * area_per_node;
     }
-    if let Some((_, mu)) = option(&["frictioncoefficient"]) {
-        s.environment.seabed.friction = mu;
-    }
-    s.validate().map_err(|p| {
-        let located: Vec<String> =
-            p.0.iter()
-                .map(|problem| match source_row(&problem.path, &rows, &options) {
-                    // The modulus is derived: say from what the file gave.
-                    Some(row) if problem.path.ends_with("].modulus") => format!(
-                        "line {row}: {problem} (the modulus is the line type's EA / (π Diam²/4))"
-                    ),
-                    Some(row) => format!("line {row}: {problem}"),
-                    None => format!("(the base scenario) {problem}"),
-                })
-                .collect();
-        MoorDynError::File(format!(
-            "the imported scenario has problems:\n{}",
-            located.join("\n")
-        ))
-    })?;
+    seabed.friction = file
+        .option(&["frictioncoefficient"])
+        .unwrap_or(seabed.friction);
+    s.validate()
+        .map_err(|p| located_problems(&p, &imported.rows, &file.options))?;
     Ok((s, warnings))
+}
+
+/// A validation failure of the imported scenario, each problem at the
+/// file's line that gave the value.
+fn located_problems(
+    p: &crate::scenario::Problems,
+    rows: &[LineRows],
+    options: &HashMap<String, (usize, f64)>,
+) -> MoorDynError {
+    let located: Vec<String> =
+        p.0.iter()
+            .map(|problem| match source_row(&problem.path, rows, options) {
+                // The modulus is derived: say from what the file gave.
+                Some(row) if problem.path.ends_with("].modulus") => format!(
+                    "line {row}: {problem} (the modulus is the line type's EA / (π Diam²/4))"
+                ),
+                Some(row) => format!("line {row}: {problem}"),
+                None => format!("(the base scenario) {problem}"),
+            })
+            .collect();
+    MoorDynError::File(format!(
+        "the imported scenario has problems:\n{}",
+        located.join("\n")
+    ))
 }

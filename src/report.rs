@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use crate::physics::System;
+use crate::physics::{Model, System};
 use crate::scenario::Scenario;
 use crate::simulation::SimError;
 use crate::solve::{initial_guess, solve_static, StaticOptions};
@@ -43,15 +43,15 @@ pub struct StaticReport {
 /// and summarises it.
 pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
     scenario.validate_statics().map_err(SimError::Invalid)?;
-    let system = System::new(scenario);
+    let model = Model::new(scenario);
     let sol = solve_static(
-        &system,
-        &initial_guess(&system, system.nominal_pose()),
+        &model,
+        &initial_guess(&model, model.nominal_pose()),
         false,
         StaticOptions::default(),
     )?;
     Ok(describe(
-        system.still_water(),
+        System::of(model.still_water()),
         &sol.state,
         sol.iterations,
         sol.residual,
@@ -60,12 +60,12 @@ pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
 
 /// Summary of a static state `x` of `system`.
 pub fn describe(mut system: System, x: &[f64], iterations: usize, residual: f64) -> StaticReport {
-    let mut f = vec![0.0; system.dof()];
+    let mut f = vec![0.0; system.model.dof()];
     system.generalized_forces(0.0, x, &mut f);
-    let pose = system.body_pose(0.0, x);
-    let lines = (0..system.lines.len())
+    let pose = system.model.body_pose(0.0, x);
+    let lines = (0..system.model.lines.len())
         .map(|i| {
-            let loads = system.line_loads(i);
+            let loads = system.ws.line_loads(i);
             let n = loads.force.len() - 2;
             let (fa, an) = (loads.force[0], loads.force[n + 1]);
             LineStatics {
@@ -74,7 +74,12 @@ pub fn describe(mut system: System, x: &[f64], iterations: usize, residual: f64)
                 top_tension: loads.top_tension,
                 anchor_force: [an.x, an.y],
                 anchor_tension: an.norm(),
-                nodes: system.line_points(i).iter().map(|p| [p.x, p.y]).collect(),
+                nodes: system
+                    .ws
+                    .line_points(i)
+                    .iter()
+                    .map(|p| [p.x, p.y])
+                    .collect(),
             }
         })
         .collect();

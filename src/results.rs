@@ -199,8 +199,8 @@ impl Stats {
 impl Results {
     pub fn new(system: &System) -> Self {
         Results {
-            lines: vec![LineSeries::default(); system.lines.len()],
-            points_per_line: system.lines.iter().map(|l| l.n + 2).collect(),
+            lines: vec![LineSeries::default(); system.model.lines.len()],
+            points_per_line: system.model.lines.iter().map(|l| l.n + 2).collect(),
             ..Default::default()
         }
     }
@@ -236,12 +236,12 @@ impl Results {
     /// finite number (and records nothing): no row of NaN or infinity, and
     /// no tension beyond what the frames' `f32` holds.
     pub fn record(&mut self, system: &mut System, t: f64, x: &[f64]) -> Result<(), String> {
-        let pose = system.line_outputs(t, x);
+        let pose = system.model.line_outputs(t, x, &mut system.ws);
         if !(pose.x.is_finite() && pose.y.is_finite() && pose.z.is_finite()) {
             return Err("the buoy's pose is not finite".into());
         }
         for i in 0..self.lines.len() {
-            let loads = system.line_loads(i);
+            let loads = system.ws.line_loads(i);
             let (n, force) = (loads.tension.len() - 1, &loads.force);
             let finite = loads.top_tension.is_finite()
                 && loads.tension.iter().all(|v| v.abs() <= f32::MAX as f64)
@@ -258,7 +258,7 @@ impl Results {
         self.body[1].push(pose.y);
         self.body[2].push(pose.z);
         for (i, series) in self.lines.iter_mut().enumerate() {
-            let loads = system.line_loads(i);
+            let loads = system.ws.line_loads(i);
             let n = loads.force.len() - 2;
             let fair = loads.force[0];
             let anchor = loads.force[n + 1];
@@ -282,7 +282,7 @@ impl Results {
             if self.without_frames {
                 continue;
             }
-            for p in system.line_points(i) {
+            for p in system.ws.line_points(i) {
                 self.frames.push(p.x as f32);
                 self.frames.push(p.y as f32);
             }
@@ -298,7 +298,7 @@ impl Results {
     #[inline(never)]
     pub fn track(&mut self, system: &System, t: f64) {
         for (i, series) in self.lines.iter_mut().enumerate() {
-            series.between.add(t, &system.line_loads(i).tension);
+            series.between.add(t, &system.ws.line_loads(i).tension);
         }
     }
 

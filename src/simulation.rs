@@ -7,8 +7,9 @@
 
 use nalgebra::Vector3;
 
+use crate::physics::coefficients::EstimateCache;
 use crate::physics::seabed::MAX_SINK_FRACTION;
-use crate::physics::{Coordinate, System};
+use crate::physics::{Coordinate, Model, System};
 use crate::results::{BreakCause, LineBreak, Results, StepTensions};
 use crate::scenario::{IntegratorKind, Problems, Scenario, StartKind};
 use crate::solve::statics::MAX_STRETCH;
@@ -156,61 +157,83 @@ pub fn kinematic_hermite(x0: &[f64], x1: &[f64], h: f64, s: f64, out: &mut [f64]
 const RUNAWAY_POSITION: f64 = 1.0e6;
 const RUNAWAY_SPEED: f64 = 1.0e4;
 
+/// The static equilibrium and the state a run starts from, as
+/// `solver.start` asks: the equilibrium itself, the buoy held at its
+/// position while the lines settle, or the equilibrium offset and released
+/// (its lines re-solved around the displaced buoy, from the equilibrium's
+/// shape).
+fn start_state(scenario: &Scenario, model: &Model) -> Result<(Vec<f64>, Vec<f64>), SimError> {
+    let guess = initial_guess(model, model.nominal_pose());
+    let opts = StaticOptions::default();
+    Ok(match scenario.solver.start {
+        StartKind::Equilibrium => {
+            let eq = solve_static(model, &guess, false, opts)?.state;
+            (eq.clone(), eq)
+        }
+        StartKind::Position => {
+            let held = solve_static(model, &guess, true, opts)?.state;
+            (held.clone(), held)
+        }
+        StartKind::Offset => {
+            let eq = solve_static(model, &guess, false, opts)?.state;
+            let o = scenario.solver.offset;
+            let pose = Vector3::new(eq[0] + o[0], eq[1] + o[1], eq[2] + o[2]);
+            let mut start = eq.clone();
+            start[..3].copy_from_slice(pose.as_slice());
+            let held = solve_static(model, &start, true, opts)?.state;
+            (eq, held)
+        }
+    })
+}
+
+/// The integrator `solver.integrator` names, with its tolerances and its
+/// largest steps.
+fn integrator_for(scenario: &Scenario, model: &Model) -> Box<dyn Integrator<System>> {
+    let sv = &scenario.solver;
+    let n = 2 * model.dof();
+    let explicit_step = sv.max_step.min(sv.output_interval);
+    // Steps of more than a few radians of the slowest axial mode fool
+    // Rosenbrock–W's error estimate (see RosenbrockW::AXIAL_STEP).
+    let implicit_step = || {
+        let omega = model
+            .lines
+            .iter()
+            .map(|l| l.lowest_axial_frequency(model.sea.density))
+            .fold(0.0, f64::max);
+        sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)
+    };
+    match sv.integrator {
+        IntegratorKind::Auto => Box::new(Automatic::new(
+            n,
+            sv.rtol,
+            sv.atol,
+            explicit_step,
+            implicit_step(),
+        )),
+        IntegratorKind::Dopri5 => Box::new(DormandPrince::new(n, sv.rtol, sv.atol, explicit_step)),
+        IntegratorKind::Rosenbrock => {
+            Box::new(RosenbrockW::new(n, sv.rtol, sv.atol, implicit_step()))
+        }
+    }
+}
+
 impl Simulation {
     /// Validates the scenario, builds the system and its start state.
     pub fn new(scenario: &Scenario) -> Result<Simulation, SimError> {
+        Simulation::with_estimates(scenario, &mut EstimateCache::default())
+    }
+
+    /// [`Simulation::new`], the buoy's blank hydrodynamic coefficients
+    /// estimated through `cache` (for callers that build many).
+    pub fn with_estimates(
+        scenario: &Scenario,
+        cache: &mut EstimateCache,
+    ) -> Result<Simulation, SimError> {
         scenario.validate().map_err(SimError::Invalid)?;
-        let system = System::new(scenario);
-        let m = system.dof();
-        let guess = initial_guess(&system, system.nominal_pose());
-        let opts = StaticOptions::default();
-        let (equilibrium, x) = match scenario.solver.start {
-            StartKind::Equilibrium => {
-                let eq = solve_static(&system, &guess, false, opts)?.state;
-                (eq.clone(), eq)
-            }
-            StartKind::Position => {
-                let held = solve_static(&system, &guess, true, opts)?.state;
-                (held.clone(), held)
-            }
-            StartKind::Offset => {
-                let eq = solve_static(&system, &guess, false, opts)?.state;
-                let o = scenario.solver.offset;
-                let pose = Vector3::new(eq[0] + o[0], eq[1] + o[1], eq[2] + o[2]);
-                // Lines re-solved around the displaced buoy, from the equilibrium shape.
-                let mut start = eq.clone();
-                start[..3].copy_from_slice(pose.as_slice());
-                let held = solve_static(&system, &start, true, opts)?.state;
-                (eq, held)
-            }
-        };
-        let sv = &scenario.solver;
-        let explicit_step = sv.max_step.min(sv.output_interval);
-        // Steps of more than a few radians of the slowest axial mode fool
-        // Rosenbrock–W's error estimate (see RosenbrockW::AXIAL_STEP).
-        let implicit_step = || {
-            let omega = system
-                .lines
-                .iter()
-                .map(|l| l.lowest_axial_frequency(system.sea.density))
-                .fold(0.0, f64::max);
-            sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)
-        };
-        let integrator: Box<dyn Integrator<System>> = match sv.integrator {
-            IntegratorKind::Auto => Box::new(Automatic::new(
-                2 * m,
-                sv.rtol,
-                sv.atol,
-                explicit_step,
-                implicit_step(),
-            )),
-            IntegratorKind::Dopri5 => {
-                Box::new(DormandPrince::new(2 * m, sv.rtol, sv.atol, explicit_step))
-            }
-            IntegratorKind::Rosenbrock => {
-                Box::new(RosenbrockW::new(2 * m, sv.rtol, sv.atol, implicit_step()))
-            }
-        };
+        let system = System::with_estimates(scenario, cache);
+        let m = system.model.dof();
+        let (equilibrium, x) = start_state(scenario, &system.model)?;
+        let integrator = integrator_for(scenario, &system.model);
         let mut sim = Simulation {
             scenario: scenario.clone(),
             results: Results::new(&system),
@@ -278,13 +301,17 @@ impl Simulation {
         &self.status
     }
 
-    pub fn system(&self) -> &System {
-        &self.system
+    /// The model being run.
+    pub fn model(&self) -> &Model {
+        &self.system.model
     }
 
     /// Accepted steps and right-hand-side evaluations so far.
     pub fn work(&self) -> (u64, u64) {
-        (self.integrator.counts().accepted, self.system.evaluations)
+        (
+            self.integrator.counts().accepted,
+            self.system.ws.evaluations,
+        )
     }
 
     /// Of the accepted steps so far, those Rosenbrock–W took (all of them
@@ -301,7 +328,7 @@ impl Simulation {
     /// What coordinate `i` of q (or u) belongs to, for messages: the buoy,
     /// or a lumped mass with its line's name.
     fn coordinate_owner(&self, i: usize) -> String {
-        match self.system.layout().coordinate(i) {
+        match self.system.model.layout().coordinate(i) {
             Coordinate::Body(_) => "the buoy".into(),
             mass @ Coordinate::Mass { line, .. } => {
                 format!("{mass} (\"{}\")", self.scenario.lines[line].name)
@@ -314,9 +341,9 @@ impl Simulation {
     /// stretched to twice its length. Each names the likely cause and what
     /// to change.
     fn check_state(&self, x: &[f64]) -> Result<(), (String, String)> {
-        let m = self.system.dof();
+        let m = self.system.model.dof();
         let (q, u) = x.split_at(m);
-        let depth = self.system.sea.depth;
+        let depth = self.system.model.sea.depth;
         if let Some(i) = q.iter().position(|v| v.abs() > RUNAWAY_POSITION) {
             return Err((
                 format!("{} moved beyond {RUNAWAY_POSITION:.0e} m", self.coordinate_owner(i)),
@@ -330,15 +357,15 @@ impl Simulation {
             ));
         }
         let pose = nalgebra::Vector3::new(q[0], q[1], q[2]);
-        let lowest = self.system.body.lowest_point(&pose);
-        if !self.system.body_is_prescribed() && lowest < 0.0 {
+        let lowest = self.system.model.body.lowest_point(&pose);
+        if !self.system.model.body_is_prescribed() && lowest < 0.0 {
             return Err((
                 format!("the buoy's hull reached into the seabed (its lowest point at z = {lowest:.2} m)"),
                 "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.".into(),
             ));
         }
-        let layout = self.system.layout();
-        for (l, line) in self.system.lines.iter().enumerate() {
+        let layout = self.system.model.layout();
+        for (l, line) in self.system.model.lines.iter().enumerate() {
             let node = |k: usize| layout.node(q, l, k);
             if let Some(k) = (0..line.n).find(|&k| node(k).y < -MAX_SINK_FRACTION * depth) {
                 return Err((
@@ -420,7 +447,9 @@ impl Simulation {
         // as they are recorded) or, where the steps are shorter, their ends.
         let finer = self.t - t_before < self.scenario.solver.output_interval;
         if finer {
-            self.system.line_tensions(self.t, &self.x);
+            self.system
+                .model
+                .line_tensions(self.t, &self.x, &mut self.system.ws);
             self.results.track(&self.system, self.t);
         }
         self.break_lines(finer);
@@ -435,7 +464,7 @@ impl Simulation {
         self.scenario
             .lines
             .iter()
-            .zip(&self.system.lines)
+            .zip(&self.system.model.lines)
             .filter(|(_, m)| m.broken.is_none())
             .filter_map(|(l, _)| l.break_time)
             .reduce(f64::min)
@@ -446,7 +475,7 @@ impl Simulation {
     /// load (there), at the state just reached; records each break. The
     /// system's last evaluation holds that state's tensions if `evaluated`.
     fn break_lines(&mut self, evaluated: bool) {
-        let whole = |sim: &Self, i: usize| sim.system.lines[i].broken.is_none();
+        let whole = |sim: &Self, i: usize| sim.system.model.lines[i].broken.is_none();
         let by_load = (0..self.scenario.lines.len())
             .any(|i| whole(self, i) && self.scenario.lines[i].breaking_load.is_some());
         let by_time = (0..self.scenario.lines.len()).any(|i| {
@@ -459,7 +488,9 @@ impl Simulation {
             return;
         }
         if !evaluated {
-            self.system.line_tensions(self.t, &self.x);
+            self.system
+                .model
+                .line_tensions(self.t, &self.x, &mut self.system.ws);
         }
         let mut any = false;
         for i in 0..self.scenario.lines.len() {
@@ -467,7 +498,7 @@ impl Simulation {
                 continue;
             }
             let line = &self.scenario.lines[i];
-            let tensions = &self.system.line_loads(i).tension;
+            let tensions = &self.system.ws.line_loads(i).tension;
             let event = if line.break_time.is_some_and(|b| self.t >= b) {
                 Some((1, tensions[0], BreakCause::Time))
             } else if let Some(mbl) = line.breaking_load {
@@ -486,7 +517,7 @@ impl Simulation {
                     tension,
                     cause,
                 });
-                self.system.break_line(i, segment);
+                self.system.model.break_line(i, segment);
                 any = true;
             }
         }
@@ -559,20 +590,21 @@ impl Simulation {
     /// The buoy's pose and every line's points and segment tensions at the
     /// current state, for drawing.
     pub fn live_frame(&mut self) -> Frame {
-        self.scratch.resize(self.system.dof(), 0.0);
+        self.scratch.resize(self.system.model.dof(), 0.0);
         self.system
             .generalized_forces(self.t, &self.x, &mut self.scratch);
-        let pose = self.system.body_pose(self.t, &self.x);
-        let lines = (0..self.system.lines.len())
+        let pose = self.system.model.body_pose(self.t, &self.x);
+        let lines = (0..self.system.model.lines.len())
             .map(|i| LineFrame {
                 points: self
                     .system
+                    .ws
                     .line_points(i)
                     .iter()
                     .map(|p| [p.x, p.y])
                     .collect(),
-                tension: self.system.line_loads(i).tension.clone(),
-                broken: self.system.lines[i].broken,
+                tension: self.system.ws.line_loads(i).tension.clone(),
+                broken: self.system.model.lines[i].broken,
             })
             .collect();
         Frame {
@@ -586,16 +618,19 @@ impl Simulation {
     /// arrows): every line's pull on the buoy at its fairlead and on its far
     /// end, and the buoy's weight, buoyancy, drag and fluid inertia.
     pub fn live_forces(&mut self) -> Forces {
-        self.scratch.resize(self.system.dof(), 0.0);
+        self.scratch.resize(self.system.model.dof(), 0.0);
         self.system
             .generalized_forces(self.t, &self.x, &mut self.scratch);
-        let pose = self.system.body_pose(self.t, &self.x);
-        let parts = self.system.body_force_parts(self.t, &self.x);
+        let pose = self.system.model.body_pose(self.t, &self.x);
+        let parts = self
+            .system
+            .model
+            .body_force_parts(self.t, &self.x, &mut self.system.ws);
         let at = |v: nalgebra::Vector2<f64>| [v.x, v.y];
-        let lines = (0..self.system.lines.len())
+        let lines = (0..self.system.model.lines.len())
             .map(|i| {
-                let points = self.system.line_points(i);
-                let force = &self.system.line_loads(i).force;
+                let points = self.system.ws.line_points(i);
+                let force = &self.system.ws.line_loads(i).force;
                 let last = points.len() - 1;
                 LineEnds {
                     fairlead: [at(points[0]), at(force[0])],
@@ -631,7 +666,7 @@ impl Simulation {
         s.waves = scenario.waves.clone();
         s.current = scenario.current.clone();
         s.validate().map_err(SimError::Invalid)?;
-        self.system.sea = crate::physics::system::sea_of(&s);
+        self.system.model.sea = crate::physics::system::sea_of(&s);
         self.scenario = s;
         self.integrator.reset();
         Ok(())

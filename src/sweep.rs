@@ -8,9 +8,13 @@
 //! sets it on every line. The cases themselves are independent: the
 //! command line runs them on all cores, the page one after another.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
 use serde::Serialize;
 use serde_json::Value;
 
+use crate::physics::coefficients::EstimateCache;
 use crate::results::{LineSeries, Results};
 use crate::scenario::path::FieldPath;
 use crate::scenario::schema::{self, Kind};
@@ -189,14 +193,57 @@ impl CaseResult {
     }
 }
 
-/// Runs one case to its end.
-pub fn run_case(sweep: &Sweep, base: &Scenario, value: f64) -> CaseResult {
+/// Runs every case of `sweep` on `base` on up to `threads` threads, each
+/// taking the next case as it finishes one, and calls `done(i, result)` from
+/// the thread that ran case `i` as it ends. The results are in the order of
+/// [`Sweep::values`].
+pub fn run_all(
+    sweep: &Sweep,
+    base: &Scenario,
+    threads: usize,
+    done: impl Fn(usize, &CaseResult) + Sync,
+) -> Vec<CaseResult> {
+    let values = sweep.values();
+    let next = AtomicUsize::new(0);
+    let cases: Vec<Mutex<Option<CaseResult>>> = values.iter().map(|_| Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.clamp(1, values.len().max(1)) {
+            scope.spawn(|| {
+                let mut estimates = EstimateCache::default();
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&v) = values.get(i) else { break };
+                    let result = run_case(sweep, base, v, &mut estimates);
+                    done(i, &result);
+                    *cases[i].lock().expect("no case panics") = Some(result);
+                }
+            });
+        }
+    });
+    cases
+        .into_iter()
+        .map(|c| {
+            c.into_inner()
+                .expect("no case panics")
+                .expect("every case ran")
+        })
+        .collect()
+}
+
+/// Runs one case to its end; `cache` keeps the buoy's coefficient
+/// estimates from one case to the next.
+pub fn run_case(
+    sweep: &Sweep,
+    base: &Scenario,
+    value: f64,
+    cache: &mut EstimateCache,
+) -> CaseResult {
     let lines = base.lines.len();
     let scenario = match sweep.case(base, value) {
         Ok(s) => s,
         Err(e) => return CaseResult::failed(value, lines, e.to_string()),
     };
-    match Simulation::new(&scenario) {
+    match Simulation::with_estimates(&scenario, cache) {
         Err(e) => CaseResult::failed(value, lines, e.to_string()),
         Ok(mut sim) => {
             sim.record_without_frames();

@@ -25,13 +25,13 @@ fn one_mass() -> Scenario {
 
 fn force_on_mass(s: &Scenario, x: f64, z: f64) -> (f64, f64, usize, usize, f64) {
     let mut sys = System::new(s);
-    let m = sys.dof();
+    let m = sys.model.dof();
     let mut state = vec![0.0; 2 * m];
     state[3] = x;
     state[4] = z;
     let mut f = vec![0.0; m];
     sys.generalized_forces(0.0, &state, &mut f);
-    let loads = sys.line_loads(0);
+    let loads = sys.ws.line_loads(0);
     (
         f[3],
         f[4],

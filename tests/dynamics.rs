@@ -37,7 +37,7 @@ fn conservative() -> Scenario {
 /// written out from the model's definitions for a line attached at G.
 fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
     let x = sim.state();
-    let m = sim.system().dof();
+    let m = sim.model().dof();
     let (g, rho, dw) = (
         s.environment.gravity,
         s.environment.water_density,
@@ -59,7 +59,7 @@ fn energy(s: &Scenario, sim: &Simulation) -> (f64, f64) {
         b.height * b.height / 2.0 + b.height * (dk - b.height)
     };
     let mut potential = b.mass * g * x[1] + rho * g * area * f;
-    let layout = sim.system().layout();
+    let layout = sim.model().layout();
     for (i, l) in s.lines.iter().enumerate() {
         let n = l.masses;
         let seg = l.length / (n as f64 + 1.0);
@@ -167,7 +167,7 @@ fn a_run_released_from_an_offset_settles_onto_the_static_equilibrium() {
     );
     sim.run().unwrap();
     let x = sim.state();
-    let m = sim.system().dof();
+    let m = sim.model().dof();
     println!(
         "after 300 s: G = ({:.4}, {:.4}); static ({:.4}, {:.4})",
         x[0], x[1], eq[0], eq[1]
@@ -205,7 +205,7 @@ fn a_prescribed_buoy_follows_its_motion_exactly() {
     );
 }
 
-/// The outputs' own evaluation of the lines (`System::line_outputs`, which
+/// The outputs' own evaluation of the lines (`Model::line_outputs`, which
 /// skips the forces on the masses) gives exactly what the whole evaluation
 /// gives for what is recorded: every segment's axial force, the slack
 /// segments, the masses on the seabed and the forces on both ends. On
@@ -218,7 +218,7 @@ fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
     use moorlab::physics::System;
     let s = preset("report-appendix-b").unwrap();
     let mut sys = System::new(&s);
-    let m = sys.dof();
+    let m = sys.model.dof();
     let mut x = vec![0.0; 2 * m];
     (x[0], x[1], x[2]) = (28.0, 49.5, 0.1);
     (x[m], x[m + 1], x[m + 2]) = (0.4, -0.3, 0.05);
@@ -239,7 +239,7 @@ fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
         (28.0 + (20.0 - 28.0) * f, 49.5 * (1.0 - f))
     });
     for (k, (px, pz)) in crossing.into_iter().chain(taut).enumerate() {
-        let layout = sys.layout();
+        let layout = sys.model.layout();
         layout.set_node(&mut x, 0, k, Vector2::new(px, pz));
         let v = Vector2::new(0.3 * (k as f64).sin(), -0.2 * (k as f64).cos());
         layout.set_node(&mut x[m..], 0, k, v);
@@ -248,7 +248,7 @@ fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
     let recorded = |sys: &System| {
         (0..2)
             .map(|i| {
-                let l = sys.line_loads(i);
+                let l = sys.ws.line_loads(i);
                 let n = l.tension.len() - 1;
                 (
                     l.tension.clone(),
@@ -263,12 +263,12 @@ fn the_outputs_evaluation_of_the_lines_is_the_whole_ones() {
     };
     for broken in [false, true] {
         if broken {
-            sys.break_line(0, 1);
-            sys.break_line(1, 11);
+            sys.model.break_line(0, 1);
+            sys.model.break_line(1, 11);
         }
         sys.generalized_forces(t, &x, &mut vec![0.0; m]);
         let whole = recorded(&sys);
-        sys.line_outputs(t, &x);
+        sys.model.line_outputs(t, &x, &mut sys.ws);
         let outputs = recorded(&sys);
         assert_eq!(outputs, whole, "broken: {broken}");
         let (slack, seabed) = (whole[0].2 + whole[1].2, whole[0].3 + whole[1].3);

@@ -7,7 +7,7 @@
 mod common;
 
 use moorlab::physics::body::BodyModel;
-use moorlab::physics::coefficients::Coefficients;
+use moorlab::physics::coefficients::{Coefficients, EstimateCache};
 use moorlab::physics::fluid::{CurrentProfile, Sea, SeaMemo, WaveTrain};
 use moorlab::physics::hull::{Excitation, PressureHarmonic, WettedHull};
 use moorlab::physics::spectrum::{IrregularSea, Spectrum};
@@ -505,7 +505,7 @@ fn roll_period_against_closed_form(added_inertia: Option<f64>) {
     let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let b = BodyModel::new(
         &s.buoy,
-        &Coefficients::of(&s, &sea_of(&s)),
+        &Coefficients::of(&s, &sea_of(&s), &mut EstimateCache::default()),
         Vector3::zeros(),
     );
     let gk = b.gk;

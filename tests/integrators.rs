@@ -253,7 +253,7 @@ fn the_default_keeps_dormand_prince_where_lines_touch_the_seabed() {
     }
 }
 
-/// Rosenbrock–W's ∂f/∂t in a steady sea, `System::forcing_rate`, against
+/// Rosenbrock–W's ∂f/∂t in a steady sea, `Model::forcing_rate`, against
 /// a central difference in time of the right-hand side itself: a body
 /// driven in sway, heave and roll (the line 3.6 m off G) and a far end
 /// driven both ways pull a taut, moving line of three masses. Drag and added mass are off, the
@@ -271,16 +271,16 @@ fn the_forcing_rate_is_the_time_derivative_through_the_prescribed_motions() {
     line.anchor_motion.amplitude = [0.6, 0.4];
     line.anchor_motion.period = 5.0;
     let mut sys = System::new(&s);
-    let m = sys.dof();
+    let m = sys.model.dof();
     let t = 3.7;
     // The line straight from its fairlead to its far end at t (58 m apart,
     // 52 m long: every segment stretched), each mass moving.
     let mut x = vec![0.0; 2 * m];
     sys.derivatives(t, &x, &mut vec![0.0; 2 * m]);
-    let (p0, pe) = (sys.line_points(0)[0], sys.line_points(0)[4]);
+    let (p0, pe) = (sys.ws.line_points(0)[0], sys.ws.line_points(0)[4]);
     for k in 0..3 {
         let p = p0 + (pe - p0) * ((k + 1) as f64 / 4.0);
-        let layout = sys.layout();
+        let layout = sys.model.layout();
         layout.set_node(&mut x, 0, k, p);
         let v = Vector2::new(0.3 - 0.2 * k as f64, 0.1 * k as f64 - 0.25);
         layout.set_node(&mut x[m..], 0, k, v);
@@ -294,7 +294,7 @@ fn the_forcing_rate_is_the_time_derivative_through_the_prescribed_motions() {
     let (ahead, behind) = (f(&mut sys, t + dt), f(&mut sys, t - dt));
     f(&mut sys, t);
     let mut rate = vec![0.0; 2 * m];
-    sys.forcing_rate(t, &mut rate);
+    sys.model.forcing_rate(t, &sys.ws, &mut rate);
     let scale = rate.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     assert!(scale > 1.0, "the motions drive the line: {rate:?}");
     for (i, r) in rate.iter().enumerate() {

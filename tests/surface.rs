@@ -6,7 +6,7 @@
 //! tension, against the same heave deeper down, by a discrete Fourier
 //! transform computed here.
 
-use moorlab::physics::System;
+use moorlab::physics::{Model, System};
 use moorlab::scenario::{preset, MotionKind, Pose};
 
 use moorlab::solve::initial_guess;
@@ -28,9 +28,9 @@ fn line_forces_are_continuous_as_a_mass_moves_through_the_surface() {
         z: Some(52.0),
         theta: 0.0,
     };
-    let mut sys = System::new(&s).still_water();
-    let mut x = initial_guess(&sys, sys.nominal_pose());
-    let m = sys.dof();
+    let mut sys = System::of(Model::new(&s).still_water());
+    let mut x = initial_guess(&sys.model, sys.model.nominal_pose());
+    let m = sys.model.dof();
     let k = 3 + 1; // z of the first mass
     let mut f = vec![0.0; m];
     let (steps, from, to) = (4000, 49.6, 50.4);

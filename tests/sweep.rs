@@ -1,6 +1,7 @@
 //! Parameter sweeps: field paths, the cases they make, the figures and the
 //! command line's table.
 
+use moorlab::physics::coefficients::EstimateCache;
 use moorlab::scenario::preset;
 use moorlab::sweep::{run_case, to_csv, Sweep};
 
@@ -52,7 +53,7 @@ fn paths_set_one_field_every_line_or_a_count_and_bad_ones_say_why() {
         .is_err());
     // A value the scenario's own validation refuses is that case's error.
     let bad = sweep("lines[*].length", -5.0, 60.0, 2);
-    let e = run_case(&bad, &base, -5.0);
+    let e = run_case(&bad, &base, -5.0, &mut EstimateCache::default());
     assert!(
         e.error.contains("lines[0].length = -5: must be >= 0.001 m") && e.max_tension[0].is_nan(),
         "{e:?}"
@@ -70,7 +71,7 @@ fn longer_lines_lower_the_mean_tension_of_appendix_b() {
     let cases: Vec<_> = s
         .values()
         .into_iter()
-        .map(|v| run_case(&s, &base, v))
+        .map(|v| run_case(&s, &base, v, &mut EstimateCache::default()))
         .collect();
     for c in &cases {
         assert!(c.error.is_empty(), "{c:?}");

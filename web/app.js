@@ -105,6 +105,8 @@ class App {
   }
 
   async start() {
+    // Checks every edit; keeps the buoy's coefficient estimates between them.
+    this.checker = new this.wasm.Checker();
     this.fields = this.wasm.schema();
     this.lineFields = this.fields.filter((f) => f.group === "Line");
     this.buildFields();
@@ -163,7 +165,7 @@ class App {
     const m = location.hash.match(/^#s=(.*)$/s);
     if (!m) return null;
     // Decoded, parsed and validated by the solver (src/scenario/share.rs).
-    const r = this.wasm.share_decode(m[1]);
+    const r = this.checker.share_decode(m[1]);
     if (r.ok) return r.scenario;
     const why = r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; ");
     this.showMessage(`The share link could not be used (${why}); the default scenario is loaded instead.`);
@@ -176,7 +178,7 @@ class App {
       const text = localStorage.getItem(SESSION_KEY);
       if (!text || text.length > MAX_SESSION) return null;
       const saved = JSON.parse(text);
-      const checked = typeof saved?.scenario === "string" ? this.wasm.check_text(saved.scenario) : null;
+      const checked = typeof saved?.scenario === "string" ? this.checker.check_text(saved.scenario) : null;
       if (!checked?.ok) return null;
       const draft = typeof saved.draft === "string" ? JSON.parse(saved.draft) : null;
       return { scenario: checked.scenario, draft: draft && typeof draft === "object" && Array.isArray(draft.lines) ? draft : null };
@@ -292,7 +294,7 @@ class App {
 
   /** A control's new value: the sea changes under the running state; anything else starts again from its equilibrium. */
   applyControl({ path, value }) {
-    const r = this.wasm.with_value(this.scenario, path, value);
+    const r = this.checker.with_value(this.scenario, path, value);
     if (!r.ok) {
       $("learn-state").textContent = r.error ?? r.problems.map((p) => `${p.path}: ${p.message}`).join("; ");
       return;
@@ -341,11 +343,11 @@ class App {
       next = structuredClone(this.scenario);
       next.buoy.position = { x, z: Math.max(z, 0.1), theta: 0 };
       next.solver.start = "position";
-      const r = this.wasm.check(next);
+      const r = this.checker.check(next);
       if (!r.ok) return;
       next = r.scenario;
     } else {
-      const r = this.wasm.with_value(this.scenario, `lines[${obj.line}].anchor[0]`, x);
+      const r = this.checker.with_value(this.scenario, `lines[${obj.line}].anchor[0]`, x);
       if (!r.ok) return;
       next = r.scenario;
     }
@@ -584,7 +586,7 @@ class App {
   }
 
   recheck() {
-    const r = this.wasm.check(this.draft);
+    const r = this.checker.check(this.draft);
     const messages = new Map(this.localErrors);
     // A value of the wrong type (a negative count, say) is told beside its field.
     if (r.error && r.error_path && !messages.has(r.error_path)) messages.set(r.error_path, r.error.replace(`${r.error_path}: `, ""));
@@ -635,7 +637,7 @@ class App {
   load(scenario, fromPreset = false, keepView = false) {
     let lab;
     try {
-      lab = new this.wasm.Lab(scenario);
+      lab = new this.wasm.Lab(scenario, this.checker);
     } catch (e) {
       this.showMessage(`Could not start this scenario: ${e}`);
       return false;
@@ -767,7 +769,7 @@ class App {
       if (!file) return;
       if (file.size > MAX_FILE) return this.showMessage(`${file.name} is larger than the limit of ${MAX_FILE / 1024} KiB.`);
       const text = await file.text();
-      const r = this.wasm.check_text(text);
+      const r = this.checker.check_text(text);
       if (!r.ok) {
         const list = r.error ?? r.problems.map((p) => `${p.path} = ${p.value}: ${p.message}`).join("; ");
         return this.showMessage(`${file.name} was not loaded: ${list}`);
@@ -1013,7 +1015,7 @@ class App {
     };
     // The schema's numeric fields that matter in the running scenario.
     const numeric = (f) => f.kind.number || (f.kind.integer && f.path !== "version");
-    const irrelevant = new Set(this.wasm.check(this.scenario).irrelevant);
+    const irrelevant = new Set(this.checker.check(this.scenario).irrelevant);
     for (const f of this.lineFields.filter(numeric)) {
       add(f.path, `every line: ${withUnit(f.label, f.unit)}`);
       this.scenario.lines.forEach((_, i) => add(pathOf(f, i), `line ${i + 1}: ${withUnit(f.label, f.unit)}`));

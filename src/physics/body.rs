@@ -10,7 +10,7 @@
 //! scenario leaves blank are estimated ([`super::coefficients`]). A body may instead follow
 //! a prescribed motion.
 
-use nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3};
 
 use super::coefficients::Coefficients;
 use super::fluid::{Kinematics, Sea, SeaMemo};
@@ -133,6 +133,24 @@ impl BodyModel {
             inverse_mass,
             prescribed,
         }
+    }
+
+    /// The body's block of the mass matrix (Kane's generalised inertia
+    /// forces): `M0 I + [A]` in sway and heave, `I3 + Ia` in roll, no
+    /// coupling between them.
+    pub fn mass_block(&self) -> Matrix3<f64> {
+        let (m, a) = (self.mass, self.added_mass);
+        Matrix3::new(
+            m + a[(0, 0)],
+            a[(0, 1)],
+            0.0,
+            a[(1, 0)],
+            m + a[(1, 1)],
+            0.0,
+            0.0,
+            0.0,
+            self.rotational_inertia,
+        )
     }
 
     /// Base area π D²/4 (m²).

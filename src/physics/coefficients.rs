@@ -9,8 +9,6 @@
 //! hull's symmetry; the sway–roll coupling has no place in the model and is
 //! left out.
 
-use std::cell::RefCell;
-
 use nalgebra::Matrix2;
 
 use super::fluid::{Sea, WaveTrain};
@@ -52,14 +50,26 @@ pub struct Estimate {
 /// Still water: iterations of the heave frequency `√(ρ g A_w / (M + A₃₃(ω)))`.
 const HEAVE_ITERATIONS: usize = 3;
 
-thread_local! {
-    /// The last estimate: the page checks a scenario at every edit.
-    static LAST: RefCell<Option<(Cylinder, f64, Frequency, Estimate)>> = const { RefCell::new(None) };
+/// The last estimate and what it was made for. An estimate takes tens of
+/// milliseconds; whoever asks again for the same buoy in the same sea (the
+/// page at every edit, a sweep at every case) keeps one of these and is
+/// answered at once.
+#[derive(Clone, Debug, Default)]
+pub struct EstimateCache {
+    last: Option<(Cylinder, f64, Frequency, Estimate)>,
 }
 
 impl Estimate {
     /// The estimate for a (validated) scenario's buoy in its sea.
     pub fn of(s: &Scenario, sea: &Sea) -> Estimate {
+        EstimateCache::default().estimate(s, sea)
+    }
+}
+
+impl EstimateCache {
+    /// [`Estimate::of`], from the cache when it was made for this buoy at
+    /// this frequency.
+    pub fn estimate(&mut self, s: &Scenario, sea: &Sea) -> Estimate {
         let cylinder = cylinder(&s.buoy, sea);
         let frequency = match &sea.wave {
             Some(WaveTrain::Stokes(w)) => Frequency {
@@ -75,20 +85,20 @@ impl Estimate {
                 basis: "the buoy's heave frequency in still water",
             },
         };
-        let cached = LAST.with_borrow(|l| {
-            l.as_ref()
-                // By the bits: still water's frequency is NaN until solved.
-                .filter(|(c, m, f, _)| {
-                    *c == cylinder
-                        && *m == s.buoy.mass
-                        && f.basis == frequency.basis
-                        && f.omega.to_bits() == frequency.omega.to_bits()
-                })
-                .map(|(_, _, _, e)| *e)
-        });
+        let cached = self
+            .last
+            .as_ref()
+            // By the bits: still water's frequency is NaN until solved.
+            .filter(|(c, m, f, _)| {
+                *c == cylinder
+                    && *m == s.buoy.mass
+                    && f.basis == frequency.basis
+                    && f.omega.to_bits() == frequency.omega.to_bits()
+            })
+            .map(|(_, _, _, e)| *e);
         cached.unwrap_or_else(|| {
             let e = estimate(&s.buoy, cylinder, frequency);
-            LAST.set(Some((cylinder, s.buoy.mass, frequency, e)));
+            self.last = Some((cylinder, s.buoy.mass, frequency, e));
             e
         })
     }
@@ -160,10 +170,10 @@ fn given(b: &Buoy) -> [Option<f64>; 8] {
 
 impl Coefficients {
     /// The scenario's coefficients, blanks estimated (only if there are any).
-    pub fn of(s: &Scenario, sea: &Sea) -> Coefficients {
+    pub fn of(s: &Scenario, sea: &Sea, cache: &mut EstimateCache) -> Coefficients {
         let given = given(&s.buoy);
         let estimated = if given.iter().any(Option::is_none) {
-            Coefficients::estimated(&Estimate::of(s, sea)).values()
+            Coefficients::estimated(&cache.estimate(s, sea)).values()
         } else {
             [0.0; 8]
         };
@@ -180,12 +190,12 @@ impl Coefficients {
     }
 
     /// The fields a scenario leaves blank and their estimates, by path.
-    pub fn blanks(s: &Scenario, sea: &Sea) -> Vec<(&'static str, f64)> {
+    pub fn blanks(s: &Scenario, sea: &Sea, cache: &mut EstimateCache) -> Vec<(&'static str, f64)> {
         let given = given(&s.buoy);
         if given.iter().all(Option::is_some) {
             return Vec::new();
         }
-        let estimated = Coefficients::estimated(&Estimate::of(s, sea)).values();
+        let estimated = Coefficients::estimated(&cache.estimate(s, sea)).values();
         (0..PATHS.len())
             .filter(|&i| given[i].is_none())
             .map(|i| (PATHS[i], estimated[i]))
@@ -238,11 +248,11 @@ impl Coefficients {
 }
 
 /// A warning when blank coefficients are estimated from a series cut short.
-pub fn estimate_warning(s: &Scenario, sea: &Sea) -> Option<String> {
-    if Coefficients::blanks(s, sea).is_empty() {
+pub fn estimate_warning(s: &Scenario, sea: &Sea, cache: &mut EstimateCache) -> Option<String> {
+    if Coefficients::blanks(s, sea, cache).is_empty() {
         return None;
     }
-    let e = Estimate::of(s, sea);
+    let e = cache.estimate(s, sea);
     e.truncated.then(|| {
         format!(
             "the buoy's radius or draft is small for the depth (radius {} m, draft {:.3e} m, {} m of water): its blank hydrodynamic coefficients come from a series too short to resolve it and may be inaccurate; give them if you know them",

@@ -29,4 +29,4 @@ pub mod system;
 pub mod waves;
 
 pub use layout::{Coordinate, Layout};
-pub use system::System;
+pub use system::{Model, System, Workspace};

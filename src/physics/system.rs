@@ -8,11 +8,17 @@
 //! `∂P0/∂θ`, i.e. as the force plus the moment `(P0 − G) × F`. Each lumped
 //! mass has its own 2×2 mass block, so `M u̇ = F` is solved block by block in
 //! O(total masses).
+//!
+//! A [`Model`] holds the physics and does not change while a run steps; each
+//! evaluation writes what it finds (points, loads, the sea's memo) into a
+//! [`Workspace`], and whatever reads an evaluation takes that workspace. A
+//! [`System`] is a model with a workspace of its own, what the integrators
+//! step.
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
 use super::body::{BodyLoads, BodyModel, ForceParts};
-use super::coefficients::Coefficients;
+use super::coefficients::{Coefficients, EstimateCache};
 use super::fluid::{CurrentProfile, Sea, SeaMemo, WaveTrain};
 use super::layout::Layout;
 use super::line::{LineLoads, LineModel};
@@ -139,32 +145,106 @@ pub fn sea_of(s: &Scenario) -> Sea {
 /// acceleration when its motion is prescribed.
 type BodyState = (Vector3<f64>, Vector3<f64>, Option<Vector3<f64>>);
 
+/// The coupled model: the sea, the seabed, the buoy and the lines, and the
+/// state vector's layout. It does not change while a run steps (a line that
+/// breaks is the one exception); every evaluation writes into a
+/// [`Workspace`].
 #[derive(Clone, Debug)]
-pub struct System {
+pub struct Model {
     pub sea: Sea,
     pub seabed: Seabed,
     pub body: BodyModel,
     pub lines: Vec<LineModel>,
     layout: Layout,
-    // Scratch filled by every evaluation, read by the recorder.
-    pos: Vec<Vec<Vector2<f64>>>,
-    vel: Vec<Vec<Vector2<f64>>>,
-    loads: Vec<LineLoads>,
-    body_loads: BodyLoads,
-    /// The irregular sea's memo, filled by every evaluation.
-    memo: SeaMemo,
-    /// Number of right-hand-side evaluations so far.
-    pub evaluations: u64,
     /// Statics: prescribed motions hold their pose at t = 0, at rest.
     frozen: bool,
     nominal: Vector3<f64>,
 }
 
+/// What an evaluation of a [`Model`] fills: every line's points and
+/// velocities, their loads, the buoy's loads, and the irregular sea's memo.
+/// Read back through its accessors, it describes the last evaluation made
+/// with it.
+#[derive(Clone, Debug, Default)]
+pub struct Workspace {
+    pos: Vec<Vec<Vector2<f64>>>,
+    vel: Vec<Vec<Vector2<f64>>>,
+    loads: Vec<LineLoads>,
+    body_loads: BodyLoads,
+    memo: SeaMemo,
+    /// Number of right-hand-side evaluations made with it.
+    pub evaluations: u64,
+}
+
+impl Workspace {
+    /// Loads of line `i` at the last evaluation.
+    pub fn line_loads(&self, i: usize) -> &LineLoads {
+        &self.loads[i]
+    }
+
+    /// Points P0..P(n+1) of line `i` at the last evaluation.
+    pub fn line_points(&self, i: usize) -> &[Vector2<f64>] {
+        &self.pos[i]
+    }
+
+    /// Velocities of the points P0..P(n+1) of line `i` at the last evaluation.
+    pub fn line_velocities(&self, i: usize) -> &[Vector2<f64>] {
+        &self.vel[i]
+    }
+
+    /// Body loads (lines excluded) at the last evaluation.
+    pub fn body_loads(&self) -> &BodyLoads {
+        &self.body_loads
+    }
+}
+
+/// A model and its workspace: what the integrators step.
+#[derive(Clone, Debug)]
+pub struct System {
+    pub model: Model,
+    pub ws: Workspace,
+}
+
 impl System {
     /// The system of a scenario, which must have passed validation.
     pub fn new(s: &Scenario) -> Self {
+        System::of(Model::new(s))
+    }
+
+    /// [`System::new`], the blank hydrodynamic coefficients estimated
+    /// through `cache`.
+    pub fn with_estimates(s: &Scenario, cache: &mut EstimateCache) -> Self {
+        System::of(Model::with_estimates(s, cache))
+    }
+
+    /// `model` with a workspace of its own.
+    pub fn of(model: Model) -> Self {
+        let ws = model.workspace();
+        System { model, ws }
+    }
+
+    /// `dx/dt` for the state `x` ([`Model::derivatives`]).
+    pub fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+        self.model.derivatives(t, x, &mut self.ws, dx);
+    }
+
+    /// The generalised active forces ([`Model::generalized_forces`]).
+    pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {
+        self.model.generalized_forces(t, x, &mut self.ws, f);
+    }
+}
+
+impl Model {
+    /// The model of a scenario, which must have passed validation.
+    pub fn new(s: &Scenario) -> Self {
+        Model::with_estimates(s, &mut EstimateCache::default())
+    }
+
+    /// [`Model::new`], the blank hydrodynamic coefficients estimated
+    /// through `cache`.
+    pub fn with_estimates(s: &Scenario, cache: &mut EstimateCache) -> Self {
         let sea = sea_of(s);
-        let coefficients = Coefficients::of(s, &sea);
+        let coefficients = Coefficients::of(s, &sea, cache);
         let mut probe = BodyModel::new(&s.buoy, &coefficients, Vector3::zeros());
         let z = s
             .buoy
@@ -176,44 +256,31 @@ impl System {
             m.centre = nominal;
         }
         let lines: Vec<LineModel> = s.lines.iter().map(LineModel::new).collect();
-        let mut system = System {
+        Model {
             sea,
             seabed: Seabed::from(&s.environment.seabed),
             body: probe,
-            pos: Vec::new(),
-            vel: Vec::new(),
-            loads: Vec::new(),
+            layout: Layout::new(lines.iter().map(|l| l.n)),
             lines,
-            layout: Layout::default(),
-            body_loads: BodyLoads::default(),
-            memo: SeaMemo::default(),
-            evaluations: 0,
             frozen: false,
             nominal,
-        };
-        system.lay_out();
-        system
+        }
     }
 
-    /// The state layout and scratch for the current lines.
-    fn lay_out(&mut self) {
-        self.layout = Layout::new(self.lines.iter().map(|l| l.n));
-        self.pos = self
-            .lines
-            .iter()
-            .map(|l| vec![Vector2::zeros(); l.n + 2])
-            .collect();
-        self.vel = self
-            .lines
-            .iter()
-            .map(|l| vec![Vector2::zeros(); l.n + 2])
-            .collect();
-        self.loads = self.lines.iter().map(|l| LineLoads::new(l.n)).collect();
+    /// A workspace sized for this model's lines.
+    pub fn workspace(&self) -> Workspace {
+        let points = |l: &LineModel| vec![Vector2::zeros(); l.n + 2];
+        Workspace {
+            pos: self.lines.iter().map(points).collect(),
+            vel: self.lines.iter().map(points).collect(),
+            loads: self.lines.iter().map(|l| LineLoads::new(l.n)).collect(),
+            ..Workspace::default()
+        }
     }
 
-    /// The same system with line `i` discretised into `masses[i]` lumped
+    /// The same model with line `i` discretised into `masses[i]` lumped
     /// masses (the static solver's coarse levels).
-    pub fn with_line_masses(&self, masses: &[usize]) -> System {
+    pub fn with_line_masses(&self, masses: &[usize]) -> Model {
         let mut s = self.clone();
         s.lines = self
             .lines
@@ -221,7 +288,7 @@ impl System {
             .zip(masses)
             .map(|(l, &n)| l.with_masses(n))
             .collect();
-        s.lay_out();
+        s.layout = Layout::new(s.lines.iter().map(|l| l.n));
         s
     }
 
@@ -239,9 +306,9 @@ impl System {
         self.body.prescribed.is_some()
     }
 
-    /// What the static solver sees: the same system in still water (current
+    /// What the static solver sees: the same model in still water (current
     /// kept), with every prescribed motion held at rest in its pose at t = 0.
-    pub fn still_water(&self) -> System {
+    pub fn still_water(&self) -> Model {
         let mut s = self.clone();
         s.sea.wave = None;
         s.frozen = true;
@@ -270,15 +337,15 @@ impl System {
     /// Places line `i`'s points P0..P(n+1) and their velocities for state
     /// `x` at time `t`, the body at `qb` moving at `ub`; returns ∂P0/∂θ.
     fn place_points(
-        &mut self,
+        &self,
+        ws: &mut Workspace,
         i: usize,
-        t: f64,
-        x: &[f64],
+        (t, x): (f64, &[f64]),
         qb: &Vector3<f64>,
         ub: &Vector3<f64>,
     ) -> Vector2<f64> {
         let (m, line, range) = (self.dof(), &self.lines[i], self.layout.range(i));
-        let (pos, vel) = (&mut self.pos[i], &mut self.vel[i]);
+        let (pos, vel) = (&mut ws.pos[i], &mut ws.vel[i]);
         let (p0, dp0) = BodyModel::point(qb, &line.attachment);
         pos[0] = p0;
         vel[0] = Vector2::new(ub.x, ub.y) + dp0 * ub.z;
@@ -294,58 +361,61 @@ impl System {
         dp0
     }
 
-    /// What the outputs record of every line at `(t, x)`, read through
-    /// [`System::line_loads`] and [`System::line_points`]: each segment's
-    /// axial force, the slack segments, the masses on the seabed and the
-    /// forces on the ends ([`LineModel::evaluate_ends`]); the rest of the
-    /// loads is what the last [`System::generalized_forces`] left. Returns
-    /// the body's pose.
-    pub fn line_outputs(&mut self, t: f64, x: &[f64]) -> Vector3<f64> {
+    /// What the outputs record of every line at `(t, x)`, into `ws`: each
+    /// segment's axial force, the slack segments, the masses on the seabed
+    /// and the forces on the ends ([`LineModel::evaluate_ends`]); the rest
+    /// of the loads is what the last [`Model::generalized_forces`] left in
+    /// `ws`. Returns the body's pose.
+    pub fn line_outputs(&self, t: f64, x: &[f64], ws: &mut Workspace) -> Vector3<f64> {
         let (qb, ub, _) = self.body_state(t, x);
         for i in 0..self.lines.len() {
-            self.place_points(i, t, x, &qb, &ub);
-            let loads = &mut self.loads[i];
-            let water = (&self.sea, &mut self.memo);
-            self.lines[i].evaluate_ends(water, t, &self.pos[i], &self.vel[i], loads);
+            self.place_points(ws, i, (t, x), &qb, &ub);
+            let water = (&self.sea, &mut ws.memo);
+            self.lines[i].evaluate_ends(water, t, &ws.pos[i], &ws.vel[i], &mut ws.loads[i]);
         }
         qb
     }
 
     /// Every line's segment tensions, slack segments and masses on the
-    /// seabed at `(t, x)` ([`LineModel::evaluate_axial`]), read through
-    /// [`System::line_loads`]; the rest of the loads is what the last
-    /// evaluation left.
-    pub fn line_tensions(&mut self, t: f64, x: &[f64]) {
+    /// seabed at `(t, x)` ([`LineModel::evaluate_axial`]), into `ws`; the
+    /// rest of the loads is what the last evaluation left there.
+    pub fn line_tensions(&self, t: f64, x: &[f64], ws: &mut Workspace) {
         let (qb, ub, _) = self.body_state(t, x);
         for i in 0..self.lines.len() {
-            self.place_points(i, t, x, &qb, &ub);
-            self.lines[i].evaluate_axial(&self.pos[i], &self.vel[i], &mut self.loads[i]);
+            self.place_points(ws, i, (t, x), &qb, &ub);
+            self.lines[i].evaluate_axial(&ws.pos[i], &ws.vel[i], &mut ws.loads[i]);
         }
     }
 
     /// Generalised active forces (everything but the inertia of the masses)
-    /// into `f` (length m). Fills the scratch read by [`System::line_loads`].
-    pub fn generalized_forces(&mut self, t: f64, x: &[f64], f: &mut [f64]) {
+    /// into `f` (length m); `ws` holds every point and load after.
+    pub fn generalized_forces(&self, t: f64, x: &[f64], ws: &mut Workspace, f: &mut [f64]) {
         let body = self.body_state(t, x);
-        self.forces_on(t, x, &body, f);
+        self.forces_on((t, x), ws, &body, f);
     }
 
-    /// [`System::generalized_forces`] with the body's pose and velocity
+    /// [`Model::generalized_forces`] with the body's pose and velocity
     /// (`body_state`) already known.
-    fn forces_on(&mut self, t: f64, x: &[f64], body: &BodyState, f: &mut [f64]) {
+    fn forces_on(
+        &self,
+        (t, x): (f64, &[f64]),
+        ws: &mut Workspace,
+        body: &BodyState,
+        f: &mut [f64],
+    ) {
         let (qb, ub) = (&body.0, &body.1);
-        self.body_loads = self.body.loads(&self.sea, &mut self.memo, t, qb, ub);
-        let mut fb = self.body_loads.force;
+        ws.body_loads = self.body.loads(&self.sea, &mut ws.memo, t, qb, ub);
+        let mut fb = ws.body_loads.force;
         for i in 0..self.lines.len() {
-            let dp0 = self.place_points(i, t, x, qb, ub);
+            let dp0 = self.place_points(ws, i, (t, x), qb, ub);
             let line = &self.lines[i];
-            let loads = &mut self.loads[i];
+            let loads = &mut ws.loads[i];
             line.evaluate(
-                (&self.sea, &mut self.memo),
+                (&self.sea, &mut ws.memo),
                 &self.seabed,
                 t,
-                &self.pos[i],
-                &self.vel[i],
+                &ws.pos[i],
+                &ws.vel[i],
                 loads,
             );
             // Kane: F·v^P0_r for r = 1, 2, 3.
@@ -360,14 +430,15 @@ impl System {
         f[2] = fb.z;
     }
 
-    /// `dx/dt` for the state `x = [q, u]`: `q̇ = u`, `M u̇ = F`.
-    pub fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
-        self.evaluations += 1;
+    /// `dx/dt` for the state `x = [q, u]`: `q̇ = u`, `M u̇ = F`; `ws` holds
+    /// every point and load after.
+    pub fn derivatives(&self, t: f64, x: &[f64], ws: &mut Workspace, dx: &mut [f64]) {
+        ws.evaluations += 1;
         let m = self.dof();
         let (head, acc) = dx.split_at_mut(m);
         head.copy_from_slice(&x[m..2 * m]);
         let body = self.body_state(t, x);
-        self.forces_on(t, x, &body, acc);
+        self.forces_on((t, x), ws, &body, acc);
         // Body block: [M0 I + A, 0; 0, I3 + Ia].
         let (_, ub, prescribed_acc) = body;
         match prescribed_acc {
@@ -387,7 +458,7 @@ impl System {
             }
         }
         for (i, line) in self.lines.iter().enumerate() {
-            let loads = &self.loads[i];
+            let loads = &ws.loads[i];
             for k in 0..line.n {
                 let a = mass_solve(&loads.mass[k], self.layout.node(acc, i, k));
                 self.layout.set_node(acc, i, k, a);
@@ -401,7 +472,7 @@ impl System {
         self.sea.wave.is_none()
     }
 
-    /// `∂f/∂t` of [`System::derivatives`] at `(t, x)` through the prescribed
+    /// `∂f/∂t` of [`Model::derivatives`] at `(t, x)` through the prescribed
     /// motions, into `rate` (length 2m): the body's rows when its motion is
     /// given, and each line's end masses, pulled by the axial spring and
     /// damper of the segment to a moving end (the body's attachment P0 under
@@ -411,9 +482,9 @@ impl System {
     /// the added mass's on its direction; and, in waves, their own time
     /// dependence): they are not stiff, and a Rosenbrock–W method keeps
     /// its order with any approximation of this rate (docs/model.md,
-    /// "Equations of motion"). Reads the points of the last evaluation, which must be at
-    /// time `t`.
-    pub fn forcing_rate(&self, t: f64, rate: &mut [f64]) {
+    /// "Equations of motion"). `evaluated` is the workspace of an
+    /// evaluation at `(t, x)`: the rate is taken at its points.
+    pub fn forcing_rate(&self, t: f64, evaluated: &Workspace, rate: &mut [f64]) {
         let m = self.dof();
         rate.fill(0.0);
         if self.frozen {
@@ -429,7 +500,7 @@ impl System {
             (q, u, a)
         });
         for (i, line) in self.lines.iter().enumerate().filter(|(_, l)| l.n >= 1) {
-            let (pos, vel) = (&self.pos[i], &self.vel[i]);
+            let (pos, vel) = (&evaluated.pos[i], &evaluated.vel[i]);
             let n = line.n;
             let mut pull = |k: usize, end: usize, v_end: Vector2<f64>, a_end: Vector2<f64>| {
                 if line.broken == Some(k.max(end)) {
@@ -438,7 +509,7 @@ impl System {
                 // segment_jacobian(a, b) is ∂F_a/∂b: the mass is a, the end b.
                 let (s, d, _) = line.segment_jacobian(pos[k], pos[end], vel[k], vel[end]);
                 let f = s * v_end + d * a_end;
-                let solved = mass_solve(&self.loads[i].mass[k - 1], f);
+                let solved = mass_solve(&evaluated.loads[i].mass[k - 1], f);
                 let row = m + self.layout.index(i, k - 1);
                 rate[row] += solved.x;
                 rate[row + 1] += solved.y;
@@ -461,26 +532,6 @@ impl System {
     /// Breaks segment `segment` (1-based, S1 at the buoy) of line `i`.
     pub fn break_line(&mut self, i: usize, segment: usize) {
         self.lines[i].broken = Some(segment);
-    }
-
-    /// Loads of line `i` at the last evaluation.
-    pub fn line_loads(&self, i: usize) -> &LineLoads {
-        &self.loads[i]
-    }
-
-    /// Points P0..P(n+1) of line `i` at the last evaluation.
-    pub fn line_points(&self, i: usize) -> &[Vector2<f64>] {
-        &self.pos[i]
-    }
-
-    /// Velocities of the points P0..P(n+1) of line `i` at the last evaluation.
-    pub fn line_velocities(&self, i: usize) -> &[Vector2<f64>] {
-        &self.vel[i]
-    }
-
-    /// Body loads (lines excluded) at the last evaluation.
-    pub fn body_loads(&self) -> &BodyLoads {
-        &self.body_loads
     }
 
     /// The buoy's nominal pose: `buoy.position` (z where it floats freely
@@ -506,10 +557,10 @@ impl System {
 
     /// The body's loads one by one at time `t` in state `x`
     /// ([`BodyModel::force_parts`]), as the page draws them.
-    pub fn body_force_parts(&mut self, t: f64, x: &[f64]) -> ForceParts {
+    pub fn body_force_parts(&self, t: f64, x: &[f64], ws: &mut Workspace) -> ForceParts {
         let (pose, velocity, _) = self.body_state(t, x);
         self.body
-            .force_parts(&self.sea, &mut self.memo, t, &pose, &velocity)
+            .force_parts(&self.sea, &mut ws.memo, t, &pose, &velocity)
     }
 
     /// Body pose at time `t` for state `x` (the prescribed one, if any).

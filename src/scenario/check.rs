@@ -7,7 +7,7 @@ use serde::Serialize;
 use serde_json::Value;
 
 use super::{parse, schema, share, Problem, Scenario, ScenarioError};
-use crate::physics::coefficients::{estimate_warning, Coefficients};
+use crate::physics::coefficients::{estimate_warning, Coefficients, EstimateCache};
 use crate::physics::system::sea_of;
 
 /// Largest scenario text accepted from the page or a share link (bytes).
@@ -60,11 +60,11 @@ impl Checked {
     }
 
     /// A scenario as the form holds it (a JSON value).
-    pub fn of_value(value: Value) -> Checked {
+    pub fn of_value(value: Value, cache: &mut EstimateCache) -> Checked {
         let irrelevant = schema::irrelevant(&value);
         let error_path = schema::mismatch(&value);
         match parse::from_value(value) {
-            Ok(s) => Checked::of_scenario(s, irrelevant),
+            Ok(s) => Checked::of_scenario(s, irrelevant, cache),
             Err(e) => Checked {
                 error_path,
                 ..Checked::refused(Some(e), Vec::new(), irrelevant)
@@ -73,7 +73,7 @@ impl Checked {
     }
 
     /// A scenario file's text, read strictly.
-    pub fn of_text(text: &str) -> Checked {
+    pub fn of_text(text: &str, cache: &mut EstimateCache) -> Checked {
         if text.len() > MAX_SCENARIO_BYTES {
             let e = format!("the scenario is larger than {MAX_SCENARIO_BYTES} bytes");
             return Checked::refused(Some(e), Vec::new(), Vec::new());
@@ -81,16 +81,16 @@ impl Checked {
         match parse::parse(text) {
             Ok(s) => {
                 let irrelevant = schema::irrelevant(&serde_json::to_value(&s).unwrap_or_default());
-                Checked::of_scenario(s, irrelevant)
+                Checked::of_scenario(s, irrelevant, cache)
             }
             Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
         }
     }
 
     /// A share link's payload.
-    pub fn of_share(payload: &str) -> Checked {
+    pub fn of_share(payload: &str, cache: &mut EstimateCache) -> Checked {
         match share::decode(payload) {
-            Ok(s) => Checked::of_scenario(s, Vec::new()),
+            Ok(s) => Checked::of_scenario(s, Vec::new(), cache),
             Err(share::ShareError::Scenario(ScenarioError::Invalid(p))) => {
                 Checked::refused(None, p.0, Vec::new())
             }
@@ -98,12 +98,12 @@ impl Checked {
         }
     }
 
-    fn of_scenario(s: Scenario, irrelevant: Vec<String>) -> Checked {
+    fn of_scenario(s: Scenario, irrelevant: Vec<String>, cache: &mut EstimateCache) -> Checked {
         if let Err(p) = s.validate() {
             return Checked::refused(None, p.0, irrelevant);
         }
         let sea = sea_of(&s);
-        let estimates = Coefficients::blanks(&s, &sea)
+        let estimates = Coefficients::blanks(&s, &sea, cache)
             .into_iter()
             .map(|(path, value)| Estimated { path, value })
             .collect();
@@ -112,7 +112,7 @@ impl Checked {
             .as_ref()
             .map(|w| w.validity_warnings(sea.gravity))
             .unwrap_or_default();
-        warnings.extend(estimate_warning(&s, &sea));
+        warnings.extend(estimate_warning(&s, &sea, cache));
         Checked {
             ok: true,
             error: None,
@@ -134,12 +134,12 @@ mod tests {
     fn a_form_value_is_checked_by_field_and_its_hidden_fields_listed() {
         let mut v = serde_json::to_value(Scenario::default()).unwrap();
         v["lines"][0]["length"] = (-5.0).into();
-        let c = Checked::of_value(v.clone());
+        let c = Checked::of_value(v.clone(), &mut EstimateCache::default());
         assert!(!c.ok && c.scenario.is_none());
         assert_eq!(c.problems[0].path, "lines[0].length");
         assert!(c.irrelevant.contains(&"waves.gamma".to_string()));
         v["lines"][0]["length"] = "x".into();
-        let c = Checked::of_value(v);
+        let c = Checked::of_value(v, &mut EstimateCache::default());
         let e = c.error.unwrap();
         assert!(e.starts_with("lines[0].length: invalid type"), "{e}");
         assert_eq!(c.error_path.as_deref(), Some("lines[0].length"));
@@ -148,16 +148,23 @@ mod tests {
 
     #[test]
     fn texts_and_links_say_why_they_cannot_be_used() {
-        let ok = Checked::of_text("{}");
+        let ok = Checked::of_text("{}", &mut EstimateCache::default());
         assert!(ok.ok && ok.scenario == Some(Scenario::default()));
         let huge = " ".repeat(MAX_SCENARIO_BYTES + 1);
-        assert!(Checked::of_text(&huge)
+        assert!(Checked::of_text(&huge, &mut EstimateCache::default())
             .error
             .unwrap()
             .contains("larger than"));
-        assert!(Checked::of_text("{").error.is_some());
-        assert!(Checked::of_share("!!").error.is_some());
+        assert!(Checked::of_text("{", &mut EstimateCache::default())
+            .error
+            .is_some());
+        assert!(Checked::of_share("!!", &mut EstimateCache::default())
+            .error
+            .is_some());
         let link = share::encode(&Scenario::default());
-        assert_eq!(Checked::of_share(&link).scenario, Some(Scenario::default()));
+        assert_eq!(
+            Checked::of_share(&link, &mut EstimateCache::default()).scenario,
+            Some(Scenario::default())
+        );
     }
 }

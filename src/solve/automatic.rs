@@ -68,8 +68,8 @@ pub struct Automatic {
 /// Whether every segment of every line is taut and no mass is on the seabed,
 /// at the system's last evaluation.
 fn smooth(sys: &System) -> bool {
-    (0..sys.lines.len()).all(|i| {
-        let loads = sys.line_loads(i);
+    (0..sys.model.lines.len()).all(|i| {
+        let loads = sys.ws.line_loads(i);
         loads.slack_segments == 0 && loads.seabed_nodes == 0
     })
 }

@@ -10,7 +10,7 @@
 use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3};
 
 use crate::physics::body::BodyModel;
-use crate::physics::{Layout, System};
+use crate::physics::{Layout, Model, Workspace};
 
 /// One line's blocks.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,7 +57,7 @@ pub struct BlockMatrix {
 }
 
 impl BlockMatrix {
-    pub fn zeros(sys: &System) -> BlockMatrix {
+    pub fn zeros(sys: &Model) -> BlockMatrix {
         BlockMatrix {
             body: Matrix3::zeros(),
             lines: sys
@@ -175,13 +175,13 @@ impl BlockMatrix {
 
     /// Fills `self` with `∂F/∂q` and `damping` with `∂F/∂u` of the lines'
     /// axial springs and structural dampers alone (forces 1–2), analytically,
-    /// at the points of the system's last evaluation, which must be at state
+    /// at the points of `evaluated`, a workspace of an evaluation at state
     /// `x`, time `t`. Cheaper than one force evaluation; the implicit
     /// integrator refreshes its finite-difference Jacobian with it every step.
     pub fn fill_spring_jacobian(
         &mut self,
         damping: &mut BlockMatrix,
-        sys: &System,
+        (sys, evaluated): (&Model, &Workspace),
         t: f64,
         x: &[f64],
     ) {
@@ -190,7 +190,7 @@ impl BlockMatrix {
             m.body = Matrix3::zeros();
         }
         for (i, line) in sys.lines.iter().enumerate() {
-            let (pos, vel) = (sys.line_points(i), sys.line_velocities(i));
+            let (pos, vel) = (evaluated.line_points(i), evaluated.line_velocities(i));
             let n = line.n;
             let (kb, cb) = (&mut self.lines[i], &mut damping.lines[i]);
             for lb in [&mut *kb, &mut *cb] {
@@ -489,6 +489,7 @@ fn band_solve(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::System;
     use crate::scenario::{preset, Scenario};
 
     /// The report's test line, attached off the buoy's axis, stretched 0.5 % along the straight line from
@@ -506,10 +507,10 @@ mod tests {
         line.attachment = [0.4, -1.5];
         line.mass_per_length = s.environment.water_density * line.area();
         let sys = System::new(&s);
-        let m = sys.dof();
+        let m = sys.model.dof();
         let mut x = vec![0.0; 2 * m];
         let theta = 0.05;
-        let (attachment, anchor) = (sys.lines[0].attachment, sys.lines[0].anchor);
+        let (attachment, anchor) = (sys.model.lines[0].attachment, sys.model.lines[0].anchor);
         let (p0, _) = BodyModel::point(&Vector3::new(30.0, 40.0, theta), &attachment);
         // Move G along the anchor–fairlead direction until the span is 1.005 L.
         let shift = (p0 - anchor).normalize() * (1.005 * s.lines[0].length - (p0 - anchor).norm());
@@ -517,7 +518,7 @@ mod tests {
         (x[0], x[1], x[2]) = (g.x, g.y, theta);
         for k in 0..4 {
             let p = p0 + (anchor - p0) * ((k + 1) as f64 / 5.0);
-            sys.layout().set_node(&mut x, 0, k, p);
+            sys.model.layout().set_node(&mut x, 0, k, p);
         }
         for (i, v) in x[m..].iter_mut().enumerate() {
             *v = 0.01 * ((i * 7 % 5) as f64 - 2.0);
@@ -532,7 +533,7 @@ mod tests {
         let mut bare = s.clone();
         bare.lines.clear();
         let mut body = System::new(&bare);
-        let m = sys.dof();
+        let m = sys.model.dof();
         let forces = |x: &[f64], sys: &mut System, body: &mut System| {
             let mut f = vec![0.0; m];
             sys.generalized_forces(0.0, x, &mut f);
@@ -559,10 +560,13 @@ mod tests {
     fn spring_jacobian_matches_central_differences() {
         let (s, x) = stretched();
         let mut sys = System::new(&s);
-        let m = sys.dof();
+        let m = sys.model.dof();
         sys.generalized_forces(0.0, &x, &mut vec![0.0; m]);
-        let (mut k, mut c) = (BlockMatrix::zeros(&sys), BlockMatrix::zeros(&sys));
-        k.fill_spring_jacobian(&mut c, &sys, 0.0, &x);
+        let (mut k, mut c) = (
+            BlockMatrix::zeros(&sys.model),
+            BlockMatrix::zeros(&sys.model),
+        );
+        k.fill_spring_jacobian(&mut c, (&sys.model, &sys.ws), 0.0, &x);
         for (jac, shift, h, scale) in [(&k, 0, 1e-6, 1e7), (&c, m, 1e-5, 1e5)] {
             for j in 0..m {
                 let want = column(&s, &x, shift + j, h);
@@ -592,7 +596,7 @@ mod tests {
         let (mut s, x1) = stretched();
         s.lines.push(s.lines[0].clone());
         let mut sys = System::new(&s);
-        let m = sys.dof();
+        let m = sys.model.dof();
         // The second line lies on the first: the same points and velocities.
         let m1 = x1.len() / 2;
         let mut x = x1[..m1].to_vec();
@@ -601,8 +605,11 @@ mod tests {
         x.extend_from_slice(&x1[m1 + 3..]);
         assert_eq!(x.len(), 2 * m);
         sys.generalized_forces(0.0, &x, &mut vec![0.0; m]);
-        let (mut a, mut c) = (BlockMatrix::zeros(&sys), BlockMatrix::zeros(&sys));
-        a.fill_spring_jacobian(&mut c, &sys, 0.0, &x);
+        let (mut a, mut c) = (
+            BlockMatrix::zeros(&sys.model),
+            BlockMatrix::zeros(&sys.model),
+        );
+        a.fill_spring_jacobian(&mut c, (&sys.model, &sys.ws), 0.0, &x);
         a.assign_sum(&[(-1.0, &c)]);
         a.add_diagonal(&vec![1e6; m]);
         for hold_body in [false, true] {

@@ -35,14 +35,14 @@
 //! at a few radians of the slowest axial mode. The explicit time
 //! dependence enters through ∂f/∂t: in a steady sea, where it comes from
 //! the prescribed motions alone, from the springs and dampers they pull on
-//! ([`System::forcing_rate`]); in waves, by a forward difference.
+//! ([`Model::forcing_rate`]); in waves, by a forward difference.
 
 use nalgebra::Matrix3;
 
 use super::blocks::{BlockFactors, BlockMatrix};
 use super::controller::StepController;
 use super::integrator::{next_step, Integrator, IntegratorError, StepCounts, Stepper};
-use crate::physics::System;
+use crate::physics::{Model, System};
 
 // The ROS34PW2 tableau (Rang and Angermann 2005, Table 4.2), with the
 // digits as published.
@@ -214,13 +214,13 @@ pub struct RosenbrockW {
 /// reach 253 kN against 103.0 kN for Dormand–Prince at 1e-8; the largest
 /// keeps it within 0.3%.
 fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
-    let m = sys.dof();
+    let m = sys.model.dof();
     let mut largest = 0.0f64;
-    let g = sys.sea.gravity;
-    let layout = sys.layout();
-    for (i, line) in sys.lines.iter().enumerate() {
-        let (pos, tension) = (sys.line_points(i), &sys.line_loads(i).tension);
-        let weight = ((line.mass_per_length - sys.sea.density * line.area)
+    let g = sys.model.sea.gravity;
+    let layout = sys.model.layout();
+    for (i, line) in sys.model.lines.iter().enumerate() {
+        let (pos, tension) = (sys.ws.line_points(i), &sys.ws.line_loads(i).tension);
+        let weight = ((line.mass_per_length - sys.model.sea.density * line.area)
             * g
             * line.seg_length
             * (line.n + 1) as f64)
@@ -257,7 +257,7 @@ fn built(m: &Option<BlockMatrix>) -> &BlockMatrix {
 
 /// The matrix in `slot`, taken for a rebuild to fill again, or a new one
 /// shaped for `sys` the first time.
-fn reuse(slot: &mut Option<BlockMatrix>, sys: &System) -> BlockMatrix {
+fn reuse(slot: &mut Option<BlockMatrix>, sys: &Model) -> BlockMatrix {
     slot.take().unwrap_or_else(|| BlockMatrix::zeros(sys))
 }
 
@@ -309,48 +309,37 @@ impl RosenbrockW {
     /// date. Slack and taut segments need nothing: the springs' part is
     /// analytic and recomputed every step.
     fn topology(sys: &System) -> usize {
-        (0..sys.lines.len())
-            .map(|i| sys.line_loads(i).seabed_nodes)
+        (0..sys.model.lines.len())
+            .map(|i| sys.ws.line_loads(i).seabed_nodes)
             .fold(0usize, |a, v| a.wrapping_mul(31).wrapping_add(v))
     }
 
     /// Rebuilds K = ∂F/∂q, C = ∂F/∂u and M at (t, x).
     fn rebuild(&mut self, sys: &mut System, t: f64, x: &[f64]) {
-        let m = sys.dof();
-        let skip_body = sys.body_is_prescribed();
+        let m = sys.model.dof();
+        let skip_body = sys.model.body_is_prescribed();
         // F at (t, x), in the space of the stage solves' products.
         let base = &mut self.tmp[..m];
         sys.generalized_forces(t, x, base);
         self.topology = Self::topology(sys);
         // Mass blocks at this state.
-        let mut mass = reuse(&mut self.mass, sys);
-        let b = &sys.body;
-        mass.body = Matrix3::new(
-            b.mass + b.added_mass[(0, 0)],
-            b.added_mass[(0, 1)],
-            0.0,
-            b.added_mass[(1, 0)],
-            b.mass + b.added_mass[(1, 1)],
-            0.0,
-            0.0,
-            0.0,
-            b.rotational_inertia,
-        );
+        let mut mass = reuse(&mut self.mass, &sys.model);
+        mass.body = sys.model.body.mass_block();
         for (i, lb) in mass.lines.iter_mut().enumerate() {
-            lb.diag.copy_from_slice(&sys.line_loads(i).mass);
+            lb.diag.copy_from_slice(&sys.ws.line_loads(i).mass);
         }
         let scratch = &mut self.scratch;
         scratch.copy_from_slice(x);
         // K's and C's differences go into K's and A's space (both are
         // rebuilt from the rest at every step), the rest into its own.
-        let mut k = reuse(&mut self.stiffness, sys);
+        let mut k = reuse(&mut self.stiffness, &sys.model);
         k.fill_finite_difference(&x[..m], base, 1e-9, skip_body, false, |q, out| {
             out.resize(m, 0.0);
             scratch[..m].copy_from_slice(q);
             sys.generalized_forces(t, scratch, out);
         });
         scratch.copy_from_slice(x);
-        let mut c = reuse(&mut self.stage, sys);
+        let mut c = reuse(&mut self.stage, &sys.model);
         c.fill_finite_difference(&x[m..], base, 1e-7, skip_body, false, |u, out| {
             out.resize(m, 0.0);
             scratch[m..].copy_from_slice(u);
@@ -359,11 +348,14 @@ impl RosenbrockW {
         // The springs' share, analytic, at the same state.
         sys.generalized_forces(t, x, base);
         let (mut sk, mut sc) = (
-            reuse(&mut self.spring_k, sys),
-            reuse(&mut self.spring_c, sys),
+            reuse(&mut self.spring_k, &sys.model),
+            reuse(&mut self.spring_c, &sys.model),
         );
-        sk.fill_spring_jacobian(&mut sc, sys, t, x);
-        let (mut rest_k, mut rest_c) = (reuse(&mut self.rest_k, sys), reuse(&mut self.rest_c, sys));
+        sk.fill_spring_jacobian(&mut sc, (&sys.model, &sys.ws), t, x);
+        let (mut rest_k, mut rest_c) = (
+            reuse(&mut self.rest_k, &sys.model),
+            reuse(&mut self.rest_c, &sys.model),
+        );
         rest_k.assign_sum(&[(1.0, &k), (-1.0, &sk)]);
         rest_c.assign_sum(&[(1.0, &c), (-1.0, &sc)]);
         self.stiffness = Some(k);
@@ -381,14 +373,14 @@ impl RosenbrockW {
     /// last evaluation, which must be at (t, x).
     fn update_linearisation(&mut self, sys: &System, t: f64, x: &[f64]) -> Option<()> {
         let (sk, sc) = (self.spring_k.as_mut()?, self.spring_c.as_mut()?);
-        sk.fill_spring_jacobian(sc, sys, t, x);
+        sk.fill_spring_jacobian(sc, (&sys.model, &sys.ws), t, x);
         let k = self.stiffness.as_mut()?;
         k.assign_sum(&[(1.0, self.rest_k.as_ref()?), (1.0, sk)]);
         let mass = self.mass.as_mut()?;
         for (i, lb) in mass.lines.iter_mut().enumerate() {
-            lb.diag.copy_from_slice(&sys.line_loads(i).mass);
+            lb.diag.copy_from_slice(&sys.ws.line_loads(i).mass);
         }
-        if sys.body_is_prescribed() {
+        if sys.model.body_is_prescribed() {
             // The body's motion is given: its rows and columns drop out.
             k.decouple_body(Matrix3::zeros());
             mass.decouple_body(Matrix3::identity());
@@ -488,7 +480,7 @@ impl Integrator<System> for RosenbrockW {
         t_stop: f64,
     ) -> Result<(), IntegratorError> {
         let n = x.len();
-        let prescribed = sys.body_is_prescribed();
+        let prescribed = sys.model.body_is_prescribed();
         loop {
             let Some((h, last)) = next_step(self.h, self.max_step, t, t_stop)? else {
                 return Ok(());
@@ -506,9 +498,9 @@ impl Integrator<System> for RosenbrockW {
             }
             self.update_linearisation(sys, *t, x)
                 .expect("built by rebuild");
-            if sys.sea_is_steady() {
+            if sys.model.sea_is_steady() {
                 // ∂f/∂t through the prescribed motions, at f0's evaluation.
-                sys.forcing_rate(*t, &mut self.ft);
+                sys.model.forcing_rate(*t, &sys.ws, &mut self.ft);
             } else {
                 // Waves drive every segment and the hull: ∂f/∂t by a forward
                 // difference.

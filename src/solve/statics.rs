@@ -38,7 +38,7 @@ use super::blocks::BlockMatrix;
 use crate::catenary::{LineShape, MooringCatenary};
 use crate::physics::body::BodyModel;
 use crate::physics::fluid::SeaMemo;
-use crate::physics::System;
+use crate::physics::{Model, Workspace};
 
 /// Why no equilibrium was found.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -190,7 +190,8 @@ struct JacobianParts {
 const REST_REFRESH: usize = 8;
 
 struct Solver<'a> {
-    sys: &'a mut System,
+    sys: &'a mut Model,
+    ws: Workspace,
     hold_body: bool,
     scale: Vec<f64>,
     x: Vec<f64>,
@@ -202,7 +203,7 @@ impl Solver<'_> {
         self.x[..m].copy_from_slice(q);
         self.x[m..].iter_mut().for_each(|v| *v = 0.0);
         out.resize(m, 0.0);
-        self.sys.generalized_forces(0.0, &self.x, out);
+        self.sys.generalized_forces(0.0, &self.x, &mut self.ws, out);
         if self.hold_body {
             out[..3].iter_mut().for_each(|v| *v = 0.0);
         }
@@ -233,7 +234,7 @@ impl Solver<'_> {
         self.residual(q, &mut r0);
         parts
             .springs
-            .fill_spring_jacobian(&mut parts.unused, self.sys, 0.0, &self.x);
+            .fill_spring_jacobian(&mut parts.unused, (self.sys, &self.ws), 0.0, &self.x);
         if refresh_rest {
             let stiffness: Vec<f64> = self.sys.lines.iter().map(|l| l.seg_stiffness).collect();
             self.sys
@@ -290,7 +291,7 @@ impl Solver<'_> {
 /// Line `i` of `system` as a closed-form catenary from its anchor to its
 /// fairlead with the body at `pose`: the shape, the anchor, and the sign of
 /// the fairlead's side (+1 when it lies at larger x than the anchor).
-fn line_shape(system: &System, i: usize, pose: &Vector3<f64>) -> (LineShape, Vector2<f64>, f64) {
+fn line_shape(system: &Model, i: usize, pose: &Vector3<f64>) -> (LineShape, Vector2<f64>, f64) {
     let line = &system.lines[i];
     let (top, _) = BodyModel::point(pose, &line.attachment);
     let (anchor, _, _) = line.far_end(0.0);
@@ -316,7 +317,7 @@ fn line_shape(system: &System, i: usize, pose: &Vector3<f64>) -> (LineShape, Vec
 /// elastic one when fully suspended, with a frictionless grounded part when
 /// it touches down, hanging slack when it cannot be taut), grounded masses
 /// sunk to where the seabed carries their weight.
-pub fn initial_guess(system: &System, pose: Vector3<f64>) -> Vec<f64> {
+pub fn initial_guess(system: &Model, pose: Vector3<f64>) -> Vec<f64> {
     let m = system.dof();
     let mut x = vec![0.0; 2 * m];
     x[0] = pose.x;
@@ -329,19 +330,19 @@ pub fn initial_guess(system: &System, pose: Vector3<f64>) -> Vec<f64> {
 /// How deep a lumped mass of `line` resting on the seabed sinks into it:
 /// its weight in water over the seabed's stiffness (m; negative for a
 /// buoyant line).
-fn resting_sink(system: &System, line: &crate::physics::line::LineModel) -> f64 {
+fn resting_sink(system: &Model, line: &crate::physics::line::LineModel) -> f64 {
     let weight = (line.mass_per_length - system.sea.density * line.area) * system.sea.gravity;
     weight * line.seg_length / system.seabed.stiffness
 }
 
 /// The buoy's buoyancy fully submerged (N).
-fn full_buoyancy(system: &System) -> f64 {
+fn full_buoyancy(system: &Model) -> f64 {
     let body = &system.body;
     system.sea.density * system.sea.gravity * body.base_area() * body.height
 }
 
 /// Puts every line's masses of `q` on its catenary with the body at `pose`.
-fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
+fn place_lines(system: &Model, pose: &Vector3<f64>, q: &mut [f64]) {
     for (i, line) in system.lines.iter().enumerate() {
         let (shape, anchor, sign) = line_shape(system, i, pose);
         let sink = resting_sink(system, line).max(0.0);
@@ -362,7 +363,7 @@ fn place_lines(system: &System, pose: &Vector3<f64>, q: &mut [f64]) {
 /// A seabed too soft for the lines with the body at `pose`: a mass their
 /// catenaries lay on it would sink its weight in water over the seabed's
 /// stiffness, deeper than the run allows.
-fn check_grounded_sink(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+fn check_grounded_sink(system: &Model, pose: &Vector3<f64>) -> Result<(), StaticError> {
     let limit = crate::physics::seabed::MAX_SINK_FRACTION * system.sea.depth;
     for (i, line) in system.lines.iter().enumerate() {
         let sink = resting_sink(system, line);
@@ -389,7 +390,7 @@ fn check_grounded_sink(system: &System, pose: &Vector3<f64>) -> Result<(), Stati
 /// The generalised force on the buoy at `pose` with every line replaced by
 /// its catenary, and the vertical pull of the lines alone (in still water,
 /// which needs no sea memo).
-fn body_on_catenaries(system: &System, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
+fn body_on_catenaries(system: &Model, pose: &Vector3<f64>) -> (Vector3<f64>, f64) {
     let memo = &mut SeaMemo::default();
     let mut f = system
         .body
@@ -426,7 +427,7 @@ struct PoseSearch {
 }
 
 impl PoseSearch {
-    fn of(system: &System, start: &Vector3<f64>) -> PoseSearch {
+    fn of(system: &Model, start: &Vector3<f64>) -> PoseSearch {
         let body = &system.body;
         let g = system.sea.gravity;
         let force = full_buoyancy(system).max(body.mass * g);
@@ -541,7 +542,7 @@ impl PoseSearch {
 /// Step 1: the buoy's pose in equilibrium with its lines as catenaries,
 /// from `start`. The hull is kept clear of the seabed; a buoy held there
 /// by a net downward force is dragged under.
-fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, usize), StaticError> {
+fn settle_body(system: &Model, start: Vector3<f64>) -> Result<(Vector3<f64>, usize), StaticError> {
     let body = &system.body;
     let (rho, g) = (system.sea.density, system.sea.gravity);
     let buoyancy = full_buoyancy(system);
@@ -585,7 +586,7 @@ fn settle_body(system: &System, start: Vector3<f64>) -> Result<(Vector3<f64>, us
 /// down wherever it is put: at `pose`'s x or above any anchor (where a line
 /// pulls least), at `pose`'s roll. The error that says so, if they do,
 /// with the least pull.
-fn pulled_under(system: &System, pose: &Vector3<f64>) -> Option<StaticError> {
+fn pulled_under(system: &Model, pose: &Vector3<f64>) -> Option<StaticError> {
     let body = &system.body;
     let g = system.sea.gravity;
     let places = std::iter::once(pose.x).chain(system.lines.iter().map(|l| l.anchor.x));
@@ -609,7 +610,7 @@ fn pulled_under(system: &System, pose: &Vector3<f64>) -> Option<StaticError> {
 /// there the buoy would capsize or drift off. Judged on the buoy's
 /// stiffness at `pose` with its lines as catenaries, whose sign the lumped
 /// lines share.
-fn check_stable(system: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+fn check_stable(system: &Model, pose: &Vector3<f64>) -> Result<(), StaticError> {
     let search = PoseSearch::of(system, pose);
     let mut force = |q: &Vector3<f64>| Some(body_on_catenaries(system, q).0);
     let here = body_on_catenaries(system, pose).0;
@@ -758,7 +759,7 @@ impl Solver<'_> {
 /// prescribed motion, the body stays where it is (its pose at t = 0) and
 /// only the lines are solved.
 pub fn solve_static(
-    system: &System,
+    system: &Model,
     guess: &[f64],
     hold_body: bool,
     opts: StaticOptions,
@@ -801,6 +802,7 @@ pub fn solve_static(
     let (scale, _) = scales(&sys);
     let mut sys = sys;
     Solver {
+        ws: sys.workspace(),
         sys: &mut sys,
         hold_body,
         scale,
@@ -835,7 +837,7 @@ const COARSENING: usize = 4;
 /// form does; what is left is a correction of a segment's size. When that
 /// fails, or on the coarsest level, the full start from the catenaries.
 fn equilibrium(
-    sys: &System,
+    sys: &Model,
     pose: Vector3<f64>,
     hold_body: bool,
     opts: StaticOptions,
@@ -871,9 +873,9 @@ fn equilibrium(
 /// its coarser level, interpolated; when that fails, through a level
 /// halfway (twice the coarse masses) first. `None` when no route works.
 fn refine_to(
-    coarse: &System,
+    coarse: &Model,
     qc: &[f64],
-    fine: &System,
+    fine: &Model,
     hold_body: bool,
     opts: StaticOptions,
 ) -> (Option<Vec<f64>>, usize) {
@@ -881,6 +883,7 @@ fn refine_to(
     let mut sys = fine.clone();
     let (scale, max_move) = scales(&sys);
     let mut solver = Solver {
+        ws: sys.workspace(),
         sys: &mut sys,
         hold_body,
         scale,
@@ -914,7 +917,7 @@ fn refine_to(
 /// The coordinates of `fine` interpolated from the solution `qc` of its
 /// coarse level: the same pose, each mass placed at its arc length along
 /// the coarse line's polygon.
-fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
+fn refine(coarse: &Model, qc: &[f64], fine: &Model) -> Vec<f64> {
     let mut q = vec![0.0; fine.dof()];
     q[..3].copy_from_slice(&qc[..3]);
     let pose = Vector3::new(qc[0], qc[1], qc[2]);
@@ -968,7 +971,7 @@ fn refine(coarse: &System, qc: &[f64], fine: &System) -> Vec<f64> {
 /// The full start: the buoy settled on the lines' catenaries, the masses
 /// placed on them, Newton, and the homotopy when Newton stalls.
 fn from_catenaries(
-    sys: &System,
+    sys: &Model,
     mut pose: Vector3<f64>,
     hold_body: bool,
     opts: StaticOptions,
@@ -986,6 +989,7 @@ fn from_catenaries(
     let real: Vec<f64> = sys.lines.iter().map(|l| l.seg_stiffness).collect();
     let soft = soft_floors(&sys);
     let mut solver = Solver {
+        ws: sys.workspace(),
         sys: &mut sys,
         hold_body,
         scale,
@@ -1036,7 +1040,7 @@ fn from_catenaries(
 
 /// Why a mooring may have no balance the solver can reach, in words, from
 /// its closed-form start `q`, and what to change.
-fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
+fn diagnosis(sys: &Model, q: &[f64], hold_body: bool) -> String {
     let rho = sys.sea.density;
     let advice = if hold_body {
         ""
@@ -1084,7 +1088,7 @@ fn diagnosis(sys: &System, q: &[f64], hold_body: bool) -> String {
 /// followed in, where Newton's method on the whole system stalls. The
 /// answer is polished by Newton on the whole system.
 struct Condensed {
-    sys: System,
+    sys: Model,
     opts: StaticOptions,
     scale: Vec<f64>,
     max_move: Vec<f64>,
@@ -1100,7 +1104,7 @@ const CONDENSED_STEPS: usize = 100;
 const CONDENSED_WORK: usize = 500_000;
 
 impl Condensed {
-    fn new(sys: &System, opts: StaticOptions) -> Condensed {
+    fn new(sys: &Model, opts: StaticOptions) -> Condensed {
         let (scale, max_move) = scales(sys);
         Condensed {
             sys: sys.clone(),
@@ -1115,6 +1119,7 @@ impl Condensed {
     fn solver(&mut self, hold_body: bool) -> Solver<'_> {
         let m = self.sys.dof();
         Solver {
+            ws: self.sys.workspace(),
             sys: &mut self.sys,
             hold_body,
             scale: self.scale.clone(),
@@ -1296,7 +1301,7 @@ fn continuation(
 }
 
 /// The buoy's full buoyancy against its weight, before anything else.
-fn check_floats(sys: &System) -> Result<(), StaticError> {
+fn check_floats(sys: &Model) -> Result<(), StaticError> {
     let body = &sys.body;
     let g = sys.sea.gravity;
     let buoyancy = full_buoyancy(sys);
@@ -1314,7 +1319,7 @@ fn check_floats(sys: &System) -> Result<(), StaticError> {
 
 /// A converged state that is still not physics: the hull in the seabed, a
 /// line stretched beyond [`MAX_STRETCH`].
-fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
+fn check_physical(sys: &Model, q: &[f64]) -> Result<(), StaticError> {
     let pose = Vector3::new(q[0], q[1], q[2]);
     let pose = if sys.body_is_prescribed() {
         sys.body_pose(0.0, &vec![0.0; 2 * sys.dof()])
@@ -1370,7 +1375,7 @@ fn check_physical(sys: &System, q: &[f64]) -> Result<(), StaticError> {
 }
 
 /// The buoy's hull clear of the seabed at `pose`.
-fn check_hull(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+fn check_hull(sys: &Model, pose: &Vector3<f64>) -> Result<(), StaticError> {
     let lowest = sys.body.lowest_point(pose);
     if lowest < 0.0 {
         return Err(StaticError::HullInSeabed {
@@ -1383,7 +1388,7 @@ fn check_hull(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
 
 /// A held buoy too far from an anchor: the straight distance alone would
 /// stretch the line beyond [`MAX_STRETCH`], whatever its shape.
-fn check_reach(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
+fn check_reach(sys: &Model, pose: &Vector3<f64>) -> Result<(), StaticError> {
     for (i, line) in sys.lines.iter().enumerate() {
         let length = line.seg_length * (line.n as f64 + 1.0);
         let chord = (BodyModel::point(pose, &line.attachment).0 - line.far_end(0.0).0).norm();
@@ -1400,7 +1405,7 @@ fn check_reach(sys: &System, pose: &Vector3<f64>) -> Result<(), StaticError> {
 
 /// Each row's force scale (a lumped mass's weight, the buoy's) and the
 /// largest move of its coordinate in one Newton step.
-fn scales(sys: &System) -> (Vec<f64>, Vec<f64>) {
+fn scales(sys: &Model) -> (Vec<f64>, Vec<f64>) {
     let g = sys.sea.gravity;
     let body_weight = (sys.body.mass * g).max(full_buoyancy(sys) * 1e-3);
     let mut scale = vec![
@@ -1423,7 +1428,7 @@ fn scales(sys: &System) -> (Vec<f64>, Vec<f64>) {
 
 /// Each line's softest stiffness factor in the continuation: soft enough to
 /// stretch 2% under its own weight (1 when it already does).
-fn soft_floors(sys: &System) -> Vec<f64> {
+fn soft_floors(sys: &Model) -> Vec<f64> {
     let g = sys.sea.gravity;
     sys.lines
         .iter()
@@ -1473,11 +1478,12 @@ mod tests {
             // Off-centre attachments couple the roll into every line.
             l.attachment = [if i == 0 { -3.0 } else { 3.0 }, -2.0];
         }
-        let system = System::new(&s);
+        let system = Model::new(&s);
         let mut sys = system.still_water();
         let m = sys.dof();
         let guess = initial_guess(&sys, Vector3::new(60.0, 48.0, 0.05));
         let mut solver = Solver {
+            ws: sys.workspace(),
             sys: &mut sys,
             hold_body: false,
             scale: vec![1.0; m],

@@ -378,7 +378,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
           const walls = [];
           for (let i = 0; i < 3; i++) {
             const t0 = performance.now();
-            const lab = new window.wasmBindings.Lab(s);
+            const lab = new window.wasmBindings.Lab(s, new window.wasmBindings.Checker());
             lab.advance(300, 1e9);
             walls.push((performance.now() - t0) / 1000);
             if (lab.time() < 300) throw new Error(`stopped at ${lab.time()}: ${lab.status()}`);
@@ -414,7 +414,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
         const out = [];
         for (const [integrator, tol, seconds] of [["auto", 1e-6, 20], ["dopri5", 1e-6, 5], ["rosenbrock", 1e-4, 20]]) {
           Object.assign(s.solver, { integrator, rtol: tol, atol: tol, duration: seconds });
-          const lab = new window.wasmBindings.Lab(s);
+          const lab = new window.wasmBindings.Lab(s, new window.wasmBindings.Checker());
           const t0 = performance.now();
           lab.advance(seconds, 1e9);
           const wall = (performance.now() - t0) / 1000;

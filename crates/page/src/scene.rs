@@ -319,17 +319,28 @@ impl Mesh<'_> {
     }
 }
 
-/// The whole picture for one frame, as a triangle list in clip space.
+/// The whole picture for one frame, as a triangle list in clip space: one
+/// painter per layer, from the back.
 pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<Vertex>) {
     out.clear();
     let mut mesh = Mesh { view, out };
-    let (lo, hi) = view.bounds();
     let px = input.pixel_ratio / view.pixels_per_metre; // one CSS pixel in metres
+    paint_sky_sea_and_seabed(&mut mesh, input, memo);
+    paint_current(&mut mesh, input.sea, px);
+    if let Some(ghost) = input.ghost {
+        paint_ghost(&mut mesh, input, ghost, px);
+    }
+    paint_lines(&mut mesh, input, px);
+    paint_buoy(&mut mesh, input, memo, px);
+}
+
+/// The sky down to below the deepest trough, the water column under the
+/// instantaneous surface in vertical strips, and the seabed.
+fn paint_sky_sea_and_seabed(mesh: &mut Mesh, input: &SceneInput, memo: &mut SeaMemo) {
+    let (lo, hi) = mesh.view.bounds();
     let sea = input.sea;
     let t = input.frame.t;
     let top = hi[1].max(sea.depth + 1.0);
-
-    // Sky, down to below the deepest trough.
     mesh.quad(
         [
             [lo[0], sea.depth - 20.0],
@@ -339,8 +350,6 @@ pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<
         ],
         [SKY_HORIZON, SKY_HORIZON, SKY_TOP, SKY_TOP],
     );
-
-    // Water column under the instantaneous surface, in vertical strips.
     let strips = 240;
     let bottom = lo[1].min(0.0);
     let shade = |z: f64| {
@@ -357,7 +366,6 @@ pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<
         );
         prev = (x, z);
     }
-    // The seabed.
     mesh.quad(
         [
             [lo[0], bottom - 1.0],
@@ -367,55 +375,62 @@ pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<
         ],
         [SEABED_DEEP, SEABED_DEEP, SEABED, SEABED],
     );
+}
 
-    // Current arrows at three heights, where there is a current.
-    if !sea.current.is_zero() {
-        let spacing = (hi[0] - lo[0]) / 6.0;
-        for level in [0.25, 0.55, 0.85] {
-            let z = sea.depth * level;
-            let (u, _) = sea.current.speed_and_shear(z);
-            let length = u.signum() * (u.abs() * 6.0).min(spacing * 0.6).max(8.0 * px * 3.0);
-            for j in 0..6 {
-                let x = lo[0] + spacing * (j as f64 + 0.5);
-                let tip = [x + length, z];
-                mesh.segment([x, z], tip, 2.0 * px, ARROW);
-                let back = -length.signum() * 8.0 * px;
-                mesh.tri(
-                    [
-                        tip,
-                        [tip[0] + back, z + 4.0 * px],
-                        [tip[0] + back, z - 4.0 * px],
-                    ],
-                    [ARROW; 3],
-                );
+/// Current arrows at three heights, where there is a current.
+fn paint_current(mesh: &mut Mesh, sea: &Sea, px: f64) {
+    if sea.current.is_zero() {
+        return;
+    }
+    let (lo, hi) = mesh.view.bounds();
+    let spacing = (hi[0] - lo[0]) / 6.0;
+    for level in [0.25, 0.55, 0.85] {
+        let z = sea.depth * level;
+        let (u, _) = sea.current.speed_and_shear(z);
+        let length = u.signum() * (u.abs() * 6.0).min(spacing * 0.6).max(8.0 * px * 3.0);
+        for j in 0..6 {
+            let x = lo[0] + spacing * (j as f64 + 0.5);
+            let tip = [x + length, z];
+            mesh.segment([x, z], tip, 2.0 * px, ARROW);
+            let back = -length.signum() * 8.0 * px;
+            mesh.tri(
+                [
+                    tip,
+                    [tip[0] + back, z + 4.0 * px],
+                    [tip[0] + back, z - 4.0 * px],
+                ],
+                [ARROW; 3],
+            );
+        }
+    }
+}
+
+/// The reference run's mooring and buoy outline, faint, beneath.
+fn paint_ghost(mesh: &mut Mesh, input: &SceneInput, g: &Frame, px: f64) {
+    for line in &g.lines {
+        for (j, w) in line.points.windows(2).enumerate() {
+            if line.broken != Some(j + 1) {
+                mesh.segment(w[0], w[1], 2.5 * px, GHOST);
             }
         }
     }
-
-    // The reference run's mooring and buoy outline, faint, beneath.
-    if let Some(g) = input.ghost {
-        for line in &g.lines {
-            for (j, w) in line.points.windows(2).enumerate() {
-                if line.broken != Some(j + 1) {
-                    mesh.segment(w[0], w[1], 2.5 * px, GHOST);
-                }
-            }
-        }
-        let hull = input.hull_at(g.body);
-        let (r, base, lid) = (hull.radius, hull.base, hull.lid);
-        let corner = |bx, bz| hull.corner(bx, bz);
-        let outline = [
-            corner(-r, base),
-            corner(r, base),
-            corner(r, lid),
-            corner(-r, lid),
-        ];
-        for k in 0..4 {
-            mesh.segment(outline[k], outline[(k + 1) % 4], 2.0 * px, GHOST);
-        }
+    let hull = input.hull_at(g.body);
+    let (r, base, lid) = (hull.radius, hull.base, hull.lid);
+    let corner = |bx, bz| hull.corner(bx, bz);
+    let outline = [
+        corner(-r, base),
+        corner(r, base),
+        corner(r, lid),
+        corner(-r, lid),
+    ];
+    for k in 0..4 {
+        mesh.segment(outline[k], outline[(k + 1) % 4], 2.0 * px, GHOST);
     }
+}
 
-    // Lines: thick strokes coloured by segment tension, then masses, then anchors.
+/// The lines: thick strokes coloured by segment tension, then masses, the
+/// ends of a broken segment, then anchors.
+fn paint_lines(mesh: &mut Mesh, input: &SceneInput, px: f64) {
     let scale = if input.tension_scale > 0.0 {
         input.tension_scale
     } else {
@@ -450,8 +465,10 @@ pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<
             );
         }
     }
+}
 
-    // The buoy, rotated about G, with its edge and waterline.
+/// The buoy, rotated about G, with its edge, its waterline and G.
+fn paint_buoy(mesh: &mut Mesh, input: &SceneInput, memo: &mut SeaMemo, px: f64) {
     let hull = input.hull_at(input.frame.body);
     let [gx, gz, _] = input.frame.body;
     let (r, base, lid, s, c) = (hull.radius, hull.base, hull.lid, hull.sin, hull.cos);
@@ -477,7 +494,7 @@ pub fn build(input: &SceneInput, memo: &mut SeaMemo, view: &View, out: &mut Vec<
     );
     // The waterline: where the horizontal surface at G, world height z_s,
     // crosses each side bx = ±r of the hull: gz + bx sin θ + bz cos θ = z_s.
-    let zw = sea.surface(memo, gx, t) - gz;
+    let zw = input.sea.surface(memo, gx, input.frame.t) - gz;
     if c > 0.2 {
         let (left, right) = ((zw + r * s) / c, (zw - r * s) / c);
         if left > base && left < lid && right > base && right < lid {

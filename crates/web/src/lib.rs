@@ -18,6 +18,7 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use moorlab::physics::coefficients::EstimateCache;
 use moorlab::physics::fluid::SeaMemo;
 use moorlab::scenario::check::Checked;
 use moorlab::scenario::{self, share, Scenario};
@@ -77,43 +78,59 @@ pub fn lessons() -> JsValue {
     to_js(&scenario::lessons::lessons())
 }
 
-/// `scenario` with the number at `path` set to `value` ([`Checked`]: the
-/// new scenario, or why it cannot be).
+/// What the page asks of the scenarios it edits ([`Checked`]), and the
+/// buoy's coefficient estimates kept from one question to the next (an
+/// estimate takes tens of milliseconds; the page asks at every edit).
 #[wasm_bindgen]
-pub fn with_value(scenario: JsValue, path: &str, value: f64) -> JsValue {
-    let changed =
-        scenario_of(scenario).and_then(|s| scenario::lessons::with_value(&s, path, value));
-    to_js(&match changed {
-        Ok(s) => Checked::of_value(serde_json::to_value(&s).unwrap_or_default()),
-        Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
-    })
+#[derive(Default)]
+pub struct Checker {
+    estimates: EstimateCache,
+}
+
+#[wasm_bindgen]
+impl Checker {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Checker {
+        Checker::default()
+    }
+
+    /// `scenario` with the number at `path` set to `value` ([`Checked`]:
+    /// the new scenario, or why it cannot be).
+    pub fn with_value(&mut self, scenario: JsValue, path: &str, value: f64) -> JsValue {
+        let changed =
+            scenario_of(scenario).and_then(|s| scenario::lessons::with_value(&s, path, value));
+        to_js(&match changed {
+            Ok(s) => Checked::of_value(
+                serde_json::to_value(&s).unwrap_or_default(),
+                &mut self.estimates,
+            ),
+            Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
+        })
+    }
+
+    /// Checks the scenario the form holds.
+    pub fn check(&mut self, scenario: JsValue) -> JsValue {
+        to_js(&match from_js(scenario) {
+            Ok(v) => Checked::of_value(v, &mut self.estimates),
+            Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
+        })
+    }
+
+    /// Checks a scenario file's text.
+    pub fn check_text(&mut self, text: &str) -> JsValue {
+        to_js(&Checked::of_text(text, &mut self.estimates))
+    }
+
+    /// Decodes a share-link payload (with the scenario when usable).
+    pub fn share_decode(&mut self, payload: &str) -> JsValue {
+        to_js(&Checked::of_share(payload, &mut self.estimates))
+    }
 }
 
 /// Size of the module's linear memory (bytes); it grows, never shrinks.
 #[wasm_bindgen]
 pub fn memory_bytes() -> f64 {
     (core::arch::wasm32::memory_size(0) * 65536) as f64
-}
-
-/// Checks the scenario the form holds ([`Checked`]).
-#[wasm_bindgen]
-pub fn check(scenario: JsValue) -> JsValue {
-    to_js(&match from_js(scenario) {
-        Ok(v) => Checked::of_value(v),
-        Err(e) => Checked::refused(Some(e), Vec::new(), Vec::new()),
-    })
-}
-
-/// Checks a scenario file's text ([`Checked`]).
-#[wasm_bindgen]
-pub fn check_text(text: &str) -> JsValue {
-    to_js(&Checked::of_text(text))
-}
-
-/// Decodes a share-link payload ([`Checked`], with the scenario when usable).
-#[wasm_bindgen]
-pub fn share_decode(payload: &str) -> JsValue {
-    to_js(&Checked::of_share(payload))
 }
 
 /// The share-link payload of a valid scenario; empty if it is not one.
@@ -207,12 +224,14 @@ impl Reference {
 
 #[wasm_bindgen]
 impl Lab {
-    /// Validates the scenario and solves its static equilibrium; the error
-    /// is a message for the page.
+    /// Validates the scenario and solves its static equilibrium, the
+    /// buoy's blank coefficients estimated through `checker`'s cache; the
+    /// error is a message for the page.
     #[wasm_bindgen(constructor)]
-    pub fn new(scenario: JsValue) -> Result<Lab, String> {
+    pub fn new(scenario: JsValue, checker: &mut Checker) -> Result<Lab, String> {
         let scenario = scenario_of(scenario)?;
-        let sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
+        let sim = Simulation::with_estimates(&scenario, &mut checker.estimates)
+            .map_err(|e| e.to_string())?;
         let mut lab = Lab {
             sim,
             tension_scale: 0.0,
@@ -525,7 +544,7 @@ impl Lab {
     /// The world box the scene should show (m): `[xmin, zmin, xmax, zmax]`.
     pub fn extent(&mut self) -> Vec<f64> {
         let frame = self.sim.live_frame();
-        let sys = self.sim.system();
+        let sys = self.sim.model();
         scene::extent(&frame, sys.sea.depth, sys.body.diameter, sys.body.height).to_vec()
     }
 }
@@ -649,11 +668,11 @@ impl Scene {
         let t = lab.sim.time();
         if lab.tracers.is_none() {
             let frame = lab.sim.live_frame();
-            let sea = &lab.sim.system().sea;
+            let sea = &lab.sim.model().sea;
             let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, 0.0);
             lab.tracers = Some(moorlab_page::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
         }
-        let sea = &lab.sim.system().sea;
+        let sea = &lab.sim.model().sea;
         let Some(tracers) = lab.tracers.as_mut() else {
             return Vec::new();
         };
@@ -699,7 +718,7 @@ impl Scene {
                 Simulation::recorded_frame(&r.results, i)
             });
         let view = self.view.expect("fitted above");
-        let sys = lab.sim.system();
+        let sys = lab.sim.model();
         let input = SceneInput {
             frame: &frame,
             sea: &sys.sea,

@@ -7,6 +7,7 @@ use web_sys::HtmlCanvasElement;
 
 use super::plots::{self, Curve, PALETTE};
 use super::{now_ms, scenario_of};
+use moorlab::physics::coefficients::EstimateCache;
 use moorlab::scenario::Scenario;
 use moorlab::sweep::{to_csv, CaseResult, Sweep};
 use moorlab::{Simulation, Status};
@@ -19,6 +20,8 @@ pub struct SweepRun {
     cases: Vec<CaseResult>,
     /// The case under way, if it started.
     current: Option<Simulation>,
+    /// The buoy's coefficient estimates, kept from case to case.
+    estimates: EstimateCache,
 }
 
 #[wasm_bindgen]
@@ -49,6 +52,7 @@ impl SweepRun {
             spec,
             cases: Vec::new(),
             current: None,
+            estimates: EstimateCache::default(),
         })
     }
 
@@ -63,8 +67,10 @@ impl SweepRun {
                     .spec
                     .case(&self.base, value)
                     .map_err(|e| e.to_string())
-                    .and_then(|s| Simulation::new(&s).map_err(|e| e.to_string()))
-                {
+                    .and_then(|s| {
+                        Simulation::with_estimates(&s, &mut self.estimates)
+                            .map_err(|e| e.to_string())
+                    }) {
                     Ok(mut sim) => {
                         sim.track_tensions_from(self.spec.after);
                         self.current = Some(sim);

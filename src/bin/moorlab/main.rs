@@ -12,7 +12,7 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use moorlab::physics::coefficients::{Coefficients, Estimate};
+use moorlab::physics::coefficients::{estimate_warning, Coefficients, EstimateCache};
 use moorlab::report::static_report;
 use moorlab::scenario::{preset, preset_names, schema, ScenarioError};
 use moorlab::{Scenario, Simulation};
@@ -272,16 +272,16 @@ fn load_with(
     })
 }
 
-fn warnings(s: &Scenario) {
+fn warnings(s: &Scenario, cache: &mut EstimateCache) {
     let sea = moorlab::physics::system::sea_of(s);
     if let Some(w) = &sea.wave {
         for warning in w.validity_warnings(sea.gravity) {
             note(format!("warning: {warning}"));
         }
     }
-    let blanks = Coefficients::blanks(s, &sea);
+    let blanks = Coefficients::blanks(s, &sea, cache);
     if !blanks.is_empty() {
-        let e = Estimate::of(s, &sea);
+        let e = cache.estimate(s, &sea);
         let unit = |p: &str| schema::field_of(p).map_or("", |f| f.unit);
         let values: Vec<String> = blanks
             .iter()
@@ -295,7 +295,7 @@ fn warnings(s: &Scenario) {
             values.join(", ")
         ));
     }
-    if let Some(w) = moorlab::physics::coefficients::estimate_warning(s, &sea) {
+    if let Some(w) = estimate_warning(s, &sea, cache) {
         note(format!("warning: {w}"));
     }
 }
@@ -314,9 +314,11 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         .map(|p| output::Output::create(p, &[file]))
         .transpose()?;
     let scenario = load(file)?;
-    warnings(&scenario);
+    let mut estimates = EstimateCache::default();
+    warnings(&scenario, &mut estimates);
     let start = Instant::now();
-    let mut sim = Simulation::new(&scenario).map_err(|e| e.to_string())?;
+    let mut sim =
+        Simulation::with_estimates(&scenario, &mut estimates).map_err(|e| e.to_string())?;
     let outcome = run_reporting(&mut sim, "", &mut Progress::new(args));
     let wall = start.elapsed().as_secs_f64();
     let results = sim.results();
@@ -476,9 +478,8 @@ fn number(args: &[String], name: &str) -> Result<f64, String> {
         .ok_or_else(|| format!("{name} {text:?} is not a finite number"))
 }
 
-fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
-    let file = needed(pos, 0, "sweep needs a scenario FILE")?;
-    let base = load(file)?;
+/// The sweep the arguments describe, validated on `base`.
+fn sweep_spec(args: &[String], base: &Scenario) -> Result<moorlab::sweep::Sweep, Failure> {
     let path = option(args, "--param")?
         .ok_or("sweep needs --param PATH, e.g. lines[0].length")?
         .to_string();
@@ -498,7 +499,14 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         steps,
         after,
     };
-    spec.validate(&base).map_err(|e| e.to_string())?;
+    spec.validate(base).map_err(|e| e.to_string())?;
+    Ok(spec)
+}
+
+fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
+    let file = needed(pos, 0, "sweep needs a scenario FILE")?;
+    let base = load(file)?;
+    let spec = sweep_spec(args, &base)?;
     let threads = sweep_threads(args, &spec, &base)?;
     // The output file exists (under a temporary name) before any case runs.
     let target = option(args, "--out")?
@@ -516,48 +524,29 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
             shown.join(", ")
         ));
     }
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let cases: Vec<std::sync::Mutex<Option<moorlab::sweep::CaseResult>>> =
-        values.iter().map(|_| std::sync::Mutex::new(None)).collect();
     let start = Instant::now();
     let progress = std::sync::Mutex::new((Progress::new(args), 0usize, 0usize));
     let total = values.len();
-    std::thread::scope(|scope| {
-        for _ in 0..threads.min(total) {
-            scope.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&v) = values.get(i) else { break };
-                let result = moorlab::sweep::run_case(&spec, &base, v);
-                let mut guard = progress.lock().expect("no case panics");
-                let (bar, done, failed) = &mut *guard;
-                *done += 1;
-                if !result.error.is_empty() {
-                    *failed += 1;
-                    bar.note(format!(
-                        "case {}/{total}: {} = {v}: {}",
-                        i + 1,
-                        spec.path,
-                        result.error
-                    ));
-                }
-                let (done, failed) = (*done, *failed);
-                bar.update(done as f64, total as f64, |_| {
-                    format!("{done} of {total} cases done ({failed} failed)")
-                });
-                drop(guard);
-                *cases[i].lock().expect("no case panics") = Some(result);
-            });
+    let cases = moorlab::sweep::run_all(&spec, &base, threads, |i, result| {
+        let mut guard = progress.lock().expect("no case panics");
+        let (bar, done, failed) = &mut *guard;
+        *done += 1;
+        if !result.error.is_empty() {
+            *failed += 1;
+            bar.note(format!(
+                "case {}/{total}: {} = {}: {}",
+                i + 1,
+                spec.path,
+                values[i],
+                result.error
+            ));
         }
+        let (done, failed) = (*done, *failed);
+        bar.update(done as f64, total as f64, |_| {
+            format!("{done} of {total} cases done ({failed} failed)")
+        });
     });
     progress.into_inner().expect("no case panics").0.finish();
-    let cases: Vec<_> = cases
-        .into_iter()
-        .map(|c| {
-            c.into_inner()
-                .expect("no case panics")
-                .expect("every case ran")
-        })
-        .collect();
     if !args.iter().any(|a| a == "--quiet") {
         note(format!(
             "{} cases in {:.2} s on {threads} thread{}",
@@ -567,7 +556,21 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         ));
     }
     let names: Vec<String> = base.lines.iter().map(|l| l.name.clone()).collect();
-    let csv = moorlab::sweep::to_csv(&spec, &names, &cases);
+    write_table(target, &moorlab::sweep::to_csv(&spec, &names, &cases))?;
+    // The table is written either way; a sweep with no answer is a failure.
+    if cases.iter().all(|c| !c.error.is_empty()) {
+        return Err(format!(
+            "every one of the {} cases failed; the first: {}",
+            cases.len(),
+            cases[0].error
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Writes `csv` whole to `target`, or to standard output.
+fn write_table(target: Option<output::Output>, csv: &str) -> Result<(), Failure> {
     match target {
         Some(mut f) => {
             let what = f.shown();
@@ -583,15 +586,6 @@ fn sweep(pos: &[&str], args: &[String]) -> Result<(), Failure> {
                 .and_then(|()| stdout.flush())
                 .map_err(|e| write_failure("to standard output", e))?;
         }
-    }
-    // The table is written either way; a sweep with no answer is a failure.
-    if cases.iter().all(|c| !c.error.is_empty()) {
-        return Err(format!(
-            "every one of the {} cases failed; the first: {}",
-            cases.len(),
-            cases[0].error
-        )
-        .into());
     }
     Ok(())
 }
@@ -795,7 +789,7 @@ fn main_inner(args: &[String]) -> Result<(), Failure> {
         "check" => {
             let file = needed(&pos, 0, "check needs a scenario FILE")?;
             let s = load(file)?;
-            warnings(&s);
+            warnings(&s, &mut EstimateCache::default());
             let plural = |n: usize, one: &str, many: &str| {
                 format!("{n} {}", if n == 1 { one } else { many })
             };
