@@ -48,7 +48,7 @@ fn line_forces_are_continuous_as_a_mass_moves_through_the_surface() {
         previous = Some(f[k]);
         last = f[k];
     }
-    // The old node-by-node rule switched a whole half segment's buoyancy at
+    // A node-by-node wet-or-dry rule switches a whole half segment's buoyancy at
     // once: ρ g A0 l / 2, computed here.
     let seg = 60.0 / 21.0;
     let half_buoyancy = 0.5 * 1025.0 * 9.81 * std::f64::consts::PI * 0.01 / 4.0 * seg;

@@ -227,7 +227,7 @@ impl BodyModel {
     ) -> BodyLoads {
         let p = self.force_parts(sea, memo, t, q, u);
         // Summed in the order of the model's terms (buoyancy, weight,
-        // damping, drag, inertia), so that the sums are those of before.
+        // damping, drag, inertia), which fixes their rounding.
         let hydrostatic = p.buoyancy.y + p.weight.y - self.heave_damping * u.y;
         BodyLoads {
             force: Vector3::new(
