@@ -37,7 +37,7 @@ ensure_wasm_bindgen() {
 
 ensure_wasm_opt() {
   if ! wasm-opt --version 2>/dev/null | grep -q "version $WASM_OPT_VERSION "; then
-    say "installing binaryen's wasm-opt $WASM_OPT_VERSION (cargo install wasm-opt: it compiles binaryen's C++, about 10 minutes on 2 cores, once)"
+    say "installing binaryen's wasm-opt $WASM_OPT_VERSION (cargo install wasm-opt: it compiles binaryen's C++, about 14 minutes on 2 cores, once)"
     cargo install wasm-opt --version "$WASM_OPT_CRATE" --locked
   fi
 }
