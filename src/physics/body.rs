@@ -136,8 +136,8 @@ impl BodyModel {
     }
 
     /// The body's block of the mass matrix (Kane's generalised inertia
-    /// forces): `M0 I + [A]` in sway and heave, `I3 + Ia` in roll, no
-    /// coupling between them.
+    /// forces; docs/model.md, "Equations of motion"): `M0 I + [A]` in sway
+    /// and heave, `I3 + Ia` in roll, no coupling between them.
     pub fn mass_block(&self) -> Matrix3<f64> {
         let (m, a) = (self.mass, self.added_mass);
         Matrix3::new(

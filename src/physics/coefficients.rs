@@ -59,16 +59,9 @@ pub struct EstimateCache {
     last: Option<(Cylinder, f64, Frequency, Estimate)>,
 }
 
-impl Estimate {
-    /// The estimate for a (validated) scenario's buoy in its sea.
-    pub fn of(s: &Scenario, sea: &Sea) -> Estimate {
-        EstimateCache::default().estimate(s, sea)
-    }
-}
-
 impl EstimateCache {
-    /// [`Estimate::of`], from the cache when it was made for this buoy at
-    /// this frequency.
+    /// The estimate for a (validated) scenario's buoy in its sea, from the
+    /// cache when it was made for this buoy at this frequency.
     pub fn estimate(&mut self, s: &Scenario, sea: &Sea) -> Estimate {
         let cylinder = cylinder(&s.buoy, sea);
         let frequency = match &sea.wave {
