@@ -111,7 +111,7 @@ impl LineModel {
     /// The same line discretised into `n` lumped masses: its length, EA,
     /// damping coefficient and everything else kept.
     pub fn with_masses(&self, n: usize) -> LineModel {
-        let length = self.seg_length * (self.n as f64 + 1.0);
+        let length = self.length();
         let ea = self.seg_stiffness * self.seg_length;
         let seg_length = length / (n as f64 + 1.0);
         LineModel {
@@ -122,6 +122,17 @@ impl LineModel {
         }
     }
 
+    /// The unstretched length from anchor to fairlead (m).
+    pub fn length(&self) -> f64 {
+        self.seg_length * (self.n + 1) as f64
+    }
+
+    /// Weight in water per unit length, (μ − ρ A) g (N/m; negative for a
+    /// buoyant line).
+    pub fn weight_in_water(&self, water_density: f64, gravity: f64) -> f64 {
+        (self.mass_per_length - water_density * self.area) * gravity
+    }
+
     /// Mass of one lumped mass, ½ μ (l + l) (kg).
     pub fn node_mass(&self) -> f64 {
         self.mass_per_length * self.seg_length
@@ -130,7 +141,7 @@ impl LineModel {
     /// Angular frequency of the line's slowest axial mode, held at both
     /// ends: `ω1 = (π/L) √(EA/(μ + ρ A0 Cat))` (rad/s), `ρ` the water density.
     pub fn lowest_axial_frequency(&self, water_density: f64) -> f64 {
-        let length = self.seg_length * (self.n + 1) as f64;
+        let length = self.length();
         let mass = self.mass_per_length + water_density * self.area * self.cat;
         std::f64::consts::PI / length * (self.seg_stiffness * self.seg_length / mass).sqrt()
     }

@@ -220,8 +220,7 @@ fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
     let layout = sys.model.layout();
     for (i, line) in sys.model.lines.iter().enumerate() {
         let (pos, tension) = (sys.ws.line_points(i), &sys.ws.line_loads(i).tension);
-        let weight = ((line.mass_per_length - sys.model.sea.density * line.area)
-            * g
+        let weight = (line.weight_in_water(sys.model.sea.density, g)
             * line.seg_length
             * (line.n + 1) as f64)
             .abs()
