@@ -58,6 +58,9 @@
 //!   page's bindings, the wgpu renderer and the plots are the crate
 //!   `moorlab-web` (`crates/web`, wasm32 only); both use this one.
 
+// A function fits on a screen: clippy.toml sets the limit.
+#![cfg_attr(not(test), warn(clippy::too_many_lines))]
+
 pub mod catenary;
 pub mod moordyn;
 pub mod physics;

@@ -91,45 +91,66 @@ impl BlockMatrix {
         to_body: bool,
         mut f: impl FnMut(&[f64], &mut Vec<f64>),
     ) {
-        let jac = self;
-        jac.body = Matrix3::zeros();
-        for lb in &mut jac.lines {
+        self.body = Matrix3::zeros();
+        for lb in &mut self.lines {
             lb.from_body = SMatrix::zeros();
             lb.to_body = SMatrix::zeros();
         }
-        let ns: Vec<usize> = jac.lines.iter().map(|l| l.diag.len()).collect();
-        let layout = jac.layout.clone();
-        let mut vp = v.to_vec();
-        let mut f1 = Vec::new();
-        let row = |r: &[f64], a: usize, k: usize| layout.node(r, a, k);
-        let step = |x: f64| rel * x.abs().max(1.0);
+        let mut d = Differences {
+            v,
+            f0,
+            rel,
+            vp: v.to_vec(),
+            f1: Vec::new(),
+        };
         if !skip_body {
-            for j in 0..3 {
-                let h = if j == 2 { rel } else { step(v[j]) };
-                vp[j] = v[j] + h;
-                f(&vp, &mut f1);
-                vp[j] = v[j];
-                for i in 0..3 {
-                    jac.body[(i, j)] = (f1[i] - f0[i]) / h;
-                }
-                for (a, lb) in jac.lines.iter_mut().enumerate() {
-                    lb.from_body
-                        .set_column(j, &((row(&f1, a, 0) - row(f0, a, 0)) / h));
-                }
+            self.difference_body(&mut d, &mut f);
+        }
+        if to_body {
+            self.difference_first_masses(&mut d, &mut f);
+        }
+        self.difference_coloured(&mut d, &mut f, if to_body { 1 } else { 0 });
+    }
+
+    /// The body's three columns, one evaluation each.
+    fn difference_body(&mut self, d: &mut Differences, f: &mut impl FnMut(&[f64], &mut Vec<f64>)) {
+        let layout = self.layout.clone();
+        let (v, f0) = (d.v, d.f0);
+        for (j, &vj) in v.iter().enumerate().take(3) {
+            let h = if j == 2 { d.rel } else { d.step(vj) };
+            d.vp[j] = vj + h;
+            f(&d.vp, &mut d.f1);
+            d.vp[j] = vj;
+            for (i, (f1, f0)) in d.f1.iter().zip(f0).take(3).enumerate() {
+                self.body[(i, j)] = (f1 - f0) / h;
+            }
+            for (a, lb) in self.lines.iter_mut().enumerate() {
+                let column = (layout.node(&d.f1, a, 0) - layout.node(f0, a, 0)) / h;
+                lb.from_body.set_column(j, &column);
             }
         }
-        // Each line's first mass alone: it also moves the body's rows.
-        let first = if to_body { 1 } else { 0 };
-        for (a, lb) in jac.lines.iter_mut().enumerate().filter(|_| to_body) {
+    }
+
+    /// Each line's first mass alone: it also moves the body's rows.
+    fn difference_first_masses(
+        &mut self,
+        d: &mut Differences,
+        f: &mut impl FnMut(&[f64], &mut Vec<f64>),
+    ) {
+        let layout = self.layout.clone();
+        let (v, f0) = (d.v, d.f0);
+        for (a, lb) in self.lines.iter_mut().enumerate() {
             for c in 0..2 {
                 let idx = layout.index(a, 0) + c;
-                let h = step(v[idx]);
-                vp[idx] = v[idx] + h;
-                f(&vp, &mut f1);
-                vp[idx] = v[idx];
-                lb.diag[0].set_column(c, &((row(&f1, a, 0) - row(f0, a, 0)) / h));
-                if ns[a] > 1 {
-                    lb.lower[1].set_column(c, &((row(&f1, a, 1) - row(f0, a, 1)) / h));
+                let h = d.step(v[idx]);
+                d.vp[idx] = v[idx] + h;
+                f(&d.vp, &mut d.f1);
+                d.vp[idx] = v[idx];
+                let f1 = &d.f1;
+                let row = |k: usize| (layout.node(f1, a, k) - layout.node(f0, a, k)) / h;
+                lb.diag[0].set_column(c, &row(0));
+                if lb.diag.len() > 1 {
+                    lb.lower[1].set_column(c, &row(1));
                 }
                 lb.to_body.set_column(
                     c,
@@ -137,7 +158,20 @@ impl BlockMatrix {
                 );
             }
         }
-        // The other masses in three colours: a mass moves only its neighbours' rows.
+    }
+
+    /// The masses from `first` on, in three colours: a mass moves only its
+    /// neighbours' rows, so every third mass of every line shares one
+    /// evaluation.
+    fn difference_coloured(
+        &mut self,
+        d: &mut Differences,
+        f: &mut impl FnMut(&[f64], &mut Vec<f64>),
+        first: usize,
+    ) {
+        let layout = self.layout.clone();
+        let ns: Vec<usize> = self.lines.iter().map(|l| l.diag.len()).collect();
+        let (v, f0) = (d.v, d.f0);
         let mut hs = vec![0.0; v.len()];
         for colour in 0..3 {
             for c in 0..2 {
@@ -145,27 +179,28 @@ impl BlockMatrix {
                 for (a, &n) in ns.iter().enumerate() {
                     for k in (first..n).filter(|k| k % 3 == colour) {
                         let idx = layout.index(a, k) + c;
-                        hs[idx] = step(v[idx]);
-                        vp[idx] = v[idx] + hs[idx];
+                        hs[idx] = d.step(v[idx]);
+                        d.vp[idx] = v[idx] + hs[idx];
                         any = true;
                     }
                 }
                 if !any {
                     continue;
                 }
-                f(&vp, &mut f1);
-                for (a, lb) in jac.lines.iter_mut().enumerate() {
+                f(&d.vp, &mut d.f1);
+                for (a, lb) in self.lines.iter_mut().enumerate() {
                     for k in (first..ns[a]).filter(|k| k % 3 == colour) {
                         let idx = layout.index(a, k) + c;
-                        vp[idx] = v[idx];
+                        d.vp[idx] = v[idx];
                         let h = hs[idx];
-                        let d = |kk: usize| (row(&f1, a, kk) - row(f0, a, kk)) / h;
-                        lb.diag[k].set_column(c, &d(k));
+                        let f1 = &d.f1;
+                        let row = |kk: usize| (layout.node(f1, a, kk) - layout.node(f0, a, kk)) / h;
+                        lb.diag[k].set_column(c, &row(k));
                         if k > 0 {
-                            lb.upper[k - 1].set_column(c, &d(k - 1));
+                            lb.upper[k - 1].set_column(c, &row(k - 1));
                         }
                         if k + 1 < ns[a] {
-                            lb.lower[k + 1].set_column(c, &d(k + 1));
+                            lb.lower[k + 1].set_column(c, &row(k + 1));
                         }
                     }
                 }
@@ -483,6 +518,23 @@ fn band_solve(
         Vector2::zeros()
     } else {
         block(y)
+    }
+}
+
+/// A forward-difference Jacobian's evaluation point and scratch: `v`,
+/// `f0 = f(v)`, the relative step, the shifted point and `f` there.
+struct Differences<'a> {
+    v: &'a [f64],
+    f0: &'a [f64],
+    rel: f64,
+    vp: Vec<f64>,
+    f1: Vec<f64>,
+}
+
+impl Differences<'_> {
+    /// The step for a coordinate of value `x`: relative, absolute below 1.
+    fn step(&self, x: f64) -> f64 {
+        self.rel * x.abs().max(1.0)
     }
 }
 

@@ -470,6 +470,76 @@ impl RosenbrockW {
     }
 }
 
+impl RosenbrockW {
+    /// f0 = f(t, x), the Jacobian's parts (rebuilt when due) and ∂f/∂t.
+    fn linearise(&mut self, sys: &mut System, t: f64, x: &[f64]) -> Result<(), IntegratorError> {
+        sys.derivatives(t, x, &mut self.f0);
+        if !self.f0.iter().all(|v| v.is_finite()) {
+            return Err(IntegratorError::NonFinite { t });
+        }
+        if self.since_jacobian >= REFRESH
+            || self.rejected_in_a_row >= 2
+            || Self::topology(sys) != self.topology
+        {
+            self.rebuild(sys, t, x);
+            sys.derivatives(t, x, &mut self.f0);
+        }
+        self.update_linearisation(sys, t, x)
+            .expect("built by rebuild");
+        if sys.model.sea_is_steady() {
+            // ∂f/∂t through the prescribed motions, at f0's evaluation.
+            sys.model.forcing_rate(t, &sys.ws, &mut self.ft);
+        } else {
+            // Waves drive every segment and the hull: ∂f/∂t by a forward
+            // difference.
+            let dt = 1e-7 * t.abs().max(1.0);
+            sys.derivatives(t + dt, x, &mut self.ft);
+            for (ft, f0) in self.ft.iter_mut().zip(&self.f0) {
+                *ft = (*ft - f0) / dt;
+            }
+        }
+        Ok(())
+    }
+
+    /// A = M − γh C − γ²h² K, C = rest + springs (a given motion: the
+    /// body's block I, its couplings zero, as M's and K's), factored.
+    /// Whether it could be.
+    fn factor_stage_matrix(&mut self, h: f64, prescribed: bool) -> bool {
+        let (mass, k) = (built(&self.mass), built(&self.stiffness));
+        let (rest_c, spring_c) = (built(&self.rest_c), built(&self.spring_c));
+        let a = self.stage.as_mut().expect("built by rebuild");
+        let gh = GAMMA * h;
+        a.assign_sum(&[(1.0, mass), (-gh, rest_c), (-gh, spring_c), (-gh * gh, k)]);
+        if prescribed {
+            a.decouple_body(Matrix3::identity());
+        }
+        a.factor(false, &mut self.factors).is_some()
+    }
+
+    /// y' = y + Σ m_i u_i into `ynew` and the error Σ e_i u_i, the terms in
+    /// the stages' order; the error's norm: the state's root mean square,
+    /// or the worst axial force.
+    fn combine(&mut self, sys: &System, x: &[f64]) -> f64 {
+        let n = x.len();
+        let (m, w) = (TABLEAU.m, TABLEAU.e);
+        let [u0, u1, u2, u3] = &self.u;
+        let (u0, u1, u2, u3) = (&u0[..n], &u1[..n], &u2[..n], &u3[..n]);
+        let (ynew, error) = (&mut self.ynew[..n], &mut self.error[..n]);
+        for v in 0..n {
+            ynew[v] = x[v] + (0.0 + m[0] * u0[v] + m[1] * u1[v] + m[2] * u2[v] + m[3] * u3[v]);
+            error[v] = 0.0 + w[0] * u0[v] + w[1] * u1[v] + w[2] * u2[v] + w[3] * u3[v];
+        }
+        let mut sum = 0.0;
+        for ((&xv, &yv), &e) in x.iter().zip(ynew.iter()).zip(error.iter()) {
+            let sc = self.atol + self.rtol * xv.abs().max(yv.abs());
+            sum += (e / sc).powi(2);
+        }
+        (sum / n as f64)
+            .sqrt()
+            .max(axial_error(sys, &self.error, self.rtol))
+    }
+}
+
 impl Integrator<System> for RosenbrockW {
     fn step(
         &mut self,
@@ -478,83 +548,24 @@ impl Integrator<System> for RosenbrockW {
         x: &mut [f64],
         t_stop: f64,
     ) -> Result<(), IntegratorError> {
-        let n = x.len();
         let prescribed = sys.model.body_is_prescribed();
         loop {
             let Some((h, last)) = next_step(self.h, self.max_step, t, t_stop)? else {
                 return Ok(());
             };
-            sys.derivatives(*t, x, &mut self.f0);
-            if !self.f0.iter().all(|v| v.is_finite()) {
-                return Err(IntegratorError::NonFinite { t: *t });
-            }
-            if self.since_jacobian >= REFRESH
-                || self.rejected_in_a_row >= 2
-                || Self::topology(sys) != self.topology
-            {
-                self.rebuild(sys, *t, x);
-                sys.derivatives(*t, x, &mut self.f0);
-            }
-            self.update_linearisation(sys, *t, x)
-                .expect("built by rebuild");
-            if sys.model.sea_is_steady() {
-                // ∂f/∂t through the prescribed motions, at f0's evaluation.
-                sys.model.forcing_rate(*t, &sys.ws, &mut self.ft);
-            } else {
-                // Waves drive every segment and the hull: ∂f/∂t by a forward
-                // difference.
-                let dt = 1e-7 * t.abs().max(1.0);
-                sys.derivatives(*t + dt, x, &mut self.ft);
-                for i in 0..n {
-                    self.ft[i] = (self.ft[i] - self.f0[i]) / dt;
-                }
-            }
-            // A = M − γh C − γ²h² K, C = rest + springs (a given motion:
-            // the body's block I, its couplings zero, as M's and K's).
-            {
-                let (mass, k) = (built(&self.mass), built(&self.stiffness));
-                let (rest_c, spring_c) = (built(&self.rest_c), built(&self.spring_c));
-                let a = self.stage.as_mut().expect("built by rebuild");
-                let gh = GAMMA * h;
-                a.assign_sum(&[(1.0, mass), (-gh, rest_c), (-gh, spring_c), (-gh * gh, k)]);
-                if prescribed {
-                    a.decouple_body(Matrix3::identity());
-                }
-            }
-            let mut ok = self
-                .stage
-                .as_ref()
-                .and_then(|a| a.factor(false, &mut self.factors))
-                .is_some();
+            self.linearise(sys, *t, x)?;
+            let mut ok = self.factor_stage_matrix(h, prescribed);
             for i in 0..4 {
                 if !ok {
                     break;
                 }
                 ok = self.stage(sys, *t, x, h, i, prescribed).is_some();
             }
-            let mut err = f64::INFINITY;
-            if ok {
-                let (m, w) = (TABLEAU.m, TABLEAU.e);
-                let [u0, u1, u2, u3] = &self.u;
-                let (u0, u1, u2, u3) = (&u0[..n], &u1[..n], &u2[..n], &u3[..n]);
-                let (ynew, error) = (&mut self.ynew[..n], &mut self.error[..n]);
-                // y' = y + Σ m_i u_i and the error Σ e_i u_i, the terms in
-                // the stages' order; then the error's norm.
-                for v in 0..n {
-                    ynew[v] =
-                        x[v] + (0.0 + m[0] * u0[v] + m[1] * u1[v] + m[2] * u2[v] + m[3] * u3[v]);
-                    error[v] = 0.0 + w[0] * u0[v] + w[1] * u1[v] + w[2] * u2[v] + w[3] * u3[v];
-                }
-                let mut sum = 0.0;
-                for ((&xv, &yv), &e) in x.iter().zip(ynew.iter()).zip(error.iter()) {
-                    let sc = self.atol + self.rtol * xv.abs().max(yv.abs());
-                    sum += (e / sc).powi(2);
-                }
-                // The state's root mean square, and the worst axial force.
-                err = (sum / n as f64)
-                    .sqrt()
-                    .max(axial_error(sys, &self.error, self.rtol));
-            }
+            let err = if ok {
+                self.combine(sys, x)
+            } else {
+                f64::INFINITY
+            };
             if err <= 1.0 && self.ynew.iter().all(|v| v.is_finite()) {
                 x.copy_from_slice(&self.ynew);
                 *t = if last { t_stop } else { *t + h };

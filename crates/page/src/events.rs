@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use moorlab::results::Results;
+use moorlab::results::{LineSeries, Results};
 
 /// A snap is a peak at least this many times the line's mean tension so far.
 pub const SNAP_RATIO: f64 = 1.5;
@@ -68,63 +68,13 @@ impl EventWatch {
             Some(n) => n.to_string(),
         };
         for k in self.next..r.len() {
-            let t = r.time[k];
             for (i, (w, l)) in self.lines.iter_mut().zip(&r.lines).enumerate() {
-                let tension = l.top_tension[k];
-                let slack = l.slack_segments[k] > 0.0;
-                let on_seabed = l.seabed_nodes[k] > 0.0;
-                w.sum += tension;
-                let mean = w.sum / (k + 1) as f64;
-                let mut tell = |kind, text: String| {
-                    if k > 0
-                        && w.told
-                            .iter()
-                            .all(|&(kk, tt)| kk != kind || t - tt >= QUIET_TIME)
-                    {
-                        w.told.retain(|&(kk, _)| kk != kind);
-                        w.told.push((kind, t));
-                        events.push(Event {
-                            t,
-                            line: i,
-                            kind,
-                            text,
-                        });
-                    }
+                let output = Output {
+                    k,
+                    t: r.time[k],
+                    line: i,
                 };
-                if slack && !w.slack {
-                    tell(EventKind::Slack, format!("{} went slack", name(i)));
-                }
-                if on_seabed != w.on_seabed && k > 0 {
-                    let (kind, what) = if on_seabed {
-                        (EventKind::Touchdown, "landed on the seabed")
-                    } else {
-                        (EventKind::LiftOff, "lifted off the seabed")
-                    };
-                    tell(kind, format!("{} {what}", name(i)));
-                }
-                if w.armed {
-                    if tension >= w.peak.0 {
-                        w.peak = (tension, t);
-                    } else {
-                        // Past the peak: a snap if it stands out of the mean.
-                        w.armed = false;
-                        if w.peak.0 >= SNAP_RATIO * mean && mean > 0.0 {
-                            let text = format!(
-                                "snap load on {}: {:.0} kN, {:.1}× the mean",
-                                name(i),
-                                w.peak.0 / 1e3,
-                                w.peak.0 / mean
-                            );
-                            tell(EventKind::Snap, text);
-                        }
-                    }
-                }
-                if w.slack && !slack {
-                    w.armed = true;
-                    w.peak = (tension, t);
-                }
-                w.slack = slack;
-                w.on_seabed = on_seabed;
+                w.observe(output, l, &name(i), &mut events);
             }
         }
         for b in &r.breaks[self.breaks..] {
@@ -141,10 +91,83 @@ impl EventWatch {
     }
 }
 
+/// Which output of which line is being watched.
+#[derive(Clone, Copy)]
+struct Output {
+    /// The output's index and time (s).
+    k: usize,
+    t: f64,
+    line: usize,
+}
+
+impl LineWatch {
+    /// Output `at.k` of line `l`, called `name`: what changed, into `events`.
+    fn observe(&mut self, at: Output, l: &LineSeries, name: &str, events: &mut Vec<Event>) {
+        let k = at.k;
+        let tension = l.top_tension[k];
+        let slack = l.slack_segments[k] > 0.0;
+        let on_seabed = l.seabed_nodes[k] > 0.0;
+        self.sum += tension;
+        let mean = self.sum / (k + 1) as f64;
+        if slack && !self.slack {
+            self.tell(at, EventKind::Slack, format!("{name} went slack"), events);
+        }
+        if on_seabed != self.on_seabed && k > 0 {
+            let (kind, what) = if on_seabed {
+                (EventKind::Touchdown, "landed on the seabed")
+            } else {
+                (EventKind::LiftOff, "lifted off the seabed")
+            };
+            self.tell(at, kind, format!("{name} {what}"), events);
+        }
+        if self.armed {
+            if tension >= self.peak.0 {
+                self.peak = (tension, at.t);
+            } else {
+                // Past the peak: a snap if it stands out of the mean.
+                self.armed = false;
+                if self.peak.0 >= SNAP_RATIO * mean && mean > 0.0 {
+                    let text = format!(
+                        "snap load on {name}: {:.0} kN, {:.1}× the mean",
+                        self.peak.0 / 1e3,
+                        self.peak.0 / mean
+                    );
+                    self.tell(at, EventKind::Snap, text, events);
+                }
+            }
+        }
+        if self.slack && !slack {
+            self.armed = true;
+            self.peak = (tension, at.t);
+        }
+        self.slack = slack;
+        self.on_seabed = on_seabed;
+    }
+
+    /// Tells `kind` unless it was told less than [`QUIET_TIME`] ago (and
+    /// never at the first output, which is where the run starts, not a
+    /// change).
+    fn tell(&mut self, at: Output, kind: EventKind, text: String, events: &mut Vec<Event>) {
+        let quiet = self
+            .told
+            .iter()
+            .all(|&(kk, tt)| kk != kind || at.t - tt >= QUIET_TIME);
+        if at.k > 0 && quiet {
+            self.told.retain(|&(kk, _)| kk != kind);
+            self.told.push((kind, at.t));
+            events.push(Event {
+                t: at.t,
+                line: at.line,
+                kind,
+                text,
+            });
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use moorlab::results::LineSeries;
 
     /// A line that is taut, goes slack, snaps taut to three times its mean,
     /// lifts off and lands again.

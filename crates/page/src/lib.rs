@@ -12,6 +12,9 @@
 //! it is in the solver's loop) while the solver's crate is built for speed
 //! (the `wasm-release` profile in the workspace's Cargo.toml).
 
+// A function fits on a screen: clippy.toml sets the limit.
+#![cfg_attr(not(test), warn(clippy::too_many_lines))]
+
 pub mod arrows;
 pub mod events;
 pub mod scene;

@@ -11,6 +11,9 @@
 //! fast.
 #![cfg(target_arch = "wasm32")]
 
+// A function fits on a screen: clippy.toml sets the limit.
+#![cfg_attr(not(test), warn(clippy::too_many_lines))]
+
 mod plots;
 mod render;
 mod sweep;

@@ -1,6 +1,7 @@
 //! Time-series plots on HTML canvases, drawn with plotters' canvas backend.
 
 pub use plotters::prelude::RGBColor;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
@@ -105,6 +106,63 @@ pub struct XAxis<'a> {
     pub markers: bool,
 }
 
+/// The values' range over every curve, padded by 8% (0 to 1 when none
+/// is finite).
+fn value_range(curves: &[Curve]) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for c in curves {
+        for &v in c.values.iter().filter(|v| v.is_finite()) {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if !lo.is_finite() {
+        (lo, hi) = (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.08).max(1e-6 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+/// An x range in increasing order, a unit wide about a single value.
+fn axis_range((a, b): (f64, f64)) -> (f64, f64) {
+    let (a, b) = (a.min(b), a.max(b));
+    if b > a {
+        (a, b)
+    } else {
+        (a - 0.5, a + 0.5)
+    }
+}
+
+/// One curve, thinned to 700 points, with its legend entry; each point
+/// marked when asked and few (a sweep's cases).
+fn draw_curve<DB: DrawingBackend>(
+    chart: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    c: &Curve,
+    time: &[f64],
+    markers: bool,
+) -> Result<(), String> {
+    let idx = thin(c.values, 700);
+    let colour = c.colour;
+    let xs = c.times.unwrap_or(time);
+    let points = || {
+        idx.iter()
+            .filter(|&&i| i < xs.len())
+            .map(|&i| (xs[i], c.values[i]))
+            .filter(|p| p.1.is_finite())
+    };
+    chart
+        .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
+        .map_err(|e| e.to_string())?
+        .label(c.label.clone())
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+    if markers && time.len() <= 200 {
+        chart
+            .draw_series(points().map(|p| Circle::new(p, 3, colour.filled())))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
 /// Draws `curves` against `xs` on `canvas` along `axis`, y in `unit`.
 pub fn draw_xy(
     canvas: HtmlCanvasElement,
@@ -124,21 +182,8 @@ pub fn draw_xy(
         CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for c in curves {
-        for &v in c.values.iter().filter(|v| v.is_finite()) {
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !lo.is_finite() {
-        lo = 0.0;
-        hi = 1.0;
-    }
-    let pad = ((hi - lo) * 0.08).max(1e-6 * hi.abs().max(1.0));
-    let (lo, hi) = (lo - pad, hi + pad);
-    let (a, b) = (x_range.0.min(x_range.1), x_range.0.max(x_range.1));
-    let (t0, t1) = if b > a { (a, b) } else { (a - 0.5, a + 0.5) };
+    let (lo, hi) = value_range(curves);
+    let (t0, t1) = axis_range(x_range);
     let mut chart = ChartBuilder::on(&root)
         .margin(6)
         .margin_right(20)
@@ -158,28 +203,7 @@ pub fn draw_xy(
         .draw()
         .map_err(|e| e.to_string())?;
     for c in curves {
-        let idx = thin(c.values, 700);
-        let colour = c.colour;
-        let xs = c.times.unwrap_or(time);
-        let points = || {
-            idx.iter()
-                .filter(|&&i| i < xs.len())
-                .map(|&i| (xs[i], c.values[i]))
-                .filter(|p| p.1.is_finite())
-        };
-        chart
-            .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
-            .map_err(|e| e.to_string())?
-            .label(c.label.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2))
-            });
-        if markers && time.len() <= 200 {
-            // Few points (a sweep's cases): mark each.
-            chart
-                .draw_series(points().map(|p| Circle::new(p, 3, colour.filled())))
-                .map_err(|e| e.to_string())?;
-        }
+        draw_curve(&mut chart, c, time, markers)?;
     }
     if curves.len() > 1 {
         chart

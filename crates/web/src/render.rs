@@ -72,15 +72,39 @@ impl Renderer {
             })
             .await
             .map_err(|e| format!("cannot open the graphics device: {e}"))?;
-        let caps = surface.get_capabilities(&adapter);
-        // A non-sRGB format, so colours are the same on both backends.
+        let config = Self::surface_config(&surface, &adapter, width, height);
+        surface.configure(&device, &config);
+        let pipeline = Self::make_pipeline(&device, config.format);
+        let capacity = 1 << 16;
+        let buffer = Self::make_buffer(&device, capacity);
+        Ok(Renderer {
+            surface,
+            device,
+            queue,
+            config,
+            pipeline,
+            buffer,
+            capacity,
+            backend,
+        })
+    }
+
+    /// The canvas's configuration: a non-sRGB format, so that colours are
+    /// the same on both backends.
+    fn surface_config(
+        surface: &wgpu::Surface,
+        adapter: &wgpu::Adapter,
+        width: u32,
+        height: u32,
+    ) -> wgpu::SurfaceConfiguration {
+        let caps = surface.get_capabilities(adapter);
         let format = caps
             .formats
             .iter()
             .copied()
             .find(|f| !f.is_srgb())
             .unwrap_or(caps.formats[0]);
-        let config = wgpu::SurfaceConfiguration {
+        wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
             width,
@@ -90,8 +114,11 @@ impl Renderer {
             alpha_mode: caps.alpha_modes[0],
             view_formats: vec![],
             color_space: wgpu::SurfaceColorSpace::Auto,
-        };
-        surface.configure(&device, &config);
+        }
+    }
+
+    /// The one pipeline: the scene's coloured triangles, alpha-blended.
+    fn make_pipeline(device: &wgpu::Device, format: wgpu::TextureFormat) -> wgpu::RenderPipeline {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene"),
             source: wgpu::ShaderSource::Wgsl(SHADER.into()),
@@ -101,7 +128,7 @@ impl Renderer {
             ..Default::default()
         });
         let attributes = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("scene"),
             layout: Some(&layout),
             vertex: wgpu::VertexState {
@@ -129,18 +156,6 @@ impl Renderer {
             multisample: wgpu::MultisampleState::default(),
             multiview_mask: None,
             cache: None,
-        });
-        let capacity = 1 << 16;
-        let buffer = Self::make_buffer(&device, capacity);
-        Ok(Renderer {
-            surface,
-            device,
-            queue,
-            config,
-            pipeline,
-            buffer,
-            capacity,
-            backend,
         })
     }
 

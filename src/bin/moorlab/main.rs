@@ -5,6 +5,9 @@
 //! for a closed pipe (as `moorlab presets | head -1` needs), with a message
 //! otherwise; an output file appears whole or not at all.
 
+// A function fits on a screen: clippy.toml sets the limit.
+#![cfg_attr(not(test), warn(clippy::too_many_lines))]
+
 mod output;
 
 use std::fmt::Display;
