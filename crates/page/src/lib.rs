@@ -6,7 +6,9 @@
 //! - [`arrows`]: force arrows in the view's pixels;
 //! - [`tracers`]: water particles carried by the flow;
 //! - [`events`]: the captions' events (slack, snap, lift-off, touchdown,
-//!   break) found in the results as they grow.
+//!   break) found in the results as they grow;
+//! - [`plots`]: what each plot shows (titles, units, curves) of a run, a
+//!   pinned run, a sweep and the static curves.
 //!
 //! A crate of its own so that the page's build can make it small (none of
 //! it is in the solver's loop) while the solver's crate is built for speed
@@ -17,5 +19,6 @@
 
 pub mod arrows;
 pub mod events;
+pub mod plots;
 pub mod scene;
 pub mod tracers;

@@ -10,7 +10,6 @@
 //! makes these bindings, the renderer and the plots small and the solver
 //! fast.
 #![cfg(target_arch = "wasm32")]
-
 // A function fits on a screen: clippy.toml sets the limit.
 #![cfg_attr(not(test), warn(clippy::too_many_lines))]
 
@@ -199,7 +198,6 @@ pub struct Lab {
     sim: Simulation,
     /// Largest tension seen, the top of the colour map (N).
     tension_scale: f64,
-    wall_ms: f64,
     /// The simulated time the page's clock has asked for (s). Steps overshoot
     /// it a little; it is kept apart so that the overshoot never accumulates.
     clock: f64,
@@ -238,7 +236,6 @@ impl Lab {
         let mut lab = Lab {
             sim,
             tension_scale: 0.0,
-            wall_ms: 0.0,
             clock: 0.0,
             reference: None,
             events: EventWatch::default(),
@@ -310,7 +307,6 @@ impl Lab {
                 break;
             }
         }
-        self.wall_ms += now_ms() - start;
         self.update_scale();
         if self.sim.time() < self.clock - 0.25 {
             self.clock = self.sim.time() + 0.25;
@@ -330,11 +326,6 @@ impl Lab {
         self.sim.scenario.solver.output_interval
     }
 
-    /// Wall time spent stepping (ms).
-    pub fn wall_ms(&self) -> f64 {
-        self.wall_ms
-    }
-
     /// "running", "finished", or the divergence message.
     pub fn status(&self) -> String {
         match self.sim.status() {
@@ -346,10 +337,6 @@ impl Lab {
 
     pub fn failed(&self) -> bool {
         matches!(self.sim.status(), Status::Failed(_))
-    }
-
-    pub fn steps(&self) -> f64 {
-        self.sim.work().0 as f64
     }
 
     pub fn outputs(&self) -> usize {
@@ -430,63 +417,12 @@ impl Lab {
                 .unwrap_or(0.0),
         );
         let window = scene::plot_window(self.sim.time(), d, rolling);
-        const REF: plots::RGBColor = plots::RGBColor(150, 150, 150);
-        // A curve of this run and, under it, the same one of the reference.
-        let body = |k: usize, label: &str, c: usize| {
-            let mut v = vec![];
-            if let Some(f) = reference {
-                v.push((format!("{label} (ref)"), f.body[k].clone(), REF, true));
-            }
-            v.push((
-                label.to_string(),
-                r.body[k].clone(),
-                plots::PALETTE[c],
-                false,
-            ));
-            v
-        };
-        let mut tensions = vec![];
-        if let Some(f) = reference {
-            for (i, l) in f.lines.iter().enumerate() {
-                tensions.push((
-                    format!("line {} (ref)", i + 1),
-                    l.fairlead[2]
-                        .iter()
-                        .map(|v| v / 1000.0)
-                        .collect::<Vec<f64>>(),
-                    REF,
-                    true,
-                ));
-            }
-        }
-        for (i, l) in r.lines.iter().enumerate() {
-            tensions.push((
-                format!("line {}", i + 1),
-                l.fairlead[2].iter().map(|v| v / 1000.0).collect(),
-                plots::PALETTE[i % plots::PALETTE.len()],
-                false,
-            ));
-        }
-        let draw = |canvas: HtmlCanvasElement,
-                    title: &str,
-                    unit: &str,
-                    series: &[(String, Vec<f64>, plots::RGBColor, bool)]| {
-            let curves: Vec<plots::Curve> = series
-                .iter()
-                .map(|(label, v, colour, is_ref)| plots::Curve {
-                    label: label.clone(),
-                    values: v,
-                    colour: *colour,
-                    times: is_ref.then(|| &reference.expect("a reference").time[..]),
-                })
-                .collect();
-            plots::draw(canvas, title, unit, &r.time, &curves, window)
-        };
+        let [px, pz, ptheta, ptension] = moorlab_page::plots::run_plots(r, reference);
         let g = [
-            draw(x, "Buoy x", "x [m]", &body(0, "x", 0))?,
-            draw(z, "Buoy z", "z [m]", &body(1, "z", 1))?,
-            draw(theta, "Buoy roll θ", "θ [rad]", &body(2, "θ", 2))?,
-            draw(tension, "Fairlead tension", "T [kN]", &tensions)?,
+            plots::draw_time(x, &px, window)?,
+            plots::draw_time(z, &pz, window)?,
+            plots::draw_time(theta, &ptheta, window)?,
+            plots::draw_time(tension, &ptension, window)?,
         ];
         Ok(to_js(&g))
     }

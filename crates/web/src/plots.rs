@@ -1,7 +1,8 @@
 //! Time-series plots on HTML canvases, drawn with plotters' canvas backend.
 
-pub use plotters::prelude::RGBColor;
+use moorlab_page::plots::{Plot, Tint};
 use plotters::coord::types::RangedCoordf64;
+pub use plotters::prelude::RGBColor;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
@@ -62,9 +63,62 @@ fn thin(values: &[f64], buckets: usize) -> Vec<usize> {
     out
 }
 
+/// The pinned run's colour.
+const REFERENCE: RGBColor = RGBColor(150, 150, 150);
+
+/// A plot's curves as plotters draws them.
+fn curves<'a>(plot: &'a Plot) -> Vec<Curve<'a>> {
+    plot.series
+        .iter()
+        .map(|s| Curve {
+            label: s.label.clone(),
+            values: &s.values,
+            colour: match s.tint {
+                Tint::Palette(k) => PALETTE[k % PALETTE.len()],
+                Tint::Reference => REFERENCE,
+            },
+            times: s.xs,
+        })
+        .collect()
+}
+
+/// Draws a plot against time over the window `window` (s;
+/// [`moorlab_page::scene::plot_window`]).
+pub fn draw_time(
+    canvas: HtmlCanvasElement,
+    plot: &Plot,
+    window: (f64, f64),
+) -> Result<Geometry, String> {
+    draw(
+        canvas,
+        &plot.title,
+        plot.unit,
+        &plot.xs,
+        &curves(plot),
+        window,
+    )
+}
+
+/// Draws a plot against a value, its points marked.
+pub fn draw_value(canvas: HtmlCanvasElement, plot: &Plot) -> Result<Geometry, String> {
+    let axis = XAxis {
+        label: &plot.x_label,
+        range: plot.range,
+        markers: true,
+    };
+    draw_xy(
+        canvas,
+        &plot.title,
+        axis,
+        plot.unit,
+        &plot.xs,
+        &curves(plot),
+    )
+}
+
 /// Draws `curves` against `time` (s) on `canvas`, y in `unit`, over the
 /// time window `window` (s; [`moorlab_page::scene::plot_window`]).
-pub fn draw(
+fn draw(
     canvas: HtmlCanvasElement,
     title: &str,
     unit: &str,
@@ -100,7 +154,7 @@ pub fn draw(
 
 /// The x axis of a plot: its label, its range, and whether each of few
 /// points is marked (a sweep's cases).
-pub struct XAxis<'a> {
+struct XAxis<'a> {
     pub label: &'a str,
     pub range: (f64, f64),
     pub markers: bool,
@@ -164,7 +218,7 @@ fn draw_curve<DB: DrawingBackend>(
 }
 
 /// Draws `curves` against `xs` on `canvas` along `axis`, y in `unit`.
-pub fn draw_xy(
+fn draw_xy(
     canvas: HtmlCanvasElement,
     title: &str,
     axis: XAxis,

@@ -5,12 +5,13 @@
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use super::plots::{self, Curve, PALETTE};
+use super::plots;
 use super::{now_ms, scenario_of};
 use moorlab::physics::coefficients::EstimateCache;
 use moorlab::scenario::Scenario;
 use moorlab::sweep::{to_csv, CaseResult, Sweep};
 use moorlab::{Simulation, Status};
+use moorlab_page::plots::{excursion_plot, restoring_plot, sweep_plots};
 
 #[wasm_bindgen]
 pub struct SweepRun {
@@ -133,82 +134,14 @@ impl SweepRun {
 
     /// Plots max and mean top tension of every line (kN) against the swept value.
     pub fn draw(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
-        let xs: Vec<f64> = self.cases.iter().map(|c| c.value).collect();
-        let series: Vec<(String, Vec<f64>)> = (0..self.base.lines.len())
-            .flat_map(|i| {
-                let name = match self.base.lines[i].name.as_str() {
-                    "" => format!("line {}", i + 1),
-                    n => n.to_string(),
-                };
-                [
-                    (
-                        format!("{name} max"),
-                        self.cases.iter().map(|c| c.max_tension[i] / 1e3).collect(),
-                    ),
-                    (
-                        format!("{name} mean"),
-                        self.cases.iter().map(|c| c.mean_tension[i] / 1e3).collect(),
-                    ),
-                ]
-            })
-            .collect();
-        let curves: Vec<Curve> = series
-            .iter()
-            .enumerate()
-            .map(|(k, (label, v))| Curve {
-                label: label.clone(),
-                values: v,
-                colour: PALETTE[k % PALETTE.len()],
-                times: None,
-            })
-            .collect();
-        plots::draw_xy(
-            canvas,
-            "Top tension against the swept value",
-            plots::XAxis {
-                label: &self.spec.path,
-                range: (self.spec.from, self.spec.to),
-                markers: true,
-            },
-            "kN",
-            &xs,
-            &curves,
-        )
-        .map(|_| ())
+        let [tension, _] = sweep_plots(&self.base, &self.spec, &self.cases);
+        plots::draw_value(canvas, &tension).map(|_| ())
     }
 
     /// Plots the largest offset and the heave range (m) against the swept value.
     pub fn draw_motion(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
-        let xs: Vec<f64> = self.cases.iter().map(|c| c.value).collect();
-        let offset: Vec<f64> = self.cases.iter().map(|c| c.max_offset).collect();
-        let heave: Vec<f64> = self.cases.iter().map(|c| c.heave_range).collect();
-        let curves = [
-            Curve {
-                label: "largest offset".into(),
-                values: &offset,
-                colour: PALETTE[0],
-                times: None,
-            },
-            Curve {
-                label: "heave range".into(),
-                values: &heave,
-                colour: PALETTE[1],
-                times: None,
-            },
-        ];
-        plots::draw_xy(
-            canvas,
-            "Buoy motion against the swept value",
-            plots::XAxis {
-                label: &self.spec.path,
-                range: (self.spec.from, self.spec.to),
-                markers: true,
-            },
-            "m",
-            &xs,
-            &curves,
-        )
-        .map(|_| ())
+        let [_, motion] = sweep_plots(&self.base, &self.spec, &self.cases);
+        plots::draw_value(canvas, &motion).map(|_| ())
     }
 }
 
@@ -225,41 +158,7 @@ pub fn draw_restoring(
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::restoring_curve(&s, from, to, steps)?;
-    let xs: Vec<f64> = curve.iter().map(|p| p.offset).collect();
-    let mut series = vec![(
-        "all lines".to_string(),
-        curve.iter().map(|p| p.fx / 1e3).collect::<Vec<f64>>(),
-    )];
-    if s.lines.len() > 1 {
-        for i in 0..s.lines.len() {
-            series.push((
-                format!("line {}", i + 1),
-                curve.iter().map(|p| p.line_fx[i] / 1e3).collect(),
-            ));
-        }
-    }
-    let curves: Vec<Curve> = series
-        .iter()
-        .enumerate()
-        .map(|(k, (label, v))| Curve {
-            label: label.clone(),
-            values: v,
-            colour: PALETTE[k % PALETTE.len()],
-            times: None,
-        })
-        .collect();
-    plots::draw_xy(
-        canvas,
-        "Horizontal force of the mooring on the buoy",
-        plots::XAxis {
-            label: "offset from equilibrium [m]",
-            range: (from, to),
-            markers: true,
-        },
-        "kN",
-        &xs,
-        &curves,
-    )?;
+    plots::draw_value(canvas, &restoring_plot(&curve, s.lines.len(), from, to))?;
     Ok(super::to_js(&curve))
 }
 
@@ -275,38 +174,6 @@ pub fn draw_excursion(
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::load_excursion(&s, line, steps)?;
-    let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
-    let closed: Vec<f64> = curve.iter().map(|p| p.closed_form / 1e3).collect();
-    let lumped: Vec<f64> = curve.iter().map(|p| p.lumped / 1e3).collect();
-    let curves = [
-        Curve {
-            label: "Appendix A (inextensible)".into(),
-            values: &closed,
-            colour: PALETTE[0],
-            times: None,
-        },
-        Curve {
-            label: "lumped-mass statics".into(),
-            values: &lumped,
-            colour: PALETTE[1],
-            times: None,
-        },
-    ];
-    let range = (
-        xs.first().copied().unwrap_or(0.0),
-        xs.last().copied().unwrap_or(1.0),
-    );
-    plots::draw_xy(
-        canvas,
-        &format!("Load–excursion of line {}", line + 1),
-        plots::XAxis {
-            label: "scope, anchor to fairlead [m]",
-            range,
-            markers: true,
-        },
-        "kN",
-        &xs,
-        &curves,
-    )?;
+    plots::draw_value(canvas, &excursion_plot(&curve, line))?;
     Ok(super::to_js(&curve))
 }

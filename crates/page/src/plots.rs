@@ -1,0 +1,314 @@
+//! What each of the page's plots shows, as data: its title, its axes and
+//! their units, and its curves (label, values in the plot's unit, colour,
+//! their own x values where they are not the plot's), from a run's results
+//! and a pinned run's, a sweep's cases, or a static curve. The bindings
+//! draw them (plotters on a canvas).
+
+use std::borrow::Cow;
+
+use moorlab::quasistatic::{ExcursionPoint, RestoringPoint};
+use moorlab::results::Results;
+use moorlab::scenario::Scenario;
+use moorlab::sweep::{CaseResult, Sweep};
+
+/// A curve's colour: the palette's `k`th (modulo its length), or the
+/// pinned run's grey.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Tint {
+    Palette(usize),
+    Reference,
+}
+
+/// One curve of a plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series<'a> {
+    pub label: String,
+    /// In the plot's unit.
+    pub values: Cow<'a, [f64]>,
+    pub tint: Tint,
+    /// Its own x values (a pinned run's times), when not the plot's.
+    pub xs: Option<&'a [f64]>,
+}
+
+/// A plot: against the run's time, or against a value (a sweep's, an
+/// offset, a scope), whose points are then marked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plot<'a> {
+    pub title: String,
+    /// The x axis's label, with its unit.
+    pub x_label: String,
+    /// The y axis's unit.
+    pub unit: &'static str,
+    pub xs: Cow<'a, [f64]>,
+    /// The x range of a plot against a value (a time plot's is its window).
+    pub range: (f64, f64),
+    pub series: Vec<Series<'a>>,
+}
+
+fn series<'a>(
+    label: impl Into<String>,
+    values: impl Into<Cow<'a, [f64]>>,
+    tint: Tint,
+) -> Series<'a> {
+    Series {
+        label: label.into(),
+        values: values.into(),
+        tint,
+        xs: None,
+    }
+}
+
+fn kilo(values: impl Iterator<Item = f64>) -> Vec<f64> {
+    values.map(|v| v / 1e3).collect()
+}
+
+/// A line's name in a legend: its own, or "line i" (1-based).
+pub fn line_name(scenario: &Scenario, i: usize) -> String {
+    match scenario.lines.get(i).map(|l| l.name.as_str()) {
+        Some("") | None => format!("line {}", i + 1),
+        Some(n) => n.to_string(),
+    }
+}
+
+/// The run's four plots against time: the buoy's x, z and θ, and each
+/// line's fairlead tension (kN); under each curve, the same one of the
+/// pinned run `reference`, on its own times.
+pub fn run_plots<'a>(run: &'a Results, reference: Option<&'a Results>) -> [Plot<'a>; 4] {
+    let time_plot = |title: &str, unit: &'static str, series: Vec<Series<'a>>| Plot {
+        title: title.to_string(),
+        x_label: "t [s]".to_string(),
+        unit,
+        xs: Cow::Borrowed(&run.time[..]),
+        range: (0.0, 0.0),
+        series,
+    };
+    let pinned = |mut s: Series<'a>, r: &'a Results| {
+        s.label = format!("{} (ref)", s.label);
+        s.xs = Some(&r.time[..]);
+        s
+    };
+    let body = |k: usize, label: &str| {
+        let mut v = Vec::new();
+        if let Some(f) = reference {
+            v.push(pinned(series(label, &f.body[k][..], Tint::Reference), f));
+        }
+        v.push(series(label, &run.body[k][..], Tint::Palette(k)));
+        v
+    };
+    let mut tensions = Vec::new();
+    if let Some(f) = reference {
+        for (i, l) in f.lines.iter().enumerate() {
+            let values = kilo(l.fairlead[2].iter().copied());
+            tensions.push(pinned(
+                series(format!("line {}", i + 1), values, Tint::Reference),
+                f,
+            ));
+        }
+    }
+    for (i, l) in run.lines.iter().enumerate() {
+        let values = kilo(l.fairlead[2].iter().copied());
+        tensions.push(series(format!("line {}", i + 1), values, Tint::Palette(i)));
+    }
+    [
+        time_plot("Buoy x", "x [m]", body(0, "x")),
+        time_plot("Buoy z", "z [m]", body(1, "z")),
+        time_plot("Buoy roll θ", "θ [rad]", body(2, "θ")),
+        time_plot("Fairlead tension", "T [kN]", tensions),
+    ]
+}
+
+/// A plot against a value.
+fn value_plot<'a>(
+    title: String,
+    x_label: &str,
+    unit: &'static str,
+    xs: Vec<f64>,
+    range: (f64, f64),
+    series: Vec<Series<'a>>,
+) -> Plot<'a> {
+    Plot {
+        title,
+        x_label: x_label.to_string(),
+        unit,
+        xs: Cow::Owned(xs),
+        range,
+        series,
+    }
+}
+
+/// A sweep's plots against the swept value: every line's max and mean top
+/// tension (kN), and the largest offset and the heave range (m).
+pub fn sweep_plots(base: &Scenario, spec: &Sweep, cases: &[CaseResult]) -> [Plot<'static>; 2] {
+    let xs = || cases.iter().map(|c| c.value).collect::<Vec<f64>>();
+    let range = (spec.from, spec.to);
+    let tensions = (0..base.lines.len())
+        .flat_map(|i| {
+            let name = line_name(base, i);
+            [
+                (
+                    format!("{name} max"),
+                    kilo(cases.iter().map(|c| c.max_tension[i])),
+                ),
+                (
+                    format!("{name} mean"),
+                    kilo(cases.iter().map(|c| c.mean_tension[i])),
+                ),
+            ]
+        })
+        .enumerate()
+        .map(|(k, (label, values))| series(label, values, Tint::Palette(k)))
+        .collect();
+    let offset: Vec<f64> = cases.iter().map(|c| c.max_offset).collect();
+    let heave: Vec<f64> = cases.iter().map(|c| c.heave_range).collect();
+    [
+        value_plot(
+            "Top tension against the swept value".into(),
+            &spec.path,
+            "kN",
+            xs(),
+            range,
+            tensions,
+        ),
+        value_plot(
+            "Buoy motion against the swept value".into(),
+            &spec.path,
+            "m",
+            xs(),
+            range,
+            vec![
+                series("largest offset", offset, Tint::Palette(0)),
+                series("heave range", heave, Tint::Palette(1)),
+            ],
+        ),
+    ]
+}
+
+/// The mooring's horizontal force on the buoy (kN) against its offset from
+/// equilibrium `from`..`to` (m): all lines', and each line's when there
+/// are several.
+pub fn restoring_plot(curve: &[RestoringPoint], lines: usize, from: f64, to: f64) -> Plot<'static> {
+    let mut all = vec![series(
+        "all lines",
+        kilo(curve.iter().map(|p| p.fx)),
+        Tint::Palette(0),
+    )];
+    if lines > 1 {
+        all.extend((0..lines).map(|i| {
+            let values = kilo(curve.iter().map(|p| p.line_fx[i]));
+            series(format!("line {}", i + 1), values, Tint::Palette(i + 1))
+        }));
+    }
+    value_plot(
+        "Horizontal force of the mooring on the buoy".into(),
+        "offset from equilibrium [m]",
+        "kN",
+        curve.iter().map(|p| p.offset).collect(),
+        (from, to),
+        all,
+    )
+}
+
+/// Line `line`'s (0-based) load–excursion curve (kN against the scope, m):
+/// Appendix A's closed form and the lumped line's statics.
+pub fn excursion_plot(curve: &[ExcursionPoint], line: usize) -> Plot<'static> {
+    let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
+    let range = (
+        xs.first().copied().unwrap_or(0.0),
+        xs.last().copied().unwrap_or(1.0),
+    );
+    value_plot(
+        format!("Load–excursion of line {}", line + 1),
+        "scope, anchor to fairlead [m]",
+        "kN",
+        xs,
+        range,
+        vec![
+            series(
+                "Appendix A (inextensible)",
+                kilo(curve.iter().map(|p| p.closed_form)),
+                Tint::Palette(0),
+            ),
+            series(
+                "lumped-mass statics",
+                kilo(curve.iter().map(|p| p.lumped)),
+                Tint::Palette(1),
+            ),
+        ],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use moorlab::scenario::preset;
+    use moorlab::Simulation;
+
+    fn run(duration: f64) -> Results {
+        let mut s = preset("report-test").unwrap();
+        s.solver.duration = duration;
+        let mut sim = Simulation::new(&s).unwrap();
+        sim.run().unwrap();
+        sim.results().clone()
+    }
+
+    #[test]
+    fn a_run_plots_its_motions_and_tensions_in_kn_over_a_pinned_run() {
+        let (now, pinned) = (run(2.0), run(1.0));
+        let [x, _, theta, tension] = run_plots(&now, Some(&pinned));
+        assert_eq!(x.series.len(), 2);
+        assert_eq!(x.series[0].tint, Tint::Reference);
+        assert_eq!(x.series[0].label, "x (ref)");
+        assert_eq!(x.series[0].xs, Some(&pinned.time[..]));
+        assert_eq!(&x.series[1].values[..], &now.body[0][..]);
+        assert_eq!(x.series[1].xs, None);
+        assert_eq!(theta.unit, "θ [rad]");
+        let lines = now.lines.len();
+        assert_eq!(tension.series.len(), 2 * lines);
+        let last = &tension.series[lines];
+        assert_eq!(last.label, "line 1");
+        assert_eq!(last.values[5], now.lines[0].fairlead[2][5] / 1e3);
+        assert_eq!(x.xs.len(), now.len());
+        let [x, ..] = run_plots(&now, None);
+        assert_eq!(x.series.len(), 1);
+    }
+
+    #[test]
+    fn static_curves_and_sweeps_plot_every_line_in_kn() {
+        let s = preset("report-appendix-b").unwrap();
+        let curve = moorlab::quasistatic::restoring_curve(&s, -2.0, 2.0, 5).unwrap();
+        let p = restoring_plot(&curve, s.lines.len(), -2.0, 2.0);
+        assert_eq!(p.series.len(), 1 + s.lines.len());
+        assert_eq!(p.series[0].values[4], curve[4].fx / 1e3);
+        assert_eq!(p.series[2].values[0], curve[0].line_fx[1] / 1e3);
+        assert_eq!(
+            &p.xs[..],
+            &curve.iter().map(|c| c.offset).collect::<Vec<_>>()[..]
+        );
+        let case = |value: f64| CaseResult {
+            value,
+            max_tension: vec![2e3 * value; s.lines.len()],
+            mean_tension: vec![1e3 * value; s.lines.len()],
+            max_offset: value,
+            heave_range: 0.5,
+            broken_lines: 0,
+            error: String::new(),
+        };
+        let spec = Sweep {
+            path: "waves.height".into(),
+            from: 1.0,
+            to: 2.0,
+            steps: 2,
+            after: 0.0,
+        };
+        let [tension, motion] = sweep_plots(&s, &spec, &[case(1.0), case(2.0)]);
+        assert_eq!(tension.series.len(), 2 * s.lines.len());
+        assert_eq!(
+            tension.series[1].label,
+            format!("{} mean", line_name(&s, 0))
+        );
+        assert_eq!(&tension.series[0].values[..], &[2.0, 4.0]);
+        assert_eq!(motion.series[1].label, "heave range");
+        assert_eq!(motion.x_label, "waves.height");
+        assert_eq!(tension.range, (1.0, 2.0));
+    }
+}
