@@ -21,12 +21,13 @@
 //! ## Map of the code
 //! Data flows one way: scenario → system → integrator → results.
 //! - [`scenario`]: every input (serde, JSON, SI units), defaults, presets,
-//!   validation, and [`scenario::share`] links; [`scenario::schema`], the one
-//!   description of every field (label, unit, range, relevance) that
-//!   validation, the page's forms and the README's table read;
-//!   [`scenario::path`], field paths; [`scenario::lessons`], learn mode's
-//!   lessons and controls; [`scenario::check`], what the page is told of a
-//!   scenario it edits.
+//!   its numbers' validation, and [`scenario::share`] links;
+//!   [`scenario::schema`], the one description of every field (label, unit,
+//!   range, relevance) that validation, the page's forms and the README's
+//!   table read; [`scenario::path`], field paths; [`scenario::lessons`],
+//!   learn mode's lessons and controls.
+//! - [`check`]: whether a scenario can be run (its numbers, then what only
+//!   the model can say), and what the page is told of a scenario it edits.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
 //!   [`physics::spectrum`] (irregular seas, whose sums over components
 //!   [`physics::sea_cells`] evaluates, from [`physics::harmonics`]' sines,
@@ -41,7 +42,8 @@
 //! - [`solve`]: [`solve::integrator`] (Dormand–Prince 5(4) behind the
 //!   [`solve::Integrator`] trait), [`solve::rosenbrock`] (linearly implicit
 //!   Rosenbrock–W), [`solve::blocks`] (the structured Jacobian and its
-//!   O(masses) factorisation and solve) and [`solve::statics`] (Newton equilibrium).
+//!   O(masses) factorisation and solve) and [`solve::statics`] (the static
+//!   equilibrium by one damped Newton driver).
 //! - [`catenary`]: closed-form catenaries, Irvine's elastic one and Appendix A's
 //!   inextensible one with touchdown.
 //! - [`simulation`]: a run from start state to recorded results.
@@ -62,6 +64,7 @@
 #![cfg_attr(not(test), warn(clippy::too_many_lines))]
 
 pub mod catenary;
+pub mod check;
 pub mod moordyn;
 pub mod physics;
 pub mod quasistatic;

@@ -734,8 +734,7 @@ pub fn import(
     seabed.friction = file
         .option(&["frictioncoefficient"])
         .unwrap_or(seabed.friction);
-    s.validate()
-        .map_err(|p| located_problems(&p, &imported.rows, &file.options))?;
+    crate::check::validate(&s).map_err(|p| located_problems(&p, &imported.rows, &file.options))?;
     Ok((s, warnings))
 }
 

@@ -5,9 +5,9 @@
 use serde::Serialize;
 
 use crate::physics::{Model, System};
+use crate::scenario::Problems;
 use crate::scenario::Scenario;
-use crate::simulation::SimError;
-use crate::solve::{initial_guess, solve_static, StaticOptions};
+use crate::solve::{initial_guess, solve_static, StaticError, StaticOptions};
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BodyPose {
@@ -39,10 +39,19 @@ pub struct StaticReport {
     pub residual: f64,
 }
 
+/// Why a scenario has no static summary.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ReportError {
+    #[error("{0}")]
+    Invalid(Problems),
+    #[error(transparent)]
+    Static(#[from] StaticError),
+}
+
 /// Solves the scenario's static equilibrium (body free unless prescribed)
 /// and summarises it.
-pub fn static_report(scenario: &Scenario) -> Result<StaticReport, SimError> {
-    scenario.validate_statics().map_err(SimError::Invalid)?;
+pub fn static_report(scenario: &Scenario) -> Result<StaticReport, ReportError> {
+    crate::check::validate_statics(scenario).map_err(ReportError::Invalid)?;
     let model = Model::new(scenario);
     let sol = solve_static(
         &model,

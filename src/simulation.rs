@@ -25,14 +25,55 @@ pub enum SimError {
     Invalid(Problems),
     #[error(transparent)]
     Static(#[from] StaticError),
-    #[error("the simulation diverged at t = {t:.3} s: {reason}. {hint}")]
-    Diverged {
-        t: f64,
-        reason: String,
-        hint: String,
+    #[error("the simulation diverged at t = {t:.3} s: {fault}. {}", fault.hint())]
+    Diverged { t: f64, fault: Fault },
+    #[error("the start state is not physical: {fault}. {}", fault.hint())]
+    BadStart { fault: Fault },
+}
+
+/// Why a run's state has left physics, or why it could not go on; each
+/// with what to change ([`Fault::hint`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Fault {
+    #[error("{owner} moved beyond {RUNAWAY_POSITION:.0e} m")]
+    Runaway { owner: String },
+    #[error("{owner} exceeded {RUNAWAY_SPEED:.0e} m/s")]
+    TooFast { owner: String },
+    #[error("the buoy's hull reached into the seabed (its lowest point at z = {lowest:.2} m)")]
+    HullInSeabed { lowest: f64 },
+    #[error("{owner} sank {depth:.1} m into the seabed")]
+    SunkInSeabed { owner: String, depth: f64 },
+    /// Line `line` (1-based) between its masses `mass` and `mass + 1`.
+    #[error("line {line} (\"{name}\") stretched to more than twice its length between masses {mass} and {}", mass + 1)]
+    Overstretched {
+        line: usize,
+        name: String,
+        mass: usize,
     },
-    #[error("the start state is not physical: {reason}. {hint}")]
-    BadStart { reason: String, hint: String },
+    /// What the record found not finite.
+    #[error("{0}")]
+    NotFinite(String),
+    #[error(transparent)]
+    Integrator(IntegratorError),
+}
+
+impl Fault {
+    /// The likely cause, and what to change.
+    pub fn hint(&self) -> &'static str {
+        match self {
+            Fault::Runaway { .. } => "Check that the buoy floats (mass below the displaced water's) and that the lines are attached.",
+            Fault::TooFast { .. } => "A line is probably too stiff for its segment mass: use fewer masses, a lower modulus, or tighter tolerances.",
+            Fault::HullInSeabed { .. } => "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.",
+            Fault::SunkInSeabed { .. } => "The seabed is too soft for the line: raise environment.seabed.stiffness.",
+            Fault::Overstretched { .. } => "It is too short for the distance it must span, or far too soft: lengthen it, move its anchor closer, or raise its modulus.",
+            Fault::NotFinite(_) | Fault::Integrator(IntegratorError::NonFinite { .. }) => {
+                "A force became infinite: check for extreme values (stiffness, drag, wave height)."
+            }
+            Fault::Integrator(IntegratorError::StepUnderflow { .. }) => {
+                "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses."
+            }
+        }
+    }
 }
 
 /// Where a run stands.
@@ -110,19 +151,6 @@ pub struct Simulation {
 enum Recorded {
     StepEnd,
     Between,
-}
-
-const NON_FINITE_HINT: &str =
-    "A force became infinite: check for extreme values (stiffness, drag, wave height).";
-
-/// What to change when the integrator itself gives up.
-fn integrator_hint(e: &IntegratorError) -> &'static str {
-    match e {
-        IntegratorError::NonFinite { .. } => NON_FINITE_HINT,
-        IntegratorError::StepUnderflow { .. } => {
-            "The motion is too violent or stiff for the tolerances: raise solver.rtol/atol, lower the line modulus, or use fewer masses."
-        }
-    }
 }
 
 /// The state at fraction `s` of a step of length `h` from `x0` to `x1`
@@ -229,7 +257,7 @@ impl Simulation {
         scenario: &Scenario,
         cache: &mut EstimateCache,
     ) -> Result<Simulation, SimError> {
-        scenario.validate().map_err(SimError::Invalid)?;
+        crate::check::validate(scenario).map_err(SimError::Invalid)?;
         let system = System::with_estimates(scenario, cache);
         let m = system.model.dof();
         let (equilibrium, x) = start_state(scenario, &system.model)?;
@@ -250,15 +278,13 @@ impl Simulation {
         };
         // The static solution may exist and still not be physics: a buoy too
         // heavy to float hangs from its lines below the seabed.
-        if let Err((reason, hint)) = sim.check_state(&sim.x) {
-            return Err(SimError::BadStart { reason, hint });
-        }
-        if let Err(reason) = sim.results.record(&mut sim.system, 0.0, &sim.x) {
-            return Err(SimError::BadStart {
-                reason,
-                hint: NON_FINITE_HINT.into(),
-            });
-        }
+        sim.check_state(&sim.x)
+            .map_err(|fault| SimError::BadStart { fault })?;
+        sim.results
+            .record(&mut sim.system, 0.0, &sim.x)
+            .map_err(|reason| SimError::BadStart {
+                fault: Fault::NotFinite(reason),
+            })?;
         Ok(sim)
     }
 
@@ -340,53 +366,41 @@ impl Simulation {
     /// speed, a buoy below the seabed, a mass far into it, or a line
     /// stretched to twice its length. Each names the likely cause and what
     /// to change.
-    fn check_state(&self, x: &[f64]) -> Result<(), (String, String)> {
+    fn check_state(&self, x: &[f64]) -> Result<(), Fault> {
         let m = self.system.model.dof();
         let (q, u) = x.split_at(m);
         let depth = self.system.model.sea.depth;
         if let Some(i) = q.iter().position(|v| v.abs() > RUNAWAY_POSITION) {
-            return Err((
-                format!("{} moved beyond {RUNAWAY_POSITION:.0e} m", self.coordinate_owner(i)),
-                "Check that the buoy floats (mass below the displaced water's) and that the lines are attached.".into(),
-            ));
+            let owner = self.coordinate_owner(i);
+            return Err(Fault::Runaway { owner });
         }
         if let Some(i) = u.iter().position(|v| v.abs() > RUNAWAY_SPEED) {
-            return Err((
-                format!("{} exceeded {RUNAWAY_SPEED:.0e} m/s", self.coordinate_owner(i)),
-                "A line is probably too stiff for its segment mass: use fewer masses, a lower modulus, or tighter tolerances.".into(),
-            ));
+            let owner = self.coordinate_owner(i);
+            return Err(Fault::TooFast { owner });
         }
         let pose = nalgebra::Vector3::new(q[0], q[1], q[2]);
         let lowest = self.system.model.body.lowest_point(&pose);
         if !self.system.model.body_is_prescribed() && lowest < 0.0 {
-            return Err((
-                format!("the buoy's hull reached into the seabed (its lowest point at z = {lowest:.2} m)"),
-                "Its weight and the lines' pull exceed its buoyancy: lower buoy.mass, widen or lengthen the buoy, or lighten the lines.".into(),
-            ));
+            return Err(Fault::HullInSeabed { lowest });
         }
         let layout = self.system.model.layout();
         for (l, line) in self.system.model.lines.iter().enumerate() {
             let node = |k: usize| layout.node(q, l, k);
             if let Some(k) = (0..line.n).find(|&k| node(k).y < -MAX_SINK_FRACTION * depth) {
-                return Err((
-                    format!(
-                        "{} sank {:.1} m into the seabed",
-                        self.coordinate_owner(layout.index(l, k)),
-                        -node(k).y
-                    ),
-                    "The seabed is too soft for the line: raise environment.seabed.stiffness."
-                        .into(),
-                ));
+                let owner = self.coordinate_owner(layout.index(l, k));
+                let depth = -node(k).y;
+                return Err(Fault::SunkInSeabed { owner, depth });
             }
             // Masses k − 1 and k (0-based) bound segment S(k+1); a broken one may part.
             if let Some(k) = (1..line.n).find(|&k| {
                 line.broken != Some(k + 1)
                     && (node(k) - node(k - 1)).norm() > MAX_STRETCH * line.seg_length
             }) {
-                return Err((
-                    format!("line {} (\"{}\") stretched to more than twice its length between masses {k} and {}", l + 1, self.scenario.lines[l].name, k + 1),
-                    "It is too short for the distance it must span, or far too soft: lengthen it, move its anchor closer, or raise its modulus.".into(),
-                ));
+                return Err(Fault::Overstretched {
+                    line: l + 1,
+                    name: self.scenario.lines[l].name.clone(),
+                    mass: k,
+                });
             }
         }
         Ok(())
@@ -421,11 +435,8 @@ impl Simulation {
             .integrator
             .step(&mut self.system, &mut self.t, &mut self.x, t_stop);
         let failure = match stepped {
-            Err(e) => Some((t_before, e.to_string(), integrator_hint(&e).to_string())),
-            Ok(()) => self
-                .check_state(&self.x)
-                .err()
-                .map(|(r, h)| (t_before, r, h)),
+            Err(e) => Some((t_before, Fault::Integrator(e))),
+            Ok(()) => self.check_state(&self.x).err().map(|f| (t_before, f)),
         };
         let failure = failure.or_else(|| {
             let recorded = if strides {
@@ -437,10 +448,10 @@ impl Simulation {
             };
             recorded.err()
         });
-        if let Some((t, reason, hint)) = failure {
+        if let Some((t, fault)) = failure {
             self.x.copy_from_slice(&self.last_good);
             self.t = t_before;
-            self.status = Status::Failed(SimError::Diverged { t, reason, hint });
+            self.status = Status::Failed(SimError::Diverged { t, fault });
             return &self.status;
         }
         // The tension record takes the denser instants: the outputs (taken
@@ -532,7 +543,7 @@ impl Simulation {
     /// alone (see `kinematic_hermite`): no derivative evaluation, so a stiff
     /// mode the step has damped cannot come back through a slope. Each
     /// interpolated state passes the same checks as a step's end.
-    fn record_within(&mut self, t0: f64) -> Result<(), (f64, String, String)> {
+    fn record_within(&mut self, t0: f64) -> Result<(), (f64, Fault)> {
         let t1 = self.t;
         let h = t1 - t0;
         while self.next_output_due(t1) {
@@ -555,17 +566,17 @@ impl Simulation {
 
     /// Records output `next_output` at time `t` from the step's end state or
     /// the interpolated one, after checking it; a failure carries its time.
-    fn record_output(&mut self, t: f64, which: Recorded) -> Result<(), (f64, String, String)> {
+    fn record_output(&mut self, t: f64, which: Recorded) -> Result<(), (f64, Fault)> {
         let x = match which {
             Recorded::StepEnd => &self.x,
             Recorded::Between => &self.between,
         };
         if which == Recorded::Between {
-            self.check_state(x).map_err(|(r, h)| (t, r, h))?;
+            self.check_state(x).map_err(|f| (t, f))?;
         }
         self.results
             .record(&mut self.system, t, x)
-            .map_err(|r| (t, r, NON_FINITE_HINT.into()))?;
+            .map_err(|r| (t, Fault::NotFinite(r)))?;
         self.next_output += 1;
         Ok(())
     }
@@ -665,7 +676,7 @@ impl Simulation {
         let mut s = self.scenario.clone();
         s.waves = scenario.waves.clone();
         s.current = scenario.current.clone();
-        s.validate().map_err(SimError::Invalid)?;
+        crate::check::validate(&s).map_err(SimError::Invalid)?;
         self.system.model.sea = crate::physics::system::sea_of(&s);
         self.scenario = s;
         self.integrator.reset();

@@ -109,8 +109,7 @@ impl Sweep {
             message,
         };
         let s = crate::scenario::parse::from_value(json).map_err(case_err)?;
-        s.validate()
-            .map_err(|p| case_err(ScenarioError::Invalid(p).to_string()))?;
+        crate::check::validate(&s).map_err(|p| case_err(ScenarioError::Invalid(p).to_string()))?;
         Ok(s)
     }
 }

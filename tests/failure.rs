@@ -120,7 +120,7 @@ fn breaking_inputs_are_validated() {
     let mut s = preset("report-test").unwrap();
     s.lines[0].breaking_load = Some(-1.0);
     s.lines[0].break_time = Some(f64::NAN);
-    let text = s.validate().unwrap_err().to_string();
+    let text = moorlab::check::validate(&s).unwrap_err().to_string();
     assert!(
         text.contains("lines[0].breaking_load = -1: must be > 0 N"),
         "{text}"

@@ -429,7 +429,7 @@ fn import_starts_from_a_neutral_base_and_onto_keeps_the_base() {
     let f = file.to_str().unwrap();
     let out = moorlab(&["import", f], None);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let s = moorlab::Scenario::from_json(&text(&out.stdout)).unwrap();
+    let s = moorlab::check::from_json(&text(&out.stdout)).unwrap();
     assert_eq!(s.current.speed, 0.0);
     assert_eq!(s.name, "WD0050_Chain");
     assert!(s.notes.contains("WD0050_Chain.txt"), "{}", s.notes);
@@ -439,7 +439,7 @@ fn import_starts_from_a_neutral_base_and_onto_keeps_the_base() {
     std::fs::write(&base, preset("report-test").unwrap().to_json()).unwrap();
     let out = moorlab(&["import", f, "--onto", base.to_str().unwrap()], None);
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let s = moorlab::Scenario::from_json(&text(&out.stdout)).unwrap();
+    let s = moorlab::check::from_json(&text(&out.stdout)).unwrap();
     assert_eq!(s.current.speed, 1.0, "the base's current");
     std::fs::remove_file(base).unwrap();
 }

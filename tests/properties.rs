@@ -142,18 +142,18 @@ proptest! {
 
     #[test]
     fn every_valid_scenario_runs_to_the_end_or_stops_with_a_message(s in scenario()) {
-        prop_assert!(s.validate().is_ok(), "the generator makes valid scenarios: {:?}", s.validate());
+        prop_assert!(moorlab::check::validate(&s).is_ok(), "the generator makes valid scenarios: {:?}", moorlab::check::validate(&s));
         match Simulation::new(&s) {
             Err(SimError::Static(e)) => prop_assert!(!e.to_string().is_empty()),
-            Err(SimError::BadStart { reason, hint }) => prop_assert!(!reason.is_empty() && !hint.is_empty()),
+            Err(SimError::BadStart { fault }) => prop_assert!(!fault.to_string().is_empty() && !fault.hint().is_empty()),
             Err(e) => prop_assert!(false, "unexpected error {e}"),
             Ok(mut sim) => {
                 let outcome = sim.run();
                 prop_assert!(all_finite(&sim), "no NaN or infinity is recorded");
                 match (outcome, sim.status()) {
                     (Ok(()), Status::Finished) => prop_assert!((sim.time() - s.solver.duration).abs() < 1e-9),
-                    (Err(SimError::Diverged { reason, hint, .. }), Status::Failed(_)) => {
-                        prop_assert!(!reason.is_empty() && !hint.is_empty());
+                    (Err(SimError::Diverged { fault, .. }), Status::Failed(_)) => {
+                        prop_assert!(!fault.to_string().is_empty() && !fault.hint().is_empty());
                         prop_assert!(sim.state().iter().all(|v| v.is_finite()), "stopped at its last good state");
                     }
                     (o, st) => prop_assert!(false, "inconsistent end: {o:?} with {st:?}"),
@@ -164,7 +164,7 @@ proptest! {
 
     #[test]
     fn scenario_json_round_trips(s in scenario()) {
-        let back = Scenario::from_json(&s.to_json()).unwrap();
+        let back = moorlab::check::from_json(&s.to_json()).unwrap();
         prop_assert_eq!(back, s);
     }
 }
@@ -181,6 +181,6 @@ fn regression_json_floats_round_trip_exactly() {
         period: Some(8.942946714479517),
         ..Waves::default()
     };
-    let back = Scenario::from_json(&s.to_json()).unwrap();
+    let back = moorlab::check::from_json(&s.to_json()).unwrap();
     assert_eq!(back.waves.height.to_bits(), 12.582714672173353f64.to_bits());
 }

@@ -196,7 +196,7 @@ fn appendix_a_h(w: f64, length: f64, z0: f64, d: f64) -> f64 {
 /// the check, independent of the static solver.
 #[test]
 fn statics_find_the_upright_equilibrium_nearest_the_start() {
-    let s = Scenario::from_json(
+    let s = moorlab::check::from_json(
         r#"{"buoy":{"hydrodynamics":"hull","position":{"x":28}},"lines":[{"attachment":[6,3]}],"solver":{"duration":20}}"#,
     )
     .unwrap();
@@ -226,7 +226,7 @@ fn statics_find_the_upright_equilibrium_nearest_the_start() {
     // balance is unstable (released 0.05 rad off it, the buoy rolls past
     // 4 rad within 60 s). Each is said, never returned.
     let top_heavy = |attachment: &str| {
-        let s = Scenario::from_json(&format!(
+        let s = moorlab::check::from_json(&format!(
             r#"{{"buoy":{{"hydrodynamics":"hull","gk":5.5,"position":{{"x":28}}}},"lines":[{{"attachment":{attachment}}}]}}"#
         ))
         .unwrap();
@@ -243,7 +243,7 @@ fn statics_find_the_upright_equilibrium_nearest_the_start() {
 /// naming the field to change.
 #[test]
 fn a_seabed_too_soft_for_the_line_is_refused_by_statics_and_run_alike() {
-    let s = Scenario::from_json(
+    let s = moorlab::check::from_json(
         r#"{"environment":{"seabed":{"stiffness":1}},"lines":[{"length":150,"masses":1000}],"solver":{"duration":1}}"#,
     )
     .unwrap();

@@ -289,7 +289,7 @@ fn anchors_below_the_seabed_and_underflowing_inputs_are_refused_by_validation() 
     let base = preset("report-test").unwrap();
     let mut s = base.clone();
     s.lines[0].anchor = [0.0, -150.0];
-    let problems = s.validate().unwrap_err().to_string();
+    let problems = moorlab::check::validate(&s).unwrap_err().to_string();
     assert!(
         problems.contains("lines[0].anchor[1]") && problems.contains(">= 0 m"),
         "{problems}"
@@ -297,7 +297,7 @@ fn anchors_below_the_seabed_and_underflowing_inputs_are_refused_by_validation() 
     let mut s = base.clone();
     s.lines[0].mass_per_length = 5e-324;
     s.lines[0].length = 1e-300;
-    let problems = s.validate().unwrap_err().to_string();
+    let problems = moorlab::check::validate(&s).unwrap_err().to_string();
     assert!(
         problems.contains("lines[0].mass_per_length") && problems.contains("lines[0].length"),
         "{problems}"
@@ -339,7 +339,7 @@ fn imported(name: &str) -> Scenario {
 /// 30 s.
 #[test]
 fn hard_moorings_are_solved_or_refused_with_their_physical_reason() {
-    let scenario = |json: &str| Scenario::from_json(json).unwrap();
+    let scenario = |json: &str| moorlab::check::from_json(json).unwrap();
     let mut solved = vec![
         (
             "WD0050 chain swept past its anchor by 1 m/s",

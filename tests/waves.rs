@@ -174,7 +174,7 @@ fn a_regular_wave_past_its_breaking_height_is_refused() {
     assert!((wave(1.0).breaking_height() - limit).abs() < 1e-9 * limit);
     assert!(!wave(0.99 * limit).breaks() && wave(1.01 * limit).breaks());
     let scenario = |h: f64| {
-        moorlab::Scenario::from_json(&format!(
+        moorlab::check::from_json(&format!(
             r#"{{"waves":{{"kind":"stokes2","height":{h},"period":6}}}}"#
         ))
     };
@@ -490,9 +490,8 @@ fn a_current_that_blocks_the_waves_is_refused_by_name() {
     let mut s = moorlab::scenario::preset("report-appendix-b").unwrap();
     s.current.interaction = moorlab::scenario::WaveCurrent::Doppler;
     s.current.speed = -3.0;
-    let err = s
-        .validate()
-        .expect_err("a 3 m/s current against 7 s waves blocks them");
+    let err =
+        moorlab::check::validate(&s).expect_err("a 3 m/s current against 7 s waves blocks them");
     let text = err.to_string();
     println!("{text}");
     assert!(text.starts_with("current.speed = -3: a current of 3.000 m/s against waves of period 7.000 s blocks them"), "{text}");
@@ -514,7 +513,7 @@ fn a_current_that_blocks_the_waves_is_refused_by_name() {
         c0 / 4.0
     );
     s.current.speed = -0.98 * limit;
-    assert!(s.validate().is_ok());
+    assert!(moorlab::check::validate(&s).is_ok());
 }
 
 /// A wave given by its wavelength keeps that wavelength on the current: it
@@ -530,7 +529,7 @@ fn a_current_that_blocks_waves_given_by_their_wavelength_is_refused() {
     let sigma = (G * k * th).sqrt();
     let group = G * (th + k * depth * (1.0 - th * th)) / (2.0 * sigma);
     let scenario = |speed: f64| {
-        moorlab::Scenario::from_json(&format!(
+        moorlab::check::from_json(&format!(
             r#"{{"waves":{{"kind":"stokes2","height":3,"wavelength":{lambda}}},"current":{{"speed":{speed},"interaction":"doppler"}}}}"#
         ))
     };
@@ -558,7 +557,7 @@ fn an_opposing_current_leaves_out_the_components_it_blocks() {
     let mut s = moorlab::scenario::preset("jonswap-sea").unwrap();
     s.waves.peak_period = 5.0;
     s.current.speed = -1.0;
-    assert!(s.validate().is_ok());
+    assert!(moorlab::check::validate(&s).is_ok());
     let sea = moorlab::physics::system::sea_of(&s);
     let warnings = sea.wave.as_ref().unwrap().validity_warnings(G);
     let sea = irregular(&sea);
@@ -572,7 +571,7 @@ fn an_opposing_current_leaves_out_the_components_it_blocks() {
         sea.blocked.count
     ))));
     s.current.speed = -8.0;
-    let err = s.validate().expect_err("8 m/s against the whole sea");
+    let err = moorlab::check::validate(&s).expect_err("8 m/s against the whole sea");
     assert!(
         err.to_string()
             .starts_with("current.speed = -8: a current of 8.000 m/s against waves of period"),

@@ -21,7 +21,7 @@ use super::sea_cells::{Harmonic, MemoKey, SeaMemo};
 use super::waves::{ramp, wavenumber, Blocked, WaveField};
 
 /// Most components a sea may have (the scenario's limit).
-pub const MAX_COMPONENTS: usize = 500;
+pub const MAX_COMPONENTS: usize = crate::scenario::MAX_WAVE_COMPONENTS;
 
 /// The spectrum's shape.
 #[derive(Clone, Copy, Debug, PartialEq)]

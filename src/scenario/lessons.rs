@@ -153,7 +153,8 @@ pub fn lessons() -> Vec<Lesson> {
     ]
 }
 
-/// `scenario` with the field at `path` set to `value`, validated.
+/// `scenario` with the field at `path` set to `value`, its numbers
+/// checked (the model's checks are [`crate::check`]'s).
 pub fn with_value(scenario: &Scenario, path: &str, value: f64) -> Result<Scenario, String> {
     if path == ANCHOR_SPREAD {
         let mut s = scenario.clone();
@@ -166,13 +167,13 @@ pub fn with_value(scenario: &Scenario, path: &str, value: f64) -> Result<Scenari
         for l in &mut s.lines {
             l.anchor[0] = middle + (l.anchor[0] - middle) * factor;
         }
-        s.validate().map_err(|p| p.to_string())?;
+        s.validate_fields().map_err(|p| p.to_string())?;
         return Ok(s);
     }
     let mut v = serde_json::to_value(scenario).expect("a scenario serialises");
     FieldPath::parse(path)?.set_number(&mut v, value, path)?;
     let s = super::parse::from_value(v)?;
-    s.validate().map_err(|p| p.to_string())?;
+    s.validate_fields().map_err(|p| p.to_string())?;
     Ok(s)
 }
 

@@ -3,11 +3,12 @@
 //! A [`Scenario`] is what the command line reads, the page edits and a share
 //! link encodes. Every field has a default (so `{}` is a valid scenario: the
 //! report's test problem), unknown fields are rejected, and
-//! [`Scenario::validate`] reports every problem at once with its field path.
+//! [`Scenario::validate_fields`] reports every problem of its numbers at
+//! once with its field path ([`crate::check::validate`] adds what only the
+//! model can say).
 //! Every field's label, unit, range and relevance is in [`schema`], from
 //! which validation, the page's forms and the README's table are made.
 
-pub mod check;
 pub mod lessons;
 pub mod parse;
 pub mod path;
@@ -17,7 +18,7 @@ pub mod share;
 mod validate;
 
 pub use presets::{preset, preset_names};
-pub use validate::{number_text, Problem, Problems};
+pub use validate::{number_text, Problem, Problems, MAX_WAVE_COMPONENTS};
 
 use serde::{Deserialize, Serialize};
 
@@ -48,19 +49,12 @@ impl Default for Scenario {
 
 impl Scenario {
     /// Parses JSON strictly (objects where the format has fields, errors
-    /// named by field path) and validates it; every problem is reported.
-    pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+    /// named by field path) and checks its numbers; every problem is
+    /// reported. What only the model can say (a wave that breaks, a
+    /// current that blocks it) is [`crate::check::from_json`]'s.
+    pub fn from_json_fields(text: &str) -> Result<Scenario, ScenarioError> {
         let scenario = parse::parse(text).map_err(ScenarioError::Parse)?;
-        scenario.validate().map_err(ScenarioError::Invalid)?;
-        Ok(scenario)
-    }
-
-    /// As [`Scenario::from_json`], validated by [`Scenario::validate_statics`].
-    pub fn from_json_statics(text: &str) -> Result<Scenario, ScenarioError> {
-        let scenario = parse::parse(text).map_err(ScenarioError::Parse)?;
-        scenario
-            .validate_statics()
-            .map_err(ScenarioError::Invalid)?;
+        scenario.validate_fields().map_err(ScenarioError::Invalid)?;
         Ok(scenario)
     }
 
@@ -71,15 +65,18 @@ impl Scenario {
         serde_json::to_string_pretty(&value).expect("a JSON value always serialises")
     }
 
-    /// Every problem of the scenario, or `Ok` when it can be simulated.
-    pub fn validate(&self) -> Result<(), Problems> {
-        validate::validate(self, true)
+    /// Every problem of the scenario's numbers (ranges, counts, what a
+    /// run would record), or `Ok`; [`crate::check::validate`] adds what
+    /// only the model can say.
+    pub fn validate_fields(&self) -> Result<(), Problems> {
+        validate::fields(self, true)
     }
 
-    /// As [`Scenario::validate`], for what records no run (statics, their
-    /// curves, export): the limits on a run's recorded outputs left out.
-    pub fn validate_statics(&self) -> Result<(), Problems> {
-        validate::validate(self, false)
+    /// As [`Scenario::validate_fields`], for what records no run
+    /// (statics, their curves, export): the limits on a run's recorded
+    /// outputs left out.
+    pub fn validate_fields_statics(&self) -> Result<(), Problems> {
+        validate::fields(self, false)
     }
 
     /// Total number of lumped masses over all lines.

@@ -654,7 +654,7 @@ mod tests {
                 Ok(s) => s,
                 Err(e) => return vec![e],
             };
-            match s.validate() {
+            match s.validate_fields() {
                 Ok(()) => vec![],
                 // Range messages only: the symmetry of [A] is another check.
                 Err(p) => {

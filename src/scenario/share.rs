@@ -39,9 +39,10 @@ pub fn encode(scenario: &Scenario) -> String {
     URL_SAFE_NO_PAD.encode(json)
 }
 
-/// The scenario a payload carries, parsed and validated.
+/// The scenario a payload carries, parsed and its numbers checked (the
+/// model's checks are [`crate::check`]'s).
 pub fn decode(payload: &str) -> Result<Scenario, ShareError> {
-    decode_text(payload).and_then(|json| Ok(Scenario::from_json(&json)?))
+    decode_text(payload).and_then(|json| Ok(Scenario::from_json_fields(&json)?))
 }
 
 /// The JSON text a payload carries, not yet parsed.

@@ -1,5 +1,5 @@
-//! Scenario validation: every problem at once, each with its field path,
-//! value and limit, e.g. `lines[1].length = -5: must be > 0 m`.
+//! Scenario validation by its numbers: every problem at once, each with its
+//! field path, value and limit, e.g. `lines[1].length = -5: must be > 0 m`.
 
 use std::fmt;
 
@@ -23,7 +23,7 @@ pub const MAX_TOTAL_MASSES: usize = 4000;
 /// Largest simulated duration (s).
 pub const MAX_DURATION: f64 = 86_400.0;
 /// Most components of an irregular sea.
-pub const MAX_WAVE_COMPONENTS: usize = crate::physics::spectrum::MAX_COMPONENTS;
+pub const MAX_WAVE_COMPONENTS: usize = 500;
 /// Largest seed: integers beyond 2^53 are not exact in JavaScript.
 pub const MAX_SEED: u64 = (1 << 53) - 1;
 /// Largest number of recorded output times.
@@ -173,9 +173,10 @@ fn unit_suffix(unit: &str) -> String {
     }
 }
 
-/// Every problem of `s`; with `records`, also what a run would record
-/// beyond its limits (statics record nothing).
-pub(super) fn validate(s: &Scenario, records: bool) -> Result<(), Problems> {
+/// Every problem of `s`'s numbers; with `records`, also what a run would
+/// record beyond its limits (statics record nothing). What only the model
+/// can say is `crate::check`'s.
+pub(super) fn fields(s: &Scenario, records: bool) -> Result<(), Problems> {
     let mut c = Checker {
         problems: Vec::new(),
     };
@@ -225,47 +226,9 @@ pub(super) fn validate(s: &Scenario, records: bool) -> Result<(), Problems> {
         recorded_outputs(&mut c, s);
     }
     if c.problems.is_empty() {
-        waves_travel_on_the_current(&mut c, s);
-    }
-
-    if c.problems.is_empty() {
         Ok(())
     } else {
         Err(Problems(c.problems))
-    }
-}
-
-/// Waves the current blocks, and a regular wave steeper than a wave can
-/// be, cannot be modelled (checked once every field is in range, since it
-/// builds the waves).
-fn waves_travel_on_the_current(c: &mut Checker, s: &Scenario) {
-    let current = crate::physics::system::current_of(s);
-    match crate::physics::system::waves_of(s, &current) {
-        Err(blocked) => {
-            let (path, value) = match s.current.kind {
-                CurrentKind::Uniform => ("current.speed", number_text(s.current.speed)),
-                CurrentKind::Profile => (
-                    "current.profile",
-                    format!("{} points", s.current.profile.len()),
-                ),
-            };
-            c.push(path, value, blocked.to_string());
-        }
-        Ok(Some(crate::physics::fluid::WaveTrain::Stokes(w))) if w.breaks() => {
-            c.push(
-                "waves.height",
-                number_text(s.waves.height),
-                format!(
-                    "a wave {:.3} m long in {} m of water breaks above {:.3} m (steepness H/λ = 0.142·tanh(kd) = {:.4}; this one's is {:.4}): no regular wave is that steep. Lower the height or lengthen the wave",
-                    w.wavelength(),
-                    s.environment.depth,
-                    w.breaking_height(),
-                    w.breaking_height() / w.wavelength(),
-                    w.height / w.wavelength()
-                ),
-            );
-        }
-        Ok(_) => {}
     }
 }
 
@@ -554,7 +517,7 @@ mod tests {
         s.buoy.mass = f64::NAN;
         s.lines.push(s.lines[0].clone());
         s.lines[1].masses = 0;
-        let err = s.validate().unwrap_err();
+        let err = s.validate_fields().unwrap_err();
         let text = err.to_string();
         assert!(
             text.contains("lines[0].length = -5: must be >= 0.001 m"),
@@ -580,20 +543,23 @@ mod tests {
         s.solver.duration = 86_400.0;
         s.solver.output_interval = 0.5;
         // 4 × (3 × 1000 + 29) + 4 = 12 120 numbers per output, 172 801 outputs.
-        let text = s.validate().unwrap_err().to_string();
+        let text = s.validate_fields().unwrap_err().to_string();
         assert!(text.contains("solver.output_interval = 0.5: with these lines it records 2.09e9 numbers over the duration: at most 2.5e7"), "{text}");
         s.solver.output_interval = 100.0;
-        assert!(s.validate().is_ok());
+        assert!(s.validate_fields().is_ok());
     }
 
     #[test]
     fn unknown_fields_are_rejected() {
-        let err = Scenario::from_json(r#"{"buoy": {"diamter": 3}}"#).unwrap_err();
+        let err = Scenario::from_json_fields(r#"{"buoy": {"diamter": 3}}"#).unwrap_err();
         assert!(err.to_string().contains("unknown field `diamter`"), "{err}");
     }
 
     #[test]
     fn empty_object_is_the_default_scenario() {
-        assert_eq!(Scenario::from_json("{}").unwrap(), Scenario::default());
+        assert_eq!(
+            Scenario::from_json_fields("{}").unwrap(),
+            Scenario::default()
+        );
     }
 }

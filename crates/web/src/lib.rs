@@ -20,9 +20,9 @@ mod sweep;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use moorlab::check::Checked;
 use moorlab::physics::coefficients::EstimateCache;
 use moorlab::physics::fluid::SeaMemo;
-use moorlab::scenario::check::Checked;
 use moorlab::scenario::{self, share, Scenario};
 use moorlab::simulation::{Frame, Simulation, Status};
 use moorlab::sweep::CaseResult;
@@ -141,7 +141,7 @@ pub fn share_encode(scenario: JsValue) -> String {
     from_js(scenario)
         .ok()
         .and_then(|v| scenario::parse::from_value(v).ok())
-        .filter(|s| s.validate().is_ok())
+        .filter(|s| moorlab::check::validate(s).is_ok())
         .map(|s| share::encode(&s))
         .unwrap_or_default()
 }
@@ -181,7 +181,7 @@ pub fn moordyn_import(text: &str, base: JsValue) -> JsValue {
 /// A valid scenario from the page, or every reason it is not one.
 pub(crate) fn scenario_of(value: JsValue) -> Result<Scenario, String> {
     let s = scenario::parse::from_value(from_js(value)?)?;
-    s.validate().map_err(|p| p.to_string())?;
+    moorlab::check::validate(&s).map_err(|p| p.to_string())?;
     Ok(s)
 }
 

@@ -255,13 +255,13 @@ fn read_input(path: &str) -> Result<String, String> {
 }
 
 fn load(path: &str) -> Result<Scenario, String> {
-    load_with(path, Scenario::from_json)
+    load_with(path, moorlab::check::from_json)
 }
 
 /// A scenario for a command that records no run (statics, their curves,
 /// export): a run's recording limits do not apply.
 fn load_statics(path: &str) -> Result<Scenario, String> {
-    load_with(path, Scenario::from_json_statics)
+    load_with(path, moorlab::check::from_json_statics)
 }
 
 fn load_with(

@@ -1,14 +1,95 @@
-//! What the page is told of a scenario it is editing or loading: whether
-//! it can run, every problem by field, the sea's validity warnings, and the
-//! fields that do not matter under its current choices (the form hides
-//! them). Built here, natively tested; the bindings only hand it over.
+//! Whether a scenario can be run: its numbers ([`Scenario::validate_fields`])
+//! and then what only the model can say — a regular wave steeper than a
+//! wave can be, waves the current blocks; and what the page is told of a
+//! scenario it is editing or loading: whether it can run, every problem by
+//! field, the sea's validity warnings, the blank coefficients' estimates,
+//! and the fields that do not matter under its current choices (the form
+//! hides them). Built here, natively tested; the bindings only hand it
+//! over. It sits above `scenario` and `physics`, so that neither depends
+//! on the other's way round.
 
 use serde::Serialize;
 use serde_json::Value;
 
-use super::{parse, schema, share, Problem, Scenario, ScenarioError};
 use crate::physics::coefficients::{estimate_warning, Coefficients, EstimateCache};
-use crate::physics::system::sea_of;
+use crate::physics::fluid::WaveTrain;
+use crate::physics::system::{current_of, sea_of, waves_of};
+use crate::scenario::{
+    number_text, parse, schema, share, CurrentKind, Problem, Problems, Scenario, ScenarioError,
+};
+
+/// Every problem of the scenario, or `Ok` when it can be simulated.
+pub fn validate(s: &Scenario) -> Result<(), Problems> {
+    s.validate_fields()?;
+    model_problems(s)
+}
+
+/// As [`validate`], for what records no run (statics, their curves,
+/// export): the limits on a run's recorded outputs left out.
+pub fn validate_statics(s: &Scenario) -> Result<(), Problems> {
+    s.validate_fields_statics()?;
+    model_problems(s)
+}
+
+/// Parses JSON strictly (objects where the format has fields, errors
+/// named by field path) and validates it; every problem is reported.
+pub fn from_json(text: &str) -> Result<Scenario, ScenarioError> {
+    let s = Scenario::from_json_fields(text)?;
+    model_problems(&s).map_err(ScenarioError::Invalid)?;
+    Ok(s)
+}
+
+/// As [`from_json`], validated by [`validate_statics`].
+pub fn from_json_statics(text: &str) -> Result<Scenario, ScenarioError> {
+    let s = parse::parse(text).map_err(ScenarioError::Parse)?;
+    validate_statics(&s).map_err(ScenarioError::Invalid)?;
+    Ok(s)
+}
+
+/// What only the model can say of a scenario whose numbers are in range.
+fn model_problems(s: &Scenario) -> Result<(), Problems> {
+    match waves_travel_on_the_current(s) {
+        Some(p) => Err(Problems(vec![p])),
+        None => Ok(()),
+    }
+}
+
+/// Waves the current blocks, and a regular wave steeper than a wave can
+/// be, cannot be modelled (checked once every field is in range, since it
+/// builds the waves).
+fn waves_travel_on_the_current(s: &Scenario) -> Option<Problem> {
+    let current = current_of(s);
+    let problem = |path: &str, value: String, message: String| Problem {
+        path: path.into(),
+        value,
+        message,
+    };
+    match waves_of(s, &current) {
+        Err(blocked) => {
+            let (path, value) = match s.current.kind {
+                CurrentKind::Uniform => ("current.speed", number_text(s.current.speed)),
+                CurrentKind::Profile => (
+                    "current.profile",
+                    format!("{} points", s.current.profile.len()),
+                ),
+            };
+            Some(problem(path, value, blocked.to_string()))
+        }
+        Ok(Some(WaveTrain::Stokes(w))) if w.breaks() => Some(problem(
+                "waves.height",
+                number_text(s.waves.height),
+                format!(
+                    "a wave {:.3} m long in {} m of water breaks above {:.3} m (steepness H/λ = 0.142·tanh(kd) = {:.4}; this one's is {:.4}): no regular wave is that steep. Lower the height or lengthen the wave",
+                    w.wavelength(),
+                    s.environment.depth,
+                    w.breaking_height(),
+                    w.breaking_height() / w.wavelength(),
+                    w.height / w.wavelength()
+                ),
+        )),
+        Ok(_) => None,
+    }
+}
 
 /// Largest scenario text accepted from the page or a share link (bytes).
 pub const MAX_SCENARIO_BYTES: usize = 256 * 1024;
@@ -99,7 +180,7 @@ impl Checked {
     }
 
     fn of_scenario(s: Scenario, irrelevant: Vec<String>, cache: &mut EstimateCache) -> Checked {
-        if let Err(p) = s.validate() {
+        if let Err(p) = validate(&s) {
             return Checked::refused(None, p.0, irrelevant);
         }
         let sea = sea_of(&s);
