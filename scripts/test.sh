@@ -23,8 +23,21 @@ ensure_web_tools
 ensure_chromium
 say "cargo clippy -D warnings (wasm32, the page's library)"
 cargo clippy --release --target wasm32-unknown-unknown -p moorlab-web -- -D warnings
-say "building the page (trunk build)"
+# The page is built once, by the README's own serve command: its server is
+# what serve.test.mjs checks, and the dist/ it writes is what the other
+# browser tests serve themselves (compressed, throttled).
+say "building the page once: scripts/serve.sh (trunk serve --release) into dist/"
 rm -rf dist
-trunk build --release
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+serve_log=$(mktemp)
+setsid ./scripts/serve.sh --port "$port" --dist dist >"$serve_log" 2>&1 &
+server=$!
+trap 'kill -TERM -- "-$server" 2>/dev/null || true; rm -f "$serve_log"' EXIT
+served="http://127.0.0.1:$port/"
+# A fresh machine compiles the page first: minutes; 30 min means it hung.
+if ! python3 scripts/wait-served.py "$served" "$server" 1800; then
+  tail -c 4000 "$serve_log"
+  exit 1
+fi
 say "browser tests (node --test, playwright-core, headless Chromium)"
-(cd web && MOORLAB_SOAK_SECONDS="${MOORLAB_SOAK_SECONDS:-600}" node --test --test-concurrency=1 tests/)
+(cd web && MOORLAB_SERVED_URL="$served" MOORLAB_SOAK_SECONDS="${MOORLAB_SOAK_SECONDS:-600}" node --test --test-concurrency=1 tests/)

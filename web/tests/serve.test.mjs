@@ -1,5 +1,5 @@
 // The page as the README's run command serves it: ./scripts/serve.sh (Trunk's
-// development server), not the built dist/ that page.test.mjs serves. Whatever
+// development server), not the dist/ that page.test.mjs serves itself. Whatever
 // that server adds to the page must pass the page's Content-Security-Policy:
 // zero console errors.
 import { test, before, after } from "node:test";
@@ -31,6 +31,12 @@ let log = "";
 let base;
 let dist;
 before(async () => {
+  // The test command starts the server once (its build is the page every
+  // browser test uses) and says where; run alone, this test starts its own.
+  if (process.env.MOORLAB_SERVED_URL) {
+    base = process.env.MOORLAB_SERVED_URL;
+    return;
+  }
   const port = await freePort();
   // Its own output folder, so that dist/ (the other tests') is left alone.
   dist = await mkdtemp(join(tmpdir(), "moorlab-serve-"));

@@ -1,0 +1,202 @@
+// The expert form: the schema's fields and the lines' table, each edit
+// parsed here and checked by the solver (Checker.check), problems beside
+// their fields, irrelevant fields hidden, blank coefficients' estimates shown.
+
+import { $, keyed, setKeyed, withUnit, pathOf, limitsText, idOf, makeInput } from "./util.js";
+
+export const forms = {
+  buildFields() {
+    const groups = new Map();
+    for (const f of this.fields.filter((f) => f.group !== "Line")) {
+      if (!groups.has(f.group)) {
+        const fs = document.createElement("fieldset");
+        const lg = document.createElement("legend");
+        lg.textContent = f.group;
+        fs.append(lg);
+        $("fields").append(fs);
+        groups.set(f.group, fs);
+      }
+      const div = document.createElement("div");
+      div.className = "field";
+      const id = idOf(f.path);
+      div.id = id + "-row";
+      const lab = document.createElement("label");
+      lab.htmlFor = id;
+      lab.textContent = withUnit(f.label, f.unit);
+      const input = makeInput(f);
+      input.id = id;
+      input.dataset.path = f.path;
+      input.setAttribute("aria-describedby", id + "-err");
+      input.title = limitsText(f);
+      const err = document.createElement("span");
+      err.className = "error";
+      err.id = id + "-err";
+      div.append(lab, input, err);
+      groups.get(f.group).append(div);
+      input.addEventListener("input", () => this.edit(f, f.path, f.keys, input.value));
+      input.addEventListener("change", () => this.edit(f, f.path, f.keys, input.value));
+    }
+  },
+
+  buildLineHeader() {
+    const tr = document.createElement("tr");
+    for (const f of this.lineFields) {
+      const th = document.createElement("th");
+      th.scope = "col";
+      th.textContent = withUnit(f.label, f.unit);
+      th.title = limitsText(f);
+      tr.append(th);
+    }
+    const th = document.createElement("th");
+    th.scope = "col";
+    th.textContent = "Line actions";
+    tr.append(th);
+    $("lines").tHead.append(tr);
+    $("addline").addEventListener("click", () => {
+      const lines = this.draft.lines;
+      const copy = structuredClone(lines[lines.length - 1] ?? this.wasm.preset("report-test").lines[0]);
+      copy.name = `line ${lines.length + 1}`;
+      lines.push(copy);
+      this.fillLines();
+      this.recheck();
+    });
+  },
+
+  fillLines() {
+    const body = $("lines").tBodies[0];
+    body.replaceChildren();
+    this.draft.lines.forEach((line, i) => {
+      const tr = document.createElement("tr");
+      for (const f of this.lineFields) {
+        const td = document.createElement("td");
+        const path = pathOf(f, i);
+        const input = makeInput(f);
+        input.id = idOf(path);
+        input.dataset.path = path;
+        input.title = limitsText(f);
+        input.setAttribute("aria-label", `Line ${i + 1} ${withUnit(f.label, f.unit)}`);
+        input.value = keyed(line, f.keys) ?? "";
+        input.addEventListener("input", () => this.edit(f, path, ["lines", i, ...f.keys], input.value));
+        input.addEventListener("change", () => this.edit(f, path, ["lines", i, ...f.keys], input.value));
+        td.append(input);
+        tr.append(td);
+      }
+      const td = document.createElement("td");
+      const dup = document.createElement("button");
+      dup.type = "button";
+      dup.textContent = "Duplicate";
+      dup.setAttribute("aria-label", `Duplicate line ${i + 1}`);
+      dup.addEventListener("click", () => {
+        const c = structuredClone(this.draft.lines[i]);
+        c.name = `${c.name || "line"} copy`;
+        this.draft.lines.splice(i + 1, 0, c);
+        this.fillLines();
+        this.recheck();
+      });
+      const rm = document.createElement("button");
+      rm.type = "button";
+      rm.textContent = "Remove";
+      rm.setAttribute("aria-label", `Remove line ${i + 1}`);
+      rm.addEventListener("click", () => {
+        this.draft.lines.splice(i, 1);
+        for (const k of [...this.localErrors.keys()]) if (k.startsWith("lines[")) this.localErrors.delete(k);
+        this.fillLines();
+        this.recheck();
+      });
+      const err = document.createElement("div");
+      err.className = "error-cell";
+      err.id = `line-${i}-err`;
+      td.append(dup, rm, err);
+      tr.append(td);
+      body.append(tr);
+    });
+  },
+
+  fillForm() {
+    for (const f of this.fields.filter((f) => f.group !== "Line")) {
+      const input = $(idOf(f.path));
+      const v = keyed(this.draft, f.keys);
+      if (f.kind === "profile") input.value = (v ?? []).map((p) => `${p.z}:${p.speed}`).join("; ");
+      else input.value = v ?? "";
+    }
+    this.localErrors.clear();
+    this.fillLines();
+    this.recheck();
+  },
+
+  /** An edit of field `f` at `path` (keys into the draft): parsed here, checked by the solver. */
+  edit(f, path, keys, text) {
+    const t = text.trim();
+    this.localErrors.delete(path);
+    if (f.kind.choice || f.kind === "text") {
+      setKeyed(this.draft, keys, text);
+    } else if (f.kind === "profile") {
+      const pts = [];
+      let bad = false;
+      for (const part of t.split(";").map((s) => s.trim()).filter(Boolean)) {
+        const m = part.match(/^(\S+)\s*:\s*(\S+)$/);
+        const z = m ? Number(m[1]) : NaN;
+        const u = m ? Number(m[2]) : NaN;
+        if (!Number.isFinite(z) || !Number.isFinite(u)) bad = true;
+        else pts.push({ z, speed: u });
+      }
+      if (bad) this.localErrors.set(path, "write each point as z:speed, separated by ;");
+      else setKeyed(this.draft, keys, pts);
+    } else if (t === "" && f.null) {
+      setKeyed(this.draft, keys, null);
+    } else {
+      const v = t === "" ? NaN : Number(t);
+      if (!Number.isFinite(v)) {
+        this.localErrors.set(path, t === "" ? "enter a number" : `"${t}" is not a finite number`);
+      } else if (f.kind.integer && !Number.isInteger(v)) {
+        this.localErrors.set(path, `must be a whole number from ${f.kind.integer.min} to ${f.kind.integer.max}`);
+      } else {
+        setKeyed(this.draft, keys, v);
+      }
+    }
+    this.recheck();
+  },
+
+  recheck() {
+    const r = this.checker.check(this.draft);
+    const messages = new Map(this.localErrors);
+    // A value of the wrong type (a negative count, say) is told beside its field.
+    if (r.error && r.error_path && !messages.has(r.error_path)) messages.set(r.error_path, r.error.replace(`${r.error_path}: `, ""));
+    for (const p of r.problems) if (!messages.has(p.path)) messages.set(p.path, `${p.message} (now ${p.value})`);
+    // Only the fields that matter under the current choices are shown.
+    const irrelevant = new Set(r.irrelevant);
+    document.querySelectorAll("[data-path]").forEach((el) => {
+      const msg = messages.get(el.dataset.path);
+      el.setAttribute("aria-invalid", msg ? "true" : "false");
+      const err = $(el.id + "-err");
+      if (err) err.textContent = msg ?? "";
+      const row = $(el.id + "-row");
+      if (row) row.hidden = irrelevant.has(el.dataset.path);
+      else el.disabled = irrelevant.has(el.dataset.path);
+    });
+    // A blank coefficient shows its estimate (for a valid draft).
+    const estimates = new Map((r.estimates ?? []).map((e) => [e.path, e.value]));
+    for (const f of this.fields.filter((f) => f.null && f.group !== "Line")) {
+      const v = estimates.get(f.path);
+      $(idOf(f.path)).placeholder = v == null ? "" : `estimated ${Math.abs(v) > 0 && Math.abs(v) < 1e-3 ? v.toExponential(2) : Number(v.toPrecision(3))}`;
+    }
+    // Problems with no input of their own (e.g. "lines", "buoy.added_mass").
+    this.draft.lines.forEach((_, i) => {
+      const cell = $(`line-${i}-err`);
+      if (cell) cell.textContent = [...messages].filter(([k]) => k.startsWith(`lines[${i}].`)).map(([k, m]) => `${k.split(".").slice(1).join(".")}: ${m}`).join("\n");
+    });
+    const loose = [...messages].filter(([k]) => !document.querySelector(`[data-path="${CSS.escape(k)}"]`) && !/^lines\[\d+\]\./.test(k));
+    const state = $("formstate");
+    const count = messages.size + (r.error && !r.error_path ? 1 : 0);
+    state.className = count ? "bad" : "";
+    state.textContent = count
+      ? `${count} problem${count > 1 ? "s" : ""}: fix ${count > 1 ? "them" : "it"} to apply. ${loose.map(([k, m]) => `${k}: ${m}`).join(" ")}${r.error_path ? "" : r.error ?? ""}`
+      : r.warnings.length
+        ? `Valid, with warnings: ${r.warnings.join(" ")}`
+        : JSON.stringify(this.draft) === JSON.stringify(this.scenario) ? "The form shows the running scenario." : "Valid: apply to restart with these changes.";
+    $("apply").disabled = count > 0;
+    this.draftOk = count === 0;
+    if (this.scenario) this.saveSession();
+    return this.draftOk;
+  },
+};
