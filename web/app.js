@@ -86,6 +86,8 @@ class App {
     this.playing = true;
     this.updatePlay();
     requestAnimationFrame((t) => this.tick(t));
+    // After one visit the page opens with the network gone (web/sw.js).
+    navigator.serviceWorker?.register("/sw.js").catch((e) => console.warn("no offline copy:", e));
   }
 
   /**
@@ -105,7 +107,7 @@ class App {
     if (this.refSnap) lab.set_reference(this.refSnap);
     this.scenario = structuredClone(scenario);
     this.draft = structuredClone(this.scenario);
-    if (fromPreset && this.scenario.name) $("preset").value = this.scenario.name;
+    this.showRunning(fromPreset);
     this.viewIndex = null;
     // The expert forms are filled when shown: learn mode's controls reload often.
     this.formStale = true;
@@ -120,6 +122,28 @@ class App {
     this.dirty = true;
     this.plotsStale = true;
     return true;
+  }
+
+  /** The Preset box names what runs: the preset, or the lesson, file or edit that replaced it. */
+  showRunning(fromPreset) {
+    const select = $("preset");
+    const isPreset = fromPreset && [...select.options].some((o) => !o.disabled && o.value === this.scenario.name);
+    let other = $("preset-other");
+    if (isPreset) {
+      other?.remove();
+      select.value = this.scenario.name;
+      return;
+    }
+    if (!other) {
+      other = document.createElement("option");
+      other.id = "preset-other";
+      other.value = "";
+      other.disabled = true;
+      select.prepend(other);
+    }
+    const name = this.scenario.name || "a scenario";
+    other.textContent = this.mode === "learn" && this.lesson ? `lesson: ${this.lesson.title}` : `${name} (loaded or edited)`;
+    select.value = "";
   }
 
   refreshForm() {

@@ -32,7 +32,8 @@ export const plots = {
     if (c) {
       const kn = (v) => `${v >= 0 ? "+" : "−"}${fmt(Math.abs(v) / 1000)} kN`;
       const pct = (d, r) => (Number.isFinite(d / r) ? ` (${d >= 0 ? "+" : "−"}${fmt(Math.abs((100 * d) / r))}%)` : "");
-      const parts = c.difference.max_tension.map((d, i) => `line ${i + 1} max tension ${kn(d)}${pct(d, c.reference.max_tension[i])}, mean ${kn(c.difference.mean_tension[i])}`);
+      const name = (i) => this.scenario.lines[i]?.name || `line ${i + 1}`;
+      const parts = c.difference.max_tension.map((d, i) => `${name(i)} max tension ${kn(d)}${pct(d, c.reference.max_tension[i])}, mean ${kn(c.difference.mean_tension[i])}`);
       parts.push(`largest offset ${c.difference.max_offset >= 0 ? "+" : "−"}${fmt(Math.abs(c.difference.max_offset), 2)} m`, `heave range ${c.difference.heave_range >= 0 ? "+" : "−"}${fmt(Math.abs(c.difference.heave_range), 2)} m`);
       $("comparison").textContent = `Against the pinned run "${c.name}" (grey in the plots, pale in the scene): ${parts.join("; ")}.`;
     }
@@ -65,6 +66,29 @@ export const plots = {
   },
 
   /** Pinning a run to compare with, the static curves' buttons, and the hover readout on the plots. */
+  /** A button on each of the run's plots widens it to the page's width, and back. */
+  bindEnlarge() {
+    for (const box of document.querySelectorAll(".plots .plot")) {
+      const b = document.createElement("button");
+      b.type = "button";
+      b.className = "enlarge";
+      b.textContent = "⤢";
+      const what = box.querySelector("canvas").getAttribute("aria-label");
+      const say = () => {
+        const big = box.classList.contains("enlarged");
+        b.setAttribute("aria-pressed", String(big));
+        b.setAttribute("aria-label", `${big ? "Shrink" : "Enlarge"} the plot: ${what}`);
+      };
+      say();
+      b.addEventListener("click", () => {
+        box.classList.toggle("enlarged");
+        say();
+        this.plotsStale = true;
+      });
+      box.append(b);
+    }
+  },
+
   bindPlots() {
     $("pin").addEventListener("click", () => {
       this.refSnap?.free();
@@ -85,6 +109,7 @@ export const plots = {
     });
     $("curve-restoring").addEventListener("click", () => this.curve("restoring"));
     $("curve-excursion").addEventListener("click", () => this.curve("excursion"));
+    this.bindEnlarge();
     const names = [["x [m]"], ["z [m]"], ["theta [rad]"], null];
     ["plot-x", "plot-z", "plot-theta", "plot-tension"].forEach((id, k) => {
       const canvas = $(id);

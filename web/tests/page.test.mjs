@@ -135,6 +135,38 @@ for (const cfg of Object.values(MODES)) {
   });
 }
 
+// Classroom Wi-Fi fails: after one visit the page opens with the network
+// gone (web/sw.js), and online it still asks the server for the page, so a
+// new version is used once served.
+test("after one visit the page opens moving offline, and online it is fetched anew", async () => {
+  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: MODES.webgl.args });
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const page = await context.newPage();
+    page.setDefaultTimeout(HANG);
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(e.message));
+    await page.goto(base);
+    await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+    // Installed (the page and every file it names kept) and in control.
+    await page.evaluate(() => navigator.serviceWorker.ready);
+    await page.waitForFunction(() => navigator.serviceWorker.controller != null);
+    await context.setOffline(true);
+    await page.reload();
+    await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+    const t0 = await page.evaluate(() => moorlab.lab.time());
+    await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
+    await context.setOffline(false);
+    const before = requests.filter((r) => r === "/").length;
+    await page.reload();
+    await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+    assert.ok(requests.filter((r) => r === "/").length > before, "online, the page is asked of the server again");
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+  }
+});
+
 for (const [mode, cfg] of Object.entries(MODES)) {
   describe(`page on ${cfg.backend}`, () => {
     let browser;
@@ -177,10 +209,13 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const directives = Object.fromEntries(csp.split(";").map((d) => d.trim().split(/\s+/)).map(([k, ...v]) => [k, v]));
       assert.deepEqual(directives["default-src"], ["'self'"]);
       assert.deepEqual(directives["style-src"], ["'self'"]);
-      // plotters' text measuring span, its two exact styles (see index.html).
+      // plotters' text measuring span, its exact styles: the plots' two text
+      // sizes, 13 and 16 CSS px, at 1, 2 or 3 canvas pixels per CSS pixel
+      // (crates/page/src/plots.rs; index.html).
       const styleHash = (css) => `'sha256-${createHash("sha256").update(css).digest("base64")}'`;
       const span = (px) => `display: inline-block; font-family:sans-serif; font-style:normal; font-size: ${px}px; position: fixed; top: 100%`;
-      assert.deepEqual(directives["style-src-attr"], ["'unsafe-hashes'", styleHash(span(11)), styleHash(span(14))]);
+      const sizes = [1, 2, 3].flatMap((scale) => [13 * scale, 16 * scale]);
+      assert.deepEqual(directives["style-src-attr"], ["'unsafe-hashes'", ...sizes.map((px) => styleHash(span(px)))]);
       assert.deepEqual(directives["object-src"], ["'none'"]);
       const script = directives["script-src"];
       assert.deepEqual(script.slice(0, 2), ["'self'", "'wasm-unsafe-eval'"]);
@@ -654,6 +689,41 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.selectOption("#preset", "report-appendix-b");
     });
 
+    test("the plots' text is at least 12 CSS px at any width, a plot can be enlarged, and the preset box names what runs", async () => {
+      await usePreset("report-appendix-b");
+      assert.equal(await page.inputValue("#preset"), "report-appendix-b");
+      await play();
+      const ids = ["plot-x", "plot-z", "plot-theta", "plot-tension"];
+      // Plot text in CSS px: its size in canvas pixels (from the drawing) over the canvas's pixels per CSS px.
+      const textPx = () =>
+        page.evaluate((ids) => moorlab.plotGeometry.map((g, k) => (g.text_px * document.getElementById(ids[k]).clientWidth) / document.getElementById(ids[k]).width), ids);
+      await page.waitForFunction(() => moorlab.plotGeometry.length === 4 && moorlab.lab.outputs() > 3);
+      for (const px of await textPx()) assert.ok(px >= 12, `plot text at ${px.toFixed(1)} CSS px`);
+      const narrow = await page.evaluate(() => document.getElementById("plot-tension").clientWidth);
+      const button = page.locator(".plot:has(#plot-tension) button.enlarge");
+      assert.equal(await button.getAttribute("aria-pressed"), "false");
+      await button.click();
+      assert.equal(await button.getAttribute("aria-pressed"), "true");
+      // Redrawn at its new width, the text the same size.
+      await page.waitForFunction((w) => {
+        const c = document.getElementById("plot-tension");
+        return c.clientWidth > 1.5 * w && Math.abs(c.width - c.clientWidth * Math.round(devicePixelRatio)) <= 1 && moorlab.plotGeometry[3]?.right > w;
+      }, narrow);
+      for (const px of await textPx()) assert.ok(px >= 12, `enlarged, plot text at ${px.toFixed(1)} CSS px`);
+      await button.click();
+      assert.equal(await button.getAttribute("aria-pressed"), "false");
+      // A scenario that is not the preset as it was: the box says so.
+      await page.evaluate(() => {
+        const s = structuredClone(moorlab.scenario);
+        s.waves.height = 1.5;
+        moorlab.load(s);
+      });
+      assert.match(await page.evaluate(() => document.getElementById("preset").selectedOptions[0].textContent), /report-appendix-b \(loaded or edited\)/);
+      await usePreset("report-appendix-b");
+      assert.equal(await page.inputValue("#preset"), "report-appendix-b");
+      assert.deepEqual(errors, []);
+    });
+
     test("the mooring goes out as a MoorDyn v2 file and comes back; a file out of scope says which line", async () => {
       await usePreset("report-appendix-b");
       const [download] = await Promise.all([page.waitForEvent("download"), page.click("#dlmoordyn")]);
@@ -700,7 +770,7 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
 
     test("frame time while playing each preset (measured, not asserted)", async () => {
-      for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value))) {
+      for (const name of await page.evaluate(() => [...document.querySelectorAll("#preset option:not([disabled])")].map((o) => o.value))) {
         await page.selectOption("#preset", name);
         await play();
         await page.waitForTimeout(3000);
@@ -836,12 +906,19 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       const t2 = await page.evaluate(() => moorlab.lab.time());
       console.log(`${cfg.backend}: buoy dragged from x = ${x0.toFixed(2)} to ${x1.toFixed(2)} m; ${t2.toFixed(1)} s after release at ${x2.toFixed(2)} m`);
       assert.ok(Math.abs(x2 - x0) < 0.5 * Math.abs(x1 - x0), "it came back towards its station");
-      // The keyboard moves it too: three presses of → with the scene focused.
+      // The keyboard moves it too: three presses of → with the scene focused,
+      // each a metre from where it was (the run, slowed to 0.1×, goes on
+      // between them: each press is measured from just before it).
+      await page.selectOption("#speed", "0.1");
       await page.focus("#scene");
-      const [k0] = await page.evaluate(() => moorlab.lab.pose());
-      for (let i = 0; i < 3; i++) await page.keyboard.press("ArrowRight");
-      const [k1] = await page.evaluate(() => moorlab.lab.pose());
-      assert.ok(k1 - k0 > 2 && k1 - k0 < 4, `three presses moved it ${k1 - k0} m`);
+      let moved = 0;
+      for (let i = 0; i < 3; i++) {
+        const [k0] = await page.evaluate(() => moorlab.lab.pose());
+        await page.keyboard.press("ArrowRight");
+        const [k1] = await page.evaluate(() => moorlab.lab.pose());
+        moved += k1 - k0;
+      }
+      assert.ok(moved > 2.5 && moved < 3.5, `three presses moved it ${moved} m`);
       await page.selectOption("#speed", "1");
     });
 
@@ -958,7 +1035,7 @@ describe("soak", () => {
         return { js: usedSize, wasm: await page.evaluate(() => window.wasmBindings.memory_bytes()) };
       };
       await page.selectOption("#speed", "max");
-      const presets = await page.evaluate(() => [...document.querySelectorAll("#preset option")].map((o) => o.value));
+      const presets = await page.evaluate(() => [...document.querySelectorAll("#preset option:not([disabled])")].map((o) => o.value));
       const fields = ["#f-environment-depth", "#f-waves-height", "#f-buoy-mass", "#f-solver-duration"];
       const values = ["50", "abc", "-1", "1e999", "", "45", "2", "NaN"];
       let seed = 12345;

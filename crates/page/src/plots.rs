@@ -11,6 +11,36 @@ use moorlab::results::Results;
 use moorlab::scenario::Scenario;
 use moorlab::sweep::{CaseResult, Sweep};
 
+/// The plots' text in CSS pixels: labels, legends and axes' numbers…
+pub const TEXT_CSS_PX: u32 = 13;
+/// … and titles: readable from the back of a classroom (at least 12 px).
+pub const TITLE_CSS_PX: u32 = 16;
+const _: () = assert!(TEXT_CSS_PX >= 12 && TITLE_CSS_PX >= TEXT_CSS_PX);
+
+/// Canvas pixels per CSS pixel of a plot on a screen of `device_pixel_ratio`:
+/// that ratio rounded to 1, 2 or 3, so that the text comes in few sizes.
+/// Each size is allowed by hash in the page's Content-Security-Policy
+/// ([`measuring_styles`]).
+pub fn pixel_scale(device_pixel_ratio: f64) -> u32 {
+    if device_pixel_ratio.is_finite() {
+        (device_pixel_ratio.round() as u32).clamp(1, 3)
+    } else {
+        1
+    }
+}
+
+/// The inline styles plotters measures text with (a hidden span's `style`
+/// attribute), one for each of the plots' text sizes at every pixel scale:
+/// exactly what index.html's `style-src-attr` allows by hash.
+pub fn measuring_styles() -> Vec<String> {
+    (1..=3)
+        .flat_map(|scale| [TEXT_CSS_PX, TITLE_CSS_PX].map(|px| px * scale))
+        .map(|px| {
+            format!("display: inline-block; font-family:sans-serif; font-style:normal; font-size: {px}px; position: fixed; top: 100%")
+        })
+        .collect()
+}
+
 /// A curve's colour: the palette's `k`th (modulo its length), or the
 /// pinned run's grey.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,9 +101,14 @@ pub fn line_name(scenario: &Scenario, i: usize) -> String {
 }
 
 /// The run's four plots against time: the buoy's x, z and θ, and each
-/// line's fairlead tension (kN); under each curve, the same one of the
-/// pinned run `reference`, on its own times.
-pub fn run_plots<'a>(run: &'a Results, reference: Option<&'a Results>) -> [Plot<'a>; 4] {
+/// line's fairlead tension (kN), each line by its name in `scenario`;
+/// under each curve, the same one of the pinned run `reference`, on its
+/// own times.
+pub fn run_plots<'a>(
+    run: &'a Results,
+    reference: Option<&'a Results>,
+    scenario: &Scenario,
+) -> [Plot<'a>; 4] {
     let time_plot = |title: &str, unit: &'static str, series: Vec<Series<'a>>| Plot {
         title: title.to_string(),
         x_label: "t [s]".to_string(),
@@ -99,15 +134,13 @@ pub fn run_plots<'a>(run: &'a Results, reference: Option<&'a Results>) -> [Plot<
     if let Some(f) = reference {
         for (i, l) in f.lines.iter().enumerate() {
             let values = kilo(l.fairlead[2].iter().copied());
-            tensions.push(pinned(
-                series(format!("line {}", i + 1), values, Tint::Reference),
-                f,
-            ));
+            let name = line_name(scenario, i);
+            tensions.push(pinned(series(name, values, Tint::Reference), f));
         }
     }
     for (i, l) in run.lines.iter().enumerate() {
         let values = kilo(l.fairlead[2].iter().copied());
-        tensions.push(series(format!("line {}", i + 1), values, Tint::Palette(i)));
+        tensions.push(series(line_name(scenario, i), values, Tint::Palette(i)));
     }
     [
         time_plot("Buoy x", "x [m]", body(0, "x")),
@@ -184,9 +217,15 @@ pub fn sweep_plots(base: &Scenario, spec: &Sweep, cases: &[CaseResult]) -> [Plot
 }
 
 /// The mooring's horizontal force on the buoy (kN) against its offset from
-/// equilibrium `from`..`to` (m): all lines', and each line's when there
-/// are several.
-pub fn restoring_plot(curve: &[RestoringPoint], lines: usize, from: f64, to: f64) -> Plot<'static> {
+/// equilibrium `from`..`to` (m): all lines', and each line's, by name,
+/// when there are several.
+pub fn restoring_plot(
+    curve: &[RestoringPoint],
+    scenario: &Scenario,
+    from: f64,
+    to: f64,
+) -> Plot<'static> {
+    let lines = scenario.lines.len();
     let mut all = vec![series(
         "all lines",
         kilo(curve.iter().map(|p| p.fx)),
@@ -195,7 +234,7 @@ pub fn restoring_plot(curve: &[RestoringPoint], lines: usize, from: f64, to: f64
     if lines > 1 {
         all.extend((0..lines).map(|i| {
             let values = kilo(curve.iter().map(|p| p.line_fx[i]));
-            series(format!("line {}", i + 1), values, Tint::Palette(i + 1))
+            series(line_name(scenario, i), values, Tint::Palette(i + 1))
         }));
     }
     value_plot(
@@ -210,14 +249,14 @@ pub fn restoring_plot(curve: &[RestoringPoint], lines: usize, from: f64, to: f64
 
 /// Line `line`'s (0-based) load–excursion curve (kN against the scope, m):
 /// Appendix A's closed form and the lumped line's statics.
-pub fn excursion_plot(curve: &[ExcursionPoint], line: usize) -> Plot<'static> {
+pub fn excursion_plot(curve: &[ExcursionPoint], scenario: &Scenario, line: usize) -> Plot<'static> {
     let xs: Vec<f64> = curve.iter().map(|p| p.scope).collect();
     let range = (
         xs.first().copied().unwrap_or(0.0),
         xs.last().copied().unwrap_or(1.0),
     );
     value_plot(
-        format!("Load–excursion of line {}", line + 1),
+        format!("Load–excursion of {}", line_name(scenario, line)),
         "scope, anchor to fairlead [m]",
         "kN",
         xs,
@@ -254,7 +293,9 @@ mod tests {
     #[test]
     fn a_run_plots_its_motions_and_tensions_in_kn_over_a_pinned_run() {
         let (now, pinned) = (run(2.0), run(1.0));
-        let [x, _, theta, tension] = run_plots(&now, Some(&pinned));
+        let mut s = preset("report-test").unwrap();
+        s.lines[0].name = String::new();
+        let [x, _, theta, tension] = run_plots(&now, Some(&pinned), &s);
         assert_eq!(x.series.len(), 2);
         assert_eq!(x.series[0].tint, Tint::Reference);
         assert_eq!(x.series[0].label, "x (ref)");
@@ -268,7 +309,10 @@ mod tests {
         assert_eq!(last.label, "line 1");
         assert_eq!(last.values[5], now.lines[0].fairlead[2][5] / 1e3);
         assert_eq!(x.xs.len(), now.len());
-        let [x, ..] = run_plots(&now, None);
+        let [x, ..] = run_plots(&now, None, &s);
+        s.lines[0].name = "west chain".into();
+        let [.., tension] = run_plots(&now, None, &s);
+        assert_eq!(tension.series[0].label, "west chain");
         assert_eq!(x.series.len(), 1);
     }
 
@@ -276,7 +320,8 @@ mod tests {
     fn static_curves_and_sweeps_plot_every_line_in_kn() {
         let s = preset("report-appendix-b").unwrap();
         let curve = moorlab::quasistatic::restoring_curve(&s, -2.0, 2.0, 5).unwrap();
-        let p = restoring_plot(&curve, s.lines.len(), -2.0, 2.0);
+        let p = restoring_plot(&curve, &s, -2.0, 2.0);
+        assert_eq!(p.series[1].label, line_name(&s, 0));
         assert_eq!(p.series.len(), 1 + s.lines.len());
         assert_eq!(p.series[0].values[4], curve[4].fx / 1e3);
         assert_eq!(p.series[2].values[0], curve[0].line_fx[1] / 1e3);
@@ -310,5 +355,50 @@ mod tests {
         assert_eq!(motion.series[1].label, "heave range");
         assert_eq!(motion.x_label, "waves.height");
         assert_eq!(tension.range, (1.0, 2.0));
+    }
+
+    /// Every pixel scale is 1, 2 or 3, and every size
+    /// it comes in is allowed by the page's Content-Security-Policy (its
+    /// SHA-256 in index.html's style-src-attr): a size without its hash
+    /// would be refused, and plotters' text measured wrong.
+    #[test]
+    fn plot_text_is_readable_and_every_size_is_allowed_by_the_page() {
+        use base64::Engine;
+        use sha2::Digest;
+        for (dpr, scale) in [
+            (0.5, 1),
+            (1.0, 1),
+            (1.25, 1),
+            (1.5, 2),
+            (2.0, 2),
+            (3.0, 3),
+            (4.0, 3),
+            (f64::NAN, 1),
+        ] {
+            assert_eq!(pixel_scale(dpr), scale, "{dpr}");
+        }
+        let html =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../index.html"))
+                .unwrap();
+        let policy = html
+            .split("style-src-attr")
+            .nth(1)
+            .and_then(|p| p.split(';').next())
+            .expect("index.html's CSP has a style-src-attr");
+        let styles = measuring_styles();
+        assert_eq!(styles.len(), 6);
+        for style in &styles {
+            let hash =
+                base64::engine::general_purpose::STANDARD.encode(sha2::Sha256::digest(style));
+            assert!(
+                policy.contains(&format!("'sha256-{hash}'")),
+                "index.html allows {style:?}: add 'sha256-{hash}'"
+            );
+        }
+        assert_eq!(
+            policy.matches("'sha256-").count(),
+            styles.len(),
+            "no size the plots do not use"
+        );
     }
 }

@@ -29,14 +29,16 @@ pub struct View {
 
 impl View {
     /// The view that shows `min..max` (m) whole, with a margin, centred
-    /// across; of the spare height 30% goes below the box and 70% above it,
-    /// to the sky rather than the seabed.
+    /// across. The box's top is the sky the buoy's motion needs
+    /// ([`extent`]): of the spare height of a wide mooring, 85% goes below
+    /// the box, to the seabed, so that the water column and the lines fill
+    /// the canvas rather than the sky.
     pub fn fit(min: [f64; 2], max: [f64; 2], width: f64, height: f64) -> View {
         let span = [(max[0] - min[0]).max(1.0), (max[1] - min[1]).max(1.0)];
         let pixels_per_metre = (width / span[0]).min(height / span[1]) * 0.92;
         let visible = height / pixels_per_metre;
         let spare = visible - span[1];
-        let centre_z = min[1] - 0.3 * spare + visible / 2.0;
+        let centre_z = min[1] - 0.85 * spare + visible / 2.0;
         View {
             centre: [(min[0] + max[0]) / 2.0, centre_z],
             pixels_per_metre,
@@ -560,6 +562,26 @@ mod tests {
         );
     }
 
+    /// A mooring much wider than deep on a 16:10 canvas: the sky above
+    /// the fitted box is a thin strip, the spare height below it.
+    #[test]
+    fn a_wide_mooring_gives_its_spare_height_to_the_seabed_not_the_sky() {
+        let (lo, hi) = ([-120.0, -4.0], [120.0, 57.5]);
+        let v = View::fit(lo, hi, 1280.0, 800.0);
+        let (shown_lo, shown_hi) = v.bounds();
+        let visible = shown_hi[1] - shown_lo[1];
+        let (sky, below) = (shown_hi[1] - hi[1], lo[1] - shown_lo[1]);
+        assert!(
+            sky >= 0.0 && below >= 0.0,
+            "the box is visible: {sky} {below}"
+        );
+        assert!(
+            sky < 0.1 * visible,
+            "sky above the box {sky:.1} m of {visible:.1} m"
+        );
+        assert!(below > 4.0 * sky, "{below:.1} m below, {sky:.1} m above");
+    }
+
     #[test]
     fn view_maps_world_to_pixels_and_back() {
         let v = View::fit([-10.0, -5.0], [90.0, 60.0], 800.0, 500.0);
@@ -573,13 +595,13 @@ mod tests {
             lo[0] <= -10.0 && lo[1] <= -5.0 && hi[0] >= 90.0 && hi[1] >= 60.0,
             "the fitted box is visible"
         );
-        // A wide box on a tall canvas: the spare height is above it.
+        // A wide box on a tall canvas: most of the spare height is below it.
         let tall = View::fit([0.0, 0.0], [100.0, 20.0], 400.0, 800.0);
         let (lo, hi) = tall.bounds();
         let (below, above) = (0.0 - lo[1], hi[1] - 20.0);
         assert!(
-            below > 0.0 && (above / below - 7.0 / 3.0).abs() < 1e-9,
-            "more room above than below: {lo:?} {hi:?}"
+            above > 0.0 && (above / below - 0.15 / 0.85).abs() < 1e-9,
+            "more room below than above: {lo:?} {hi:?}"
         );
     }
 

@@ -417,7 +417,8 @@ impl Lab {
                 .unwrap_or(0.0),
         );
         let window = scene::plot_window(self.sim.time(), d, rolling);
-        let [px, pz, ptheta, ptension] = moorlab_page::plots::run_plots(r, reference);
+        let [px, pz, ptheta, ptension] =
+            moorlab_page::plots::run_plots(r, reference, &self.sim.scenario);
         let g = [
             plots::draw_time(x, &px, window)?,
             plots::draw_time(z, &pz, window)?,

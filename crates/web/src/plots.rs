@@ -1,6 +1,6 @@
 //! Time-series plots on HTML canvases, drawn with plotters' canvas backend.
 
-use moorlab_page::plots::{Plot, Tint};
+use moorlab_page::plots::{pixel_scale, Plot, Tint, TEXT_CSS_PX, TITLE_CSS_PX};
 use plotters::coord::types::RangedCoordf64;
 pub use plotters::prelude::RGBColor;
 use plotters::prelude::*;
@@ -16,13 +16,32 @@ pub struct Curve<'a> {
     pub times: Option<&'a [f64]>,
 }
 
-/// Where the plotting area lies, so the page can map the pointer to a time.
+/// Where the plotting area lies, so the page can map the pointer to a time
+/// (canvas pixels), and the size of its text (canvas pixels).
 #[derive(Clone, Copy, Debug, Default, serde::Serialize)]
 pub struct Geometry {
     pub left: f64,
     pub right: f64,
     pub t0: f64,
     pub t1: f64,
+    pub text_px: f64,
+}
+
+/// Gives `canvas` as many pixels as its box on the screen has CSS pixels
+/// times [`pixel_scale`] (a hidden one keeps its size), and returns that
+/// scale: the text is then its CSS size on any screen and at any width.
+fn fit_canvas(canvas: &HtmlCanvasElement) -> u32 {
+    let dpr = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
+    let scale = pixel_scale(dpr);
+    let (w, h) = (canvas.client_width(), canvas.client_height());
+    if w > 0 && h > 0 {
+        let (w, h) = (w as u32 * scale, h as u32 * scale);
+        if canvas.width() != w || canvas.height() != h {
+            canvas.set_width(w);
+            canvas.set_height(h);
+        }
+    }
+    scale
 }
 
 pub const PALETTE: [RGBColor; 8] = [
@@ -193,8 +212,9 @@ fn draw_curve<DB: DrawingBackend>(
     chart: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     c: &Curve,
     time: &[f64],
-    markers: bool,
+    (markers, scale): (bool, u32),
 ) -> Result<(), String> {
+    let (width, legend, radius) = (2 * scale, 16 * scale as i32, 3 * scale);
     let idx = thin(c.values, 700);
     let colour = c.colour;
     let xs = c.times.unwrap_or(time);
@@ -205,13 +225,15 @@ fn draw_curve<DB: DrawingBackend>(
             .filter(|p| p.1.is_finite())
     };
     chart
-        .draw_series(LineSeries::new(points(), colour.stroke_width(2)))
+        .draw_series(LineSeries::new(points(), colour.stroke_width(width)))
         .map_err(|e| e.to_string())?
         .label(c.label.clone())
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+        .legend(move |(x, y)| {
+            PathElement::new(vec![(x, y), (x + legend, y)], colour.stroke_width(width))
+        });
     if markers && time.len() <= 200 {
         chart
-            .draw_series(points().map(|p| Circle::new(p, 3, colour.filled())))
+            .draw_series(points().map(|p| Circle::new(p, radius, colour.filled())))
             .map_err(|e| e.to_string())?;
     }
     Ok(())
@@ -220,7 +242,7 @@ fn draw_curve<DB: DrawingBackend>(
 /// Draws `curves` against `xs` on `canvas` along `axis`, y in `unit`.
 fn draw_xy(
     canvas: HtmlCanvasElement,
-    title: &str,
+    plot_title: &str,
     axis: XAxis,
     unit: &str,
     xs: &[f64],
@@ -232,6 +254,12 @@ fn draw_xy(
         markers,
     } = axis;
     let time = xs;
+    let scale = fit_canvas(&canvas);
+    let (text, title) = (
+        f64::from(TEXT_CSS_PX * scale),
+        f64::from(TITLE_CSS_PX * scale),
+    );
+    let px = |v: u32| v * scale;
     let backend =
         CanvasBackend::with_canvas_object(canvas).ok_or("the plot canvas has no 2D context")?;
     let root = backend.into_drawing_area();
@@ -239,11 +267,11 @@ fn draw_xy(
     let (lo, hi) = value_range(curves);
     let (t0, t1) = axis_range(x_range);
     let mut chart = ChartBuilder::on(&root)
-        .margin(6)
-        .margin_right(20)
-        .caption(title, ("sans-serif", 14))
-        .x_label_area_size(26)
-        .y_label_area_size(62)
+        .margin(px(6))
+        .margin_right(px(20))
+        .caption(plot_title, ("sans-serif", title))
+        .x_label_area_size(px(32))
+        .y_label_area_size(px(86))
         .build_cartesian_2d(t0..t1, lo..hi)
         .map_err(|e| e.to_string())?;
     chart
@@ -252,19 +280,19 @@ fn draw_xy(
         .y_desc(unit)
         .x_labels(6)
         .y_labels(5)
-        .label_style(("sans-serif", 11))
+        .label_style(("sans-serif", text))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(|e| e.to_string())?;
     for c in curves {
-        draw_curve(&mut chart, c, time, markers)?;
+        draw_curve(&mut chart, c, time, (markers, scale))?;
     }
     if curves.len() > 1 {
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(200, 200, 200))
-            .label_font(("sans-serif", 11))
+            .label_font(("sans-serif", text))
             .position(SeriesLabelPosition::UpperRight)
             .draw()
             .map_err(|e| e.to_string())?;
@@ -276,5 +304,6 @@ fn draw_xy(
         right: f64::from(xr.end),
         t0,
         t1,
+        text_px: text,
     })
 }

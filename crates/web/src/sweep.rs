@@ -158,7 +158,7 @@ pub fn draw_restoring(
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::restoring_curve(&s, from, to, steps)?;
-    plots::draw_value(canvas, &restoring_plot(&curve, s.lines.len(), from, to))?;
+    plots::draw_value(canvas, &restoring_plot(&curve, &s, from, to))?;
     Ok(super::to_js(&curve))
 }
 
@@ -174,6 +174,6 @@ pub fn draw_excursion(
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::load_excursion(&s, line, steps)?;
-    plots::draw_value(canvas, &excursion_plot(&curve, line))?;
+    plots::draw_value(canvas, &excursion_plot(&curve, &s, line))?;
     Ok(super::to_js(&curve))
 }
