@@ -5,8 +5,8 @@
 //! field, the sea's validity warnings, the blank coefficients' estimates,
 //! and the fields that do not matter under its current choices (the form
 //! hides them). Built here, natively tested; the bindings only hand it
-//! over. It sits above `scenario` and `physics`, so that neither depends
-//! on the other's way round.
+//! over. It sits above `scenario` and `physics`, so that `scenario` needs
+//! nothing of the model.
 
 use serde::Serialize;
 use serde_json::Value;
