@@ -58,8 +58,12 @@ class App {
     // A lesson link (#lesson=ID) opens that lesson in learn mode. The mode
     // is remembered; a first visit is in learn mode, on the first lesson.
     // A share link (#s=…), even a broken one, opens expert mode.
-    const lessonLink = location.hash.match(/^#lesson=([a-z]+)$/)?.[1];
-    const lesson = this.lessons.find((l) => l.id === lessonLink);
+    // `#lesson=ID&embed`: that lesson's scene and controls alone, sized to
+    // the frame (an iframe in a course page); the visitor's mode is kept.
+    const lessonLink = location.hash.match(/^#lesson=([a-z]+)(&embed)?$/);
+    const lesson = this.lessons.find((l) => l.id === lessonLink?.[1]);
+    this.embedded = Boolean(lesson && lessonLink[2]);
+    document.body.classList.toggle("embed", this.embedded);
     const hasLink = /^#s=/.test(location.hash);
     let stored = null;
     try {

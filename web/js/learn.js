@@ -15,7 +15,7 @@ export const learn = {
     $("mode-learn").setAttribute("aria-pressed", String(this.mode === "learn"));
     $("mode-expert").setAttribute("aria-pressed", String(this.mode === "expert"));
     try {
-      localStorage.setItem(MODE_KEY, this.mode);
+      if (!this.embedded) localStorage.setItem(MODE_KEY, this.mode);
     } catch {
       // Storage disabled: the mode is not remembered.
     }

@@ -992,6 +992,43 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       page = null;
     });
 
+    test("#lesson=ID&embed shows just the lesson's scene and controls, sized to its frame", async () => {
+      for (const viewport of [{ width: 640, height: 400 }, { width: 360, height: 560 }]) {
+        await page?.close();
+        page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
+        page.setDefaultTimeout(HANG);
+        page.on("pageerror", (e) => errors.push(e.message));
+        await page.goto(base + "#lesson=storm&embed");
+        await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+        const s = await page.evaluate(() => {
+          const shown = (sel) => document.querySelector(sel).checkVisibility();
+          const scene = document.getElementById("scene").getBoundingClientRect();
+          return {
+            lesson: moorlab.lesson.id,
+            mode: moorlab.mode,
+            remembered: localStorage.getItem("moorlab.mode"),
+            bar: shown(".bar"),
+            plots: shown(".plots"),
+            lessons: shown("#lessons"),
+            sliders: document.querySelector("#sliders input[type=range]").checkVisibility(),
+            scene: [scene.left, scene.top, scene.right, scene.bottom, scene.width * scene.height],
+            overflow: [document.documentElement.scrollWidth - innerWidth, document.documentElement.scrollHeight - innerHeight],
+          };
+        });
+        assert.equal(s.lesson, "storm");
+        assert.equal(s.mode, "learn");
+        assert.equal(s.remembered, null, "an embedded lesson does not set the visitor's mode");
+        assert.deepEqual([s.bar, s.plots, s.lessons, s.sliders], [false, false, false, true], JSON.stringify(s));
+        const [l, t, r, b, area] = s.scene;
+        assert.ok(l >= 0 && t >= 0 && r <= viewport.width && b <= viewport.height, `the scene in the frame: ${s.scene}`);
+        assert.ok(area >= 0.3 * viewport.width * viewport.height, `the scene fills much of the frame: ${s.scene}`);
+        assert.ok(s.overflow.every((d) => d <= 1), `no page scroll: ${s.overflow}`);
+        const t0 = await page.evaluate(() => moorlab.lab.time());
+        await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
+      }
+      assert.deepEqual(errors, []);
+    });
+
     test("a lesson link opens that lesson in learn mode, and Reset all restores it", async () => {
       await page?.close();
       page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
