@@ -1,7 +1,8 @@
 # Sourced by scripts/test.sh and bench/compare.sh: makes bench/.venv with
 # the peers from PyPI if they are not there: MoorDyn 2.7.2 (the side-by-side
 # benchmark and the interoperability test) and Capytaine 3.0.0 (the hull's
-# radiation coefficients, tests/radiation.rs). The tests find them there.
+# radiation coefficients, tests/radiation.rs) and MoorPy 1.3.0 (line types by
+# material and size, tests/line_types.rs). The tests find them there.
 ensure_moordyn() {
   local venv=bench/.venv
   if ! "$venv/bin/python" -c "import moordyn" 2>/dev/null; then
@@ -17,5 +18,14 @@ ensure_capytaine() {
   if ! "$venv/bin/python" -c "import capytaine" 2>/dev/null; then
     echo "==> adding capytaine==3.0.0 to $venv (pip)"
     "$venv/bin/pip" install -q capytaine==3.0.0
+  fi
+}
+
+ensure_moorpy() {
+  local venv=bench/.venv
+  ensure_moordyn
+  if ! "$venv/bin/python" -c "import moorpy" 2>/dev/null; then
+    echo "==> adding moorpy==1.3.0 to $venv (pip)"
+    "$venv/bin/pip" install -q moorpy==1.3.0
   fi
 }

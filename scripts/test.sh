@@ -15,6 +15,7 @@ cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 . scripts/moordyn-venv.sh
 ensure_capytaine
+ensure_moorpy
 echo "==> cargo test (native validation tests; MoorDyn and Capytaine from bench/.venv for the peer comparisons)"
 MOORLAB_MOORDYN_PYTHON="$PWD/bench/.venv/bin/python" cargo test --release
 

@@ -10,6 +10,7 @@
 //! which validation, the page's forms and the README's table are made.
 
 pub mod lessons;
+pub mod line_types;
 pub mod parse;
 pub mod path;
 mod presets;

@@ -1,0 +1,268 @@
+//! Line types by material and nominal diameter: a line's mass, axial
+//! stiffness, breaking load, volume-equivalent diameter and hydrodynamic
+//! coefficients from the size an engineer orders it by.
+//!
+//! Each property is a polynomial in the nominal diameter d (m), with the
+//! coefficients MoorPy 1.3 publishes in `moorpy/library/MoorProps_default.yaml`
+//! (NREL, BSD-3-Clause; its sources: chain stiffness from DNV-OS-E301 (2013),
+//! drag from DNV-OS-E301 adjusted to the volume-equivalent diameter, added
+//! mass from Bureau Veritas NR 493 (2021), the ropes' breaking loads and
+//! stiffness-to-strength ratios from manufacturers' catalogues). A chain's
+//! breaking load is DNV-OS-E302's (Table 2), MBL = c·d²(44 − 0.08 d) kN
+//! with d in mm and c the grade's factor; MoorPy's R4 cubic rounds it
+//! (within 0.6% from 16 to 180 mm). Synthetic ropes take their
+//! quasi-static stiffness (EA per MBL) here: a linear line, not yet the
+//! load-dependent stiffness of a real fibre rope.
+
+use std::f64::consts::PI;
+
+use serde::{Deserialize, Serialize};
+
+use super::Line;
+
+/// Chain steel grades (DNV-OS-E302, Table 2): the factor c of the
+/// breaking-load formula, in kN/mm².
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Grade {
+    R3,
+    R3S,
+    R4,
+    R4S,
+    R5,
+}
+
+impl Grade {
+    fn factor(self) -> f64 {
+        match self {
+            Grade::R3 => 0.0223,
+            Grade::R3S => 0.0249,
+            Grade::R4 => 0.0274,
+            Grade::R4S => 0.0304,
+            Grade::R5 => 0.0320,
+        }
+    }
+}
+
+/// What a line is made of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Material {
+    StudlessChain(Grade),
+    StudlinkChain(Grade),
+    /// Steel wire rope (MoorPy's one wire set).
+    WireRope,
+    Polyester,
+    Nylon,
+    Hmpe,
+}
+
+/// A line type's properties at one nominal diameter (SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LineProperties {
+    /// The diameter it is ordered by (m).
+    pub nominal_diameter: f64,
+    /// The diameter of a cylinder of the same volume per length (m): the
+    /// one its buoyancy, drag and added mass are taken on.
+    pub diameter: f64,
+    pub mass_per_length: f64,
+    /// EA (N).
+    pub axial_stiffness: f64,
+    /// Minimum breaking load (N).
+    pub breaking_load: f64,
+    pub cdn: f64,
+    pub cdt: f64,
+    pub can: f64,
+    pub cat: f64,
+}
+
+/// Coefficients of one material: property = Σ cᵢ dⁱ, d in m.
+struct Coefficients {
+    mass_d2: f64,
+    /// The ropes' breaking load (chains': [`Material::breaking_load`]).
+    mbl: [f64; 4],
+    ea: [f64; 4],
+    /// EA per MBL (synthetic ropes' quasi-static stiffness).
+    ea_per_mbl: f64,
+    /// Either the volume-equivalent diameter per nominal diameter…
+    dvol_per_dnom: Option<f64>,
+    /// …or the material's density (kg/m³), from which it follows.
+    density: f64,
+    /// Cd, Cd axial, Ca, Ca axial.
+    hydro: [f64; 4],
+}
+
+const fn set(mass_d2: f64, mbl: [f64; 4], ea: [f64; 4], hydro: [f64; 4]) -> Coefficients {
+    Coefficients {
+        mass_d2,
+        mbl,
+        ea,
+        ea_per_mbl: 0.0,
+        dvol_per_dnom: None,
+        density: 0.0,
+        hydro,
+    }
+}
+
+/// Studless chain; its breaking load is [`Grade`]'s.
+const STUDLESS: Coefficients = Coefficients {
+    dvol_per_dnom: Some(1.80),
+    ..set(
+        20.0e3,
+        [0.0; 4],
+        [0.0, 0.0, 85.6e9, -3.93e7],
+        [1.333, 0.639, 1.0, 0.5],
+    )
+};
+const STUDLINK: Coefficients = Coefficients {
+    dvol_per_dnom: Some(1.89),
+    ..set(
+        21.9e3,
+        [0.0; 4],
+        [0.0, 0.0, 88.0e9, 0.0],
+        [1.376, 0.741, 1.0, 0.5],
+    )
+};
+/// The set gives wire no added mass and no axial coefficients: axial
+/// drag and added mass are taken as 0, as MoorPy takes them, but the
+/// normal added mass as a circular cylinder's, 1 (DNV-OS-E301's value for
+/// wire rope), not 0.
+const WIRE: Coefficients = Coefficients {
+    dvol_per_dnom: Some(1.18),
+    ..set(
+        5293.0,
+        [0.0, 0.0, 1022e6, 0.0],
+        [0.0, 0.0, 97.1e9, 0.0],
+        [1.021, 0.0, 1.0, 0.0],
+    )
+};
+const POLYESTER: Coefficients = Coefficients {
+    ea_per_mbl: 14.0,
+    density: 1380.0,
+    ..set(
+        679.0,
+        [0.0, 0.0, 308e6, 0.0],
+        [0.0; 4],
+        [2.021, 0.0, 1.1, 0.15],
+    )
+};
+const NYLON: Coefficients = Coefficients {
+    ea_per_mbl: 5.0,
+    density: 1140.0,
+    ..set(
+        585.0,
+        [0.0, 0.0, 207e6, 230e6],
+        [0.0; 4],
+        [1.979, 0.0, 1.1, 0.15],
+    )
+};
+const HMPE: Coefficients = Coefficients {
+    ea_per_mbl: 56.0,
+    density: 975.0,
+    ..set(
+        496.0,
+        [0.0, 0.0, 580e6, 651e6],
+        [0.0; 4],
+        [1.988, 0.0, 1.1, 0.15],
+    )
+};
+
+fn cubic(c: [f64; 4], d: f64) -> f64 {
+    c[0] + d * (c[1] + d * (c[2] + d * c[3]))
+}
+
+impl Material {
+    fn coefficients(self) -> &'static Coefficients {
+        match self {
+            Material::StudlessChain(_) => &STUDLESS,
+            Material::StudlinkChain(_) => &STUDLINK,
+            Material::WireRope => &WIRE,
+            Material::Polyester => &POLYESTER,
+            Material::Nylon => &NYLON,
+            Material::Hmpe => &HMPE,
+        }
+    }
+
+    /// Minimum breaking load at nominal diameter `d` (m), in N.
+    fn breaking_load(self, d: f64) -> f64 {
+        match self {
+            Material::StudlessChain(g) | Material::StudlinkChain(g) => {
+                let mm = d * 1e3;
+                g.factor() * mm * mm * (44.0 - 0.08 * mm) * 1e3
+            }
+            _ => cubic(self.coefficients().mbl, d),
+        }
+    }
+
+    /// Properties at nominal diameter `d` (m).
+    pub fn properties(self, d: f64) -> LineProperties {
+        let c = self.coefficients();
+        let mass = c.mass_d2 * d * d;
+        let mbl = self.breaking_load(d);
+        let ea = cubic(c.ea, d) + c.ea_per_mbl * mbl;
+        let ratio = c
+            .dvol_per_dnom
+            .unwrap_or_else(|| (4.0 * c.mass_d2 / (PI * c.density)).sqrt());
+        let [cdn, cdt, can, cat] = c.hydro;
+        LineProperties {
+            nominal_diameter: d,
+            diameter: ratio * d,
+            mass_per_length: mass,
+            axial_stiffness: ea,
+            breaking_load: mbl,
+            cdn,
+            cdt,
+            can,
+            cat,
+        }
+    }
+}
+
+impl LineProperties {
+    /// `line` made of this: its diameter, mass, modulus (EA over the
+    /// volume-equivalent area), coefficients and breaking load.
+    pub fn apply(&self, line: &mut Line) {
+        line.diameter = self.diameter;
+        line.mass_per_length = self.mass_per_length;
+        line.modulus = self.axial_stiffness / (0.25 * PI * self.diameter * self.diameter);
+        line.cdn = self.cdn;
+        line.cdt = self.cdt;
+        line.can = self.can;
+        line.cat = self.cat;
+        line.breaking_load = Some(self.breaking_load);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A chain's grade is its steel's strength: the same chain, stronger.
+    #[test]
+    fn a_grade_changes_only_the_breaking_load() {
+        let r3 = Material::StudlessChain(Grade::R3).properties(0.076);
+        let r5 = Material::StudlessChain(Grade::R5).properties(0.076);
+        assert_eq!(
+            LineProperties {
+                breaking_load: r3.breaking_load,
+                ..r5
+            },
+            r3
+        );
+        assert!((r5.breaking_load / r3.breaking_load - 0.0320 / 0.0223).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_line_made_of_it_has_its_stiffness_and_weight() {
+        let p = Material::Polyester.properties(0.16);
+        let mut line = Line::default();
+        p.apply(&mut line);
+        assert!((line.modulus * line.area() / p.axial_stiffness - 1.0).abs() < 1e-12);
+        assert_eq!(line.mass_per_length, p.mass_per_length);
+        // Polyester (1380 kg/m³) is heavier than water, barely.
+        let in_water = line.mass_per_length - 1025.0 * line.area();
+        assert!(
+            in_water > 0.0 && in_water < 0.3 * line.mass_per_length,
+            "{in_water}"
+        );
+    }
+}
