@@ -25,7 +25,10 @@
 //!   [`scenario::schema`], the one description of every field (label, unit,
 //!   range, relevance) that validation, the page's forms and the README's
 //!   table read; [`scenario::path`], field paths; [`scenario::lessons`],
-//!   learn mode's lessons and controls.
+//!   learn mode's lessons and controls; [`scenario::line_types`], line
+//!   properties by material and nominal diameter.
+//! - [`challenge`]: the page's design challenges (a storm, a goal, a
+//!   mooring scored by its mass) and their verdicts from a run's results.
 //! - [`check`]: whether a scenario can be run (its numbers, then what only
 //!   the model can say), and what the page is told of a scenario it edits.
 //! - [`physics`]: the model, one module per idea — [`physics::waves`],
@@ -64,6 +67,7 @@
 #![cfg_attr(not(test), warn(clippy::too_many_lines))]
 
 pub mod catenary;
+pub mod challenge;
 pub mod check;
 pub mod moordyn;
 pub mod physics;

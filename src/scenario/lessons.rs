@@ -42,7 +42,8 @@ pub struct ControlInfo {
     pub value: f64,
 }
 
-const fn control(
+/// A control of `path` over `range` (min, max, step), `ticks` marked.
+pub(crate) const fn control(
     path: &'static str,
     label: &'static str,
     range: [f64; 3],
@@ -118,32 +119,15 @@ pub fn lessons() -> Vec<Lesson> {
     let mut storm = long(preset("jonswap-sea").expect("a preset"));
     storm.name = "lesson: storm sea".into();
     debug_assert_eq!(storm.waves.kind, WaveKind::Jonswap);
-    let lesson = |id, title, description, controls: &[Control], scenario: Scenario| {
-        let json = serde_json::to_value(&scenario).expect("a scenario serialises");
-        let value = |path: &str| {
-            if path == ANCHOR_SPREAD {
-                return spread(&scenario);
-            }
-            let p = FieldPath::parse(path).expect("lesson paths parse");
-            p.values(&json)
-                .first()
-                .and_then(|(_, _, v)| v.as_f64())
-                .unwrap_or(f64::NAN)
-        };
-        Lesson {
-            id,
-            title,
-            description,
-            controls: controls
-                .iter()
-                .map(|&control| ControlInfo {
-                    control,
-                    unit: schema::field_of(control.path).map_or("m", |f| f.unit),
-                    value: value(control.path),
-                })
-                .collect(),
-            scenario,
-        }
+    let lesson = |id, title, description, controls: &[Control], scenario: Scenario| Lesson {
+        id,
+        title,
+        description,
+        controls: controls
+            .iter()
+            .map(|&c| control_info(c, &scenario))
+            .collect(),
+        scenario,
     };
     vec![
         lesson("sag", "Why moorings sag", "A chain hangs in a curve: its weight pulls it down, the buoy pulls it out. Drag the buoy away and let go, or make the waves bigger.", &[WAVE_HEIGHT, WAVE_PERIOD, CURRENT, CHAIN_LENGTH, BUOY_MASS, SPREAD], sag),
@@ -151,6 +135,26 @@ pub fn lessons() -> Vec<Lesson> {
         lesson("break", "A line breaks", "The east chain breaks if it is pulled harder than 180 kN. Raise the waves, then watch the other chain take the whole load.", &[WAVE_HEIGHT, WAVE_PERIOD, control("lines[1].breaking_load", "East chain's strength", [1.0e5, 4.0e5, 1.0e4], &[1.0e5, 2.0e5, 3.0e5, 4.0e5])], breaks),
         lesson("storm", "Storm sea", "A real sea is many waves at once: every so often a few add up to a big one, and the tension peaks with it.", &[control("waves.significant_height", "Wave height Hs", [0.5, 6.0, 0.1], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]), control("waves.peak_period", "Wave period Tp", [5.0, 15.0, 0.5], &[5.0, 7.5, 10.0, 12.5, 15.0]), CURRENT], storm),
     ]
+}
+
+/// `control` with its unit (from the schema; m for the anchor spread) and
+/// its value in `scenario` (the first line's, for every line's field).
+pub fn control_info(control: Control, scenario: &Scenario) -> ControlInfo {
+    let value = if control.path == ANCHOR_SPREAD {
+        spread(scenario)
+    } else {
+        let json = serde_json::to_value(scenario).expect("a scenario serialises");
+        let p = FieldPath::parse(control.path).expect("control paths parse");
+        p.values(&json)
+            .first()
+            .and_then(|(_, _, v)| v.as_f64())
+            .unwrap_or(f64::NAN)
+    };
+    ControlInfo {
+        control,
+        unit: schema::field_of(control.path).map_or("m", |f| f.unit),
+        value,
+    }
 }
 
 /// `scenario` with the field at `path` set to `value`, its numbers
