@@ -271,11 +271,7 @@ impl Challenge {
         let mass = mooring_mass(scenario);
         let mut text: Vec<String> = failures.iter().map(Failure::text).collect();
         if passed {
-            text.push(format!(
-                "Passed: {:.2} t of chain held the buoy within {:.1} m.",
-                mass / 1e3,
-                summary.max_offset
-            ));
+            text.push(held(&summary, mass));
         }
         Verdict {
             passed,
@@ -294,4 +290,55 @@ impl Challenge {
             text,
         }
     }
+}
+
+/// What a passing design did, in a sentence.
+fn held(summary: &crate::results::RunSummary, mass: f64) -> String {
+    let strain = summary
+        .lines
+        .iter()
+        .filter_map(|l| Some(l.safety.max_tension / l.safety.breaking_load?))
+        .fold(0.0, f64::max);
+    format!(
+        "{:.2} t of chain held the buoy within {:.1} m of its station; the hardest pull was {:.0}% of the chain's breaking load.",
+        mass / 1e3,
+        summary.max_offset,
+        100.0 * strain
+    )
+}
+
+/// A design as the page takes it: the storm with it and its mass, or why
+/// it cannot be.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Design {
+    pub ok: bool,
+    pub scenario: Option<Scenario>,
+    /// Its score (kg).
+    pub mass: f64,
+    pub error: Option<String>,
+}
+
+impl Challenge {
+    /// [`Challenge::design`] for the page.
+    pub fn try_design(&self, values: &[f64]) -> Design {
+        match self.design(values) {
+            Ok(s) => Design {
+                ok: true,
+                mass: mooring_mass(&s),
+                scenario: Some(s),
+                error: None,
+            },
+            Err(e) => Design {
+                ok: false,
+                scenario: None,
+                mass: f64::NAN,
+                error: Some(e),
+            },
+        }
+    }
+}
+
+/// The challenge called `id`.
+pub fn challenge(id: &str) -> Option<Challenge> {
+    challenges().into_iter().find(|c| c.id == id)
 }

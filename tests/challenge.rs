@@ -124,6 +124,20 @@ fn a_design_outside_its_controls_is_refused_by_name() {
     assert!(c.design(&[70.0]).unwrap_err().contains("3 values"));
     let e = c.design(&[f64::NAN, 30.0, 120.0]).unwrap_err();
     assert!(e.starts_with("Chain length = NaN"), "{e}");
+    // As the page takes it.
+    let d = c.try_design(&[70.0, 200.0, 120.0]);
+    assert!(!d.ok && d.scenario.is_none());
+    assert_eq!(
+        d.error.as_deref(),
+        Some("Chain size = 200: must be from 16 to 76 mm")
+    );
+    let d = c.try_design(&[70.0, 20.0, 120.0]);
+    // 2 × 70 m of 20 mm chain, 20 000 d² = 8 kg/m (MoorPy's studless chain).
+    assert!(
+        d.ok && (d.mass - 2.0 * 70.0 * 8.0).abs() < 1e-9,
+        "{}",
+        d.mass
+    );
 }
 
 /// A run cut short (here by hand, at 60 s of 180) passes nothing, and one

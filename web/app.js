@@ -4,6 +4,7 @@
 // edits scenarios, drives the clock and moves data between the two.
 
 import { $, fmt, MODE_KEY } from "./js/util.js";
+import { challenge } from "./js/challenge.js";
 import { files } from "./js/files.js";
 import { forms } from "./js/forms.js";
 import { learn } from "./js/learn.js";
@@ -47,6 +48,7 @@ class App {
     this.bindControls();
     this.lessons = this.wasm.lessons();
     this.buildLearn();
+    this.buildChallenge();
     try {
       this.scene = await this.wasm.Scene.create($("scene"));
       $("backend").textContent = this.scene.backend();
@@ -64,6 +66,8 @@ class App {
     const lesson = this.lessons.find((l) => l.id === lessonLink?.[1]);
     this.embedded = Boolean(lesson && lessonLink[2]);
     document.body.classList.toggle("embed", this.embedded);
+    // `#challenge=ID&design=…`: that challenge, with that design.
+    const challengeLink = this.challengeFromLink();
     const hasLink = /^#s=/.test(location.hash);
     let stored = null;
     try {
@@ -71,12 +75,15 @@ class App {
     } catch {
       // Storage disabled: a first visit each time.
     }
-    const mode = lesson ? "learn" : hasLink ? "expert" : stored ?? "learn";
+    const mode = lesson ? "learn" : challengeLink ? "challenge" : hasLink ? "expert" : stored ?? "learn";
     const linked = hasLink ? this.scenarioFromLink() : null;
-    const saved = linked || mode === "learn" ? null : this.restoreSession();
+    const saved = linked || mode !== "expert" ? null : this.restoreSession();
     this.setMode(mode);
     if (mode === "learn") {
       this.openLesson(lesson ?? this.lessons[0]);
+    } else if (mode === "challenge") {
+      this.openChallenge(challengeLink?.ch ?? this.challenges[0], challengeLink?.values ?? undefined);
+      if (challengeLink?.error) this.showMessage(`The link's design cannot be used: ${challengeLink.error}. Here is the starting design.`);
     } else {
       const initial = linked ?? saved?.scenario ?? this.wasm.preset("report-appendix-b");
       if (!this.load(initial, !linked && !saved) && saved) this.load(this.wasm.preset("report-appendix-b"), true);
@@ -87,7 +94,8 @@ class App {
     }
     new ResizeObserver(() => this.resize()).observe($("scene"));
     this.resize();
-    this.playing = true;
+    // A challenge opens in the calm before its storm; anything else, moving.
+    this.playing = this.mode !== "challenge";
     this.updatePlay();
     requestAnimationFrame((t) => this.tick(t));
     // After one visit the page opens with the network gone (web/sw.js).
@@ -103,11 +111,16 @@ class App {
     try {
       lab = new this.wasm.Lab(scenario, this.checker);
     } catch (e) {
+      this.startError = String(e);
       this.showMessage(`Could not start this scenario: ${e}`);
       return false;
     }
     this.lab?.free();
     this.lab = lab;
+    if (this.stormRunning) {
+      this.stormRunning = false;
+      this.showVerdict(null);
+    }
     if (this.refSnap) lab.set_reference(this.refSnap);
     this.scenario = structuredClone(scenario);
     this.draft = structuredClone(this.scenario);
@@ -115,7 +128,7 @@ class App {
     this.viewIndex = null;
     // The expert forms are filled when shown: learn mode's controls reload often.
     this.formStale = true;
-    if (this.mode !== "learn") this.refreshForm();
+    if (this.mode === "expert") this.refreshForm();
     this.hideMessage();
     if (this.scene && !keepView) {
       this.userView = false;
@@ -146,7 +159,8 @@ class App {
       select.prepend(other);
     }
     const name = this.scenario.name || "a scenario";
-    other.textContent = this.mode === "learn" && this.lesson ? `lesson: ${this.lesson.title}` : `${name} (loaded or edited)`;
+    const running = { learn: this.lesson && `lesson: ${this.lesson.title}`, challenge: this.challenge && `challenge: ${this.challenge.title}` }[this.mode];
+    other.textContent = running ?? `${name} (loaded or edited)`;
     select.value = "";
   }
 
@@ -244,7 +258,8 @@ class App {
     this.lastFrame = now;
     const t0 = performance.now();
     if (this.playing && this.viewIndex == null) {
-      const speed = $("speed").value;
+      // A challenge's storm runs as fast as the machine goes.
+      const speed = this.stormRunning ? "max" : $("speed").value;
       const before = this.lab.time();
       if (speed === "max") this.lab.advance(1e9, 12);
       else this.lab.advance(Number(speed) * dt, 12);
@@ -265,7 +280,8 @@ class App {
       this.moveObject(this.pendingMove.obj, this.pendingMove.at);
       this.pendingMove = null;
     }
-    if (this.mode === "learn" && this.lab) this.showEvents(this.lab.events());
+    if (this.mode !== "expert" && this.lab) this.showEvents(this.lab.events());
+    if (this.mode === "challenge") this.tickChallenge();
     this.tickSweep();
     const outputs = this.lab.outputs();
     const scrub = $("scrub");
@@ -304,7 +320,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, files, forms, learn, plots, scene, sweep);
+Object.assign(App.prototype, challenge, files, forms, learn, plots, scene, sweep);
 
 function boot() {
   new App(window.wasmBindings).start().catch((e) => {

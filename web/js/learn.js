@@ -2,18 +2,20 @@
 // the running state, anything else restarts from equilibrium), and the
 // captions of what happens.
 
-import { $, shownUnit, formatValue, MODE_KEY } from "./util.js";
+import { $, makeSlider, MODE_KEY } from "./util.js";
 
 /** How long a caption stays (ms), and how many at once. */
 const CAPTION_MS = 4000;
 const MAX_CAPTIONS = 3;
 
 export const learn = {
+  /** Learn, challenge (learn mode's simple page, with a challenge's panel) or expert. */
   setMode(mode) {
-    this.mode = mode === "expert" ? "expert" : "learn";
-    document.body.classList.toggle("learn", this.mode === "learn");
-    $("mode-learn").setAttribute("aria-pressed", String(this.mode === "learn"));
-    $("mode-expert").setAttribute("aria-pressed", String(this.mode === "expert"));
+    this.mode = ["expert", "challenge"].includes(mode) ? mode : "learn";
+    this.stormRunning = false;
+    document.body.classList.toggle("learn", this.mode !== "expert");
+    document.body.classList.toggle("challenge", this.mode === "challenge");
+    for (const m of ["learn", "challenge", "expert"]) $(`mode-${m}`).setAttribute("aria-pressed", String(this.mode === m));
     try {
       if (!this.embedded) localStorage.setItem(MODE_KEY, this.mode);
     } catch {
@@ -35,8 +37,9 @@ export const learn = {
       $("lessons").append(b);
     }
     $("mode-learn").addEventListener("click", () => {
+      const from = this.mode;
       this.setMode("learn");
-      if (!this.lesson) this.openLesson(this.lessons[0]);
+      if (!this.lesson || from === "challenge") this.openLesson(this.lesson ?? this.lessons[0]);
     });
     $("mode-expert").addEventListener("click", () => this.setMode("expert"));
     $("reset-all").addEventListener("click", () => {
@@ -57,47 +60,8 @@ export const learn = {
     const box = $("sliders");
     box.replaceChildren();
     for (const c of lesson.controls) {
-      const id = `control-${c.path.replace(/[^a-z0-9]+/gi, "-")}`;
-      const div = document.createElement("div");
-      div.className = "slider";
-      const label = document.createElement("label");
-      label.htmlFor = id;
-      const name = document.createElement("span");
-      name.textContent = `${c.label} [${shownUnit(c.unit)[0]}]`;
-      const out = document.createElement("output");
-      out.id = id + "-value";
-      label.append(name, out);
-      const input = document.createElement("input");
-      input.type = "range";
-      input.id = id;
-      Object.assign(input, { min: c.min, max: c.max, step: c.step, value: c.value });
-      input.dataset.path = c.path;
-      const list = document.createElement("datalist");
-      list.id = id + "-ticks";
-      const ticks = document.createElement("div");
-      ticks.className = "ticks";
-      ticks.setAttribute("aria-hidden", "true");
-      for (const t of c.ticks) {
-        const o = document.createElement("option");
-        o.value = t;
-        list.append(o);
-        const span = document.createElement("span");
-        span.textContent = formatValue(t, c.unit);
-        ticks.append(span);
-      }
-      input.setAttribute("list", list.id);
-      const show = () => {
-        out.textContent = formatValue(Number(input.value), c.unit);
-        input.setAttribute("aria-valuetext", `${out.textContent} ${shownUnit(c.unit)[0]}`);
-      };
-      show();
       // Acts while being dragged: the newest value is taken on the next frame.
-      input.addEventListener("input", () => {
-        show();
-        this.pendingControl = { path: c.path, value: Number(input.value) };
-      });
-      div.append(label, input, list, ticks);
-      box.append(div);
+      box.append(makeSlider(c, c.value, (value) => (this.pendingControl = { path: c.path, value })));
     }
     this.load(lesson.scenario);
     this.playing = true;

@@ -65,8 +65,9 @@ export const scene = {
     const on = ["show-lines", "show-weight", "show-drag", "show-wave"].map((id) => $(id).checked);
     this.arrows = [];
     if (!this.scene || !this.lab || this.viewIndex != null) return;
+    this.drawStation(ctx);
     const dprW = window.devicePixelRatio || 1;
-    if (this.mode === "learn" && $("show-water").checked) {
+    if (this.mode !== "expert" && $("show-water").checked) {
       // Water particles: each a dot carried by the waves and the current.
       const w = this.scene.water(this.lab);
       ctx.fillStyle = "rgba(255, 255, 255, 0.85)";

@@ -44,6 +44,54 @@ export function formatValue(v, unit) {
   return Number.isInteger(x) ? String(x) : x.toFixed(Math.abs(x) < 1 ? 2 : 1);
 }
 
+/**
+ * A labelled slider for a control (`{path, label, unit, min, max, step,
+ * ticks}`) at `value`, its value shown in its unit; `onInput(value)` on
+ * every move. Its id is `prefix` and the path's letters and digits.
+ */
+export function makeSlider(c, value, onInput, prefix = "control") {
+  const id = `${prefix}-${c.path.replace(/[^a-z0-9]+/gi, "-")}`;
+  const div = document.createElement("div");
+  div.className = "slider";
+  const label = document.createElement("label");
+  label.htmlFor = id;
+  const name = document.createElement("span");
+  name.textContent = `${c.label} [${shownUnit(c.unit)[0]}]`;
+  const out = document.createElement("output");
+  out.id = id + "-value";
+  label.append(name, out);
+  const input = document.createElement("input");
+  input.type = "range";
+  input.id = id;
+  Object.assign(input, { min: c.min, max: c.max, step: c.step, value });
+  input.dataset.path = c.path;
+  const list = document.createElement("datalist");
+  list.id = id + "-ticks";
+  const ticks = document.createElement("div");
+  ticks.className = "ticks";
+  ticks.setAttribute("aria-hidden", "true");
+  for (const t of c.ticks) {
+    const o = document.createElement("option");
+    o.value = t;
+    list.append(o);
+    const span = document.createElement("span");
+    span.textContent = formatValue(t, c.unit);
+    ticks.append(span);
+  }
+  input.setAttribute("list", list.id);
+  const show = () => {
+    out.textContent = formatValue(Number(input.value), c.unit);
+    input.setAttribute("aria-valuetext", `${out.textContent} ${shownUnit(c.unit)[0]}`);
+  };
+  show();
+  input.addEventListener("input", () => {
+    show();
+    onInput(Number(input.value));
+  });
+  div.append(label, input, list, ticks);
+  return div;
+}
+
 /** A select for a choice, otherwise a text input (numbers are parsed by the page). */
 export function makeInput(f) {
   if (f.kind.choice) {

@@ -1043,6 +1043,118 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       assert.equal(await page.inputValue("#control-current-speed"), "1");
     });
   });
+
+  // Challenge mode: a storm, a goal, three sliders, a verdict and a score.
+  describe(`challenge on ${cfg.backend}`, () => {
+    let browser;
+    let page;
+    const errors = [];
+    before(async () => {
+      browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
+    });
+    after(async () => browser?.close());
+    const open = async (hash, viewport = { width: 1280, height: 800 }) => {
+      await page?.close();
+      page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
+      page.setDefaultTimeout(HANG);
+      page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(base + hash);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
+    };
+    /** Runs the storm; the verdict as shown, and the run's own figures. */
+    const storm = async () => {
+      await page.click("#storm-run");
+      await page.waitForFunction(() => /pass|fail/.test(document.getElementById("verdict").className));
+      return page.evaluate(() => ({
+        passed: document.getElementById("verdict").classList.contains("pass"),
+        text: document.getElementById("verdict").innerText,
+        verdict: moorlab.lab.verdict(moorlab.challenge.id),
+        summary: moorlab.lab.summary(),
+        t: moorlab.lab.time(),
+        duration: moorlab.lab.duration(),
+      }));
+    };
+
+    test("a design link opens it at rest; the storm's verdict names what broke and when, from the run's own figures", async () => {
+      await open("#challenge=storm&design=40,16,60");
+      const s = await page.evaluate(() => ({
+        mode: moorlab.mode,
+        t: moorlab.lab.time(),
+        playing: moorlab.playing,
+        sliders: [...document.querySelectorAll("#design-sliders input[type=range]")].map((i) => Number(i.value)),
+        mass: document.getElementById("design-mass").textContent,
+        lesson: document.getElementById("learn").checkVisibility(),
+        form: document.getElementById("fields").checkVisibility(),
+      }));
+      assert.equal(s.mode, "challenge");
+      assert.deepEqual([s.t, s.playing], [0, false], "the calm before the storm");
+      assert.deepEqual(s.sliders, [40, 16, 60]);
+      assert.equal(s.mass, "Your mooring: 0.41 t of chain.");
+      assert.deepEqual([s.lesson, s.form], [false, false]);
+      await page.screenshot({ path: join(artifacts, `challenge-desktop-${mode}.png`) });
+      const r = await storm();
+      assert.equal(r.passed, false);
+      assert.equal(r.t, r.duration, "the storm runs to its end");
+      const broke = r.summary.lines.find((l) => l.broke);
+      assert.ok(broke, "a chain broke in the run");
+      const named = r.verdict.failures.find((f) => f.kind === "broke");
+      assert.equal(named.time, broke.broke.time);
+      assert.equal(named.line, broke.name);
+      assert.match(r.text, new RegExp(`At ${broke.broke.time.toFixed(1)} s the ${broke.name} broke`));
+      assert.equal(r.verdict.max_offset, r.summary.max_offset);
+      assert.match(r.text, /more than 8 m from its station/);
+      await page.screenshot({ path: join(artifacts, `challenge-verdict-${mode}.png`) });
+      await page.setViewportSize({ width: 390, height: 844 });
+      await frames(page);
+      await page.screenshot({ path: join(artifacts, `challenge-phone-${mode}.png`), fullPage: true });
+      console.log(`${cfg.backend}: challenge screenshots in web/test-results/challenge-{desktop,verdict,phone}-${mode}.png; verdict: ${r.verdict.text.join(" ")}`);
+      assert.deepEqual(errors, []);
+    });
+
+    test("the starting design passes; its score is kept as the best, and a slider shows the new design at rest", async () => {
+      await open("#challenge=storm");
+      const r = await storm();
+      assert.equal(r.passed, true, r.text);
+      assert.match(r.text, /Score: 16\.17 t/);
+      const best = await page.evaluate(() => JSON.parse(localStorage.getItem("moorlab.challenge.storm")));
+      assert.deepEqual(best.design, [70, 76, 120]);
+      await page.fill("#design-chain-size", "30");
+      await page.waitForFunction(() => moorlab.design[1] === 30 && moorlab.lab.time() === 0);
+      const after = await page.evaluate(() => ({ mass: document.getElementById("design-mass").textContent, best: document.getElementById("design-best").textContent, verdict: document.getElementById("verdict").textContent, link: moorlab.designLink() }));
+      assert.equal(after.mass, "Your mooring: 2.52 t of chain.");
+      assert.equal(after.best, "Best on this device: 16.17 t.");
+      assert.equal(after.verdict, "", "an old verdict does not stay on a new design");
+      assert.match(after.link, /#challenge=storm&design=70,30,120$/);
+      assert.deepEqual(errors, []);
+    });
+
+    test("a link with a design outside the controls says which and opens the starting design", async () => {
+      await open("#challenge=storm&design=70,200,120");
+      const s = await page.evaluate(() => ({ message: document.getElementById("message").textContent, design: moorlab.design }));
+      assert.match(s.message, /Chain size = 200: must be from 16 to 76 mm/);
+      assert.deepEqual(s.design, [70, 76, 120]);
+    });
+
+    test("axe-core finds no accessibility violation on the challenge screen, before and after a verdict", async () => {
+      await page?.close();
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, bypassCSP: true });
+      page = await context.newPage();
+      page.setDefaultTimeout(HANG);
+      await page.goto(base + "#challenge=storm&design=40,16,60");
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
+      await page.addScriptTag({ path: join(here, "..", "node_modules", "axe-core", "axe.min.js") });
+      const audit = () => page.evaluate(async () => (await axe.run(document)).violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`));
+      const before = await audit();
+      await storm();
+      const after = await audit();
+      console.log(`${cfg.backend}: axe-core: ${before.length} violations on the challenge screen, ${after.length} with its verdict`);
+      assert.deepEqual(before, []);
+      assert.deepEqual(after, []);
+      await context.close();
+      page = null;
+    });
+  });
 }
 
 // Soak: minutes of play at full speed with resets, edits (good and bad),

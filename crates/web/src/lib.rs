@@ -80,6 +80,34 @@ pub fn lessons() -> JsValue {
     to_js(&scenario::lessons::lessons())
 }
 
+/// The design challenges ([`moorlab::challenge::Challenge`]).
+#[wasm_bindgen]
+pub fn challenges() -> JsValue {
+    to_js(&moorlab::challenge::challenges())
+}
+
+fn challenge_of(id: &str) -> Result<moorlab::challenge::Challenge, String> {
+    moorlab::challenge::challenge(id).ok_or_else(|| format!("no challenge \"{id}\""))
+}
+
+/// Challenge `id`'s storm with the design `values`
+/// ([`moorlab::challenge::Design`]).
+#[wasm_bindgen]
+pub fn challenge_design(id: &str, values: Vec<f64>) -> Result<JsValue, String> {
+    Ok(to_js(&challenge_of(id)?.try_design(&values)))
+}
+
+/// The verdict on a design of challenge `id` whose run cannot start.
+#[wasm_bindgen]
+pub fn challenge_cannot_start(
+    id: &str,
+    scenario: JsValue,
+    reason: &str,
+) -> Result<JsValue, String> {
+    let s = scenario_of(scenario)?;
+    Ok(to_js(&challenge_of(id)?.cannot_start(&s, reason)))
+}
+
 /// What the page asks of the scenarios it edits ([`Checked`]), and the
 /// buoy's coefficient estimates kept from one question to the next (an
 /// estimate takes tens of milliseconds; the page asks at every edit).
@@ -380,6 +408,21 @@ impl Lab {
             comparison,
             time: self.sim.time(),
         })
+    }
+
+    /// The verdict of challenge `id` on this run so far
+    /// ([`moorlab::challenge::Verdict`]).
+    pub fn verdict(&self, id: &str) -> Result<JsValue, String> {
+        let stopped = match self.sim.status() {
+            Status::Failed(e) => Some(e.to_string()),
+            _ => None,
+        };
+        let c = challenge_of(id)?;
+        Ok(to_js(&c.verdict(
+            &self.sim.scenario,
+            self.sim.results(),
+            stopped.as_deref(),
+        )))
     }
 
     /// Values of every column at the output nearest to `t` (s), as an
