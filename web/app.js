@@ -7,6 +7,7 @@ import { $, fmt, MODE_KEY } from "./js/util.js";
 import { challenge } from "./js/challenge.js";
 import { files } from "./js/files.js";
 import { forms } from "./js/forms.js";
+import { i18n } from "./js/i18n.js";
 import { learn } from "./js/learn.js";
 import { plots } from "./js/plots.js";
 import { scene } from "./js/scene.js";
@@ -33,6 +34,8 @@ class App {
   }
 
   async start() {
+    // In the visitor's language from the first frame on.
+    this.setupLanguage();
     // Checks every edit; keeps the buoy's coefficient estimates between them.
     this.checker = new this.wasm.Checker();
     this.fields = this.wasm.schema();
@@ -320,7 +323,7 @@ class App {
   }
 }
 
-Object.assign(App.prototype, challenge, files, forms, learn, plots, scene, sweep);
+Object.assign(App.prototype, challenge, files, forms, i18n, learn, plots, scene, sweep);
 
 function boot() {
   new App(window.wasmBindings).start().catch((e) => {

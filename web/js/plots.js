@@ -6,7 +6,7 @@ import { $, fmt } from "./util.js";
 export const plots = {
   drawPlots() {
     try {
-      this.plotGeometry = this.lab.draw_plots($("plot-x"), $("plot-z"), $("plot-theta"), $("plot-tension"), !$("whole-run").checked);
+      this.plotGeometry = this.lab.draw_plots($("plot-x"), $("plot-z"), $("plot-theta"), $("plot-tension"), !$("whole-run").checked, this.translator);
     } catch (e) {
       console.warn("plots:", e);
     }
@@ -53,11 +53,11 @@ export const plots = {
       if (!Number.isInteger(steps)) throw new Error(`Points: "${$("curve-steps").value}" must be a whole number from 2 to 200`);
       let points;
       if (kind === "restoring") {
-        points = this.wasm.draw_restoring($("plot-restoring"), this.scenario, num("curve-from"), num("curve-to"), steps);
+        points = this.wasm.draw_restoring($("plot-restoring"), this.scenario, num("curve-from"), num("curve-to"), steps, this.translator);
       } else {
         const line = num("curve-line");
         if (!Number.isInteger(line) || line < 1 || line > this.scenario.lines.length) throw new Error(`Line: "${$("curve-line").value}" must be a whole number from 1 to ${this.scenario.lines.length}`);
-        points = this.wasm.draw_excursion($("plot-excursion"), this.scenario, line - 1, steps);
+        points = this.wasm.draw_excursion($("plot-excursion"), this.scenario, line - 1, steps, this.translator);
       }
       $("curve-state").textContent = `${points.length} static solves in ${((performance.now() - t0) / 1000).toFixed(2)} s.`;
     } catch (e) {

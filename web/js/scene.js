@@ -98,7 +98,7 @@ export const scene = {
       ctx.lineTo(x1 - head * Math.cos(ang - 0.45), y1 - head * Math.sin(ang - 0.45));
       ctx.lineTo(x1 - head * Math.cos(ang + 0.45), y1 - head * Math.sin(ang + 0.45));
       ctx.fill();
-      ctx.fillText(a.label, x1 + 4 * dpr, y1 - 4 * dpr);
+      ctx.fillText(this.t(a.label), x1 + 4 * dpr, y1 - 4 * dpr);
     }
   },
 

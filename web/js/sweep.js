@@ -64,8 +64,8 @@ export const sweep = {
     if (done !== this.sweepShown) {
       this.sweepShown = done;
       try {
-        this.sweep.draw($("plot-sweep"));
-        this.sweep.draw_motion($("plot-sweep-motion"));
+        this.sweep.draw($("plot-sweep"), this.translator);
+        this.sweep.draw_motion($("plot-sweep-motion"), this.translator);
       } catch (e) {
         console.warn("sweep plot:", e);
       }

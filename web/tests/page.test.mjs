@@ -1044,6 +1044,86 @@ for (const [mode, cfg] of Object.entries(MODES)) {
     });
   });
 
+  // French: a browser set to French gets the page in French, every string
+  // of every screen from the catalogue; the choice is remembered.
+  describe(`French on ${cfg.backend}`, () => {
+    let browser;
+    let context;
+    let page;
+    const errors = [];
+    before(async () => {
+      browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: cfg.args });
+      // axe is injected as a script: this context alone bypasses the page's CSP.
+      context = await browser.newContext({ viewport: { width: 1280, height: 800 }, locale: "fr-FR", bypassCSP: true });
+      page = await context.newPage();
+      page.setDefaultTimeout(HANG);
+      page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+      page.on("pageerror", (e) => errors.push(e.message));
+      await page.goto(base);
+      await page.waitForFunction(() => window.moorlab?.lab && window.moorlab.stats.firstFrameMs != null);
+      await page.addScriptTag({ path: join(here, "..", "node_modules", "axe-core", "axe.min.js") });
+    });
+    after(async () => browser?.close());
+    const audit = () => page.evaluate(async () => (await axe.run(document)).violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`));
+    const text = (id) => page.evaluate((id) => document.getElementById(id).textContent, id);
+
+    test("every screen is in French, with no string missing from the catalogue, and axe-core finds nothing", async () => {
+      assert.equal(await page.evaluate(() => document.documentElement.lang), "fr");
+      assert.equal(await text("mode-learn"), "Apprendre");
+      assert.match(await text("lesson-text"), /Une chaîne pend en courbe/);
+      assert.match(await page.evaluate(() => document.title), /la dynamique des ancrages/);
+      const violations = { learn: await audit() };
+      for (const id of ["snap", "break", "storm", "sag"]) {
+        await page.click(`#lesson-${id}`);
+        await page.waitForFunction(() => moorlab.lab.time() > 0.5);
+      }
+      for (const id of ["show-lines", "show-weight", "show-drag", "show-wave"]) await page.check(`#${id}`);
+      await frames(page);
+      // Challenge: the lightest design fails, and says so in French.
+      await page.click("#mode-challenge");
+      await page.evaluate(() => {
+        for (const i of document.querySelectorAll("#design-sliders input")) {
+          i.value = i.min;
+          i.dispatchEvent(new Event("input"));
+        }
+      });
+      await page.waitForFunction(() => moorlab.design[0] === 40 && moorlab.designOk);
+      await page.click("#storm-run");
+      await page.waitForFunction(() => /pass|fail/.test(document.getElementById("verdict").className));
+      const verdict = await page.evaluate(() => document.getElementById("verdict").innerText);
+      assert.match(verdict, /Pas cette fois/);
+      assert.match(verdict, /À \d+,\d s, la chaîne (est|ouest) a rompu/);
+      violations.challenge = await audit();
+      // Expert: the forms, a bad value's message, a static curve.
+      await page.click("#mode-expert");
+      await page.waitForFunction(() => document.getElementById("fields").checkVisibility());
+      await page.fill("#f-waves-height", "-1");
+      await page.waitForFunction(() => /doit être > 0 m/.test(document.querySelector("#f-waves-height")?.closest(".field")?.textContent ?? ""));
+      await page.fill("#f-waves-height", "3");
+      await page.click("#curve-restoring");
+      await page.waitForFunction(() => /résolutions statiques/.test(document.getElementById("curve-state").textContent));
+      await plotted(page);
+      violations.expert = await audit();
+      const misses = await page.evaluate(() => [...moorlab.misses]);
+      console.log(`${cfg.backend}: French: ${misses.length} strings missing from the catalogue; axe-core: ${Object.entries(violations).map(([k, v]) => `${v.length} violations in ${k}`).join(", ")}`);
+      assert.deepEqual(misses, []);
+      assert.deepEqual(violations, { learn: [], challenge: [], expert: [] });
+      await page.screenshot({ path: join(artifacts, `french-expert-${mode}.png`) });
+      assert.deepEqual(errors, []);
+    });
+
+    test("the language switch is remembered over the browser's language", async () => {
+      await page.selectOption("#language", "en");
+      assert.equal(await text("mode-learn"), "Learn");
+      assert.equal(await page.evaluate(() => document.documentElement.lang), "en");
+      await page.reload();
+      await page.waitForFunction(() => window.moorlab?.lab);
+      assert.equal(await text("mode-learn"), "Learn");
+      await page.selectOption("#language", "fr");
+      assert.equal(await text("mode-learn"), "Apprendre");
+    });
+  });
+
   // Challenge mode: a storm, a goal, three sliders, a verdict and a score.
   describe(`challenge on ${cfg.backend}`, () => {
     let browser;

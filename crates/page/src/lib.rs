@@ -8,7 +8,9 @@
 //! - [`events`]: the captions' events (slack, snap, lift-off, touchdown,
 //!   break) found in the results as they grow;
 //! - [`plots`]: what each plot shows (titles, units, curves) of a run, a
-//!   pinned run, a sweep and the static curves.
+//!   pinned run, a sweep and the static curves;
+//! - [`i18n`]: the page's languages, each a catalogue of translations of
+//!   the English strings.
 //!
 //! A crate of its own so that the page's build can make it small (none of
 //! it is in the solver's loop) while the solver's crate is built for speed
@@ -19,6 +21,7 @@
 
 pub mod arrows;
 pub mod events;
+pub mod i18n;
 pub mod plots;
 pub mod scene;
 pub mod tracers;

@@ -75,6 +75,23 @@ pub struct Plot<'a> {
     pub series: Vec<Series<'a>>,
 }
 
+impl Plot<'_> {
+    /// Its title, x label and legends in `catalogue`'s language (as they
+    /// are without one: English).
+    pub fn translated(mut self, catalogue: Option<&crate::i18n::Catalogue>) -> Self {
+        let Some(c) = catalogue else { return self };
+        let tr = |s: &mut String| {
+            if let Some(t) = c.translate(s) {
+                *s = t;
+            }
+        };
+        tr(&mut self.title);
+        tr(&mut self.x_label);
+        self.series.iter_mut().for_each(|s| tr(&mut s.label));
+        self
+    }
+}
+
 fn series<'a>(
     label: impl Into<String>,
     values: impl Into<Cow<'a, [f64]>>,

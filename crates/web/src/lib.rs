@@ -80,6 +80,47 @@ pub fn lessons() -> JsValue {
     to_js(&scenario::lessons::lessons())
 }
 
+/// The page's languages, `[[code, name], …]`.
+#[wasm_bindgen]
+pub fn languages() -> JsValue {
+    to_js(&moorlab_page::i18n::LANGUAGES)
+}
+
+/// Whether `text` needs no translation (numbers, units, symbols).
+#[wasm_bindgen]
+pub fn is_inert(text: &str) -> bool {
+    moorlab_page::i18n::is_inert(text)
+}
+
+/// One language's catalogue ([`moorlab_page::i18n::Catalogue`]); English
+/// has none and keeps every string.
+#[wasm_bindgen]
+pub struct Translator {
+    catalogue: Option<moorlab_page::i18n::Catalogue>,
+}
+
+#[wasm_bindgen]
+impl Translator {
+    #[wasm_bindgen(constructor)]
+    pub fn new(language: &str) -> Translator {
+        Translator {
+            catalogue: moorlab_page::i18n::Catalogue::of(language),
+        }
+    }
+
+    /// `text` in the language, or undefined when the catalogue lacks it.
+    pub fn translate(&self, text: &str) -> Option<String> {
+        self.catalogue.as_ref()?.translate(text)
+    }
+
+    /// Whether `text` is one of the catalogue's translations.
+    pub fn is_translation(&self, text: &str) -> bool {
+        self.catalogue
+            .as_ref()
+            .is_some_and(|c| c.is_translation(text))
+    }
+}
+
 /// The design challenges ([`moorlab::challenge::Challenge`]).
 #[wasm_bindgen]
 pub fn challenges() -> JsValue {
@@ -451,6 +492,7 @@ impl Lab {
         theta: HtmlCanvasElement,
         tension: HtmlCanvasElement,
         rolling: bool,
+        language: &Translator,
     ) -> Result<JsValue, String> {
         let r = self.sim.results();
         let reference = self.reference.as_ref().map(|f| &f.results);
@@ -461,7 +503,8 @@ impl Lab {
         );
         let window = scene::plot_window(self.sim.time(), d, rolling);
         let [px, pz, ptheta, ptension] =
-            moorlab_page::plots::run_plots(r, reference, &self.sim.scenario);
+            moorlab_page::plots::run_plots(r, reference, &self.sim.scenario)
+                .map(|p| p.translated(language.catalogue.as_ref()));
         let g = [
             plots::draw_time(x, &px, window)?,
             plots::draw_time(z, &pz, window)?,

@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use super::plots;
-use super::{now_ms, scenario_of};
+use super::{now_ms, scenario_of, Translator};
 use moorlab::physics::coefficients::EstimateCache;
 use moorlab::scenario::Scenario;
 use moorlab::sweep::{to_csv, CaseResult, Sweep};
@@ -133,15 +133,19 @@ impl SweepRun {
     }
 
     /// Plots max and mean top tension of every line (kN) against the swept value.
-    pub fn draw(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
+    pub fn draw(&self, canvas: HtmlCanvasElement, language: &Translator) -> Result<(), String> {
         let [tension, _] = sweep_plots(&self.base, &self.spec, &self.cases);
-        plots::draw_value(canvas, &tension).map(|_| ())
+        plots::draw_value(canvas, &tension.translated(language.catalogue.as_ref())).map(|_| ())
     }
 
     /// Plots the largest offset and the heave range (m) against the swept value.
-    pub fn draw_motion(&self, canvas: HtmlCanvasElement) -> Result<(), String> {
+    pub fn draw_motion(
+        &self,
+        canvas: HtmlCanvasElement,
+        language: &Translator,
+    ) -> Result<(), String> {
         let [_, motion] = sweep_plots(&self.base, &self.spec, &self.cases);
-        plots::draw_value(canvas, &motion).map(|_| ())
+        plots::draw_value(canvas, &motion.translated(language.catalogue.as_ref())).map(|_| ())
     }
 }
 
@@ -155,10 +159,12 @@ pub fn draw_restoring(
     from: f64,
     to: f64,
     steps: usize,
+    language: &Translator,
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::restoring_curve(&s, from, to, steps)?;
-    plots::draw_value(canvas, &restoring_plot(&curve, &s, from, to))?;
+    let plot = restoring_plot(&curve, &s, from, to).translated(language.catalogue.as_ref());
+    plots::draw_value(canvas, &plot)?;
     Ok(super::to_js(&curve))
 }
 
@@ -171,9 +177,11 @@ pub fn draw_excursion(
     scenario: JsValue,
     line: usize,
     steps: usize,
+    language: &Translator,
 ) -> Result<JsValue, String> {
     let s = scenario_of(scenario)?;
     let curve = moorlab::quasistatic::load_excursion(&s, line, steps)?;
-    plots::draw_value(canvas, &excursion_plot(&curve, &s, line))?;
+    let plot = excursion_plot(&curve, &s, line).translated(language.catalogue.as_ref());
+    plots::draw_value(canvas, &plot)?;
     Ok(super::to_js(&curve))
 }

@@ -1,0 +1,164 @@
+//! Every language's catalogue (i18n/*.json) against every string the
+//! solver gives the page: the schema's labels, meanings and options, the
+//! lessons and challenges, the captions, the plots' text, and the messages
+//! of scenarios that cannot run (every numeric field pushed past each of
+//! its limits, and the model's own refusals). The page's own strings are
+//! checked in the browser (web/tests/page.test.mjs, "French").
+
+use moorlab::challenge::{challenges, Failure};
+use moorlab::check::Checked;
+use moorlab::physics::coefficients::EstimateCache;
+use moorlab::scenario::lessons::lessons;
+use moorlab::scenario::schema::{form_fields, Kind, Limit};
+use moorlab::scenario::{preset, preset_names};
+use moorlab::Simulation;
+use moorlab_page::events::EventWatch;
+use moorlab_page::i18n::{is_inert, Catalogue, LANGUAGES};
+use moorlab_page::plots::run_plots;
+
+fn schema_strings(out: &mut Vec<String>) {
+    for f in form_fields() {
+        let f = f.field;
+        out.push(f.label.to_string());
+        out.push(f.meaning.to_string());
+        out.extend(f.null.map(str::to_string));
+        out.push(format!("{:?}", f.group));
+        if let Kind::Choice { options } = f.kind {
+            out.extend(options.iter().map(|(_, text)| text.to_string()));
+        }
+    }
+}
+
+fn lesson_strings(out: &mut Vec<String>) {
+    for l in lessons() {
+        out.extend([l.title.to_string(), l.description.to_string()]);
+        out.extend(l.controls.iter().map(|c| c.control.label.to_string()));
+        out.extend(l.scenario.lines.iter().map(|l| l.name.clone()));
+    }
+    for c in challenges() {
+        out.extend([c.title.to_string(), c.goal.clone()]);
+        out.extend(c.controls.iter().map(|k| k.control.label.to_string()));
+        let failures = [
+            Failure::CannotStart {
+                reason: "the buoy sinks".into(),
+            },
+            Failure::Drifted {
+                time: 49.5,
+                limit: 8.0,
+                max: 12.2,
+            },
+            Failure::Broke {
+                line: "east chain".into(),
+                time: 24.3,
+                tension: 2.5e5,
+                breaking_load: 2.44e5,
+            },
+            Failure::Stopped {
+                time: 60.0,
+                reason: "diverged".into(),
+            },
+        ];
+        out.extend(failures.iter().map(Failure::text));
+    }
+}
+
+/// The captions and plots of a stormy run of each lesson (slack, snaps,
+/// lift-off, touchdown, a break).
+fn run_strings(out: &mut Vec<String>) {
+    for l in lessons() {
+        let mut s = l.scenario.clone();
+        s.solver.duration = 60.0;
+        if l.id == "break" {
+            s.waves.height = 6.0;
+        }
+        let mut sim = Simulation::new(&s).unwrap();
+        sim.run().unwrap();
+        let names: Vec<String> = s.lines.iter().map(|l| l.name.clone()).collect();
+        let events = EventWatch::default().update(sim.results(), &names);
+        out.extend(events.into_iter().map(|e| e.text));
+        for p in run_plots(sim.results(), Some(sim.results()), &s) {
+            out.extend([p.title.clone(), p.x_label.clone(), p.unit.to_string()]);
+            out.extend(p.series.iter().map(|s| s.label.clone()));
+        }
+    }
+}
+
+/// What a scenario that cannot be used is told: each numeric field just
+/// past each limit, a few impossible moorings, broken JSON.
+fn error_strings(out: &mut Vec<String>) {
+    let mut cache = EstimateCache::default();
+    let mut tell = |v: serde_json::Value, out: &mut Vec<String>| {
+        let c = Checked::of_value(v, &mut cache);
+        out.extend(c.error);
+        out.extend(c.warnings);
+        for p in c.problems {
+            out.push(p.message);
+        }
+    };
+    let base = serde_json::to_value(preset("slack-chain").unwrap()).unwrap();
+    for f in form_fields() {
+        let Kind::Number { min, max } = f.field.kind else {
+            continue;
+        };
+        let path =
+            moorlab::scenario::path::FieldPath::parse(&f.field.path.replace("[*]", "[0]")).unwrap();
+        for limit in [min, max] {
+            let v = match limit {
+                Limit::At(v) | Limit::Beyond(v) => {
+                    v + if limit == min { -1.0 } else { 1.0 } * v.abs().max(1.0)
+                }
+                Limit::Field(_) => 1e9,
+                Limit::None => continue,
+            };
+            let mut s = base.clone();
+            if path.set_number(&mut s, v, f.field.path).is_ok() {
+                tell(s, out);
+            }
+        }
+    }
+    let mut sink = base.clone();
+    sink["buoy"]["mass"] = 4.0e6.into();
+    tell(sink, out);
+    let mut steep = base.clone();
+    steep["waves"]["height"] = 20.0.into();
+    tell(steep, out);
+    let mut short = base.clone();
+    short["lines"][0]["length"] = 20.0.into();
+    tell(short, out);
+    let c = Checked::of_text("{ not json", &mut cache);
+    out.extend(c.error);
+}
+
+#[test]
+fn every_string_the_solver_gives_the_page_is_translated() {
+    let mut strings = Vec::new();
+    schema_strings(&mut strings);
+    lesson_strings(&mut strings);
+    run_strings(&mut strings);
+    error_strings(&mut strings);
+    strings.extend(preset_names().iter().map(|s| s.to_string()));
+    strings.sort();
+    strings.dedup();
+    for (language, _) in LANGUAGES.iter().skip(1) {
+        let c = Catalogue::of(language).unwrap();
+        let missing: Vec<&String> = strings
+            .iter()
+            .filter(|s| !is_inert(s) && c.translate(s).is_none())
+            .collect();
+        for m in &missing {
+            println!("MISSING {m:?}");
+        }
+        if std::env::var_os("MOORLAB_SHOW_TRANSLATIONS").is_some() {
+            for s in &strings {
+                println!("{s:?} => {:?}", c.translate(s));
+            }
+        }
+        assert!(
+            missing.is_empty(),
+            "{language}: {} of {} strings have no translation",
+            missing.len(),
+            strings.len()
+        );
+        println!("{language}: all {} strings translated", strings.len());
+    }
+}
