@@ -106,9 +106,11 @@ export const learn = {
       const mid = 2 * Math.floor(p.length / 4);
       const [px, py] = this.scene ? this.scene.pixel(p[mid], p[mid + 1]) : [100, 100];
       const w = $("scene").clientWidth;
-      c.style.left = `${Math.min(Math.max(px / dpr, 80), w - 80)}px`;
       c.style.top = `${Math.max(py / dpr, 40)}px`;
       box.append(c);
+      // Beside its line, and wholly on the scene.
+      const half = c.offsetWidth / 2 + 4;
+      c.style.left = `${Math.min(Math.max(px / dpr, half), Math.max(half, w - half))}px`;
       setTimeout(() => c.classList.add("fading"), CAPTION_MS - 600);
       setTimeout(() => c.remove(), CAPTION_MS);
     }

@@ -105,6 +105,20 @@ export const scene = {
   resize() {
     if (!this.scene) return;
     const c = $("scene");
+    // On a narrow screen the stage is as tall as the mooring's shape asks
+    // (between 11rem and 45% of the window), not a fixed height of sand.
+    // Set once per run and width: the moving buoy does not resize it.
+    const stage = c.parentElement;
+    if (this.lab && !this.embedded && matchMedia("(max-width: 900px)").matches) {
+      if (this.stageFor?.lab !== this.lab || this.stageFor.width !== stage.clientWidth) {
+        const rem = parseFloat(getComputedStyle(document.documentElement).fontSize);
+        stage.style.height = `${Math.round(this.lab.stage_height(stage.clientWidth, 11 * rem, 0.45 * innerHeight))}px`;
+        this.stageFor = { lab: this.lab, width: stage.clientWidth };
+      }
+    } else {
+      stage.style.height = "";
+      this.stageFor = null;
+    }
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(c.clientWidth * dpr));
     const h = Math.max(1, Math.round(c.clientHeight * dpr));

@@ -33,20 +33,25 @@ let server;
 let base;
 const requests = [];
 const gzipped = new Map();
+/** Bodies served instead of dist/'s files, by path: a new build being served. */
+const served = new Map();
 before(async () => {
   server = createServer(async (req, res) => {
     requests.push(req.url);
     const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname)).replace(/^(\.\.[/\\])+/, "");
     const file = join(dist, path.endsWith("/") ? path + "index.html" : path);
     try {
-      const body = await readFile(file);
+      const body = served.get(path) ?? (await readFile(file));
       const headers = { "content-type": TYPES[extname(file)] ?? "application/octet-stream" };
       // Compressed, as any real host serves it (gzip at its default level).
       if (/\bgzip\b/.test(req.headers["accept-encoding"] ?? "")) {
         headers["content-encoding"] = "gzip";
         res.writeHead(200, headers);
-        if (!gzipped.has(file)) gzipped.set(file, gzipSync(body));
-        res.end(gzipped.get(file));
+        if (served.has(path)) res.end(gzipSync(body));
+        else {
+          if (!gzipped.has(file)) gzipped.set(file, gzipSync(body));
+          res.end(gzipped.get(file));
+        }
       } else {
         res.writeHead(200, headers);
         res.end(body);
@@ -138,7 +143,7 @@ for (const cfg of Object.values(MODES)) {
 // Classroom Wi-Fi fails: after one visit the page opens with the network
 // gone (web/sw.js), and online it still asks the server for the page, so a
 // new version is used once served.
-test("after one visit the page opens moving offline, and online it is fetched anew", async () => {
+test("after one visit the page opens moving offline; online it takes a new version as soon as it is served, and keeps that one offline", async () => {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: MODES.webgl.args });
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
@@ -158,9 +163,24 @@ test("after one visit the page opens moving offline, and online it is fetched an
     await page.waitForFunction((t0) => moorlab.lab.time() > t0, t0);
     await context.setOffline(false);
     const before = requests.filter((r) => r === "/").length;
-    await page.reload();
-    await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
-    assert.ok(requests.filter((r) => r === "/").length > before, "online, the page is asked of the server again");
+    // A new version is served: the next visit online shows it…
+    const html = await readFile(join(dist, "index.html"), "utf8");
+    served.set("/", Buffer.from(html.replace("<h1>Moorlab</h1>", "<h1>Moorlab, new build</h1>")));
+    const heading = () => page.evaluate(() => document.querySelector("h1").textContent);
+    try {
+      await page.reload();
+      await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+      assert.ok(requests.filter((r) => r === "/").length > before, "online, the page is asked of the server again");
+      assert.equal(await heading(), "Moorlab, new build");
+      // …and with the network gone again, the copy kept is the new one.
+      await context.setOffline(true);
+      await page.reload();
+      await page.waitForFunction(() => window.moorlab?.lab && moorlab.stats.firstFrameMs != null);
+      assert.equal(await heading(), "Moorlab, new build");
+      await context.setOffline(false);
+    } finally {
+      served.clear();
+    }
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();
@@ -1041,6 +1061,21 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       await page.click("#reset-all");
       assert.equal(await page.evaluate(() => moorlab.scenario.current.speed), 1);
       assert.equal(await page.inputValue("#control-current-speed"), "1");
+    });
+
+    test("Plots: the whole run spans what has been computed, not the hour the lesson lasts", async () => {
+      await open();
+      assert.equal(await page.evaluate(() => moorlab.lab.duration()), 3600);
+      await page.check("#whole-run");
+      await page.selectOption("#speed", "max");
+      await page.waitForFunction(() => moorlab.lab.time() > 90);
+      await page.selectOption("#speed", "1");
+      await page.evaluate(() => (moorlab.plotsStale = true));
+      await plotted(page);
+      const g = await page.evaluate(() => ({ t: moorlab.lab.time(), axis: moorlab.plotGeometry[1] }));
+      assert.equal(g.axis.t0, 0);
+      assert.ok(g.axis.t1 >= 90 && g.axis.t1 <= g.t + 1, `the axis ends at ${g.axis.t1} s, the run is at ${g.t} s`);
+      await page.uncheck("#whole-run");
     });
   });
 

@@ -237,9 +237,9 @@ pub fn is_number(text: &str) -> bool {
 }
 
 /// Units and symbols that read the same in every language the page has.
-const UNITS: [&str; 22] = [
+const UNITS: [&str; 23] = [
     "m", "s", "kN", "N", "t", "kg", "mm", "Pa", "rad", "Hz", "fps", "m/s", "m²", "m³", "kg/m",
-    "N/m", "N·s/m", "kg·m²", "N·m", "Moorlab", "WebGL2", "WebGPU",
+    "N/m", "N·s/m", "kg·m²", "N·m", "min", "Moorlab", "WebGL2", "WebGPU",
 ];
 
 /// Whether `text` needs no translation: no word of three letters or

@@ -104,15 +104,39 @@ impl View {
 pub const ROLLING_WINDOW: f64 = 60.0;
 
 /// The time window of the plots (s): the last [`ROLLING_WINDOW`] up to
-/// `now` when `rolling` (the first minute while the run is younger),
-/// otherwise the whole `duration`.
+/// `now` when `rolling`, otherwise everything from the start up to `now`
+/// (the latest time recorded); the first minute (or the whole `duration`,
+/// when shorter) while the run is younger.
 pub fn plot_window(now: f64, duration: f64, rolling: bool) -> (f64, f64) {
+    let first = ROLLING_WINDOW.min(duration);
+    let end = now.max(first);
     if rolling {
-        let end = now.max(ROLLING_WINDOW.min(duration));
-        (end - ROLLING_WINDOW.min(duration), end)
+        (end - first, end)
     } else {
-        (0.0, duration.max(now))
+        (0.0, end)
     }
+}
+
+/// A plot's time axis over `window` (s): its label, and the seconds per
+/// unit of its numbers — minutes beyond ten of them.
+pub fn time_axis(window: (f64, f64)) -> (&'static str, f64) {
+    if window.1 - window.0 > 600.0 {
+        ("t [min]", 60.0)
+    } else {
+        ("t [s]", 1.0)
+    }
+}
+
+/// The height (CSS px) a stage `width` px wide takes on a narrow screen
+/// for `extent` ([`extent`]): as tall as the mooring's shape asks, with
+/// [`View::fit`]'s margin, from `min` to `max` px — a wide, shallow
+/// mooring gets a short stage, not a tall one of sand.
+pub fn stage_height(extent: [f64; 4], width: f64, min: f64, max: f64) -> f64 {
+    let span = [
+        (extent[2] - extent[0]).max(1.0),
+        (extent[3] - extent[1]).max(1.0),
+    ];
+    (width * span[1] / span[0] / 0.92).clamp(min, max.max(min))
 }
 
 /// The scale bar for `pixels_per_metre`: a round length (1, 2 or 5 ×
@@ -521,13 +545,31 @@ mod tests {
         assert!((m - 0.2).abs() < 1e-12, "{m}");
     }
 
+    /// The slack chains' extent, 150 m across and 31 m deep, on a 360 px
+    /// phone: 131 px would do; the least a scene may have wins.
+    #[test]
+    fn a_narrow_stage_follows_the_mooring_s_shape() {
+        let e = [-75.0, -2.0, 75.0, 29.0];
+        assert!((stage_height(e, 360.0, 0.0, 1e9) - 360.0 * 31.0 / 150.0 / 0.92).abs() < 1e-9);
+        assert_eq!(stage_height(e, 360.0, 176.0, 400.0), 176.0);
+        // A deep, narrow mooring is held to the most it may take.
+        assert_eq!(
+            stage_height([-20.0, -5.0, 20.0, 200.0], 360.0, 176.0, 400.0),
+            400.0
+        );
+    }
+
     #[test]
     fn plots_roll_over_the_last_minute_or_show_the_whole_run() {
         assert_eq!(plot_window(10.0, 300.0, true), (0.0, 60.0));
         assert_eq!(plot_window(100.0, 300.0, true), (40.0, 100.0));
-        assert_eq!(plot_window(100.0, 300.0, false), (0.0, 300.0));
+        // The whole run: what has been computed, not an hour to come.
+        assert_eq!(plot_window(100.0, 3600.0, false), (0.0, 100.0));
+        assert_eq!(plot_window(10.0, 3600.0, false), (0.0, 60.0));
         // A run shorter than the window: the whole of it.
         assert_eq!(plot_window(5.0, 20.0, true), (0.0, 20.0));
+        assert_eq!(time_axis((0.0, 300.0)), ("t [s]", 1.0));
+        assert_eq!(time_axis((0.0, 3600.0)), ("t [min]", 60.0));
     }
 
     #[test]

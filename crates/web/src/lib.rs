@@ -496,12 +496,14 @@ impl Lab {
     ) -> Result<JsValue, String> {
         let r = self.sim.results();
         let reference = self.reference.as_ref().map(|f| &f.results);
-        let d = self.duration().max(
-            reference
-                .and_then(|f| f.time.last().copied())
-                .unwrap_or(0.0),
-        );
-        let window = scene::plot_window(self.sim.time(), d, rolling);
+        // The whole run shows the pinned run's whole record too.
+        let pinned_end = reference.and_then(|f| f.time.last().copied());
+        let now = if rolling {
+            self.sim.time()
+        } else {
+            self.sim.time().max(pinned_end.unwrap_or(0.0))
+        };
+        let window = scene::plot_window(now, self.duration().max(now), rolling);
         let [px, pz, ptheta, ptension] =
             moorlab_page::plots::run_plots(r, reference, &self.sim.scenario)
                 .map(|p| p.translated(language.catalogue.as_ref()));
@@ -529,6 +531,13 @@ impl Lab {
     pub fn moordyn(&self) -> String {
         let eq = self.sim.equilibrium();
         moorlab::moordyn::export(&self.sim.scenario, [eq[0], eq[1], eq[2]])
+    }
+
+    /// The stage's height (CSS px) on a narrow screen `width` px wide
+    /// ([`scene::stage_height`]).
+    pub fn stage_height(&mut self, width: f64, min: f64, max: f64) -> f64 {
+        let e = self.extent();
+        scene::stage_height([e[0], e[1], e[2], e[3]], width, min, max)
     }
 
     /// This run, as it stands, to pin as the reference of later runs.

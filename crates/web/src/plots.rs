@@ -124,6 +124,7 @@ pub fn draw_value(canvas: HtmlCanvasElement, plot: &Plot) -> Result<Geometry, St
         label: &plot.x_label,
         range: plot.range,
         markers: true,
+        per_unit: 1.0,
     };
     draw_xy(
         canvas,
@@ -163,10 +164,12 @@ fn draw(
             }
         })
         .collect();
+    let (label, per_unit) = moorlab_page::scene::time_axis(window);
     let axis = XAxis {
-        label: "t [s]",
+        label,
         range: window,
         markers: false,
+        per_unit,
     };
     draw_xy(canvas, title, axis, unit, &time[within(time)], &shown)
 }
@@ -177,6 +180,17 @@ struct XAxis<'a> {
     pub label: &'a str,
     pub range: (f64, f64),
     pub markers: bool,
+    /// x per unit of the numbers shown (60: seconds shown as minutes).
+    pub per_unit: f64,
+}
+
+/// An axis number: whole, or to one decimal.
+fn tick(x: f64) -> String {
+    if (x - x.round()).abs() < 1e-9 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1}")
+    }
 }
 
 /// The values' range over every curve, padded by 8% (0 to 1 when none
@@ -252,6 +266,7 @@ fn draw_xy(
         label: x_label,
         range: x_range,
         markers,
+        per_unit,
     } = axis;
     let time = xs;
     let scale = fit_canvas(&canvas);
@@ -278,6 +293,7 @@ fn draw_xy(
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(unit)
+        .x_label_formatter(&|x| tick(x / per_unit))
         .x_labels(6)
         .y_labels(5)
         .label_style(("sans-serif", text))
