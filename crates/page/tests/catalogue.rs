@@ -127,6 +127,22 @@ fn error_strings(out: &mut Vec<String>) {
     tell(short, out);
     let c = Checked::of_text("{ not json", &mut cache);
     out.extend(c.error);
+    // What the static solver refuses: a buoy that sinks, a line far too
+    // short, water too shallow for the hull.
+    let chain = preset("slack-chain").unwrap();
+    let mut heavy = chain.clone();
+    heavy.buoy.mass = 4.0e6;
+    let mut short = chain.clone();
+    short.lines[0].length = 20.0;
+    let mut shallow = chain.clone();
+    shallow.environment.depth = 2.0;
+    shallow.lines.iter_mut().for_each(|l| l.anchor[0] *= 0.1);
+    for s in [heavy, short, shallow] {
+        let e = Simulation::new(&s)
+            .err()
+            .expect("the scenario cannot start");
+        out.push(e.to_string());
+    }
 }
 
 #[test]
