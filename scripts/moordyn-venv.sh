@@ -12,20 +12,15 @@ ensure_moordyn() {
   fi
 }
 
-ensure_capytaine() {
+# ensure_peer MODULE SPEC: adds SPEC (pip) to the venv when MODULE is missing.
+ensure_peer() {
   local venv=bench/.venv
   ensure_moordyn
-  if ! "$venv/bin/python" -c "import capytaine" 2>/dev/null; then
-    echo "==> adding capytaine==3.0.0 to $venv (pip)"
-    "$venv/bin/pip" install -q capytaine==3.0.0
+  if ! "$venv/bin/python" -c "import $1" 2>/dev/null; then
+    echo "==> adding $2 to $venv (pip)"
+    "$venv/bin/pip" install -q "$2"
   fi
 }
 
-ensure_moorpy() {
-  local venv=bench/.venv
-  ensure_moordyn
-  if ! "$venv/bin/python" -c "import moorpy" 2>/dev/null; then
-    echo "==> adding moorpy==1.3.0 to $venv (pip)"
-    "$venv/bin/pip" install -q moorpy==1.3.0
-  fi
-}
+ensure_capytaine() { ensure_peer capytaine capytaine==3.0.0; }
+ensure_moorpy() { ensure_peer moorpy moorpy==1.3.0; }
