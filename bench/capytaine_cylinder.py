@@ -12,8 +12,11 @@ usage: python capytaine_cylinder.py JSON
          "excitation": true or false}
 prints a JSON list, one object per omega: added masses (kg, kg·m²) and
 dampings (N·s/m, N·m·s) with Capytaine's roll (pitch: +x turning to -z),
-and with "excitation" the heave force's amplitude per metre of wave
-amplitude (N/m: Froude–Krylov and diffraction, the wave along +x).
+and with "excitation" the exciting loads per metre of wave amplitude
+(Froude–Krylov and diffraction, the wave along +x, its crest over the
+axis at t = 0, time as exp(-iωt)): the heave force's amplitude
+"excitation_heave" (N/m), and each load's complex amplitude as
+"x_<dof>": [re, im] (x_surge and x_heave N/m, x_pitch N·m/m about G).
 """
 
 import json
@@ -54,8 +57,12 @@ def main():
             wave = cpt.DiffractionProblem(
                 body=body, wave_direction=0.0, omega=omega, water_depth=p["depth"], rho=p["density"]
             )
-            diffracted = solver.solve(wave).forces["Heave"]
-            row["excitation_heave"] = abs(diffracted + froude_krylov_force(wave)["Heave"])
+            diffracted = solver.solve(wave).forces
+            incident = froude_krylov_force(wave)
+            for dof in ["Surge", "Heave", "Pitch"]:
+                x = complex(diffracted[dof] + incident[dof])
+                row[f"x_{dof.lower()}"] = [x.real, x.imag]
+            row["excitation_heave"] = abs(complex(diffracted["Heave"] + incident["Heave"]))
         out.append(
             row
             | {

@@ -127,6 +127,83 @@ fn the_series_agrees_with_a_boundary_element_solver() {
     println!("largest difference: {:.2}%", 100.0 * worst);
 }
 
+/// The exciting loads by Haskind's relation from the series' radiation
+/// potentials (src/physics/radiation.rs) against a peer's direct solution
+/// of the diffraction problem (Capytaine: Froude–Krylov and diffraction
+/// forces on its panels): each load's complex amplitude within 3% of the
+/// peer's modulus, from 16 s to 5 s waves, for the report's buoy and a
+/// deeper-drafted one. The roll moment is the body's θ, Capytaine's pitch
+/// the other way.
+#[test]
+fn the_exciting_loads_agree_with_a_diffraction_solver() {
+    let Some(python) = capytaine_python() else {
+        println!("Capytaine is not installed here (bench/.venv): this comparison did not run");
+        return;
+    };
+    let periods = [16.0, 10.0, 8.0, 7.0, 5.0];
+    let omegas: Vec<f64> = periods.iter().map(|t| std::f64::consts::TAU / t).collect();
+    let cases = [
+        (
+            Cylinder {
+                radius: 6.0,
+                draft: 2.669,
+                gk: 3.0,
+                depth: 50.0,
+                density: 1025.0,
+                gravity: 9.80665,
+            },
+            [16, 96, 12],
+        ),
+        (
+            Cylinder {
+                radius: 2.0,
+                draft: 6.0,
+                gk: 2.5,
+                depth: 40.0,
+                density: 1025.0,
+                gravity: 9.80665,
+            },
+            [8, 64, 30],
+        ),
+    ];
+    let mut worst: f64 = 0.0;
+    for (c, panels) in cases {
+        let peer = capytaine(&python, &c, &omegas, panels, true);
+        for ((period, omega), p) in periods.iter().zip(&omegas).zip(&peer) {
+            let x = c.excitation(*omega);
+            let theirs = |key: &str, sign: f64| {
+                let v = &p[key];
+                nalgebra::Complex::new(v[0].as_f64().unwrap(), v[1].as_f64().unwrap()) * sign
+            };
+            for (name, ours, peer) in [
+                ("sway", x.sway, theirs("x_surge", 1.0)),
+                ("heave", x.heave, theirs("x_heave", 1.0)),
+                ("roll", x.roll, theirs("x_pitch", -1.0)),
+            ] {
+                let e = (ours - peer).norm() / peer.norm();
+                worst = worst.max(e);
+                println!(
+                    "R = {} m, T = {period} s: {name:<5} |X| {:>10.4e} arg {:>7.2}° (Capytaine {:>10.4e}, {:>7.2}°): {:.2}%",
+                    c.radius,
+                    ours.norm(),
+                    ours.arg().to_degrees(),
+                    peer.norm(),
+                    peer.arg().to_degrees(),
+                    100.0 * e
+                );
+                assert!(
+                    e < 0.03,
+                    "{c:?} T = {period} s: {name} {ours} against {peer}"
+                );
+            }
+        }
+    }
+    println!(
+        "largest difference: {:.2}% of the peer's modulus",
+        100.0 * worst
+    );
+}
+
 /// The report's buoy free in a small regular wave (0.2 m), the hull model
 /// with every coefficient blank (so estimated at the wave's frequency), no
 /// drag, held on station by a light slack line: its heave amplitude per

@@ -1,5 +1,6 @@
 // Moorlab's page: the App, its clock and animation loop; its parts are the
-// modules in web/js (forms, learn mode, the scene, plots, sweep, files).
+// modules in web/js (forms, learn and challenge modes, the scene, plots,
+// sweep, files, the page's language).
 // The solver, the scene and the plots are Rust (wasm); this script only
 // edits scenarios, drives the clock and moves data between the two.
 

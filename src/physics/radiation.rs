@@ -78,6 +78,21 @@ impl Radiation {
     }
 }
 
+/// The linear wave exciting loads on the floating cylinder per metre of
+/// wave amplitude, Froude–Krylov and diffraction together: complex
+/// amplitudes (time as `e^(−iωt)`) for a wave travelling along +x with its
+/// crest over the axis at `t = 0`, from the radiation solution by
+/// Haskind's relation ([`Cylinder::excitation`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Excitation {
+    /// Sway force (N/m).
+    pub sway: Complex<f64>,
+    /// Heave force (N/m).
+    pub heave: Complex<f64>,
+    /// Roll moment about G (N·m/m), positive as the body's θ.
+    pub roll: Complex<f64>,
+}
+
 /// The cylinder and its water.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cylinder {
@@ -336,6 +351,19 @@ impl Problem {
         Solution { outer, gap }
     }
 
+    /// Haskind's exciting load of the mode whose solution is `sol`
+    /// ([`Cylinder::excitation`]).
+    fn haskind(&self, sol: &Solution, order: u32) -> Complex<f64> {
+        let x = self.modes.k[0] * self.c.radius;
+        let hankel = Complex::new(Jn(order, x), Yn(order, x));
+        let turn = if order == 0 {
+            -Complex::i()
+        } else {
+            Complex::from(1.0)
+        };
+        sol.outer[0] * turn * (4.0 * self.c.density * self.c.gravity * self.modes.norm(0)) / hankel
+    }
+
     /// `∫_side φ w dS / cos θ-weight` for an order-1 mode: `π a Σ A_m ∫ w Z_m ds`.
     fn side_integral(&self, sol: &Solution, w: &dyn Fn(f64) -> f64) -> Complex<f64> {
         let (b, h, a) = (self.gap, self.c.depth, self.c.radius);
@@ -429,6 +457,34 @@ impl Cylinder {
             damping_heave: damping(f.heave),
             damping_roll: damping(f.roll),
             damping_sway_roll: damping(0.5 * (f.sway_by_roll + f.roll_by_sway)),
+        }
+    }
+
+    /// The exciting loads of a wave of frequency `omega` (rad/s; above
+    /// [`Cylinder::highest_frequency`], those there).
+    ///
+    /// Haskind's relation: `X_j = −iωρ ∮ (φ_I ∂φ_j/∂n − φ_j ∂φ_I/∂n) dS`
+    /// over the wetted hull, with `φ_j` mode j's radiation potential per
+    /// unit velocity and `φ_I = −(ig/ω) Z₀(s) e^(ikx)` the incident wave.
+    /// Green's theorem in the gap carries the integral to the cylinder
+    /// `r = a` over the whole depth, where only the travelling terms meet
+    /// (the `Z_m` are orthogonal) and the Wronskian of `J_n` and `H_n`
+    /// leaves `X_j = 4ρg iⁿ⁻¹ A₀ N₀ / H_n(k₀a)` for a mode of angular
+    /// order n, `A₀` its outer travelling coefficient and `N₀ = ∫ Z₀² ds`
+    /// (the sign as the long wave's: heave ρgA_w in phase with the crest).
+    /// No diffraction problem is solved.
+    pub fn excitation(&self, omega: f64) -> Excitation {
+        let omega = omega.min(self.highest_frequency());
+        let (depth, outer, _) = self.series(omega);
+        let c = Cylinder { depth, ..*self };
+        let pb = Problem::new(c, omega, outer);
+        let [heave, sway, roll] = c.modes(pb.gap);
+        let haskind = |mode: &Mode| pb.haskind(&pb.solve(mode), mode.order);
+        Excitation {
+            sway: haskind(&sway),
+            heave: haskind(&heave),
+            // The roll mode turns +x towards −z; the body's θ the other way.
+            roll: -haskind(&roll),
         }
     }
 
@@ -636,5 +692,54 @@ mod tests {
             "sway added mass {} against strip theory's {strip} ({e:.3})",
             r.added_mass_sway
         );
+    }
+
+    /// The far field's energy balance, independent of Haskind's relation:
+    /// an axisymmetric body's wave damping is the power its exciting force
+    /// would radiate, `B₁₁ = k|X₁|²/(8ρgC_g)` in sway and roll and
+    /// `B₃₃ = k|X₃|²/(4ρgC_g)` in heave (J. N. Newman, *Marine
+    /// Hydrodynamics*, 1977, §6.18, the integral over headings done).
+    #[test]
+    fn the_exciting_loads_radiate_the_damping_s_power() {
+        for c in [REPORT, SPAR] {
+            for omega in [0.3, 0.7, 1.1, 1.6] {
+                let (depth, _, _) = c.series(omega);
+                let k = wavenumber(omega, depth, c.gravity);
+                let cg = 0.5 * omega / k * (1.0 + 2.0 * k * depth / (2.0 * k * depth).sinh());
+                let x = c.excitation(omega);
+                let r = c.radiation(omega);
+                let rg = c.density * c.gravity * cg;
+                // Roll's damping on the scale of its whole radiation
+                // impedance, two orders of magnitude above it here.
+                for (name, b, f, n, scale) in [
+                    ("sway", r.damping_sway, x.sway, 8.0, r.damping_sway),
+                    ("heave", r.damping_heave, x.heave, 4.0, r.damping_heave),
+                    (
+                        "roll",
+                        r.damping_roll,
+                        x.roll,
+                        8.0,
+                        omega * r.added_inertia_roll,
+                    ),
+                ] {
+                    let from_x = k * f.norm_sqr() / (n * rg);
+                    let e = (from_x - b) / scale;
+                    assert!(
+                        e.abs() < 1e-4,
+                        "{c:?} ω = {omega}: {name} damping {b}, from |X|² {from_x}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Long waves: heave is the waterplane's hydrostatic force ρgπa², in
+    /// phase with the crest over the axis.
+    #[test]
+    fn a_long_wave_heaves_with_the_hydrostatic_force() {
+        let x = REPORT.excitation(0.02);
+        let hydrostatic = REPORT.density * REPORT.gravity * PI * REPORT.radius.powi(2);
+        assert!((x.heave.re / hydrostatic - 1.0).abs() < 1e-3, "{x:?}");
+        assert!(x.heave.im.abs() < 1e-3 * hydrostatic, "{x:?}");
     }
 }
