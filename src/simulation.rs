@@ -323,6 +323,27 @@ impl Simulation {
         &self.results
     }
 
+    /// What the run's largest roll so far passes of its model's limits
+    /// ([`crate::physics::roll_validity`]), the buoy floating at its
+    /// equilibrium draft; None within them.
+    pub fn roll_warning(&self) -> Option<String> {
+        let r = &self.results;
+        let (t, theta) = r
+            .time
+            .iter()
+            .zip(&r.body[2])
+            .fold((0.0, 0.0f64), |(t0, a), (&t, &th)| {
+                if th.abs() > a.abs() {
+                    (t, th)
+                } else {
+                    (t0, a)
+                }
+            });
+        let body = &self.model().body;
+        let draft = self.model().sea.depth - (self.equilibrium()[1] - body.gk);
+        crate::physics::roll_validity::RollLimits::of(body, draft).warning(theta, t)
+    }
+
     pub fn status(&self) -> &Status {
         &self.status
     }

@@ -346,3 +346,30 @@ fn output_files_are_checked_first_and_appear_whole() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// The slack chain's buoy rolls past where its small-angle couple holds
+/// (9.7°, physics::roll_validity) within 30 s of its 4 m waves: the run
+/// still gives its results, and says so on standard error and in its
+/// summary; the report's test problem, which does not roll, says nothing.
+#[test]
+fn a_run_that_rolls_past_the_model_s_limits_says_so() {
+    let mut s = moorlab::scenario::preset("slack-chain").unwrap();
+    s.solver.duration = 30.0;
+    let json = serde_json::to_string(&s).unwrap();
+    let out = moorlab(&["run", "-", "--summary", "--quiet"], Some(&json));
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let warning = summary["warnings"][0].as_str().expect("a warning");
+    assert!(warning.starts_with("the buoy rolled to "), "{warning}");
+    assert!(
+        warning.contains("the small-angle restoring couple is 10% short"),
+        "{warning}"
+    );
+    assert!(text(&out.stderr).contains(&format!("warning: {warning}")));
+    let out = moorlab(
+        &["run", "-", "--summary", "--quiet"],
+        Some(r#"{"solver": {"duration": 5.0}}"#),
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["warnings"], serde_json::json!([]));
+}

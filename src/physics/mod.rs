@@ -11,6 +11,7 @@
 //! - [`hull`]: the wave's pressure integrated over the wetted hull;
 //! - [`radiation`]: the hull's added mass and wave damping, by eigenfunction matching;
 //! - [`coefficients`]: the buoy's coefficients, given or estimated by [`radiation`];
+//! - [`roll_validity`]: the roll beyond which the upright hull's loads do not hold;
 //! - [`layout`]: where each coordinate sits in the state vector;
 //! - [`system`]: the coupled state, Kane's generalised forces, `M u̇ = F`.
 
@@ -22,6 +23,7 @@ pub mod hull;
 pub mod layout;
 pub mod line;
 pub mod radiation;
+pub mod roll_validity;
 pub mod sea_cells;
 pub mod seabed;
 pub mod spectrum;

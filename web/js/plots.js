@@ -10,6 +10,10 @@ export const plots = {
     } catch (e) {
       console.warn("plots:", e);
     }
+    // Past the model's limits in roll: said over the scene, in every mode.
+    const roll = this.lab.roll_warning();
+    $("validity").hidden = !roll;
+    $("validity").textContent = roll ? `⚠ ${roll}` : "";
     const s = this.lab.summary();
     const body = $("summary").tBodies[0];
     body.replaceChildren();

@@ -139,16 +139,22 @@ impl Catalogue {
         None
     }
 
-    /// `parts` joined by `joint`, each longest run of them that the
-    /// catalogue has translated (a part without words kept as it is).
+    /// `parts` joined by `joint`, translated run by run: the longest run
+    /// that is a whole entry of the catalogue (a meaning with clauses of
+    /// its own), else the shortest that a template or entry takes (so that
+    /// a template's part does not swallow the clauses after it); a part
+    /// without words is kept as it is.
     fn runs(&self, parts: &[&str], joint: &str, depth: usize) -> Option<String> {
         let mut out = Vec::new();
         let mut i = 0;
         while i < parts.len() {
-            let found = (i + 1..=parts.len()).rev().find_map(|j| {
-                let run = parts[i..j].join(joint);
-                let t = self.translate_core(&run, depth + 1);
-                t.map(|t| (j, t))
+            let run = |j: usize| parts[i..j].join(joint);
+            let whole = (i + 1..=parts.len())
+                .rev()
+                .find_map(|j| self.exact.get(&run(j)).map(|t| (j, t.clone())));
+            let found = whole.or_else(|| {
+                (i + 1..=parts.len())
+                    .find_map(|j| self.translate_core(&run(j), depth + 1).map(|t| (j, t)))
             });
             match found {
                 Some((j, t)) => {

@@ -60,6 +60,13 @@ fn lesson_strings(out: &mut Vec<String>) {
         ];
         out.extend(failures.iter().map(Failure::text));
     }
+    // Every limit a roll can pass, in one sentence.
+    let limits = moorlab::physics::roll_validity::RollLimits {
+        couple: Some(0.2),
+        deck: Some(0.4),
+        base: 0.3,
+    };
+    out.extend(limits.warning(0.6, 12.0));
 }
 
 /// The captions and plots of a stormy run of each lesson (slack, snaps,
@@ -73,6 +80,7 @@ fn run_strings(out: &mut Vec<String>) {
         }
         let mut sim = Simulation::new(&s).unwrap();
         sim.run().unwrap();
+        out.extend(sim.roll_warning());
         let names: Vec<String> = s.lines.iter().map(|l| l.name.clone()).collect();
         let events = EventWatch::default().update(sim.results(), &names);
         out.extend(events.into_iter().map(|e| e.text));

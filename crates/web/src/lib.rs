@@ -533,6 +533,12 @@ impl Lab {
         moorlab::moordyn::export(&self.sim.scenario, [eq[0], eq[1], eq[2]])
     }
 
+    /// What the run's largest roll passes of its model's limits, if
+    /// anything ([`Simulation::roll_warning`]).
+    pub fn roll_warning(&self) -> Option<String> {
+        self.sim.roll_warning()
+    }
+
     /// The stage's height (CSS px) on a narrow screen `width` px wide
     /// ([`scene::stage_height`]).
     pub fn stage_height(&mut self, width: f64, min: f64, max: f64) -> f64 {

@@ -325,6 +325,10 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
     let outcome = run_reporting(&mut sim, "", &mut Progress::new(args));
     let wall = start.elapsed().as_secs_f64();
     let results = sim.results();
+    let roll = sim.roll_warning();
+    if let Some(w) = &roll {
+        note(format!("warning: {w}"));
+    }
     if let (Some(f), Err(e)) = (&target, &outcome) {
         // A file is written whole or not at all: a failed run leaves none.
         let e = e.to_string();
@@ -370,6 +374,10 @@ fn run(pos: &[&str], args: &[String]) -> Result<(), Failure> {
         map.insert("implicit_steps".into(), sim.implicit_steps().into());
         map.insert("rhs_evaluations".into(), rhs.into());
         map.insert("simulated_seconds".into(), sim.time().into());
+        map.insert(
+            "warnings".into(),
+            roll.into_iter().collect::<Vec<_>>().into(),
+        );
         out(to_json(&map))?;
     }
     // A diverged run keeps on standard output what it recorded (written
