@@ -220,6 +220,11 @@ fn fill<'a>(pieces: &[String], text: &'a str) -> Option<Vec<&'a str>> {
     let mut from = 1;
     while let Some(at) = text.get(from..).and_then(|t| t.find(piece.as_str())) {
         let split = from + at;
+        // A part before the last is a value or a name, not a clause of
+        // its own ("line {n}: {message}" is not "line {id} has …").
+        if text[..split].contains(": ") {
+            return None;
+        }
         if let Some(mut rest) = fill(later, &text[split + piece.len()..]) {
             rest.insert(0, &text[..split]);
             return Some(rest);

@@ -145,10 +145,28 @@ fn error_strings(out: &mut Vec<String>) {
     let mut shallow = chain.clone();
     shallow.environment.depth = 2.0;
     shallow.lines.iter_mut().for_each(|l| l.anchor[0] *= 0.1);
+    // MoorDyn files the page is given: MoorDyn's own test chain (its
+    // warnings), and the same with what Moorlab cannot read.
+    let chain = include_str!("../../../tests/data/moordyn/WD0050_Chain.txt");
+    let base = preset("report-test").unwrap();
+    let pose = moorlab::report::static_report(&base).unwrap().body;
+    let pose = [pose.x, pose.z];
+    let (_, warnings) = moorlab::moordyn::import(chain, &base, pose).unwrap();
+    out.extend(warnings);
+    for broken in [
+        chain.replace("Vessel ", "Free   "),
+        chain.replace("1     Fixed     400    0.0", "1     Fixed     400    5.0"),
+        chain.replace("1     chain      1        2", "1     rope       1        2"),
+        chain.replace("1     chain      1        2", "1     chain      1        9"),
+        "just text".to_string(),
+    ] {
+        let e = moorlab::moordyn::import(&broken, &base, pose).expect_err("refused");
+        out.push(e.to_string());
+    }
     for s in [heavy, short, shallow] {
-        let e = Simulation::new(&s)
-            .err()
-            .expect("the scenario cannot start");
+        let Err(e) = Simulation::new(&s) else {
+            panic!("{}: the scenario should not start", s.name)
+        };
         out.push(e.to_string());
     }
 }
