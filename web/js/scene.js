@@ -105,14 +105,17 @@ export const scene = {
   resize() {
     if (!this.scene) return;
     const c = $("scene");
-    // On a narrow screen the stage is as tall as the mooring's shape asks
-    // (between 11rem and 45% of the window), not a fixed height of sand.
-    // Set once per run and width: the moving buoy does not resize it.
+    // The stage is as tall as the mooring's shape asks (between 20rem and
+    // 58% of the window; 11rem and 45% on a narrow screen), not a fixed
+    // height of sand. Set once per run and width: the moving buoy does not
+    // resize it. Embedded, the frame sets it.
     const stage = c.parentElement;
-    if (this.lab && !this.embedded && matchMedia("(max-width: 900px)").matches) {
+    if (this.lab && !this.embedded) {
       if (this.stageFor?.lab !== this.lab || this.stageFor.width !== stage.clientWidth) {
         const rem = parseFloat(getComputedStyle(document.documentElement).fontSize);
-        stage.style.height = `${Math.round(this.lab.stage_height(stage.clientWidth, 11 * rem, 0.45 * innerHeight))}px`;
+        const narrow = matchMedia("(max-width: 900px)").matches;
+        const [lo, hi] = narrow ? [11 * rem, 0.45 * innerHeight] : [20 * rem, 0.58 * innerHeight];
+        stage.style.height = `${Math.round(this.lab.stage_height(stage.clientWidth, lo, hi))}px`;
         this.stageFor = { lab: this.lab, width: stage.clientWidth };
       }
     } else {

@@ -127,8 +127,8 @@ pub fn time_axis(window: (f64, f64)) -> (&'static str, f64) {
     }
 }
 
-/// The height (CSS px) a stage `width` px wide takes on a narrow screen
-/// for `extent` ([`extent`]): as tall as the mooring's shape asks, with
+/// The height (CSS px) a stage `width` px wide takes for `extent`
+/// ([`extent`]): as tall as the mooring's shape asks, with
 /// [`View::fit`]'s margin, from `min` to `max` px — a wide, shallow
 /// mooring gets a short stage, not a tall one of sand.
 pub fn stage_height(extent: [f64; 4], width: f64, min: f64, max: f64) -> f64 {

@@ -539,7 +539,7 @@ impl Lab {
         self.sim.roll_warning()
     }
 
-    /// The stage's height (CSS px) on a narrow screen `width` px wide
+    /// The stage's height (CSS px) for a stage `width` px wide
     /// ([`scene::stage_height`]).
     pub fn stage_height(&mut self, width: f64, min: f64, max: f64) -> f64 {
         let e = self.extent();
