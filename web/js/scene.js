@@ -105,17 +105,18 @@ export const scene = {
   resize() {
     if (!this.scene) return;
     const c = $("scene");
-    // The stage is as tall as the mooring's shape asks (between 20rem and
-    // 58% of the window; 11rem and 45% on a narrow screen), not a fixed
-    // height of sand. Set once per run and width: the moving buoy does not
-    // resize it. Embedded, the frame sets it.
+    // The stage is as tall as the mooring's shape asks, with room below
+    // the seabed for the scale bar and the legend (between 20rem and 58%
+    // of the window; 12rem and 45% on a narrow screen), not a fixed height
+    // of sand. Set once per run and width: the moving buoy does not resize
+    // it. Embedded, the frame sets it.
     const stage = c.parentElement;
     if (this.lab && !this.embedded) {
       if (this.stageFor?.lab !== this.lab || this.stageFor.width !== stage.clientWidth) {
         const rem = parseFloat(getComputedStyle(document.documentElement).fontSize);
         const narrow = matchMedia("(max-width: 900px)").matches;
-        const [lo, hi] = narrow ? [11 * rem, 0.45 * innerHeight] : [20 * rem, 0.58 * innerHeight];
-        stage.style.height = `${Math.round(this.lab.stage_height(stage.clientWidth, lo, hi))}px`;
+        const [lo, hi] = narrow ? [12 * rem, 0.45 * innerHeight] : [20 * rem, 0.58 * innerHeight];
+        stage.style.height = `${Math.round(this.lab.stage_height(stage.clientWidth, 4 * rem, lo, hi))}px`;
         this.stageFor = { lab: this.lab, width: stage.clientWidth };
       }
     } else {

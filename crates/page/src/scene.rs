@@ -128,15 +128,16 @@ pub fn time_axis(window: (f64, f64)) -> (&'static str, f64) {
 }
 
 /// The height (CSS px) a stage `width` px wide takes for `extent`
-/// ([`extent`]): as tall as the mooring's shape asks, with
-/// [`View::fit`]'s margin, from `min` to `max` px — a wide, shallow
-/// mooring gets a short stage, not a tall one of sand.
-pub fn stage_height(extent: [f64; 4], width: f64, min: f64, max: f64) -> f64 {
+/// ([`extent`]): as tall as the mooring's shape asks, with [`View::fit`]'s
+/// margin, and `reserve` px more (the spare height goes below the seabed,
+/// where the scale bar and the legend sit), from `min` to `max` px: a
+/// wide, shallow mooring gets a short stage, not a tall one of sand.
+pub fn stage_height(extent: [f64; 4], width: f64, reserve: f64, [min, max]: [f64; 2]) -> f64 {
     let span = [
         (extent[2] - extent[0]).max(1.0),
         (extent[3] - extent[1]).max(1.0),
     ];
-    (width * span[1] / span[0] / 0.92).clamp(min, max.max(min))
+    (width * span[1] / span[0] / 0.92 + reserve).clamp(min, max.max(min))
 }
 
 /// The scale bar for `pixels_per_metre`: a round length (1, 2 or 5 ×
@@ -155,8 +156,10 @@ pub fn scale_bar(pixels_per_metre: f64, target: f64) -> (f64, f64) {
 
 /// The world box the scene fits at a run's start (m): `[xmin, zmin, xmax,
 /// zmax]` — every line point and the buoy, the whole water column and a
-/// margin of sky.
-pub fn extent(frame: &Frame, depth: f64, buoy_diameter: f64, buoy_height: f64) -> [f64; 4] {
+/// margin of sky for the buoy on the highest crest (`crest` m above the
+/// mean level: [`crest`]).
+pub fn extent(frame: &Frame, depth: f64, crest: f64, buoy: [f64; 2]) -> [f64; 4] {
+    let [buoy_diameter, buoy_height] = buoy;
     let (mut lo, mut hi) = (frame.body[0], frame.body[0]);
     for p in frame.lines.iter().flat_map(|l| &l.points) {
         lo = lo.min(p[0]);
@@ -167,8 +170,20 @@ pub fn extent(frame: &Frame, depth: f64, buoy_diameter: f64, buoy_height: f64) -
         lo - pad,
         -0.08 * depth,
         hi + pad,
-        depth + buoy_height.max(0.15 * depth),
+        depth + crest + buoy_height.max(0.15 * depth),
     ]
+}
+
+/// How high the sea's crests reach above the mean level (m), for the
+/// scene's sky: a Stokes wave's crest is a little above H/2 (0.6 H), and
+/// an irregular sea's largest crests reach about Hs.
+pub fn crest(waves: &moorlab::scenario::Waves) -> f64 {
+    use moorlab::scenario::WaveKind;
+    match waves.kind {
+        WaveKind::None => 0.0,
+        WaveKind::Stokes2 => 0.6 * waves.height,
+        WaveKind::Jonswap | WaveKind::PiersonMoskowitz => waves.significant_height,
+    }
 }
 
 /// The top of the tension colour map (N): the largest top tension of the
@@ -546,17 +561,17 @@ mod tests {
     }
 
     /// The slack chains' extent, 150 m across and 31 m deep, on a 360 px
-    /// phone: 131 px would do; the least a scene may have wins.
+    /// phone: 81 px would do, and 56 px below for the legend; the least a
+    /// scene may have wins.
     #[test]
-    fn a_narrow_stage_follows_the_mooring_s_shape() {
+    fn a_stage_follows_the_mooring_s_shape() {
         let e = [-75.0, -2.0, 75.0, 29.0];
-        assert!((stage_height(e, 360.0, 0.0, 1e9) - 360.0 * 31.0 / 150.0 / 0.92).abs() < 1e-9);
-        assert_eq!(stage_height(e, 360.0, 176.0, 400.0), 176.0);
+        let shape = 360.0 * 31.0 / 150.0 / 0.92;
+        assert!((stage_height(e, 360.0, 56.0, [0.0, 1e9]) - shape - 56.0).abs() < 1e-9);
+        assert_eq!(stage_height(e, 360.0, 56.0, [176.0, 400.0]), 176.0);
         // A deep, narrow mooring is held to the most it may take.
-        assert_eq!(
-            stage_height([-20.0, -5.0, 20.0, 200.0], 360.0, 176.0, 400.0),
-            400.0
-        );
+        let deep = [-20.0, -5.0, 20.0, 200.0];
+        assert_eq!(stage_height(deep, 360.0, 56.0, [176.0, 400.0]), 400.0);
     }
 
     #[test]
@@ -597,11 +612,14 @@ mod tests {
                 broken: None,
             }],
         };
-        let [x0, z0, x1, z1] = extent(&frame, 50.0, 12.0, 6.0);
+        let [x0, z0, x1, z1] = extent(&frame, 50.0, 0.0, [12.0, 6.0]);
         assert!(
             x0 < -50.0 && x1 > 10.0 && z0 < 0.0 && z1 > 56.0,
             "{x0} {z0} {x1} {z1}"
         );
+        // A 3 m crest raises the sky by as much.
+        let [.., high] = extent(&frame, 50.0, 3.0, [12.0, 6.0]);
+        assert_eq!(high, z1 + 3.0);
     }
 
     /// A mooring much wider than deep on a 16:10 canvas: the sky above

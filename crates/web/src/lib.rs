@@ -541,9 +541,9 @@ impl Lab {
 
     /// The stage's height (CSS px) for a stage `width` px wide
     /// ([`scene::stage_height`]).
-    pub fn stage_height(&mut self, width: f64, min: f64, max: f64) -> f64 {
+    pub fn stage_height(&mut self, width: f64, reserve: f64, min: f64, max: f64) -> f64 {
         let e = self.extent();
-        scene::stage_height([e[0], e[1], e[2], e[3]], width, min, max)
+        scene::stage_height([e[0], e[1], e[2], e[3]], width, reserve, [min, max])
     }
 
     /// This run, as it stands, to pin as the reference of later runs.
@@ -586,7 +586,14 @@ impl Lab {
     pub fn extent(&mut self) -> Vec<f64> {
         let frame = self.sim.live_frame();
         let sys = self.sim.model();
-        scene::extent(&frame, sys.sea.depth, sys.body.diameter, sys.body.height).to_vec()
+        let crest = scene::crest(&self.sim.scenario.waves);
+        scene::extent(
+            &frame,
+            sys.sea.depth,
+            crest,
+            [sys.body.diameter, sys.body.height],
+        )
+        .to_vec()
     }
 }
 
@@ -710,7 +717,7 @@ impl Scene {
         if lab.tracers.is_none() {
             let frame = lab.sim.live_frame();
             let sea = &lab.sim.model().sea;
-            let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, 0.0);
+            let [x0, _, x1, _] = scene::extent(&frame, sea.depth, 0.0, [0.0, 0.0]);
             lab.tracers = Some(moorlab_page::tracers::Tracers::seed(sea, x0, x1, 9, 3, t));
         }
         let sea = &lab.sim.model().sea;
