@@ -59,6 +59,34 @@ fn capytaine(
     serde_json::from_slice::<Vec<serde_json::Value>>(&out.stdout).expect("a JSON list")
 }
 
+/// The cylinders compared with the peer, with the peer's panels (radial,
+/// around, down the draft): the report's buoy at its draft in Appendix B,
+/// and a deeper-drafted buoy.
+const CASES: [(Cylinder, [usize; 3]); 2] = [
+    (
+        Cylinder {
+            radius: 6.0,
+            draft: 2.669,
+            gk: 3.0,
+            depth: 50.0,
+            density: 1025.0,
+            gravity: 9.80665,
+        },
+        [16, 96, 12],
+    ),
+    (
+        Cylinder {
+            radius: 2.0,
+            draft: 6.0,
+            gk: 2.5,
+            depth: 40.0,
+            density: 1025.0,
+            gravity: 9.80665,
+        },
+        [8, 64, 30],
+    ),
+];
+
 /// Within 5% of Capytaine's value, each coefficient (the roll damping on
 /// the scale of ω A₅₅, the roll's whole radiation impedance, for it is two
 /// orders of magnitude below that in every case here and the peer's panels
@@ -70,34 +98,8 @@ fn the_series_agrees_with_a_boundary_element_solver() {
         return;
     };
     let omegas = [0.5, 0.9, 1.4];
-    let cases = [
-        // The report's buoy at its draft in Appendix B.
-        (
-            Cylinder {
-                radius: 6.0,
-                draft: 2.669,
-                gk: 3.0,
-                depth: 50.0,
-                density: 1025.0,
-                gravity: 9.80665,
-            },
-            [16, 96, 12],
-        ),
-        // A deeper-drafted buoy.
-        (
-            Cylinder {
-                radius: 2.0,
-                draft: 6.0,
-                gk: 2.5,
-                depth: 40.0,
-                density: 1025.0,
-                gravity: 9.80665,
-            },
-            [8, 64, 30],
-        ),
-    ];
     let mut worst: f64 = 0.0;
-    for (c, panels) in cases {
+    for (c, panels) in CASES {
         let peer = capytaine(&python, &c, &omegas, panels, false);
         for (omega, p) in omegas.iter().zip(&peer) {
             let ours = c.radiation(*omega).diagonal();
@@ -142,32 +144,8 @@ fn the_exciting_loads_agree_with_a_diffraction_solver() {
     };
     let periods = [16.0, 10.0, 8.0, 7.0, 5.0];
     let omegas: Vec<f64> = periods.iter().map(|t| std::f64::consts::TAU / t).collect();
-    let cases = [
-        (
-            Cylinder {
-                radius: 6.0,
-                draft: 2.669,
-                gk: 3.0,
-                depth: 50.0,
-                density: 1025.0,
-                gravity: 9.80665,
-            },
-            [16, 96, 12],
-        ),
-        (
-            Cylinder {
-                radius: 2.0,
-                draft: 6.0,
-                gk: 2.5,
-                depth: 40.0,
-                density: 1025.0,
-                gravity: 9.80665,
-            },
-            [8, 64, 30],
-        ),
-    ];
     let mut worst: f64 = 0.0;
-    for (c, panels) in cases {
+    for (c, panels) in CASES {
         let peer = capytaine(&python, &c, &omegas, panels, true);
         for ((period, omega), p) in periods.iter().zip(&omegas).zip(&peer) {
             let x = c.excitation(*omega);
