@@ -13,10 +13,16 @@
 //! (within 0.6% from 16 to 180 mm). Synthetic ropes take their
 //! quasi-static stiffness (EA per MBL) here: a linear line, not yet the
 //! load-dependent stiffness of a real fibre rope.
+//!
+//! A scenario file may name a line's or section's type and size
+//! ([`fill_in`]: what it leaves out is the type's, what it gives overrides
+//! it); a scenario written back leaves out what the type gives
+//! ([`leave_out`]).
 
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
 
 use super::Line;
 
@@ -193,6 +199,11 @@ impl Material {
         }
     }
 
+    /// The id files and the page name it by (R3S and R4S chain have none).
+    pub fn id(self) -> Option<&'static str> {
+        MATERIALS.iter().find(|m| m.2 == self).map(|m| m.0)
+    }
+
     /// Properties at nominal diameter `d` (m).
     pub fn properties(self, d: f64) -> LineProperties {
         let c = self.coefficients();
@@ -218,7 +229,7 @@ impl Material {
 }
 
 /// Every material by the id the page and files name it with, and its label.
-pub const MATERIALS: &[(&str, &str, Material)] = &[
+pub const MATERIALS: [(&str, &str, Material); 10] = [
     (
         "studless_chain_r3",
         "studless chain, grade R3",
@@ -255,22 +266,43 @@ pub const MATERIALS: &[(&str, &str, Material)] = &[
     ("hmpe", "HMPE rope", Material::Hmpe),
 ];
 
+/// The materials' ids and labels: the options of a file's `line_type`.
+pub const LINE_TYPE_OPTIONS: [(&str, &str); MATERIALS.len()] = {
+    let mut options = [("", ""); MATERIALS.len()];
+    let mut i = 0;
+    while i < MATERIALS.len() {
+        options[i] = (MATERIALS[i].0, MATERIALS[i].1);
+        i += 1;
+    }
+    options
+};
+
 /// The nominal diameters (m) the published coefficients were fitted over.
 pub const NOMINAL_DIAMETERS: (f64, f64) = (0.016, 0.25);
 
-/// The properties of material `id` at nominal diameter `d` (m), or why not.
-pub fn properties_of(id: &str, d: f64) -> Result<LineProperties, String> {
-    let (_, _, material) = MATERIALS
+/// The material of id `id`, or why not.
+fn material_of(id: &str) -> Result<Material, String> {
+    MATERIALS
         .iter()
         .find(|(m, _, _)| *m == id)
-        .ok_or_else(|| format!("{id:?} is not a line type (one of {})", ids()))?;
+        .map(|m| m.2)
+        .ok_or_else(|| format!("{id:?} is not a line type (one of {})", ids()))
+}
+
+/// Why a nominal diameter (m) is outside the fitted range, if it is.
+fn diameter_problem(d: f64) -> Option<String> {
     let (lo, hi) = NOMINAL_DIAMETERS;
-    if !(lo..=hi).contains(&d) {
-        return Err(format!(
-            "nominal diameter {d} m: the line types hold from {lo} m to {hi} m"
-        ));
+    (!(lo..=hi).contains(&d))
+        .then(|| format!("nominal diameter {d} m: the line types hold from {lo} m to {hi} m"))
+}
+
+/// The properties of material `id` at nominal diameter `d` (m), or why not.
+pub fn properties_of(id: &str, d: f64) -> Result<LineProperties, String> {
+    let material = material_of(id)?;
+    match diameter_problem(d) {
+        Some(problem) => Err(problem),
+        None => Ok(material.properties(d)),
     }
-    Ok(material.properties(d))
 }
 
 fn ids() -> String {
@@ -317,6 +349,119 @@ impl LineProperties {
             cat: self.cat,
         }
     }
+}
+
+/// The fields a line or section of type `p` takes, as JSON, the modulus
+/// over the area of `diameter` (a given diameter overrides the type's
+/// hydrodynamic one, not its EA); `breaking_load` too for a line of one
+/// section (a composite line's one load is left to the file).
+fn typed_fields(p: &LineProperties, diameter: Option<f64>, breaking: bool) -> Map<String, Value> {
+    let mut f = p.fields();
+    if let Some(d) = diameter {
+        f.modulus = p.axial_stiffness / (0.25 * PI * d * d);
+    }
+    let Ok(Value::Object(mut map)) = serde_json::to_value(f) else {
+        unreachable!("material fields serialise to an object")
+    };
+    if breaking {
+        map.insert("breaking_load".into(), Value::from(p.breaking_load));
+    }
+    map
+}
+
+/// The line type an object (a line or a section, at `path`) names, or
+/// why it cannot be used; None where it names none. A `line_type` or
+/// `nominal_diameter` of the wrong JSON type is left to the parse.
+fn named_type(obj: &Map<String, Value>, path: &str) -> Result<Option<LineProperties>, String> {
+    let given = |key| obj.get(key).filter(|v| !v.is_null());
+    let (Some(id), d) = (given("line_type"), given("nominal_diameter")) else {
+        return match given("nominal_diameter") {
+            Some(_) => Err(format!(
+                "{path}.nominal_diameter: given without a line_type"
+            )),
+            None => Ok(None),
+        };
+    };
+    let Some(id) = id.as_str() else {
+        return Ok(None);
+    };
+    let material = material_of(id).map_err(|e| format!("{path}.line_type: {e}"))?;
+    let d = match d {
+        None => {
+            return Err(format!(
+                "{path}.nominal_diameter: line_type {id:?} needs the nominal diameter it is ordered by (m)"
+            ))
+        }
+        Some(d) => match d.as_f64() {
+            Some(d) => d,
+            None => return Ok(None),
+        },
+    };
+    match diameter_problem(d) {
+        Some(problem) => Err(format!("{path}.nominal_diameter: {problem}")),
+        None => Ok(Some(material.properties(d))),
+    }
+}
+
+/// Calls `visit` on every line and section object of a scenario's JSON,
+/// with its path and whether it is a line of one section; its first error.
+fn each_line_object(
+    scenario: &mut Value,
+    mut visit: impl FnMut(&str, bool, &mut Map<String, Value>) -> Result<(), String>,
+) -> Result<(), String> {
+    let Some(lines) = scenario.get_mut("lines").and_then(Value::as_array_mut) else {
+        return Ok(());
+    };
+    for (i, line) in lines.iter_mut().enumerate() {
+        let Some(line) = line.as_object_mut() else {
+            continue;
+        };
+        let sections = line.get_mut("sections").and_then(Value::as_array_mut);
+        let single = sections.as_ref().is_none_or(|s| s.is_empty());
+        for (j, s) in sections.into_iter().flatten().enumerate() {
+            if let Some(s) = s.as_object_mut() {
+                visit(&format!("lines[{i}].sections[{j}]"), false, s)?;
+            }
+        }
+        visit(&format!("lines[{i}]"), single, line)?;
+    }
+    Ok(())
+}
+
+/// Fills, in a scenario's JSON as read, the fields each line or section
+/// naming a `line_type` and `nominal_diameter` leaves out with its type's
+/// (the fields it gives override them one by one); or the first problem
+/// of a type, named by its field path.
+pub fn fill_in(scenario: &mut Value) -> Result<(), String> {
+    each_line_object(scenario, |path, single, obj| {
+        let Some(p) = named_type(obj, path)? else {
+            return Ok(());
+        };
+        let diameter = obj.get("diameter").and_then(Value::as_f64);
+        for (key, value) in typed_fields(&p, diameter.or(Some(p.diameter)), single) {
+            obj.entry(key).or_insert(value);
+        }
+        Ok(())
+    })
+}
+
+/// Leaves out, from a scenario's JSON as written to a file, the fields of
+/// each typed line or section that are its type's, so that the file says
+/// what the type sets and what overrides it, and a changed type or
+/// diameter takes effect when it is read back ([`fill_in`]'s inverse).
+pub fn leave_out(scenario: &mut Value) {
+    let _ = each_line_object(scenario, |path, single, obj| {
+        let Ok(Some(p)) = named_type(obj, path) else {
+            return Ok(());
+        };
+        let diameter = obj.get("diameter").and_then(Value::as_f64);
+        for (key, value) in typed_fields(&p, diameter, single) {
+            if obj.get(&key).and_then(Value::as_f64) == value.as_f64() {
+                obj.shift_remove(&key);
+            }
+        }
+        Ok(())
+    });
 }
 
 #[cfg(test)]

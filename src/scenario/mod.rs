@@ -60,10 +60,13 @@ impl Scenario {
         Ok(scenario)
     }
 
+    /// The scenario as a file holds it: a typed line's or section's
+    /// fields that are its type's left out ([`line_types::leave_out`]).
     pub fn to_json(&self) -> String {
         // Through a JSON value: one serialisation of the scenario's types in
         // the page's module, not one per output format.
-        let value = serde_json::to_value(self).expect("a scenario always serialises");
+        let mut value = serde_json::to_value(self).expect("a scenario always serialises");
+        line_types::leave_out(&mut value);
         serde_json::to_string_pretty(&value).expect("a JSON value always serialises")
     }
 
@@ -491,6 +494,12 @@ pub struct Line {
     pub modulus: f64,
     /// Number of lumped masses n (the line has n + 1 segments).
     pub masses: usize,
+    /// The first section's line type ([`line_types::MATERIALS`]), which
+    /// fills the material fields a file leaves out
+    /// ([`line_types::fill_in`]). None: the fields as given.
+    pub line_type: Option<String>,
+    /// The nominal diameter the line type is ordered by (m).
+    pub nominal_diameter: Option<f64>,
     pub damping: StructuralDamping,
     /// Normal and tangential drag coefficients (–).
     pub cdn: f64,
@@ -532,6 +541,9 @@ pub struct Section {
     pub modulus: f64,
     /// Lumped masses inside the section (it has masses + 1 segments).
     pub masses: usize,
+    /// Line type and nominal diameter (m), as [`Line::line_type`].
+    pub line_type: Option<String>,
+    pub nominal_diameter: Option<f64>,
     pub damping: StructuralDamping,
     pub cdn: f64,
     pub cdt: f64,
@@ -626,6 +638,8 @@ impl Default for Line {
             mass_per_length: 150.0,
             modulus: 1.0e10,
             masses: 10,
+            line_type: None,
+            nominal_diameter: None,
             damping: StructuralDamping {
                 kind: DampingKind::Ratio,
                 value: 0.8,
@@ -671,6 +685,8 @@ impl Line {
             mass_per_length: first.mass_per_length,
             modulus: first.modulus,
             masses: first.masses,
+            line_type: first.line_type.clone(),
+            nominal_diameter: first.nominal_diameter,
             damping: first.damping,
             cdn: first.cdn,
             cdt: first.cdt,
@@ -690,6 +706,8 @@ impl Line {
             mass_per_length: self.mass_per_length,
             modulus: self.modulus,
             masses: self.masses,
+            line_type: self.line_type.clone(),
+            nominal_diameter: self.nominal_diameter,
             damping: self.damping,
             cdn: self.cdn,
             cdt: self.cdt,

@@ -30,7 +30,8 @@ pub fn parse(text: &str) -> Result<Scenario, String> {
 /// has fields), then its types, each error named by its field path. The
 /// one typed reading of a scenario (the sweep's cases use it too), so that
 /// the page's module holds one copy of it.
-pub fn from_value(value: Value) -> Result<Scenario, String> {
+pub fn from_value(mut value: Value) -> Result<Scenario, String> {
+    super::line_types::fill_in(&mut value)?;
     if let Some(problem) = shape_problem(&value, &reference(), "") {
         return Err(problem);
     }

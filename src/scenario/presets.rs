@@ -171,6 +171,8 @@ fn section_of(material: Material, d: f64, length: f64, masses: usize) -> Section
     Section {
         length,
         masses,
+        line_type: material.id().map(Into::into),
+        nominal_diameter: material.id().map(|_| d),
         ..line.first_section()
     }
 }

@@ -8,6 +8,7 @@
 use serde::Serialize;
 use serde_json::Value;
 
+use super::line_types::{LINE_TYPE_OPTIONS, NOMINAL_DIAMETERS};
 use super::path::{FieldPath, Key};
 use super::validate::{
     MAX_BUOY_MASS, MAX_DURATION, MAX_SEED, MAX_WAVE_COMPONENTS, MIN_BODY_INERTIA,
@@ -115,6 +116,10 @@ pub struct Field {
     pub when: When,
     /// A limit beyond the range, checked by validation's own code.
     pub note: Option<&'static str>,
+    /// Read from files but not in the page's forms (which fill it their
+    /// own way).
+    #[serde(skip)]
+    pub file_only: bool,
 }
 
 const fn num(min: Limit, max: Limit) -> Kind {
@@ -128,6 +133,7 @@ const fn positive(max: f64) -> Kind {
 }
 const FINITE: Kind = num(Limit::None, Limit::None);
 const TENSION_STRAIN: &str = "a synthetic rope's nonlinear elasticity: points {\"strain\", \"tension\"}, linear between, the last interval's slope beyond (a run past the table is warned); EA is then its steepest slope, for the damping ratio and the step bounds, and E is unused";
+const LINE_TYPE: &str = "the first section's material by name (src/scenario/line_types.rs): the fields a file leaves out are the type's at nominal_diameter";
 const LINEAR: &str = "linear, EA = E π d²/4";
 const TABLE_LIMITS: &str =
     "2 to 100 points from 0:0, strain (at most 1) and tension (at most 1e10 N) both rising";
@@ -150,6 +156,7 @@ const fn field(
         null: None,
         when: When::Always,
         note: None,
+        file_only: false,
     }
 }
 
@@ -164,6 +171,10 @@ impl Field {
     }
     const fn note(mut self, note: &'static str) -> Field {
         self.note = Some(note);
+        self
+    }
+    const fn file_only(mut self) -> Field {
+        self.file_only = true;
         self
     }
 }
@@ -258,6 +269,8 @@ pub const FIELDS: &[Field] = &[
     field("lines[*].anchor_motion.period", Line, "Anchor period", "s", closed(0.1, 1e5), "period T of the far end's motion").when(When::AnchorMoves),
     field("lines[*].anchor_motion.phase", Line, "Anchor phase", "rad", FINITE, "phase of the far end's motion").when(When::AnchorMoves),
     field("lines[*].length", Line, "Length", "m", closed(1e-3, 1e5), "unstretched length"),
+    field("lines[*].line_type", Line, "Line type", "", Kind::Choice { options: &LINE_TYPE_OPTIONS }, LINE_TYPE).null("the fields as given").note("with nominal_diameter").file_only(),
+    field("lines[*].nominal_diameter", Line, "Nominal diameter", "m", closed(NOMINAL_DIAMETERS.0, NOMINAL_DIAMETERS.1), "the diameter the line type is ordered by").null("no line type").note("with line_type, and only with it").file_only(),
     field("lines[*].diameter", Line, "Diameter", "m", closed(1e-6, 10.0), "diameter d"),
     field("lines[*].mass_per_length", Line, "Mass/length", "kg/m", closed(1e-6, 1e6), "mass per length μ"),
     field("lines[*].modulus", Line, "Modulus E", "Pa", closed(1e3, 1e13), "Young's modulus E"),
@@ -272,6 +285,8 @@ pub const FIELDS: &[Field] = &[
     field("lines[*].breaking_load", Line, "Breaking load", "N", positive(1e10), "minimum breaking load: the line breaks where a segment's axial force first exceeds it (beyond the report)").null("unbreakable"),
     field("lines[*].break_time", Line, "Break at", "s", closed(0.0, MAX_DURATION), "the line breaks at its top segment at this time").null("never"),
     field("lines[*].sections[*].length", Section, "Length", "m", closed(1e-3, 1e5), "unstretched length of a section above the line's first (a composite line, listed from the anchor up)"),
+    field("lines[*].sections[*].line_type", Section, "Line type", "", Kind::Choice { options: &LINE_TYPE_OPTIONS }, "the section's material by name, as lines[i].line_type").null("the fields as given").note("with nominal_diameter").file_only(),
+    field("lines[*].sections[*].nominal_diameter", Section, "Nominal diameter", "m", closed(NOMINAL_DIAMETERS.0, NOMINAL_DIAMETERS.1), "the diameter the section's line type is ordered by").null("no line type").note("with line_type, and only with it").file_only(),
     field("lines[*].sections[*].diameter", Section, "Diameter", "m", closed(1e-6, 10.0), "the section's diameter d"),
     field("lines[*].sections[*].mass_per_length", Section, "Mass/length", "kg/m", closed(1e-6, 1e6), "the section's mass per length μ"),
     field("lines[*].sections[*].modulus", Section, "Modulus E", "Pa", closed(1e3, 1e13), "the section's Young's modulus E"),
@@ -316,6 +331,7 @@ pub struct FormField {
 pub fn form_fields() -> Vec<FormField> {
     FIELDS
         .iter()
+        .filter(|f| !f.file_only)
         .map(|f| {
             let keys = FieldPath::parse(f.path).expect("schema paths parse").0;
             // Relative to the innermost list's element (a line, a section).
@@ -711,6 +727,12 @@ mod tests {
                 v["waves"]["period"] = Value::Null;
             }
             let path = f.path.replace("[*]", "[0]");
+            if let Some(owner) = path.strip_suffix(".nominal_diameter") {
+                let pointer = format!("/{owner}/line_type")
+                    .replace(['.', '['], "/")
+                    .replace(']', "");
+                *v.pointer_mut(&pointer).unwrap() = "polyester".into();
+            }
             FieldPath::parse(&path)
                 .unwrap()
                 .set_number(&mut v, value, &path)

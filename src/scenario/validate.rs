@@ -235,6 +235,7 @@ pub(super) fn fields(s: &Scenario, records: bool) -> Result<(), Problems> {
         }
     }
     attachments_on_the_hull(&mut c, s);
+    line_types_with_diameters(&mut c, s);
     explicit_steps_resolve_the_heave(&mut c, s);
     if records {
         recorded_outputs(&mut c, s);
@@ -274,7 +275,18 @@ fn check_fields(c: &mut Checker, root: &Value) {
                         c.push(concrete, value, message);
                     }
                 }
-                Kind::Choice { .. } | Kind::Text | Kind::Profile | Kind::TensionStrain => {}
+                // An enum's options are serde's to check; a name's here.
+                Kind::Choice { options } => {
+                    if let Some(t) = v.as_str().filter(|t| !options.iter().any(|o| o.0 == *t)) {
+                        let names: Vec<_> = options.iter().map(|o| o.0).collect();
+                        c.push(
+                            concrete,
+                            format!("{t:?}"),
+                            format!("must be one of {}", names.join(", ")),
+                        );
+                    }
+                }
+                Kind::Text | Kind::Profile | Kind::TensionStrain => {}
             }
         }
     }
@@ -487,6 +499,37 @@ fn explicit_steps_resolve_the_heave(c: &mut Checker, s: &Scenario) {
                 least.max(0.0)
             ),
         );
+    }
+}
+
+/// A line type is named with the nominal diameter it is ordered by, and
+/// a nominal diameter only with a line type.
+fn line_types_with_diameters(c: &mut Checker, s: &Scenario) {
+    for (i, l) in s.lines.iter().enumerate() {
+        let sections = l.sections.iter().enumerate();
+        let named = std::iter::once((format!("lines[{i}]"), &l.line_type, l.nominal_diameter))
+            .chain(sections.map(|(j, s)| {
+                (
+                    format!("lines[{i}].sections[{j}]"),
+                    &s.line_type,
+                    s.nominal_diameter,
+                )
+            }));
+        for (path, line_type, d) in named {
+            match (line_type, d) {
+                (Some(t), None) => c.push(
+                    format!("{path}.nominal_diameter"),
+                    "null",
+                    format!("line_type {t:?} needs the nominal diameter it is ordered by (m)"),
+                ),
+                (None, Some(d)) => c.push(
+                    format!("{path}.nominal_diameter"),
+                    number_text(d),
+                    "given without a line_type",
+                ),
+                _ => {}
+            }
+        }
     }
 }
 

@@ -66,7 +66,7 @@ export const files = {
       if (!r.scenario) return this.showMessage(`${file.name} was not loaded: ${r.error}`);
       if (this.load(r.scenario) && r.warnings.length) this.showMessage(`${file.name} loaded onto the current buoy and sea. Note: ${r.warnings.join("; ")}`);
     });
-    $("dljson").addEventListener("click", () => download(`${this.scenario.name || "moorlab"}.json`, "application/json", JSON.stringify(this.scenario, null, 2)));
+    $("dljson").addEventListener("click", () => download(`${this.scenario.name || "moorlab"}.json`, "application/json", this.wasm.scenario_file(this.scenario) || JSON.stringify(this.scenario, null, 2)));
     $("load").addEventListener("change", async (e) => {
       const file = e.target.files[0];
       e.target.value = "";

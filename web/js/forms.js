@@ -193,6 +193,15 @@ export const forms = {
     const sections = (line.sections ?? []).map((_, j) => [String(j), `section ${j + 2}`]);
     const target = choose(`Section of line ${i + 1} to fill`, [["-1", "first section (from the anchor)"], ...sections]);
     target.id = `line-${i}-fill-target`;
+    // The picker shows the target's own line type, where it names one.
+    const targeted = () => (Number(target.value) < 0 ? line : line.sections[Number(target.value)]);
+    const showType = () => {
+      const t = targeted();
+      if (t.line_type != null) material.value = t.line_type;
+      if (t.nominal_diameter != null) diameter.value = String(t.nominal_diameter);
+    };
+    showType();
+    target.addEventListener("change", showType);
     const note = document.createElement("span");
     note.className = "line-type-note";
     note.id = `line-${i}-line-type-note`;
@@ -207,8 +216,7 @@ export const forms = {
         return;
       }
       const [fields, breaking] = found;
-      const k = Number(target.value);
-      Object.assign(k < 0 ? line : line.sections[k], fields);
+      Object.assign(targeted(), fields, { line_type: material.value, nominal_diameter: Number(diameter.value) });
       this.lineTypeNotes ??= new Map();
       this.lineTypeNotes.set(i, `minimum breaking load ${Math.round(breaking / 1e3)} kN`);
       redo();

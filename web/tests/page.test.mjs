@@ -586,6 +586,11 @@ for (const [mode, cfg] of Object.entries(MODES)) {
       ]);
       // Exported, the MoorDyn file names the table, downloaded beside it as MoorDyn reads it.
       const named = (end) => page.waitForEvent("download", { predicate: (d) => d.suggestedFilename().endsWith(end) });
+      // The section keeps its line type; saved, the file leaves out the fields that are the type's, keeps the rest.
+      assert.deepEqual([line.sections[0].line_type, line.sections[0].nominal_diameter], ["polyester", 0.16]);
+      const [saved] = await Promise.all([named(".json"), page.click("#dljson")]);
+      const savedSection = JSON.parse(await readFile(await saved.path(), "utf8")).lines[0].sections[0];
+      assert.deepEqual([savedSection.line_type, savedSection.length, "mass_per_length" in savedSection, "diameter" in savedSection], ["polyester", 30, false, false]);
       const [mooring, curve] = await Promise.all([named("appendix-b.dat"), named("_tension_strain.dat"), page.click("#dlmoordyn")]);
       const [mooringText, curveText] = await Promise.all([mooring, curve].map(async (d) => readFile(await d.path(), "utf8")));
       assert.equal(curveText.split("\n").slice(3).join(";"), "0 0;0.01 200000;0.03 900000");

@@ -223,6 +223,15 @@ pub fn memory_bytes() -> f64 {
     (core::arch::wasm32::memory_size(0) * 65536) as f64
 }
 
+/// A valid scenario as a file holds it (`Scenario::to_json`: a typed
+/// line's fields that are its type's left out); empty if it is not one.
+#[wasm_bindgen]
+pub fn scenario_file(scenario: JsValue) -> String {
+    scenario_of(scenario)
+        .map(|s| s.to_json())
+        .unwrap_or_default()
+}
+
 /// The share-link payload of a valid scenario; empty if it is not one.
 #[wasm_bindgen]
 pub fn share_encode(scenario: JsValue) -> String {
