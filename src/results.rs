@@ -77,6 +77,23 @@ pub struct Results {
     /// When set, `frames` and `tensions` stay empty: only the time series
     /// are kept (a sweep's cases need no drawing).
     pub without_frames: bool,
+    /// The first output at which a rope stretched past the last point of
+    /// its tension–strain table.
+    pub past_table: Option<PastTable>,
+}
+
+/// A rope segment stretched past its tension–strain table, where its
+/// curve is extrapolated at the last slope.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PastTable {
+    pub time: f64,
+    /// Line and segment, from 0.
+    pub line: usize,
+    pub segment: usize,
+    pub strain: f64,
+    /// The table's last point: strain and tension (N).
+    pub last_strain: f64,
+    pub last_tension: f64,
 }
 
 /// One named column of the results.
@@ -253,6 +270,9 @@ impl Results {
             }
         }
         self.track(system, t);
+        if self.past_table.is_none() {
+            self.past_table = past_table(system, t);
+        }
         self.time.push(t);
         self.body[0].push(pose.x);
         self.body[1].push(pose.y);
@@ -451,6 +471,33 @@ impl Results {
             .filter_map(|c| Stats::of(c.values).map(|s| (c.header(), s)))
             .collect()
     }
+}
+
+/// The first rope segment stretched past its table at the system's last
+/// evaluation (at `t`), if any.
+fn past_table(system: &System, t: f64) -> Option<PastTable> {
+    for (i, line) in system.model.lines.iter().enumerate() {
+        if line.curves.is_empty() {
+            continue;
+        }
+        let p = system.ws.line_points(i);
+        for (j, seg) in line.segments.iter().enumerate() {
+            let Some(c) = seg.curve else { continue };
+            let strain = (p[j + 1] - p[j]).norm() / seg.length - 1.0;
+            let (last_strain, last_tension) = line.curves[c].last();
+            if strain > last_strain {
+                return Some(PastTable {
+                    time: t,
+                    line: i,
+                    segment: j,
+                    strain,
+                    last_strain,
+                    last_tension,
+                });
+            }
+        }
+    }
+    None
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! that a host (the page, with a per-frame budget) stays in control; a run
 //! that diverges stops at its last good state with a message.
 
-use nalgebra::{Vector2, Vector3};
+use nalgebra::Vector3;
 
 use crate::physics::coefficients::EstimateCache;
 use crate::physics::seabed::MAX_SINK_FRACTION;
@@ -369,39 +369,18 @@ impl Simulation {
     /// The first recorded output at which a rope stretches past the last
     /// point of its tension–strain table, where its curve is extrapolated
     /// at the last slope ([`crate::physics::tension_strain`]); None if none
-    /// does, or the run keeps no frames.
+    /// does.
     pub fn table_warning(&self) -> Option<String> {
-        let r = &self.results;
-        // A sweep's cases keep no frames: nothing to tell from.
-        if r.without_frames {
-            return None;
-        }
-        for (i, line) in self.model().lines.iter().enumerate() {
-            if line.curves.is_empty() {
-                continue;
-            }
-            for index in 0..r.len() {
-                let p = r.frame(index, i);
-                let point = |k: usize| Vector2::new(f64::from(p[2 * k]), f64::from(p[2 * k + 1]));
-                for (j, seg) in line.segments.iter().enumerate() {
-                    let Some(c) = seg.curve else { continue };
-                    let strain = (point(j + 1) - point(j)).norm() / seg.length - 1.0;
-                    let (last, tension) = line.curves[c].last();
-                    if strain > last {
-                        return Some(format!(
-                            "line {}'s segment {} stretched past its tension–strain table at {:.2} s: {:.2}% strain against the table's last point, {:.2}% at {:.0} kN; beyond it the tension is extrapolated at the table's last slope",
-                            i + 1,
-                            j + 1,
-                            r.time[index],
-                            100.0 * strain,
-                            100.0 * last,
-                            tension / 1e3
-                        ));
-                    }
-                }
-            }
-        }
-        None
+        let p = self.results.past_table?;
+        Some(format!(
+            "line {}'s segment {} stretched past its tension–strain table at {:.2} s: {:.2}% strain against the table's last point, {:.2}% at {:.0} kN; beyond it the tension is extrapolated at the table's last slope",
+            p.line + 1,
+            p.segment + 1,
+            p.time,
+            100.0 * p.strain,
+            100.0 * p.last_strain,
+            p.last_tension / 1e3
+        ))
     }
 
     /// Everything the run did that its model does not vouch for: the roll
