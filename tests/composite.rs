@@ -1199,3 +1199,34 @@ fn the_table_mooring_solves_refined_to_1000_masses_a_section() {
     println!("free table mooring: fairlead tension {coarse:.1} N at 200 masses a section, {fine:.1} N at 400");
     assert!((fine / coarse - 1.0).abs() < 0.01, "{coarse} {fine}");
 }
+
+/// The table mooring's one line, linear and free: at rest nothing pulls its
+/// grounded rope and chain taut (statics have no friction) and no line
+/// holds the buoy sideways, so its grounded masses have no one place to
+/// rest. Where the solver finds none of those many balances (100 masses a
+/// section), it says so, and what would make the answer one.
+#[test]
+fn a_free_buoy_on_one_line_slack_on_the_seabed_is_told_why_it_finds_no_balance() {
+    let (_, data, text) = table_mooring();
+    let base = moorlab::moordyn::import_base("chain_polyester_table_chain.txt");
+    let pose = static_report(&base).unwrap().body;
+    let beside = |name: &str| std::fs::read_to_string(data.join(name)).map_err(|e| e.to_string());
+    let (mut free, _) =
+        moorlab::moordyn::import_with(&text, &base, [pose.x, pose.z], &beside).unwrap();
+    let line = &mut free.lines[0];
+    line.masses = 100;
+    line.tension_strain = None;
+    for s in &mut line.sections {
+        s.masses = 100;
+        s.tension_strain = None;
+    }
+    let e = static_report(&free).unwrap_err().to_string();
+    for words in [
+        "Line 1 lies slack on the seabed",
+        "its closed-form shape has no horizontal tension",
+        "Nor does any line hold the buoy sideways",
+        "solver.start = \"position\"",
+    ] {
+        assert!(e.contains(words), "{words}: {e}");
+    }
+}

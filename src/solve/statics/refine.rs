@@ -8,7 +8,7 @@ use nalgebra::{Vector2, Vector3};
 use super::checks::check_grounded_sink;
 use super::continuation::{attempt, continuation, soft_floors, Condensed, Homotopy};
 use super::lumped::{scales, tolerances, Solver};
-use super::settle::{place_lines, settle_body};
+use super::settle::{line_shape, place_lines, settle_body};
 use super::{StaticError, StaticOptions};
 use crate::physics::body::BodyModel;
 use crate::physics::Model;
@@ -268,7 +268,38 @@ fn diagnosis(sys: &Model, q: &[f64], hold_body: bool) -> String {
             i + 1
         );
     }
+    if let Some(why) = slack_on_the_seabed(sys, q, hold_body) {
+        return why;
+    }
     format!(
         "Newton's method, its homotopy and the search of the buoy's pose all stalled: a line may be near-inextensible and just taut, or sit on a kink of the seabed.{advice}"
     )
+}
+
+/// A line whose closed-form start at `q` lies partly on the seabed with
+/// no horizontal tension: nothing pulls its grounded part taut (statics
+/// have no friction), so its masses there have no one place to rest; and
+/// a free buoy held sideways by no line could rest anywhere above it.
+fn slack_on_the_seabed(sys: &Model, q: &[f64], hold_body: bool) -> Option<String> {
+    let pose = Vector3::new(q[0], q[1], q[2]);
+    let (rho, g) = (sys.sea.density, sys.sea.gravity);
+    let layout = sys.layout();
+    let slack: Vec<usize> = (0..layout.lines())
+        .filter(|&i| {
+            let line = &sys.lines[i];
+            let weight = line.mean_weight_in_water(rho, g) * line.length();
+            let grounded = (0..layout.masses(i)).any(|k| layout.node(q, i, k).y <= 0.0);
+            grounded && line_shape(sys, i, &pose).0.horizontal <= 1e-6 * weight
+        })
+        .collect();
+    let &first = slack.first()?;
+    let advice = if !hold_body && slack.len() == layout.lines() {
+        "Nor does any line hold the buoy sideways: at rest it could float anywhere above the grounded part. Add a line pulling the other way, or hold the buoy (solver.start = \"position\") at a buoy.position that pulls the line taut".to_string()
+    } else {
+        format!("Pull the line taut: move lines[{first}].anchor farther from the buoy, or shorten the line")
+    };
+    Some(format!(
+        "Line {} lies slack on the seabed: at rest its closed-form shape has no horizontal tension, so nothing pulls its grounded part taut (statics have no seabed friction) and its masses there have no one place to rest. {advice}",
+        first + 1,
+    ))
 }
