@@ -242,15 +242,11 @@ fn integrator_for(scenario: &Scenario, model: &Model) -> Box<dyn Integrator<Syst
             .fold(0.0, f64::max);
         sv.max_step.min(RosenbrockW::AXIAL_STEP / omega)
     };
+    let mut explicit = DormandPrince::new(n, sv.rtol, sv.atol, explicit_step);
+    explicit.tension_rtol = sv.tension_rtol;
     match sv.integrator {
-        IntegratorKind::Auto => Box::new(Automatic::new(
-            n,
-            sv.rtol,
-            sv.atol,
-            explicit_step,
-            implicit_step(),
-        )),
-        IntegratorKind::Dopri5 => Box::new(DormandPrince::new(n, sv.rtol, sv.atol, explicit_step)),
+        IntegratorKind::Auto => Box::new(Automatic::new(explicit, implicit_step())),
+        IntegratorKind::Dopri5 => Box::new(explicit),
         IntegratorKind::Rosenbrock => {
             Box::new(RosenbrockW::new(n, sv.rtol, sv.atol, implicit_step()))
         }

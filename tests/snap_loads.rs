@@ -16,7 +16,7 @@
 //! at 1e-9 in `tests/default_accuracy.rs`.
 
 use moorlab::results::Results;
-use moorlab::scenario::preset;
+use moorlab::scenario::{preset, IntegratorKind, Motion, MotionKind, WaveKind};
 use moorlab::Simulation;
 
 /// `slack-chain`'s first 30 s (its first snaps come at 20.8 and 21.1 s),
@@ -80,4 +80,53 @@ fn snap_loads_between_outputs_match_a_millisecond_sampling() {
             peak.tension
         );
     }
+}
+
+/// `composite-clump` in still water, its buoy driven in surge by 2 m at
+/// 12 s for 60 s: the largest tension of each line's segments.
+fn driven_largest(rtol: f64, tension_rtol: f64, integrator: IntegratorKind) -> Vec<f64> {
+    let mut s = preset("composite-clump").expect("a preset");
+    s.waves.kind = WaveKind::None;
+    s.buoy.motion = Motion {
+        kind: MotionKind::Prescribed,
+        amplitude: [2.0, 0.0, 0.0],
+        period: 12.0,
+        phase: 0.0,
+    };
+    s.solver.duration = 60.0;
+    (s.solver.rtol, s.solver.atol) = (rtol, rtol);
+    s.solver.tension_rtol = tension_rtol;
+    s.solver.integrator = integrator;
+    let mut sim = Simulation::new(&s).expect("valid");
+    sim.run().expect("runs to its end");
+    let lines = sim.results().line_summaries(&s.lines);
+    lines.iter().map(|l| l.max_tension).collect()
+}
+
+/// A loose tolerance on the state does not let a stiff chain's tension
+/// run away: the step is held to `solver.tension_rtol` on every segment's
+/// axial force. At rtol = atol = 1e-2 the largest tensions stay within 2%
+/// of Dormand–Prince at 1e-9, by the default and by Dormand–Prince alone;
+/// with the force's tolerance opened to 0.1 they do not (measured: 211
+/// and 199 kN against 108 and 75 kN).
+#[test]
+fn a_loose_tolerance_keeps_a_driven_chain_s_tension() {
+    let reference = driven_largest(1e-9, 1e-3, IntegratorKind::Dopri5);
+    let apart = |got: &[f64]| {
+        got.iter()
+            .zip(&reference)
+            .map(|(g, r)| (g / r - 1.0).abs())
+            .fold(0.0, f64::max)
+    };
+    for integrator in [IntegratorKind::Auto, IntegratorKind::Dopri5] {
+        let got = driven_largest(1e-2, 1e-3, integrator);
+        println!("{integrator:?} at 1e-2: largest tensions {got:.0?} against {reference:.0?}");
+        assert!(
+            apart(&got) < 0.02,
+            "{integrator:?}: {got:?} against {reference:?}"
+        );
+    }
+    let open = driven_largest(1e-2, 0.1, IntegratorKind::Dopri5);
+    println!("tension tolerance 0.1: {open:.0?}");
+    assert!(apart(&open) > 0.5, "{open:?} against {reference:?}");
 }

@@ -11,7 +11,7 @@ use serde_json::Value;
 use super::line_types::{LINE_TYPE_OPTIONS, NOMINAL_DIAMETERS};
 use super::path::{FieldPath, Key};
 use super::validate::{
-    MAX_BUOY_MASS, MAX_DURATION, MAX_SEED, MAX_WAVE_COMPONENTS, MIN_BODY_INERTIA,
+    MAX_BUOY_MASS, MAX_DURATION, MAX_SEED, MAX_WAVE_COMPONENTS, MIN_BODY_INERTIA, MIN_TENSION_RTOL,
 };
 use super::validate::{MAX_LINES, MAX_MASSES_PER_LINE, MAX_TOTAL_MASSES};
 use super::FORMAT_VERSION;
@@ -309,6 +309,7 @@ pub const FIELDS: &[Field] = &[
     field("solver.integrator", Solver, "Integrator", "", Kind::Choice { options: &[("auto", "automatic: Dormand–Prince, or Rosenbrock–W where it steps 3× longer"), ("dopri5", "Dormand–Prince 5(4), adaptive (the report's ode45)"), ("rosenbrock", "Rosenbrock–W, linearly implicit (experimental)")] }, "time integrator; auto: Dormand–Prince, handing over to Rosenbrock–W (at 1000 × rtol, atol, at most 1e-3) while every line is taut and clear of the seabed and its steps come out at least 3× longer; Rosenbrock–W ROS34PW2 is order 3(2) on the structured Jacobian, outputs interpolated: experimental (docs/performance.md), use rtol = atol ≤ 1e-3"),
     field("solver.rtol", Solver, "Relative tolerance", "", closed(1e-13, 0.1), "relative error tolerance per state component"),
     field("solver.atol", Solver, "Absolute tolerance", "", closed(1e-13, 1.0), "absolute error tolerance per state component"),
+    field("solver.tension_rtol", Solver, "Tension tolerance", "", closed(MIN_TENSION_RTOL, 0.1), "relative error tolerance of every segment's axial force in one Dormand–Prince step, on its magnitude plus the line's weight in water: the step shrinks to hold it whatever rtol and atol allow, so that a snap's peak is not averaged away (Rosenbrock–W holds its forces to its own tolerance)"),
     field("solver.max_step", Solver, "Largest step", "s", closed(1e-6, 100.0), "largest step"),
     field("solver.start", Solver, "Start from", "", Kind::Choice { options: &[("equilibrium", "static equilibrium"), ("offset", "equilibrium + offset, released"), ("position", "the buoy held at its position while the lines settle")] }, "initial state"),
     field("solver.offset[0]", Solver, "Offset x", "m", closed(-1e4, 1e4), "offset dx of G from equilibrium, its lines re-solved around it").when(OFFSET),

@@ -83,12 +83,13 @@ fn running_mean(mean: f64, h: f64) -> f64 {
 }
 
 impl Automatic {
-    /// For a state of `dim` values; `implicit_cap` is Rosenbrock–W's
-    /// largest step (its axial-mode cap), `max_step` Dormand–Prince's.
-    pub fn new(dim: usize, rtol: f64, atol: f64, max_step: f64, implicit_cap: f64) -> Self {
+    /// `explicit` handing over to Rosenbrock–W at its loosened tolerances,
+    /// whose largest step is `implicit_cap` (its axial-mode cap).
+    pub fn new(explicit: DormandPrince, implicit_cap: f64) -> Self {
         let loose = |tol: f64| (tol * IMPLICIT_TOLERANCE).min(1e-3);
+        let (dim, rtol, atol) = (explicit.dimension(), explicit.rtol, explicit.atol);
         Automatic {
-            explicit: DormandPrince::new(dim, rtol, atol, max_step),
+            explicit,
             implicit: RosenbrockW::new(dim, loose(rtol), loose(atol), implicit_cap),
             method: Method::Explicit,
             explicit_step: 0.0,

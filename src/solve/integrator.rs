@@ -12,11 +12,24 @@ use super::controller::StepController;
 pub trait OdeSystem {
     /// `dx = f(t, x)`.
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
+
+    /// The error of a step in what the state's components alone do not
+    /// weigh, scaled so that 1 is the relative tolerance `rtol`: `error` is
+    /// the step's error estimate of each component, the last evaluation
+    /// being at its end. By default nothing more is weighed.
+    fn derived_error(&self, _error: &[f64], _rtol: f64) -> f64 {
+        0.0
+    }
 }
 
 impl OdeSystem for crate::physics::System {
     fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         crate::physics::System::derivatives(self, t, x, dx)
+    }
+
+    /// The segments' axial forces ([`super::rosenbrock::axial_error`]).
+    fn derived_error(&self, error: &[f64], rtol: f64) -> f64 {
+        super::rosenbrock::axial_error(self, error, rtol)
     }
 }
 
@@ -143,11 +156,16 @@ const E: [f64; 7] = [
 pub struct DormandPrince {
     pub rtol: f64,
     pub atol: f64,
+    /// Relative tolerance of the system's derived error
+    /// ([`OdeSystem::derived_error`]: a mooring's axial forces).
+    pub tension_rtol: f64,
     pub max_step: f64,
     h: f64,
     control: StepController,
     k: [Vec<f64>; 7],
     stage: Vec<f64>,
+    /// The last step's error estimate of each component.
+    error: Vec<f64>,
     fsal_valid: bool,
     counts: StepCounts,
 }
@@ -157,14 +175,23 @@ impl DormandPrince {
         DormandPrince {
             rtol,
             atol,
+            tension_rtol: crate::scenario::Solver::default().tension_rtol,
             max_step,
             h: (1e-3f64).min(max_step),
             control: StepController::dormand_prince(),
             k: std::array::from_fn(|_| vec![0.0; dim]),
             stage: vec![0.0; dim],
+            error: vec![0.0; dim],
             fsal_valid: false,
             counts: StepCounts::default(),
         }
+    }
+}
+
+impl DormandPrince {
+    /// The length of the state it steps.
+    pub fn dimension(&self) -> usize {
+        self.stage.len()
     }
 }
 
@@ -207,11 +234,14 @@ impl<S: OdeSystem + ?Sized> Integrator<S> for DormandPrince {
                 for (ej, k) in E.iter().zip(&self.k) {
                     e += ej * k[i];
                 }
+                self.error[i] = h * e;
                 let sc = self.atol + self.rtol * xi.abs().max(stage.abs());
                 let r = h * e / sc;
                 sum += r * r;
             }
-            let err = (sum / n as f64).sqrt();
+            // The last stage was evaluated at the step's end (FSAL).
+            let derived = sys.derived_error(&self.error, self.tension_rtol);
+            let err = (sum / n as f64).sqrt().max(derived);
             if !err.is_finite() {
                 self.counts.rejected += 1;
                 self.h = self.control.rejected(h, err);

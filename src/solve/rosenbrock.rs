@@ -213,7 +213,7 @@ pub struct RosenbrockW {
 /// waves): at a tolerance of 1e-3 the root mean square let the peak tension
 /// reach 253 kN against 103.0 kN for Dormand–Prince at 1e-8; the largest
 /// keeps it within 0.3%.
-fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
+pub(crate) fn axial_error(sys: &System, e: &[f64], rtol: f64) -> f64 {
     let m = sys.model.dof();
     let mut largest = 0.0f64;
     let g = sys.model.sea.gravity;
