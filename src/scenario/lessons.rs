@@ -282,7 +282,7 @@ fn float_lift(s: &Scenario) -> f64 {
     s.lines.first().map_or(0.0, |l| {
         l.points
             .iter()
-            .map(|p| (env.water_density * p.volume - p.mass) * env.gravity)
+            .map(|p| p.submerged_lift(env.water_density, env.gravity))
             .sum()
     })
 }

@@ -625,6 +625,14 @@ pub struct PointBody {
     pub ca: f64,
 }
 
+impl PointBody {
+    /// Its buoyancy less its weight wholly submerged (N; negative for a
+    /// clump weight), in water of density `rho` under gravity `g`.
+    pub fn submerged_lift(&self, rho: f64, g: f64) -> f64 {
+        (rho * self.volume - self.mass) * g
+    }
+}
+
 /// The report's line (§5), with the drag and damping the presets assume.
 impl Default for Line {
     fn default() -> Self {
