@@ -7,7 +7,8 @@
 //! nothing, and every strain has one tension. Past its last point the curve
 //! goes on at its last interval's slope. MoorDyn holds the last tension
 //! there instead, which would let a rope stretch without end at a constant
-//! pull; a run that goes past the table is told so (`Results::warnings`).
+//! pull; a run that goes past the table is told so
+//! (`Results::past_table`, `Simulation::table_warning`).
 
 /// Strains (–) and tensions (N) at the table's points, both strictly
 /// increasing from `(0, 0)`.

@@ -20,7 +20,6 @@ pub const MIN_BODY_INERTIA: f64 = 1e-100;
 pub const MAX_BUOY_MASS: f64 = 1e10;
 /// Largest number of lumped masses over all lines.
 pub const MAX_TOTAL_MASSES: usize = 8000;
-/// Largest simulated duration (s).
 /// The closest relative tolerance a step's axial forces can be held to
 /// (`solver.tension_rtol`). A stiff segment's force is its stiffness times
 /// a stretch thousands of times smaller than its length, which loses
@@ -28,7 +27,7 @@ pub const MAX_TOTAL_MASSES: usize = 8000;
 /// could not step past a snap at 114.7 s (the step fell to 1e-10 s); held
 /// to 1e-7 it runs.
 pub const MIN_TENSION_RTOL: f64 = 1e-7;
-
+/// Largest simulated duration (s).
 pub const MAX_DURATION: f64 = 86_400.0;
 /// Points in one tension–strain table (MoorDyn takes 30).
 pub const MAX_TABLE_POINTS: usize = 100;
